@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.20)
+project(five_models LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+add_compile_options(-Wall -Wextra)
+
+# Every dependency is a Debian package (see run.sh for the list).
+find_package(Threads REQUIRED)
+find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(FLTK 1.3 REQUIRED CONFIG)
+find_package(benchmark REQUIRED)
+find_package(GTest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+
+enable_testing()
+include(GoogleTest)
+
+add_subdirectory(gaigen)
+add_subdirectory(algebras)
+add_subdirectory(raytracer)
+add_subdirectory(bench)
+add_subdirectory(tests)

@@ -1,0 +1,1 @@
+# The algebra specs, generated at build time into the build tree.

@@ -1,0 +1,1 @@
+# Google Benchmark microbenchmarks and report drivers.

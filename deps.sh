@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs the Debian packages the build needs, if any is missing.
+# Sourced by run.sh and test.sh; one list, so the two cannot drift apart.
+set -euo pipefail
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libpng-dev zlib1g-dev libfltk1.3-dev
+  libbenchmark-dev libgtest-dev libgmock-dev
+  nlohmann-json3-dev libtinyobjloader-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "Installing missing Debian packages: ${missing[*]}"
+  sudo_cmd=()
+  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -q
+  "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,1 @@
+# The generator: spec -> algebra -> symbolic expansion -> C++.

@@ -1,0 +1,2 @@
+# The ray tracer: assets (meshes, PNG, textures), the shared core, the models, the apps.
+add_subdirectory(assets)

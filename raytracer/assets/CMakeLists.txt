@@ -1,0 +1,1 @@
+# Meshes, PNG images and procedural textures (model-neutral).

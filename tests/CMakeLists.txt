@@ -1,0 +1,3 @@
+add_subdirectory(gaigen)
+add_subdirectory(assets)
+add_subdirectory(raytracer)
