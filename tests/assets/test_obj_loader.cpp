@@ -1,0 +1,77 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "assets/error.hpp"
+#include "assets/obj_loader.hpp"
+#include "test_support.hpp"
+
+namespace rt {
+namespace {
+
+// A unit cube, quads wound counter-clockwise from outside, no normals or uvs.
+const char* cube_obj = R"(# unit cube
+v 0 0 0
+v 1 0 0
+v 1 1 0
+v 0 1 0
+v 0 0 1
+v 1 0 1
+v 1 1 1
+v 0 1 1
+f 1 4 3 2
+f 5 6 7 8
+f 1 2 6 5
+f 2 3 7 6
+f 3 4 8 7
+f 4 1 5 8
+)";
+
+TEST(Obj, LoadsACubeAndTriangulates) {
+  test::ScratchDir dir;
+  const Mesh cube = load_obj(dir.write("cube.obj", cube_obj));
+  EXPECT_EQ(cube.positions.size(), 8u);
+  EXPECT_EQ(cube.triangles.size(), 12u);
+  test::expect_well_formed(cube);
+  test::expect_closed(cube);
+  for (std::size_t v = 0; v < cube.positions.size(); ++v) {
+    const Vec3d& p = cube.positions[v];
+    const Vec3d from_centre{p[0] - 0.5, p[1] - 0.5, p[2] - 0.5};
+    EXPECT_GT(test::dot3(cube.normals[v], from_centre), 0);  // computed smooth normals face out
+    EXPECT_EQ(cube.uvs[v], (Vec2d{0, 0}));
+  }
+}
+
+TEST(Obj, KeepsGivenNormalsAndUvs) {
+  test::ScratchDir dir;
+  const Mesh tri = load_obj(dir.write("tri.obj",
+                                      "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                      "vt 0 0\nvt 1 0\nvt 0 1\n"
+                                      "vn 0 0 2\n"
+                                      "f 1/1/1 2/2/1 3/3/1\n"));
+  ASSERT_EQ(tri.triangles.size(), 1u);
+  EXPECT_EQ(tri.normals[1], (Vec3d{0, 0, 1}));  // normalised
+  EXPECT_EQ(tri.uvs[1], (Vec2d{1, 0}));
+}
+
+TEST(Obj, ErrorsNameTheFile) {
+  test::ScratchDir dir;
+  const std::string missing = dir.file("absent.obj");
+  try {
+    load_obj(missing);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(missing + ": ", 0), 0u) << e.what();
+  }
+  const std::string bad = dir.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n");
+  try {
+    load_obj(bad);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(bad + ":", 0), 0u) << e.what();
+  }
+  EXPECT_THROW(load_obj(dir.write("empty.obj", "# nothing\n")), InputError);
+}
+
+}  // namespace
+}  // namespace rt
