@@ -2,6 +2,7 @@
 // RGB float images and their PNG files. Pixel values are used as stored
 // (byte / 255, no sRGB decoding), so writing and reading back is exact to
 // 1/255 and the renderer's numbers are the file's numbers.
+#include <cstddef>
 #include <string>
 #include <vector>
 
