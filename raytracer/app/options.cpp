@@ -1,0 +1,142 @@
+#include "app/options.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cstdio>
+#include <iostream>
+
+#include "assets/error.hpp"
+
+namespace rt::app {
+
+bool is_ga_model(std::string_view m) { return m == "3dga" || m == "4dga" || m == "5dga"; }
+
+std::string usage(std::string_view program, std::string_view fixed) {
+  std::string s = "usage: " + std::string(program) + " --scene FILE" +
+                  (fixed.empty() ? " --model 3dla|3dga|4dla|4dga|5dga" : "") +
+                  " --out FILE.png\n"
+                  "       [--size WxH] [--depth N] [--threads N] [--precision double|float]\n"
+                  "       [--impl specialized|generic] [--prepass] [--stats-json FILE] [--quiet]\n";
+  return s;
+}
+
+namespace {
+int to_int(const std::string& flag, const std::string& v, int lo) {
+  int x = 0;
+  auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+  if (ec != std::errc() || p != v.data() + v.size()) throw UsageError(flag + ": malformed number '" + v + "'");
+  if (x < lo) throw UsageError(flag + ": must be >= " + std::to_string(lo) + ", got " + v);
+  return x;
+}
+}  // namespace
+
+Options parse_options(int argc, char** argv, std::string_view fixed_model) {
+  Options o;
+  bool have_size = false;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    std::string value;
+    bool has_inline = false;
+    if (a.rfind("--", 0) == 0) {
+      if (auto eq = a.find('='); eq != std::string::npos) value = a.substr(eq + 1), a.resize(eq), has_inline = true;
+    }
+    auto arg = [&]() -> std::string {
+      if (has_inline) return value;
+      if (i + 1 >= argc) throw UsageError(a + ": missing value");
+      return argv[++i];
+    };
+    if (a == "--scene") o.scene = arg();
+    else if (a == "--model") o.model = arg();
+    else if (a == "--out") o.out = arg();
+    else if (a == "--stats-json") o.stats_json = arg();
+    else if (a == "--impl") o.impl = arg();
+    else if (a == "--precision") o.precision = arg();
+    else if (a == "--depth") o.depth = to_int(a, arg(), 0);
+    else if (a == "--threads") o.threads = to_int(a, arg(), 0);
+    else if (a == "--prepass" && !has_inline) o.prepass = true;
+    else if (a == "--quiet" && !has_inline) o.quiet = true;
+    else if (a == "--size") {
+      std::string v = arg();
+      auto x = v.find('x');
+      if (x == std::string::npos) throw UsageError("--size: expected WxH, got '" + v + "'");
+      std::string w = v.substr(0, x), h = v.substr(x + 1);
+      int W = to_int("--size", w, 0), H = to_int("--size", h, 0);
+      if (W == 0 || H == 0) throw UsageError("--size: zero-size image " + v);
+      if (W > 65536 || H > 65536) throw UsageError("--size: image too large " + v);
+      o.width = W, o.height = H;
+      have_size = true;
+    } else if (a == "--help" || a == "-h") {
+      throw UsageError("help");
+    } else {
+      throw UsageError("unknown option '" + std::string(argv[i]) + "'");
+    }
+  }
+  (void)have_size;
+  if (!fixed_model.empty()) {
+    if (o.model.empty()) o.model = fixed_model;
+    if (o.model != fixed_model)
+      throw UsageError("--model: this executable contains only model " + std::string(fixed_model) + ", not '" + o.model + "'");
+  }
+  if (o.scene.empty()) throw UsageError("--scene FILE is required");
+  if (o.model.empty()) throw UsageError("--model is required (3dla, 3dga, 4dla, 4dga, 5dga)");
+  if (o.out.empty()) throw UsageError("--out FILE.png is required");
+  if (o.precision != "double" && o.precision != "float")
+    throw UsageError("--precision: expected double or float, got '" + o.precision + "'");
+  return o;
+}
+
+const ModelEntry& select_model(const Options& o, std::span<const ModelEntry> built) {
+  if (std::find(std::begin(kModelNames), std::end(kModelNames), o.model) == std::end(kModelNames))
+    throw UsageError("--model: unknown model '" + o.model + "' (expected 3dla, 3dga, 4dla, 4dga or 5dga)");
+  std::string impl = o.impl;
+  if (is_ga_model(o.model)) {
+    if (impl.empty()) impl = "specialized";
+    if (impl != "specialized" && impl != "generic")
+      throw UsageError("--impl: expected specialized or generic, got '" + impl + "'");
+  } else {
+    if (!impl.empty() && impl != "none")
+      throw UsageError("--impl: model " + o.model + " has no implementations to choose from (--impl is for 3dga, 4dga, 5dga)");
+    impl = "none";
+  }
+  bool any = false;
+  for (const ModelEntry& e : built) {
+    if (o.model != e.model) continue;
+    any = true;
+    if (impl == e.impl && o.precision == e.precision) return e;
+  }
+  if (!any) throw UsageError("--model: model " + o.model + " is not built yet");
+  throw UsageError("--model: model " + o.model + (impl == "none" ? "" : " --impl " + impl) + " --precision " +
+                   o.precision + " is not built");
+}
+
+int main_with(int argc, char** argv, std::span<const ModelEntry> built, std::string_view fixed_model) {
+  std::string program = argc > 0 ? argv[0] : "raytrace";
+  if (auto s = program.rfind('/'); s != std::string::npos) program = program.substr(s + 1);
+  Options o;
+  const ModelEntry* e = nullptr;
+  try {
+    o = parse_options(argc, argv, fixed_model);
+    e = &select_model(o, built);
+  } catch (const UsageError& err) {
+    if (std::string_view(err.what()) == "help") {
+      std::cout << usage(program, fixed_model);
+      return 0;
+    }
+    std::cerr << program << ": error: " << err.what() << "\n" << usage(program, fixed_model);
+    return 2;
+  }
+  try {
+    return e->run(o);
+  } catch (const InputError& err) {
+    std::cerr << err.what() << "\n";
+    return 1;
+  } catch (const UsageError& err) {
+    std::cerr << program << ": error: " << err.what() << "\n";
+    return 2;
+  } catch (const std::exception& err) {
+    std::cerr << program << ": error: " << err.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace rt::app

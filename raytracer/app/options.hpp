@@ -1,0 +1,53 @@
+#pragma once
+// The command line of raytrace and of the single-model executables
+// (rt-3dla-double, ...): parsing, and the registry of built models.
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace rt::app {
+
+struct Options {
+  std::string scene, model, out, stats_json;
+  std::string impl;              // empty: the model's default
+  std::string precision = "double";
+  int width = 0, height = 0;     // 0: the scene's size
+  int depth = -1;                // -1: the scene's depth
+  int threads = 0;               // 0: all cores
+  bool prepass = false;
+  bool quiet = false;            // no progress bar
+};
+
+// A bad command line: the message says what is wrong; exit code 2.
+struct UsageError : std::runtime_error {
+  using runtime_error::runtime_error;
+};
+
+// The five models' names, in the paper's order.
+inline constexpr std::string_view kModelNames[] = {"3dla", "3dga", "4dla", "4dga", "5dga"};
+// GA models take --impl specialized|generic; LA models have no implementations.
+bool is_ga_model(std::string_view model);
+
+// Parses argv. `fixed_model` (non-empty for single-model executables) makes
+// --model optional and, when given, required to be that model.
+Options parse_options(int argc, char** argv, std::string_view fixed_model = {});
+std::string usage(std::string_view program, std::string_view fixed_model = {});
+
+struct ModelEntry {
+  const char* model;      // "3dla"
+  const char* impl;       // "none" for LA models, else "specialized" / "generic"
+  const char* precision;  // "double" / "float"
+  int (*run)(const Options&);
+};
+
+// Finds the entry for the options' model/impl/precision among `built`;
+// throws UsageError: unknown model, "model X is not built yet", a bad
+// --impl for the model, or a configuration not built.
+const ModelEntry& select_model(const Options& o, std::span<const ModelEntry> built);
+
+// Runs the program: parse, select, run; prints errors as "program: error: ..."
+// and returns the exit code (0 ok, 1 bad input/failure, 2 bad command line).
+int main_with(int argc, char** argv, std::span<const ModelEntry> built, std::string_view fixed_model = {});
+
+}  // namespace rt::app

@@ -1,0 +1,158 @@
+#pragma once
+// One model's whole run: scene -> model world (BSP build) -> optional prepass
+// -> render -> PNG, with statistics on stdout and, on request, in JSON.
+// Instantiated once per configuration by the small generated file of
+// rt_add_model() (raytracer/CMakeLists.txt).
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "app/options.hpp"
+#include "assets/error.hpp"
+#include "assets/image.hpp"
+#include "core/render.hpp"
+#include "core/scene.hpp"
+
+namespace rt::app {
+
+struct ModelInfo {
+  const char* model;
+  const char* impl;
+  const char* precision;
+};
+
+inline long long peak_rss_bytes() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return (long long)u.ru_maxrss * 1024;  // Linux: kilobytes
+}
+
+// Progress to stderr, only when it is a terminal.
+class Progress {
+ public:
+  Progress(const char* phase, int total, bool enabled) : phase_(phase), total_(total), on_(enabled && isatty(2)) {}
+  void operator()(int done) {
+    if (!on_) return;
+    std::lock_guard<std::mutex> lock(m_);
+    int pct = int(100.0 * done / total_);
+    if (pct == last_) return;
+    last_ = pct;
+    int w = 40, filled = w * done / total_;
+    std::fprintf(stderr, "\r%-8s [%s%s] %3d%%", phase_, std::string(filled, '#').c_str(), std::string(w - filled, ' ').c_str(), pct);
+    if (done == total_) std::fprintf(stderr, "\r%*s\r", w + 16, "");
+    std::fflush(stderr);
+  }
+
+ private:
+  const char* phase_;
+  int total_;
+  bool on_;
+  int last_ = -1;
+  std::mutex m_;
+};
+
+// Checks before any work that the output can be written (no output is left
+// behind on error: write_png writes a temporary file and renames it).
+inline void check_output_path(const std::string& out) {
+  namespace fs = std::filesystem;
+  fs::path p(out);
+  fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw UsageError("--out: directory '" + dir.string() + "' does not exist");
+  if (fs::is_directory(p, ec)) throw UsageError("--out: '" + out + "' is a directory");
+}
+
+template <Model M>
+int run_model(const Options& o, ModelInfo info) {
+  using clock = std::chrono::steady_clock;
+  auto seconds = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+  check_output_path(o.out);
+  auto t_start = clock::now();
+  SceneDesc desc = parse_scene_file(o.scene);
+  if (o.width > 0) desc.width = o.width, desc.height = o.height;
+  if (desc.width <= 0 || desc.height <= 0) throw InputError(o.scene + ": zero-size image");
+  if (o.depth >= 0) desc.max_depth = o.depth;
+  LoadedScene scene = load_scene(std::move(desc));
+  auto t_loaded = clock::now();
+
+  RenderSettings rs;
+  rs.width = scene.desc.width;
+  rs.height = scene.desc.height;
+  rs.max_depth = scene.desc.max_depth;
+  Renderer<M> renderer(scene, rs);
+  auto t_built = clock::now();
+
+  int threads = o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  int ntiles = int(renderer.tiles().size());
+  RayCounts pre_counts;
+  double s_prepass = 0;
+  if (o.prepass) {
+    Progress bar("prepass", ntiles, !o.quiet);
+    auto a = clock::now();
+    pre_counts = renderer.prepass(threads, std::ref(bar));
+    s_prepass = seconds(a, clock::now());
+  }
+  Image image;
+  Progress bar("render", ntiles, !o.quiet);
+  auto t_r0 = clock::now();
+  RayCounts counts = renderer.render(image, threads, std::ref(bar));
+  auto t_r1 = clock::now();
+  write_png(o.out, image);
+  auto t_end = clock::now();
+
+  double s_load = seconds(t_start, t_loaded), s_build = seconds(t_loaded, t_built), s_render = seconds(t_r0, t_r1);
+  double s_total = seconds(t_start, t_end);
+  long long rss = peak_rss_bytes();
+  std::printf("model       %s  impl %s  precision %s  threads %d\n", info.model, info.impl, info.precision, threads);
+  std::printf("image       %dx%d  depth %d  -> %s\n", rs.width, rs.height, rs.max_depth, o.out.c_str());
+  std::printf("triangles   %zu  (degenerate dropped: %zu)  meshes %zu\n", scene.triangles(), scene.dropped_total(),
+              scene.meshes.size());
+  std::printf("rays        %llu  primary %llu  shadow %llu  reflected %llu  refracted %llu\n",
+              (unsigned long long)counts.total(), (unsigned long long)counts.primary, (unsigned long long)counts.shadow,
+              (unsigned long long)counts.reflected, (unsigned long long)counts.refracted);
+  std::printf("seconds     load %.4f  bsp_build %.4f  prepass %.4f  render %.4f  total %.4f\n", s_load, s_build,
+              s_prepass, s_render, s_total);
+  double busy = o.prepass ? s_prepass : s_render;
+  std::printf("rays/s      %.0f (%s, %d threads)\n", counts.total() / busy, o.prepass ? "prepass" : "render", threads);
+  std::printf("memory      peak rss %.1f MiB  bsp %.1f KiB%s\n", rss / 1048576.0, renderer.world().bsp_bytes() / 1024.0,
+              o.prepass ? ("  prepass record " + std::to_string(renderer.prepass_bytes() / 1024) + " KiB").c_str() : "");
+  if (!o.stats_json.empty()) {
+    nlohmann::json j;
+    j["model"] = info.model;
+    j["impl"] = info.impl;
+    j["precision"] = info.precision;
+    j["width"] = rs.width;
+    j["height"] = rs.height;
+    j["triangles"] = scene.triangles();
+    j["rays"] = counts.total();
+    j["rays_by_kind"] = {{"primary", counts.primary}, {"shadow", counts.shadow}, {"reflected", counts.reflected},
+                         {"refracted", counts.refracted}};
+    j["threads"] = threads;
+    j["prepass"] = o.prepass;
+    j["seconds_load"] = s_load;
+    j["seconds_bsp_build"] = s_build;
+    j["seconds_prepass"] = s_prepass;
+    j["seconds_render"] = s_render;
+    j["seconds_total"] = s_total;
+    j["peak_rss_bytes"] = rss;
+    std::string tmp = o.stats_json + ".tmp";
+    {
+      std::ofstream f(tmp);
+      if (!f) throw std::runtime_error("cannot write '" + o.stats_json + "'");
+      f << j.dump(2) << "\n";
+      if (!f) throw std::runtime_error("cannot write '" + o.stats_json + "'");
+    }
+    std::filesystem::rename(tmp, o.stats_json);
+  }
+  return 0;
+}
+
+}  // namespace rt::app

@@ -1,0 +1,264 @@
+#pragma once
+// One BSP (kd) tree per mesh, built once per model with the surface-area
+// heuristic (pbrt-style sweep over sorted bounding-box edges, deterministic:
+// ties broken by position, edge kind and triangle index). The bounding boxes
+// come from the model's points in plain numbers (Model::coordinates), but the
+// splitting planes are the model's Planes and every traversal predicate is a
+// model computation (Model::cross, Model::intersect); only the loop is shared.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "core/model.hpp"
+
+namespace rt {
+
+struct Box3 {
+  std::array<double, 3> lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::infinity()};
+  std::array<double, 3> hi{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity()};
+  void add(const std::array<double, 3>& p) {
+    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+  }
+  double area() const {
+    double d[3];
+    for (int i = 0; i < 3; ++i) d[i] = std::max(0.0, hi[i] - lo[i]);
+    return 2 * (d[0] * d[1] + d[1] * d[2] + d[2] * d[0]);
+  }
+  int longest() const {
+    double d0 = hi[0] - lo[0], d1 = hi[1] - lo[1], d2 = hi[2] - lo[2];
+    return d0 >= d1 && d0 >= d2 ? 0 : (d1 >= d2 ? 1 : 2);
+  }
+};
+
+struct BspParams {
+  double traversal_cost = 1, intersect_cost = 80, empty_bonus = 0.5;
+  int max_leaf = 1;
+  int max_depth = -1;  // -1: 8 + 1.3 log2(n)
+};
+
+template <Model M>
+class Bsp {
+ public:
+  using F = typename M::Scalar;
+  using Line = typename M::Line;
+  using Triangle = typename M::Triangle;
+
+  struct Node {
+    uint32_t a = 0;  // interior: plane index; leaf: offset into indices (or the triangle when count == 1)
+    uint32_t b = 0;  // (above child << 2) | axis for interior nodes; (count << 2) | 3 for leaves
+    bool leaf() const { return (b & 3) == 3; }
+    uint32_t count() const { return b >> 2; }
+    uint32_t above() const { return b >> 2; }
+  };
+
+  Bsp() = default;
+
+  // triangles: the model's triangles; corners: their vertices' plain coordinates.
+  void build(const std::vector<std::array<std::array<double, 3>, 3>>& corners, BspParams params = {}) {
+    nodes_.clear();
+    planes_.clear();
+    indices_.clear();
+    std::size_t n = corners.size();
+    params_ = params;
+    std::vector<Box3> boxes(n);
+    bounds_ = Box3{};
+    for (std::size_t i = 0; i < n; ++i) {
+      for (const auto& c : corners[i]) boxes[i].add(c);
+      for (int k = 0; k < 3; ++k) bounds_.lo[k] = std::min(bounds_.lo[k], boxes[i].lo[k]),
+                                  bounds_.hi[k] = std::max(bounds_.hi[k], boxes[i].hi[k]);
+    }
+    int depth = params.max_depth >= 0 ? params.max_depth : int(std::lround(8 + 1.3 * std::log2(std::max<std::size_t>(n, 1))));
+    std::vector<uint32_t> prims(n);
+    for (std::size_t i = 0; i < n; ++i) prims[i] = uint32_t(i);
+    for (auto& e : edges_) e.resize(2 * n);
+    std::vector<uint32_t> scratch0, scratch1;
+    build_node(bounds_, boxes, prims, depth, 0);
+    for (auto& e : edges_) e = {};
+  }
+
+  const Box3& bounds() const { return bounds_; }
+  std::size_t node_count() const { return nodes_.size(); }
+  std::size_t memory_bytes() const {
+    return nodes_.capacity() * sizeof(Node) + planes_.capacity() * sizeof(typename M::Plane) +
+           indices_.capacity() * sizeof(uint32_t);
+  }
+
+  // Nearest hit along `line` with tmin < t < best.t (best.t is the incoming
+  // upper bound and, on return, the nearest hit's t). Triangles `skip` is
+  // ignored (the face a secondary ray leaves from). The traversal starts
+  // with the parameter interval [t0, t1] of the mesh's bounding sphere.
+  bool nearest(const Line& line, const Triangle* tris, F tmin, F t0, F t1, uint32_t skip, TriangleHit<M>& best,
+               uint32_t& face) const {
+    return traverse<false>(line, tris, tmin, t0, t1, skip, best, face);
+  }
+  // Whether any triangle is hit with tmin < t < tmax.
+  bool any(const Line& line, const Triangle* tris, F tmin, F tmax, F t0, F t1, uint32_t skip, uint32_t& face) const {
+    TriangleHit<M> h;
+    h.t = tmax;
+    return traverse<true>(line, tris, tmin, t0, t1, skip, h, face);
+  }
+
+ private:
+  struct Edge {
+    double t;
+    uint32_t prim;
+    uint8_t start;  // 1 = start (low side), 0 = end; ends sort before starts at equal t
+    bool operator<(const Edge& o) const {
+      if (t != o.t) return t < o.t;
+      if (start != o.start) return start < o.start;
+      return prim < o.prim;
+    }
+  };
+
+  template <bool AnyHit>
+  bool traverse(const Line& line, const Triangle* tris, F tmin, F t0, F t1, uint32_t skip, TriangleHit<M>& best,
+                uint32_t& face) const {
+    struct Todo {
+      uint32_t node;
+      F lo, hi;
+    };
+    Todo stack[64];
+    int top = 0;
+    F lo = std::max(tmin, t0), hi = std::min(best.t, t1);
+    if (!(lo <= hi) || nodes_.empty()) return false;
+    bool found = false;
+    uint32_t node = 0;
+    TriangleHit<M> h;
+    for (;;) {
+      if (best.t < lo) break;
+      const Node& nd = nodes_[node];
+      if (!nd.leaf()) {
+        Crossing<F> c = M::cross(line, planes_[nd.a]);
+        uint32_t below = node + 1, above = nd.above();
+        uint32_t first = c.positive_first ? above : below, second = c.positive_first ? below : above;
+        if (c.t > lo && c.t < hi) {
+          stack[top++] = {second, c.t, hi};
+          node = first;
+          hi = c.t;
+        } else if (c.t <= lo) {
+          node = second;
+        } else {
+          node = first;  // c.t >= hi, or parallel (+inf)
+        }
+        continue;
+      }
+      uint32_t cnt = nd.count();
+      const uint32_t* ids = cnt == 1 ? &nd.a : indices_.data() + nd.a;
+      for (uint32_t i = 0; i < cnt; ++i) {
+        uint32_t f = ids[i];
+        if (f == skip) continue;
+        if (M::intersect(line, tris[f], tmin, best.t, h)) {
+          best = h;
+          face = f;
+          found = true;
+          if constexpr (AnyHit) return true;
+        }
+      }
+      if (top == 0) break;
+      --top;
+      node = stack[top].node;
+      lo = stack[top].lo;
+      hi = stack[top].hi;
+    }
+    return found;
+  }
+
+  void make_leaf(const std::vector<uint32_t>& prims) {
+    Node nd;
+    nd.b = (uint32_t(prims.size()) << 2) | 3;
+    if (prims.size() == 1) {
+      nd.a = prims[0];
+    } else {
+      nd.a = uint32_t(indices_.size());
+      indices_.insert(indices_.end(), prims.begin(), prims.end());
+    }
+    nodes_.push_back(nd);
+  }
+
+  void build_node(const Box3& box, const std::vector<Box3>& boxes, std::vector<uint32_t>& prims, int depth,
+                  int bad_refines) {
+    std::size_t n = prims.size();
+    if (n <= std::size_t(params_.max_leaf) || depth == 0) return make_leaf(prims);
+    double total = box.area(), inv_total = total > 0 ? 1 / total : 0;
+    double best_cost = std::numeric_limits<double>::infinity(), old_cost = params_.intersect_cost * double(n);
+    int best_axis = -1;
+    std::size_t best_offset = 0;
+    double d[3] = {box.hi[0] - box.lo[0], box.hi[1] - box.lo[1], box.hi[2] - box.lo[2]};
+    int axis = box.longest();
+    for (int retries = 0; retries < 3 && best_axis == -1; ++retries, axis = (axis + 1) % 3) {
+      std::vector<Edge>& e = edges_[axis];
+      for (std::size_t i = 0; i < n; ++i) {
+        const Box3& b = boxes[prims[i]];
+        e[2 * i] = {std::max(b.lo[axis], box.lo[axis]), prims[i], 1};
+        e[2 * i + 1] = {std::min(b.hi[axis], box.hi[axis]), prims[i], 0};
+      }
+      std::sort(e.begin(), e.begin() + 2 * n);
+      std::size_t below = 0, above = n;
+      int o0 = (axis + 1) % 3, o1 = (axis + 2) % 3;
+      for (std::size_t i = 0; i < 2 * n; ++i) {
+        if (e[i].start == 0) --above;
+        double t = e[i].t;
+        if (t > box.lo[axis] && t < box.hi[axis]) {
+          double below_area = 2 * (d[o0] * d[o1] + (t - box.lo[axis]) * (d[o0] + d[o1]));
+          double above_area = 2 * (d[o0] * d[o1] + (box.hi[axis] - t) * (d[o0] + d[o1]));
+          double pb = below_area * inv_total, pa = above_area * inv_total;
+          double bonus = (above == 0 || below == 0) ? params_.empty_bonus : 0;
+          double cost = params_.traversal_cost +
+                        params_.intersect_cost * (1 - bonus) * (pb * double(below) + pa * double(above));
+          if (cost < best_cost) best_cost = cost, best_axis = axis, best_offset = i;
+        }
+        if (e[i].start == 1) ++below;
+      }
+    }
+    if (best_cost > old_cost) ++bad_refines;
+    if ((best_cost > 4 * old_cost && n < 16) || best_axis == -1 || bad_refines == 3) return make_leaf(prims);
+
+    // Re-sort the chosen axis (the retries may have overwritten it) and split.
+    std::vector<Edge>& e = edges_[best_axis];
+    for (std::size_t i = 0; i < n; ++i) {
+      const Box3& b = boxes[prims[i]];
+      e[2 * i] = {std::max(b.lo[best_axis], box.lo[best_axis]), prims[i], 1};
+      e[2 * i + 1] = {std::min(b.hi[best_axis], box.hi[best_axis]), prims[i], 0};
+    }
+    std::sort(e.begin(), e.begin() + 2 * n);
+    double split = e[best_offset].t;
+    std::vector<uint32_t> lo_prims, hi_prims;
+    for (std::size_t i = 0; i < best_offset; ++i)
+      if (e[i].start == 1) lo_prims.push_back(e[i].prim);
+    for (std::size_t i = best_offset + 1; i < 2 * n; ++i)
+      if (e[i].start == 0) hi_prims.push_back(e[i].prim);
+    std::sort(lo_prims.begin(), lo_prims.end());
+    std::sort(hi_prims.begin(), hi_prims.end());
+    std::vector<uint32_t>().swap(prims);
+
+    // The splitting plane, in the model: through a point of the split, normal +axis.
+    using S = typename M::Scalar;
+    std::array<S, 3> pc{S(box.lo[0]), S(box.lo[1]), S(box.lo[2])}, nc{0, 0, 0};
+    pc[best_axis] = S(split);
+    nc[best_axis] = 1;
+    uint32_t me = uint32_t(nodes_.size());
+    nodes_.push_back({uint32_t(planes_.size()), uint32_t(best_axis)});
+    planes_.push_back(M::plane(M::point(pc[0], pc[1], pc[2]), M::direction(nc[0], nc[1], nc[2])));
+
+    Box3 below_box = box, above_box = box;
+    below_box.hi[best_axis] = split;
+    above_box.lo[best_axis] = split;
+    build_node(below_box, boxes, lo_prims, depth - 1, bad_refines);
+    nodes_[me].b = (uint32_t(nodes_.size()) << 2) | uint32_t(best_axis);
+    build_node(above_box, boxes, hi_prims, depth - 1, bad_refines);
+  }
+
+  BspParams params_;
+  Box3 bounds_;
+  std::vector<Node> nodes_;
+  std::vector<typename M::Plane> planes_;
+  std::vector<uint32_t> indices_;
+  std::array<std::vector<Edge>, 3> edges_;
+};
+
+}  // namespace rt

@@ -1,0 +1,291 @@
+#pragma once
+// Recursive ray tracing over a World<M>: primary rays from the camera,
+// Phong shading with one shadow ray per light, reflection, refraction with
+// total internal reflection, textures and bump maps. Rendering runs tile by
+// tile (render_tile can be called from any thread, e.g. a viewer's, with a
+// cancel flag); render() spreads the tiles over threads. The image does not
+// depend on the thread count: each pixel is computed on its own.
+//
+// The prepass (paper section 5.3): prepass_tile() traces exactly as the
+// render does and records, in spawn order, the first face hit by every ray
+// (primary, shadow, reflected, refracted). After a prepass, render_tile()
+// replays that record: no bounding sphere, no BSP, only the recorded
+// triangle's line-triangle intersection and the shading, so the render time
+// without BSP can be measured. The image is the same.
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include "assets/image.hpp"
+#include "core/model.hpp"
+#include "core/scene.hpp"
+#include "core/world.hpp"
+
+namespace rt {
+
+struct Color {
+  float r = 0, g = 0, b = 0;
+  Color() = default;
+  Color(float r_, float g_, float b_) : r(r_), g(g_), b(b_) {}
+  explicit Color(const Vec3d& v) : r(float(v[0])), g(float(v[1])), b(float(v[2])) {}
+  Color& operator+=(const Color& o) { return r += o.r, g += o.g, b += o.b, *this; }
+  friend Color operator*(const Color& a, const Color& o) { return {a.r * o.r, a.g * o.g, a.b * o.b}; }
+  friend Color operator*(float s, const Color& a) { return {s * a.r, s * a.g, s * a.b}; }
+};
+
+struct RayCounts {
+  uint64_t primary = 0, shadow = 0, reflected = 0, refracted = 0;
+  uint64_t total() const { return primary + shadow + reflected + refracted; }
+  RayCounts& operator+=(const RayCounts& o) {
+    primary += o.primary, shadow += o.shadow, reflected += o.reflected, refracted += o.refracted;
+    return *this;
+  }
+};
+
+struct Tile {
+  int x0, y0, x1, y1;  // [x0, x1) x [y0, y1)
+  int index;
+};
+
+struct RenderSettings {
+  int width = 320, height = 240;
+  int max_depth = 5;
+  int tile_size = 16;
+};
+
+template <Model M>
+class Renderer {
+ public:
+  using F = typename M::Scalar;
+  using Line = typename M::Line;
+  using Point = typename M::Point;
+  using Plane = typename M::Plane;
+
+  Renderer(const LoadedScene& scene, RenderSettings s) : scene_(scene), world_(scene), s_(s) {
+    const SceneDesc& d = scene.desc;
+    eps_ = F(world_.radius * (sizeof(F) >= 8 ? 1e-7 : 1e-4));
+    double aspect = double(s.width) / s.height;
+    tan_y_ = std::tan(d.camera.fov_degrees * 3.14159265358979323846 / 360);
+    tan_x_ = tan_y_ * aspect;
+    ambient_ = Color(d.ambient);
+    background_ = Color(d.background);
+    for (const LightDesc& l : d.lights) light_colors_.push_back(Color(l.color));
+    for (int y = 0; y < s.height; y += s.tile_size)
+      for (int x = 0; x < s.width; x += s.tile_size)
+        tiles_.push_back({x, y, std::min(x + s.tile_size, s.width), std::min(y + s.tile_size, s.height), int(tiles_.size())});
+  }
+
+  const World<M>& world() const { return world_; }
+  const std::vector<Tile>& tiles() const { return tiles_; }
+  const RenderSettings& settings() const { return s_; }
+  bool has_prepass() const { return !records_.empty(); }
+  void clear_prepass() { records_.clear(); }
+  std::size_t prepass_bytes() const {
+    std::size_t n = 0;
+    for (const auto& r : records_) n += r.capacity() * sizeof(uint32_t);
+    return n;
+  }
+
+  // Renders one tile into `image` (which must be width x height). Returns
+  // false if cancelled (the tile is then partly written).
+  bool render_tile(const Tile& tile, Image& image, const std::atomic<bool>* cancel, RayCounts& counts) const {
+    if (has_prepass()) {
+      Ctx ctx{counts, nullptr, &records_[tile.index], 0};
+      return run_tile<Pass::Replay>(tile, &image, cancel, ctx);
+    }
+    Ctx ctx{counts, nullptr, nullptr, 0};
+    return run_tile<Pass::Direct>(tile, &image, cancel, ctx);
+  }
+  // Records the first faces for one tile.
+  bool prepass_tile(const Tile& tile, const std::atomic<bool>* cancel, RayCounts& counts) {
+    if (records_.size() != tiles_.size()) records_.resize(tiles_.size());
+    std::vector<uint32_t>& rec = records_[tile.index];
+    rec.clear();
+    Ctx ctx{counts, &rec, nullptr, 0};
+    return run_tile<Pass::Record>(tile, nullptr, cancel, ctx);
+  }
+
+  // All tiles on `threads` threads (0 = all cores). on_tile is called after
+  // each tile (from worker threads) with the number of tiles done.
+  RayCounts prepass(int threads, const std::function<void(int)>& on_tile = {}) {
+    records_.assign(tiles_.size(), {});
+    return for_tiles(threads, on_tile, [&](const Tile& t, RayCounts& c) { prepass_tile(t, nullptr, c); });
+  }
+  RayCounts render(Image& image, int threads, const std::function<void(int)>& on_tile = {}) const {
+    image = make_image(s_.width, s_.height);
+    return for_tiles(threads, on_tile, [&](const Tile& t, RayCounts& c) { render_tile(t, image, nullptr, c); });
+  }
+
+  // The primary ray through pixel (x, y): made in camera space and moved by
+  // the camera's transformation, both in the model.
+  Line primary_ray(int x, int y) const {
+    F px = F((2 * (x + 0.5) / s_.width - 1) * tan_x_);
+    F py = F((1 - 2 * (y + 0.5) / s_.height) * tan_y_);
+    Line l = M::line(M::point(F(0), F(0), F(0)), M::point(px, py, F(-1)));
+    return M::apply(world_.camera, l);
+  }
+
+ private:
+  enum class Pass { Direct, Record, Replay };
+  struct Ctx {
+    RayCounts& counts;
+    std::vector<uint32_t>* record;      // Record: appended
+    const std::vector<uint32_t>* replay;  // Replay: read in order
+    std::size_t next;
+  };
+
+  template <class Fn>
+  RayCounts for_tiles(int threads, const std::function<void(int)>& on_tile, Fn&& fn) const {
+    if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
+    threads = std::min<int>(threads, int(tiles_.size()));
+    std::atomic<int> next{0}, done{0};
+    std::vector<RayCounts> counts(threads);
+    auto worker = [&](int w) {
+      for (int i; (i = next.fetch_add(1)) < int(tiles_.size());) {
+        fn(tiles_[i], counts[w]);
+        int d = done.fetch_add(1) + 1;
+        if (on_tile) on_tile(d);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int w = 1; w < threads; ++w) pool.emplace_back(worker, w);
+    worker(0);
+    for (auto& t : pool) t.join();
+    RayCounts total;
+    for (const auto& c : counts) total += c;
+    return total;
+  }
+
+  template <Pass P>
+  bool run_tile(const Tile& tile, Image* image, const std::atomic<bool>* cancel, Ctx& ctx) const {
+    for (int y = tile.y0; y < tile.y1; ++y) {
+      if (cancel && cancel->load(std::memory_order_relaxed)) return false;
+      for (int x = tile.x0; x < tile.x1; ++x) {
+        ++ctx.counts.primary;
+        Color c = trace<P>(primary_ray(x, y), 0, kNoFace, ctx);
+        if (image) {
+          float* px = image->at(x, y);
+          px[0] = c.r, px[1] = c.g, px[2] = c.b;
+        }
+      }
+    }
+    return true;
+  }
+
+  template <Pass P>
+  bool find(const Line& ray, uint32_t skip, TriangleHit<M>& hit, uint32_t& face, Ctx& ctx) const {
+    if constexpr (P == Pass::Replay) {
+      face = (*ctx.replay)[ctx.next++];
+      if (face == kNoFace) return false;
+      const auto& tri = world_.meshes[face_mesh(face)].tris[face_index(face)];
+      return M::intersect(ray, tri, eps_, std::numeric_limits<F>::infinity(), hit);
+    } else {
+      bool found = world_.nearest(ray, eps_, skip, hit, face);
+      if constexpr (P == Pass::Record) ctx.record->push_back(found ? face : kNoFace);
+      return found;
+    }
+  }
+
+  template <Pass P>
+  bool shadowed(const Line& ray, F tmax, uint32_t skip, Ctx& ctx) const {
+    if constexpr (P == Pass::Replay) {
+      return (*ctx.replay)[ctx.next++] != kNoFace;
+    } else {
+      uint32_t face = kNoFace;
+      bool hit = world_.occluded(ray, eps_, tmax, skip, face);
+      if constexpr (P == Pass::Record) ctx.record->push_back(hit ? face : kNoFace);
+      return hit;
+    }
+  }
+
+  template <Pass P>
+  Color trace(const Line& ray, int depth, uint32_t from, Ctx& ctx) const {
+    TriangleHit<M> hit;
+    uint32_t face = kNoFace;
+    if (!find<P>(ray, from, hit, face, ctx)) return background_;
+    const auto& md = world_.meshes[face_mesh(face)];
+    uint32_t f = face_index(face);
+    const MaterialDesc& mat = scene_.desc.materials[md.material];
+    const Texture* tex = scene_.textures[md.material].get();
+    const Texture* bump = scene_.bumps[md.material].get();
+
+    // Which side the ray comes from, by the face's own plane.
+    const Plane& pg = M::plane_of(md.tris[f]);
+    bool front = M::cos_angle(ray, pg) < 0;
+
+    // Shading normal: the corner normals blended by the barycentric weights,
+    // perturbed by the bump map's slope along the face's u and v gradients.
+    F b1 = hit.b1, b2 = hit.b2, b0 = F(1) - b1 - b2;
+    auto n = M::blend(md.normals[3 * f], md.normals[3 * f + 1], md.normals[3 * f + 2], b0, b1, b2);
+    const auto& uv = md.uvs[f];
+    double u = b0 * uv[0][0] + b1 * uv[1][0] + b2 * uv[2][0];
+    double v = b0 * uv[0][1] + b1 * uv[1][1] + b2 * uv[2][1];
+    Color surface(1, 1, 1);
+    if (tex) surface = Color(tex->sample(u * mat.texture_scale[0], v * mat.texture_scale[1]));
+    if (bump) {
+      Vec2d g = bump->gradient(u * mat.texture_scale[0], v * mat.texture_scale[1]);
+      F hu = F(g[0] * mat.texture_scale[0] * mat.bump_strength), hv = F(g[1] * mat.texture_scale[1] * mat.bump_strength);
+      n = M::blend(n, md.grad_u[f], md.grad_v[f], F(1), -hu, -hv);
+    }
+    Plane ps = M::plane(hit.point, n);
+    float side = front ? 1.f : -1.f;
+
+    Color kd(mat.diffuse), ks(mat.specular);
+    Color result = ambient_ * Color(mat.ambient) * surface;
+    bool need_reflection = mat.reflectivity > 0 || mat.transparency > 0;
+    bool specular = mat.specular[0] > 0 || mat.specular[1] > 0 || mat.specular[2] > 0;
+    Line reflected{};
+    if (need_reflection || specular) reflected = M::reflect(ray, ps, hit.point);
+    for (std::size_t i = 0; i < world_.lights.size(); ++i) {
+      const Point& lp = world_.lights[i];
+      // Only lights on the side the ray came from can light this side.
+      if ((M::signed_distance(lp, pg) > 0) != front) continue;
+      Line shadow = M::line(hit.point, lp);
+      F dist = M::distance(hit.point, lp);
+      ++ctx.counts.shadow;
+      if (shadowed<P>(shadow, dist - eps_, face, ctx)) continue;
+      float cd = float(M::cos_angle(shadow, ps)) * side;
+      if (cd > 0) result += (cd * light_colors_[i]) * kd * surface;
+      if (specular) {
+        float cs = float(M::cos_angle(reflected, shadow));
+        if (cs > 0) result += std::pow(cs, float(mat.shininess)) * light_colors_[i] * ks;
+      }
+    }
+    if (depth < s_.max_depth) {
+      float kr = float(mat.reflectivity), kt = float(mat.transparency);
+      if (kt > 0) {
+        F eta = front ? F(1 / mat.ior) : F(mat.ior);
+        Line refracted;
+        if (M::refract(ray, ps, hit.point, eta, refracted)) {
+          ++ctx.counts.refracted;
+          result += kt * trace<P>(refracted, depth + 1, face, ctx);
+        } else {
+          kr += kt;  // total internal reflection: the transmitted part is reflected
+        }
+      }
+      if (kr > 0) {
+        ++ctx.counts.reflected;
+        result += kr * trace<P>(reflected, depth + 1, face, ctx);
+      }
+    }
+    return result;
+  }
+
+  const LoadedScene& scene_;
+  World<M> world_;
+  RenderSettings s_;
+  F eps_;
+  double tan_x_, tan_y_;
+  Color ambient_, background_;
+  std::vector<Color> light_colors_;
+  std::vector<Tile> tiles_;
+  std::vector<std::vector<uint32_t>> records_;
+};
+
+}  // namespace rt

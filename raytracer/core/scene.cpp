@@ -1,0 +1,364 @@
+#include "core/scene.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unordered_map>
+
+#include "assets/error.hpp"
+#include "assets/obj_loader.hpp"
+#include "assets/primitives.hpp"
+
+#ifndef RT_TEXTURE_DIR
+#define RT_TEXTURE_DIR ""
+#endif
+
+namespace rt {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Line {
+  std::vector<std::string> words;
+  int number = 0;
+};
+
+class Parser {
+ public:
+  Parser(const std::string& text, const std::string& file) : file_(file) {
+    std::istringstream in(text);
+    std::string raw;
+    int n = 0;
+    while (std::getline(in, raw)) {
+      ++n;
+      if (auto h = raw.find('#'); h != std::string::npos) raw.resize(h);
+      std::istringstream ws(raw);
+      Line l;
+      l.number = n;
+      for (std::string w; ws >> w;) l.words.push_back(w);
+      if (!l.words.empty()) lines_.push_back(std::move(l));
+    }
+    last_line_ = n;
+  }
+
+  SceneDesc parse() {
+    SceneDesc s;
+    s.file = file_;
+    std::unordered_map<std::string, int> material_index;
+    struct Ref {
+      int object;
+      std::string name;
+      int line;
+    };
+    std::vector<Ref> refs;
+    for (pos_ = 0; pos_ < lines_.size(); ++pos_) {
+      const Line& l = lines_[pos_];
+      const std::string& k = l.words[0];
+      if (k == "image") {
+        expect(l, 3);
+        s.width = integer(l, 1);
+        s.height = integer(l, 2);
+        if (s.width <= 0 || s.height <= 0) fail(l, "image size must be positive, got " + l.words[1] + "x" + l.words[2]);
+      } else if (k == "depth") {
+        expect(l, 2);
+        s.max_depth = integer(l, 1);
+        if (s.max_depth < 0) fail(l, "depth must be >= 0");
+      } else if (k == "background") {
+        expect(l, 4);
+        s.background = vec3(l, 1);
+      } else if (k == "ambient") {
+        expect(l, 4);
+        s.ambient = vec3(l, 1);
+      } else if (k == "camera") {
+        expect(l, 1);
+        block(l, [&](const Line& b) {
+          const std::string& w = b.words[0];
+          if (w == "position") expect(b, 4), s.camera.position = vec3(b, 1);
+          else if (w == "look_at") expect(b, 4), s.camera.look_at = vec3(b, 1);
+          else if (w == "up") expect(b, 4), s.camera.up = vec3(b, 1);
+          else if (w == "fov") {
+            expect(b, 2);
+            s.camera.fov_degrees = number(b, 1);
+            if (!(s.camera.fov_degrees > 0 && s.camera.fov_degrees < 180)) fail(b, "fov must be in (0, 180) degrees");
+          } else
+            unknown(b, "camera");
+        });
+      } else if (k == "light") {
+        expect(l, 1);
+        LightDesc light;
+        block(l, [&](const Line& b) {
+          const std::string& w = b.words[0];
+          if (w == "position") expect(b, 4), light.position = vec3(b, 1);
+          else if (w == "color") expect(b, 4), light.color = vec3(b, 1);
+          else
+            unknown(b, "light");
+        });
+        s.lights.push_back(light);
+      } else if (k == "material") {
+        expect(l, 2);
+        MaterialDesc m;
+        m.name = l.words[1];
+        if (material_index.count(m.name)) fail(l, "material '" + m.name + "' is defined twice");
+        block(l, [&](const Line& b) {
+          const std::string& w = b.words[0];
+          if (w == "ambient") expect(b, 4), m.ambient = vec3(b, 1);
+          else if (w == "diffuse") expect(b, 4), m.diffuse = vec3(b, 1);
+          else if (w == "specular") expect(b, 4), m.specular = vec3(b, 1);
+          else if (w == "shininess") expect(b, 2), m.shininess = number(b, 1);
+          else if (w == "reflectivity") expect(b, 2), m.reflectivity = number(b, 1);
+          else if (w == "transparency") expect(b, 2), m.transparency = number(b, 1);
+          else if (w == "ior") {
+            expect(b, 2);
+            m.ior = number(b, 1);
+            if (!(m.ior > 0)) fail(b, "ior must be positive");
+          } else if (w == "texture") {
+            if (b.words.size() != 2 && b.words.size() != 4) fail(b, "texture takes FILE [SCALE_U SCALE_V]");
+            m.texture = resolve_path(b.words[1], file_);
+            m.texture_where = where(b);
+            if (b.words.size() == 4) m.texture_scale = {number(b, 2), number(b, 3)};
+          } else if (w == "bump") {
+            if (b.words.size() != 2 && b.words.size() != 3) fail(b, "bump takes FILE [STRENGTH]");
+            m.bump = resolve_path(b.words[1], file_);
+            m.bump_where = where(b);
+            if (b.words.size() == 3) m.bump_strength = number(b, 2);
+          } else
+            unknown(b, "material");
+        });
+        material_index[m.name] = int(s.materials.size());
+        s.materials.push_back(m);
+      } else if (k == "object") {
+        expect(l, 2);
+        ObjectDesc o;
+        o.name = l.words[1];
+        o.where = where(l);
+        bool have_mesh = false;
+        block(l, [&](const Line& b) {
+          const std::string& w = b.words[0];
+          auto mesh = [&] {
+            if (have_mesh) fail(b, "object '" + o.name + "' has a second mesh");
+            have_mesh = true;
+          };
+          MeshDesc& m = o.mesh;
+          if (w == "teapot") {
+            expect(b, 3), mesh();
+            m.kind = MeshDesc::Kind::Teapot;
+            m.file = existing(b, b.words[1]);
+            m.subdivisions = integer(b, 2);
+            if (m.subdivisions < 1) fail(b, "teapot subdivisions must be >= 1");
+          } else if (w == "sphere") {
+            expect(b, 4), mesh();
+            m.kind = MeshDesc::Kind::Sphere;
+            m.radius = number(b, 1);
+            m.rings = integer(b, 2);
+            m.segments = integer(b, 3);
+            if (!(m.radius > 0) || m.rings < 2 || m.segments < 3)
+              fail(b, "sphere needs radius > 0, rings >= 2, segments >= 3");
+          } else if (w == "box") {
+            expect(b, 4), mesh();
+            m.kind = MeshDesc::Kind::Box;
+            m.half_extents = vec3(b, 1);
+            if (!(m.half_extents[0] > 0 && m.half_extents[1] > 0 && m.half_extents[2] > 0))
+              fail(b, "box half extents must be positive");
+          } else if (w == "lathe") {
+            mesh();
+            if (b.words.size() < 3 + 4 || (b.words.size() - 3) % 2 != 0)
+              fail(b, "lathe takes SEGMENTS closed|open R H R H ... (at least two points)");
+            m.kind = MeshDesc::Kind::Lathe;
+            m.segments = integer(b, 1);
+            if (m.segments < 3) fail(b, "lathe segments must be >= 3");
+            if (b.words[2] == "closed") m.closed_profile = true;
+            else if (b.words[2] == "open") m.closed_profile = false;
+            else fail(b, "lathe profile must be 'closed' or 'open', got '" + b.words[2] + "'");
+            for (std::size_t i = 3; i < b.words.size(); i += 2) {
+              double r = number(b, i), h = number(b, i + 1);
+              if (r < 0) fail(b, "lathe radius must be >= 0");
+              m.profile.push_back({r, h});
+            }
+          } else if (w == "obj") {
+            expect(b, 2), mesh();
+            m.kind = MeshDesc::Kind::Obj;
+            m.file = existing(b, b.words[1]);
+          } else if (w == "scale") {
+            expect(b, 2);
+            m.scale = number(b, 1);
+            if (!(m.scale > 0)) fail(b, "scale must be positive");
+          } else if (w == "material") {
+            expect(b, 2);
+            refs.push_back({int(s.objects.size()), b.words[1], b.number});
+          } else if (w == "rotate") {
+            expect(b, 5);
+            Vec3d axis = vec3(b, 1);
+            if (axis[0] == 0 && axis[1] == 0 && axis[2] == 0) fail(b, "rotation axis is zero");
+            o.motion = then(o.motion, Motion::rotation(axis, number(b, 4) * kPi / 180));
+          } else if (w == "translate") {
+            expect(b, 4);
+            o.motion = then(o.motion, Motion::translation(vec3(b, 1)));
+          } else
+            unknown(b, "object");
+        });
+        if (!have_mesh) fail(l, "object '" + o.name + "' has no mesh (teapot, sphere, box, lathe or obj)");
+        s.objects.push_back(std::move(o));
+      } else {
+        unknown(l, "the scene");
+      }
+    }
+    for (const Ref& r : refs) {
+      auto it = material_index.find(r.name);
+      if (it == material_index.end())
+        throw InputError(file_ + ":" + std::to_string(r.line) + ": material '" + r.name + "' is not defined");
+      s.objects[r.object].material = it->second;
+    }
+    for (std::size_t i = 0; i < s.objects.size(); ++i)
+      if (s.objects[i].material < 0) {
+        if (s.materials.empty()) throw InputError(s.objects[i].where + ": object '" + s.objects[i].name + "' has no material");
+        s.objects[i].material = 0;
+      }
+    if (s.objects.empty()) throw InputError(file_ + ":" + std::to_string(last_line_) + ": the scene has no objects");
+    return s;
+  }
+
+ private:
+  [[noreturn]] void fail(const Line& l, const std::string& what) const {
+    throw InputError(file_ + ":" + std::to_string(l.number) + ": " + what);
+  }
+  std::string where(const Line& l) const { return file_ + ":" + std::to_string(l.number); }
+  void unknown(const Line& l, const std::string& in) const {
+    fail(l, "unknown keyword '" + l.words[0] + "' in " + in);
+  }
+  void expect(const Line& l, std::size_t n) const {
+    if (l.words.size() != n)
+      fail(l, "'" + l.words[0] + "' takes " + std::to_string(n - 1) + " value" + (n == 2 ? "" : "s") + ", got " +
+                  std::to_string(l.words.size() - 1));
+  }
+  double number(const Line& l, std::size_t i) const {
+    const std::string& w = l.words[i];
+    double v = 0;
+    auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+    if (ec != std::errc() || p != w.data() + w.size() || !std::isfinite(v))
+      fail(l, "malformed number '" + w + "'");
+    return v;
+  }
+  int integer(const Line& l, std::size_t i) const {
+    const std::string& w = l.words[i];
+    int v = 0;
+    auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+    if (ec != std::errc() || p != w.data() + w.size()) fail(l, "malformed integer '" + w + "'");
+    return v;
+  }
+  Vec3d vec3(const Line& l, std::size_t i) const { return {number(l, i), number(l, i + 1), number(l, i + 2)}; }
+  std::string existing(const Line& l, const std::string& name) const {
+    std::string p = resolve_path(name, file_);
+    std::ifstream f(p, std::ios::binary);
+    if (!f) fail(l, "cannot read file '" + p + "'");
+    return p;
+  }
+  template <class Fn>
+  void block(const Line& head, Fn&& fn) {
+    for (++pos_; pos_ < lines_.size(); ++pos_) {
+      const Line& b = lines_[pos_];
+      if (b.words[0] == "end") {
+        expect(b, 1);
+        return;
+      }
+      fn(b);
+    }
+    fail(head, "'" + head.words[0] + "' block has no 'end'");
+  }
+
+  std::string file_;
+  std::vector<Line> lines_;
+  std::size_t pos_ = 0;
+  int last_line_ = 0;
+};
+
+}  // namespace
+
+std::string resolve_path(const std::string& name, const std::string& scene_file) {
+  namespace fs = std::filesystem;
+  fs::path p(name);
+  if (p.is_absolute()) return name;
+  fs::path base = fs::path(scene_file).parent_path();
+  fs::path a = base / p;
+  std::error_code ec;
+  if (fs::exists(a, ec)) return a.string();
+  std::string dir = RT_TEXTURE_DIR;
+  if (!dir.empty()) {
+    fs::path b = fs::path(dir) / p;
+    if (fs::exists(b, ec)) return b.string();
+    fs::path c = fs::path(dir) / p.filename();
+    if (fs::exists(c, ec)) return c.string();
+  }
+  return a.string();
+}
+
+SceneDesc parse_scene(const std::string& text, const std::string& file) { return Parser(text, file).parse(); }
+
+SceneDesc parse_scene_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a scene file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot read file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_scene(ss.str(), path);
+}
+
+std::size_t LoadedScene::triangles() const {
+  std::size_t n = 0;
+  for (const Mesh& m : meshes) n += m.triangles.size();
+  return n;
+}
+std::size_t LoadedScene::dropped_total() const {
+  std::size_t n = 0;
+  for (std::size_t d : dropped) n += d;
+  return n;
+}
+
+LoadedScene load_scene(SceneDesc desc) {
+  LoadedScene out;
+  for (const ObjectDesc& o : desc.objects) {
+    Mesh m;
+    try {
+      switch (o.mesh.kind) {
+        case MeshDesc::Kind::Teapot: m = make_teapot(o.mesh.file, o.mesh.subdivisions); break;
+        case MeshDesc::Kind::Sphere: m = make_sphere(o.mesh.radius, o.mesh.rings, o.mesh.segments); break;
+        case MeshDesc::Kind::Box: m = make_box(o.mesh.half_extents); break;
+        case MeshDesc::Kind::Lathe: m = make_lathe(o.mesh.profile, o.mesh.segments, o.mesh.closed_profile); break;
+        case MeshDesc::Kind::Obj: m = load_obj(o.mesh.file); break;
+      }
+    } catch (const InputError& e) {
+      throw InputError(o.where + ": object '" + o.name + "': " + e.what());
+    } catch (const std::invalid_argument& e) {
+      throw InputError(o.where + ": object '" + o.name + "': " + e.what());
+    }
+    if (o.mesh.scale != 1)
+      for (Vec3d& p : m.positions)
+        for (double& c : p) c *= o.mesh.scale;
+    out.dropped.push_back(drop_degenerate_triangles(m));
+    if (m.triangles.empty()) throw InputError(o.where + ": object '" + o.name + "' has no triangles");
+    out.meshes.push_back(std::move(m));
+  }
+  std::unordered_map<std::string, std::shared_ptr<const Texture>> cache;
+  auto texture = [&](const std::string& path, const std::string& where) -> std::shared_ptr<const Texture> {
+    if (path.empty()) return nullptr;
+    if (auto it = cache.find(path); it != cache.end()) return it->second;
+    auto t = std::make_shared<Texture>();
+    try {
+      t->image = read_png(path);
+    } catch (const std::exception& e) {
+      throw InputError(where + ": texture: " + e.what());
+    }
+    cache[path] = t;
+    return t;
+  };
+  for (const MaterialDesc& m : desc.materials) {
+    out.textures.push_back(texture(m.texture, m.texture_where));
+    out.bumps.push_back(texture(m.bump, m.bump_where));
+  }
+  out.desc = std::move(desc);
+  return out;
+}
+
+}  // namespace rt
