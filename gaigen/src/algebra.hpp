@@ -1,0 +1,51 @@
+// The algebra: basis blades as bitmaps and their exact products, built from
+// the metric (a symmetric bilinear form with rational entries) alone.
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include "rational.hpp"
+
+namespace gaigen {
+
+using Blade = unsigned;                       // bit i set: basis vector i is a factor
+using BladeSum = std::map<Blade, Rational>;   // a linear combination of basis blades
+
+inline int grade_of(Blade b) { return __builtin_popcount(b); }
+
+enum class Product { geometric, outer, left_contraction, right_contraction, scalar, hestenes_inner };
+
+class Algebra {
+public:
+  Algebra(std::vector<std::string> basis_names, std::vector<std::vector<Rational>> metric);
+
+  int dimension() const { return int(names_.size()); }
+  Blade size() const { return Blade(1) << names_.size(); }
+  const std::vector<std::string>& basis_names() const { return names_; }
+  const Rational& metric(int i, int j) const { return metric_[i][j]; }
+
+  // The product of two basis blades, exact. The other products are grade
+  // parts of the geometric product, which is exact for blades in any metric.
+  const BladeSum& geometric(Blade a, Blade b) const;
+  BladeSum product(Product p, Blade a, Blade b) const;
+
+  // Readable names: "scalar", "e1", "e1^e2"; identifiers: "scalar", "e1", "e1_e2".
+  std::string blade_name(Blade b) const;
+  std::string blade_identifier(Blade b) const;
+
+  // Basis blades in the storage order of the generic multivector: by grade,
+  // then by bitmap.
+  std::vector<Blade> blades_of_grade(int g) const;
+
+private:
+  BladeSum vector_times(int i, const BladeSum& x) const;   // e_i x = e_i ⌋ x + e_i ∧ x
+  std::vector<std::string> names_;
+  std::vector<std::vector<Rational>> metric_;
+  mutable std::map<std::pair<Blade, Blade>, BladeSum> memo_;
+};
+
+// The grades a product of grade-r and grade-s blades may have.
+std::vector<int> product_grades(Product p, int r, int s, int dimension);
+
+}  // namespace gaigen

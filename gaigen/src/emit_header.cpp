@@ -1,0 +1,306 @@
+// The header: the algebra's tables, the generic interface, the specialized
+// types and functions, conversions, constants, fallbacks, and the two
+// implementation traits that models are written against.
+#include <algorithm>
+#include <sstream>
+
+#include "emit.hpp"
+
+namespace gaigen {
+
+std::string emit_generic_interface(const Algebra& alg);
+std::string emit_generic_source(const Algebra& alg, const BladeSum& pseudo, const BladeSum& pseudo_inverse);
+
+namespace {
+
+const TypeSpec& find_type(const Expansion& e, const std::string& name) {
+  for (const auto& t : e.types)
+    if (t.name == name) return t;
+  throw std::logic_error("no type " + name);
+}
+
+std::string slot_list(const Algebra& alg, const TypeSpec& t) {
+  std::string s;
+  for (const Slot& slot : t.slots) {
+    std::string name = slot.identifier;
+    for (char& c : name)
+      if (c == '_') c = '^';
+    if (slot.sign < 0) name += " (= -" + alg.blade_name(slot.blade) + ")";
+    if (slot.constant) name += " = " + slot.constant->to_string();
+    s += (s.empty() ? "" : ", ") + name;
+  }
+  return s;
+}
+
+std::string signature(const ExpandedFunction& f) {
+  std::string s = f.name + "(";
+  for (size_t i = 0; i < f.argument_types.size(); ++i) s += (i ? ", " : "") + f.argument_types[i];
+  if (f.scalar_argument) s += ", F";
+  return s + ")";
+}
+
+void emit_type(std::ostringstream& o, const Algebra& alg, const TypeSpec& t) {
+  o << "// " << t.name << ": " << slot_list(alg, t) << (t.synthetic ? "  (synthetic: a result type the spec did not declare)" : "") << "\n";
+  o << "struct " << t.name << " {\n";
+  std::string fields;
+  for (const Slot& s : t.slots)
+    if (!s.constant) fields += (fields.empty() ? "" : ", ") + s.identifier;
+  if (!fields.empty()) o << "  F " << fields << ";\n";
+  for (const Slot& s : t.slots)
+    if (s.constant) o << "  static constexpr F " << s.identifier << " = F(" << s.constant->to_cpp() << ");\n";
+  o << "  static constexpr const char* name = \"" << t.name << "\";\n";
+  o << "  static constexpr unsigned blades[] = {";
+  for (size_t i = 0; i < t.slots.size(); ++i) o << (i ? ", " : "") << t.slots[i].blade << "u";
+  o << "};\n";
+  o << "  // The coordinate of a basis blade (a bitmap, see namespace blade).\n";
+  o << "  constexpr F get(unsigned b) const {\n    switch (b) {\n";
+  for (const Slot& s : t.slots)
+    o << "      case " << s.blade << "u: return " << (s.sign < 0 ? "-" : "") << s.identifier << ";\n";
+  o << "      default: return F(0);\n    }\n  }\n};\n\n";
+}
+
+void emit_conversions(std::ostringstream& o, const TypeSpec& t) {
+  o << "inline mv to_mv(const " << t.name << "& x) {\n  F full[sizeof(mv::c) / sizeof(F)] = {};\n  unsigned grades = 0;\n";
+  for (const Slot& s : t.slots)
+    o << "  full[grade_start[" << grade_of(s.blade) << "] + index_in_grade[" << s.blade << "]] = " << (s.sign < 0 ? "-" : "") << "x." << s.identifier << ";\n";
+  unsigned grades = 0;
+  for (const Slot& s : t.slots) grades |= 1u << grade_of(s.blade);
+  o << "  grades = " << grades << "u;\n  return mv::from_full(full, grades);\n}\n";
+  o << "template <> inline " << t.name << " from_mv<" << t.name << ">(const mv& m) {\n  " << t.name << " r;\n";
+  for (const Slot& s : t.slots)
+    if (!s.constant) o << "  r." << s.identifier << " = " << (s.sign < 0 ? "-" : "") << "m.get(" << s.blade << "u);\n";
+  o << "  return r;\n}\n\n";
+  (void)grades;
+}
+
+void emit_function(std::ostringstream& o, const ExpandedFunction& f) {
+  const char* names[] = {"a", "b"};
+  o << "// " << signature(f) << " -> " << f.result_type << "  (" << info(f.kind).meaning << ", " << f.multiplications << " multiplications)\n";
+  o << "inline " << f.result_type << " " << f.name << "(";
+  for (size_t i = 0; i < f.argument_types.size(); ++i)
+    o << (i ? ", " : "") << "[[maybe_unused]] const " << f.argument_types[i] << "& " << names[i];
+  if (f.scalar_argument) o << ", F s";
+  o << ") {\n";
+  for (const auto& line : f.body) o << "  " << line << "\n";
+  if (f.result_type == "F") {
+    o << "  return " << f.result_fields[0] << ";\n";
+  } else {
+    o << "  return " << f.result_type << "{";
+    for (size_t i = 0; i < f.result_fields.size(); ++i) {
+      o << (i ? ",\n      " : "");
+      if (f.result_factor.empty()) o << f.result_fields[i];
+      else o << "(" << f.result_fields[i] << ")*" << f.result_factor;
+    }
+    o << "};\n";
+  }
+  o << "}\n\n";
+}
+
+void emit_fallbacks(std::ostringstream& o, int dimension) {
+  o << "// Fallbacks: any combination of types without a specialization converts to\n"
+       "// the generic multivector, correctly, and is counted (see fallback_report).\n"
+       "template <class T> concept algebra_type = is_algebra_type<T>::value;\n";
+  struct Family { const char* name; int arity; const char* result; };
+  const Family binary[] = {{"gp", 2, "mv"}, {"op", 2, "mv"}, {"lc", 2, "mv"}, {"rc", 2, "mv"}, {"sp", 2, "F"},
+                           {"hip", 2, "mv"}, {"add", 2, "mv"}, {"sub", 2, "mv"}, {"apply_versor", 2, "mv"}};
+  const Family unary[] = {{"neg", 1, "mv"}, {"reverse", 1, "mv"}, {"involution", 1, "mv"}, {"conjugate", 1, "mv"},
+                          {"dual", 1, "mv"}, {"undual", 1, "mv"}, {"norm", 1, "F"}, {"norm2", 1, "F"},
+                          {"inverse", 1, "mv"}, {"versor_inverse", 1, "mv"}, {"exp", 1, "mv"}};
+  int id = 0;
+  for (const Family& f : binary)
+    o << "template <algebra_type A, algebra_type B> " << f.result << " " << f.name
+      << "(const A& a, const B& b) { count_fallback<" << id++ << ", A, B>(\"" << f.name << "\"); return " << f.name << "(to_mv(a), to_mv(b)); }\n";
+  for (const Family& f : unary)
+    o << "template <algebra_type A> " << f.result << " " << f.name << "(const A& a) { count_fallback<" << id++
+      << ", A>(\"" << f.name << "\"); return " << f.name << "(to_mv(a)); }\n";
+  o << "template <algebra_type A> mv scale(const A& a, F s) { count_fallback<" << id++ << ", A>(\"scale\"); return scale(to_mv(a), s); }\n";
+  for (int g = 0; g <= dimension; ++g)
+    o << "template <algebra_type A> mv grade" << g << "(const A& a) { count_fallback<" << id++ << ", A>(\"grade" << g
+      << "\"); return grade(to_mv(a), " << g << "); }\n";
+  o << "\n";
+}
+
+std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Expansion& e, const std::string& ftype) {
+  std::ostringstream o;
+  o << "namespace " << float_namespace(ftype) << " {\n\nusing F = " << ftype << ";\n\n";
+  o << emit_generic_interface(alg);
+  o << "// ---- specialized types ----\n\n";
+  for (const auto& t : e.types) emit_type(o, alg, t);
+  o << "template <class T> struct is_algebra_type : std::false_type {};\n";
+  o << "template <> struct is_algebra_type<mv> : std::true_type {};\n";
+  for (const auto& t : e.types) o << "template <> struct is_algebra_type<" << t.name << "> : std::true_type {};\n";
+  o << "\n// ---- conversions: specialized -> generic, and generic -> specialized (the\n"
+       "// coordinates of the target's blades; constant coordinates are not checked) ----\n\n";
+  o << "template <class T> T from_mv(const mv& m);\n\n";
+  for (const auto& t : e.types) emit_conversions(o, t);
+  o << "// ---- specialized functions ----\n\n";
+  for (const auto& f : e.functions) emit_function(o, f);
+  for (const auto& note : e.not_specialized) o << "// Not specialized: " << note << "\n";
+  o << "\n// ---- constants ----\n\n";
+  for (const auto& c : spec.constants) {
+    std::string type;
+    for (const auto& [name, t] : e.constant_types)
+      if (name == c.name) type = t;
+    const TypeSpec& t = find_type(e, type);
+    o << "inline constexpr " << type << " " << c.name << "{";
+    bool first = true;
+    for (const Slot& s : t.slots) {
+      if (s.constant) continue;
+      Rational v = c.value.count(s.blade) ? c.value.at(s.blade) * Rational(s.sign) : Rational(0);
+      o << (first ? "" : ", ") << "F(" << v.to_cpp() << ")";
+      first = false;
+    }
+    o << "};\n";
+  }
+  emit_fallbacks(o, alg.dimension());
+  o << "// ---- what was generated: the specialized functions, listable ----\n\n";
+  o << "inline constexpr function_entry specialized_functions[] = {\n";
+  for (const auto& f : e.functions) o << "    {\"" << signature(f) << "\", \"" << f.result_type << "\"},\n";
+  if (e.functions.empty()) o << "    {\"\", \"\"},\n";
+  o << "};\n\n";
+  o << "// ---- the two implementations, as traits a model is written against ----\n\n";
+  o << "// Every type is itself; constants are the specialized constants.\n";
+  o << "struct specialized {\n  using F = " << ftype << ";\n  static constexpr const char* name = \"specialized\";\n";
+  for (const auto& t : e.types) o << "  using " << t.name << " = " << float_namespace(ftype) << "::" << t.name << ";\n";
+  o << "  template <class T> static const T& from(const T& x) { return x; }\n";
+  for (const auto& c : spec.constants) o << "  static constexpr const auto& " << c.name << "() { return " << float_namespace(ftype) << "::" << c.name << "; }\n";
+  o << "};\n\n";
+  o << "// Every type is the generic multivector, as in the 2003 Gaigen.\n";
+  o << "struct generic {\n  using F = " << ftype << ";\n  static constexpr const char* name = \"generic\";\n";
+  for (const auto& t : e.types) o << "  using " << t.name << " = mv;\n";
+  o << "  template <class T> static mv from(const T& x) { return to_mv(x); }\n";
+  for (const auto& c : spec.constants)
+    o << "  static const mv& " << c.name << "() { static const mv value = to_mv(" << float_namespace(ftype) << "::" << c.name << "); return value; }\n";
+  o << "};\n\n";
+  o << "}  // namespace " << float_namespace(ftype) << "\n\n";
+  return o.str();
+}
+
+std::string emit_tables(const Algebra& alg) {
+  std::ostringstream o;
+  int n = alg.dimension();
+  std::vector<Blade> order = grade_major_order(alg);
+  o << "inline constexpr int dimension = " << n << ";\n";
+  o << "inline constexpr const char* basis_names[] = {";
+  for (int i = 0; i < n; ++i) o << (i ? ", " : "") << "\"" << alg.basis_names()[i] << "\"";
+  o << "};\n";
+  o << "// The basis blades as bitmaps: bit i set = basis vector i is a factor.\nnamespace blade {\n";
+  for (Blade b : order) o << "inline constexpr unsigned " << alg.blade_identifier(b) << " = " << b << "u;\n";
+  o << "}  // namespace blade\n";
+  o << "inline constexpr const char* blade_names[] = {";
+  for (Blade b = 0; b < alg.size(); ++b) o << (b ? ", " : "") << "\"" << alg.blade_name(b) << "\"";
+  o << "};\n";
+  auto table = [&](const char* name, auto value, size_t count) {
+    o << "inline constexpr int " << name << "[] = {";
+    for (size_t i = 0; i < count; ++i) o << (i ? ", " : "") << value(i);
+    o << "};\n";
+  };
+  table("grade_of_blade", [&](size_t b) { return grade_of(Blade(b)); }, alg.size());
+  table("grade_size", [&](size_t g) { return int(alg.blades_of_grade(int(g)).size()); }, n + 1);
+  table("grade_start", [&](size_t g) { int s = 0; for (size_t h = 0; h < g; ++h) s += int(alg.blades_of_grade(int(h)).size()); return s; }, n + 1);
+  table("index_in_grade", [&](size_t b) {
+    auto same = alg.blades_of_grade(grade_of(Blade(b)));
+    return int(std::find(same.begin(), same.end(), Blade(b)) - same.begin());
+  }, alg.size());
+  table("blade_at", [&](size_t i) { return int(order[i]); }, alg.size());
+  o << "\n";
+  return o.str();
+}
+
+const char* runtime_support = R"(// Fallback counting: every generic fallback is a site with a counter, linked
+// into one list at its first use, so a profile can list what to specialize.
+struct fallback_site {
+  const char* function;
+  std::string arguments;
+  std::atomic<std::uint64_t> count{0};
+  const fallback_site* next = nullptr;
+  fallback_site(const char* f, std::string a);
+};
+inline std::atomic<const fallback_site*> fallback_head{nullptr};
+inline fallback_site::fallback_site(const char* f, std::string a) : function(f), arguments(std::move(a)) {
+  const fallback_site* head = fallback_head.load();
+  do { next = head; } while (!fallback_head.compare_exchange_weak(head, this));
+}
+template <int Function, class... A> void count_fallback(const char* function) {
+  static fallback_site site(function, [] { std::string s; ((s += (s.empty() ? "" : ", ") + std::string(A::name)), ...); return s; }());
+  site.count.fetch_add(1, std::memory_order_relaxed);
+}
+struct fallback_record { std::string function, arguments; std::uint64_t count; };
+// The fallbacks taken so far, in any float type, with their counts.
+inline std::vector<fallback_record> fallback_report() {
+  std::vector<fallback_record> out;
+  for (const fallback_site* s = fallback_head.load(); s; s = s->next) out.push_back({s->function, s->arguments, s->count.load()});
+  return out;
+}
+inline std::uint64_t fallback_total() { std::uint64_t n = 0; for (const auto& r : fallback_report()) n += r.count; return n; }
+inline void reset_fallbacks() { for (const fallback_site* s = fallback_head.load(); s; s = s->next) const_cast<fallback_site*>(s)->count = 0; }
+
+struct function_entry { const char* signature; const char* result; };
+
+)";
+
+std::string emit_testing(const Spec& spec, const Expansion& e) {
+  std::ostringstream o;
+  o << "// Generated by gaigen from " << spec.file << ": every specialized function behind one\n"
+       "// signature on generic multivectors, so tests can run them all against a reference.\n"
+       "#pragma once\n#include \"" << spec.name << ".hpp\"\n\n";
+  for (const auto& ftype : spec.float_types) {
+    std::string ns = spec.name + "::" + float_namespace(ftype) + "::testing";
+    o << "namespace " << ns << " {\n\n";
+    o << "inline mv result_to_mv(F x) { return mv(x); }\ntemplate <class T> mv result_to_mv(const T& x) { return to_mv(x); }\n";
+    o << "// Each call restricts args[i] to its specialized type (setting constant\n"
+         "// coordinates), stores that back, and returns the function's value.\n";
+    o << "struct entry {\n  const char* kind;\n  int grade;\n  const char* signature;\n  int arity;\n  bool scalar_argument;\n"
+         "  const unsigned* blades[2];\n  int blade_count[2];\n  mv (*call)(mv* args, F s);\n};\n\n";
+    for (size_t i = 0; i < e.functions.size(); ++i) {
+      const auto& f = e.functions[i];
+      o << "inline mv call_" << i << "(mv* args, [[maybe_unused]] F s) {\n";
+      const char* names[] = {"a", "b"};
+      for (size_t k = 0; k < f.argument_types.size(); ++k)
+        o << "  const auto " << names[k] << " = from_mv<" << f.argument_types[k] << ">(args[" << k << "]);\n  args[" << k << "] = to_mv(" << names[k] << ");\n";
+      o << "  return result_to_mv(" << f.name << "(a" << (f.argument_types.size() > 1 ? ", b" : "") << (f.scalar_argument ? ", s" : "") << "));\n}\n";
+    }
+    o << "\ninline constexpr entry entries[] = {\n";
+    for (size_t i = 0; i < e.functions.size(); ++i) {
+      const auto& f = e.functions[i];
+      int grade = f.kind == FunctionKind::grade ? std::stoi(f.name.substr(5)) : -1;
+      std::string b0 = f.argument_types[0], b1 = f.argument_types.size() > 1 ? f.argument_types[1] : f.argument_types[0];
+      o << "    {\"" << info(f.kind).name << "\", " << grade << ", \"" << signature(f) << "\", " << f.argument_types.size() << ", "
+        << (f.scalar_argument ? "true" : "false") << ", {" << b0 << "::blades, " << b1 << "::blades}, {int(std::size(" << b0
+        << "::blades)), int(std::size(" << b1 << "::blades))}, call_" << i << "},\n";
+    }
+    o << "};\n\n}  // namespace " << ns << "\n\n";
+  }
+  return o.str();
+}
+
+}  // namespace
+
+GeneratedCode emit(const Spec& spec, const Algebra& alg, const Expansion& e) {
+  GeneratedCode out;
+  std::string banner = "// Generated by gaigen from " + spec.file + ". Do not edit: edit the spec.\n";
+  std::ostringstream h;
+  h << banner << "// Algebra " << spec.name << ": basis " ;
+  for (const auto& b : spec.basis) h << b << " ";
+  h << "\n// Metric (entries not listed are 0):";
+  for (int i = 0; i < alg.dimension(); ++i)
+    for (int j = i; j < alg.dimension(); ++j)
+      if (!alg.metric(i, j).is_zero()) h << " " << spec.basis[i] << "." << spec.basis[j] << "=" << alg.metric(i, j).to_string();
+  h << "\n#pragma once\n#include <algorithm>\n#include <atomic>\n#include <cmath>\n#include <cstdint>\n#include <string>\n#include <type_traits>\n#include <vector>\n\n";
+  h << "namespace " << spec.name << " {\n\n" << emit_tables(alg) << runtime_support;
+  for (const auto& ftype : spec.float_types) h << emit_float_namespace(spec, alg, e, ftype);
+  h << "}  // namespace " << spec.name << "\n";
+  out.header = h.str();
+
+  std::ostringstream s;
+  s << banner << "#include \"" << spec.name << ".hpp\"\n\n#include <initializer_list>\n#include <limits>\n#include <stdexcept>\n#include <utility>\n\n";
+  BladeSum pseudo = pseudoscalar(alg), pseudo_inverse = pseudoscalar_inverse(alg);
+  std::string body = emit_generic_source(alg, pseudo, pseudo_inverse);
+  for (const auto& ftype : spec.float_types)
+    s << "namespace " << spec.name << "::" << float_namespace(ftype) << " {\n\n" << body << "\n}  // namespace " << spec.name << "::" << float_namespace(ftype) << "\n\n";
+  out.source = s.str();
+  out.testing = emit_testing(spec, e);
+  return out;
+}
+
+}  // namespace gaigen

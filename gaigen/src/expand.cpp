@@ -1,0 +1,263 @@
+#include "expand.hpp"
+
+#include <algorithm>
+
+namespace gaigen {
+
+Algebra make_algebra(const Spec& spec) { return Algebra(spec.basis, spec.metric); }
+
+BladeSum pseudoscalar(const Algebra& alg) { return BladeSum{{alg.size() - 1, Rational(1)}}; }
+
+// I^-1 = I / (I I), where I I is a scalar because I is a blade.
+BladeSum pseudoscalar_inverse(const Algebra& alg) {
+  Blade top = alg.size() - 1;
+  const BladeSum& square = alg.geometric(top, top);
+  auto it = square.find(0);
+  if (it == square.end() || it->second.is_zero()) return {};
+  return BladeSum{{top, Rational(1) / it->second}};
+}
+
+SymMV symbolic_argument(const TypeSpec& type, const std::string& prefix, Variables& vars) {
+  SymMV out;
+  for (const Slot& s : type.slots) {
+    if (s.constant) {
+      if (!s.constant->is_zero()) out[s.blade] = constant_poly(*s.constant * Rational(s.sign));
+    } else {
+      out[s.blade] = variable_poly(vars.add(prefix + "." + s.identifier), Rational(s.sign));
+    }
+  }
+  return out;
+}
+
+namespace {
+
+int count_multiplications(const Poly& p) {
+  int n = 0;
+  for (const auto& [m, c] : p) n += int(m.size()) - 1 + (m.empty() || c == Rational(1) || c == Rational(-1) ? 0 : 1);
+  return std::max(n, 0);
+}
+
+class Expander {
+public:
+  Expander(const Spec& spec, const Algebra& alg) : spec_(spec), alg_(alg) {
+    out_.types = spec.types;
+  }
+
+  Expansion run() {
+    for (const FunctionSpec& f : spec_.functions) function(f);
+    for (const ConstantSpec& c : spec_.constants) {
+      SymMV value = constant_mv(c.value);
+      out_.constant_types.push_back({c.name, fit_type(value, false)});
+    }
+    return std::move(out_);
+  }
+
+private:
+  const TypeSpec& type(const std::string& name) const {
+    for (const auto& t : out_.types)
+      if (t.name == name) return t;
+    throw std::logic_error("undeclared type " + name);
+  }
+
+  // Replaces every non-trivial coordinate by a named intermediate, so that a
+  // following product multiplies numbers rather than expanded polynomials.
+  SymMV stage(const SymMV& value, const std::string& prefix, ExpandedFunction& f) {
+    SymMV out;
+    for (const auto& [blade, p] : value) {
+      bool trivial = is_constant(p) ||
+                     (p.size() == 1 && p.begin()->first.size() == 1 &&
+                      (p.begin()->second == Rational(1) || p.begin()->second == Rational(-1)));
+      if (trivial) { out[blade] = p; continue; }
+      std::string name = prefix + "_" + alg_.blade_identifier(blade);
+      f.body.push_back("const F " + name + " = " + to_cpp(p, vars_) + ";");
+      f.multiplications += count_multiplications(p);
+      out[blade] = variable_poly(vars_.add(name));
+    }
+    return out;
+  }
+
+  Poly scalar_statement(const std::string& name, const Poly& p, ExpandedFunction& f) {
+    if (is_constant(p)) return p;
+    f.body.push_back("const F " + name + " = " + to_cpp(p, vars_) + ";");
+    f.multiplications += count_multiplications(p);
+    return variable_poly(vars_.add(name));
+  }
+
+  // Multiplies the result by 1 / <V ~V>_0: folded when that is a constant,
+  // else applied once per result coordinate as a common factor.
+  SymMV divide_by_norm2(const SymMV& r, const SymMV& v, ExpandedFunction& f, const FunctionSpec& at) {
+    Poly inv = inverse_norm2(v, f, at);
+    if (is_constant(inv)) return times(r, inv);
+    f.result_factor = to_cpp(inv, vars_);
+    return r;
+  }
+
+  // 1 / <V ~V>_0 as a polynomial: folded when constant, else an intermediate.
+  Poly inverse_norm2(const SymMV& v, ExpandedFunction& f, const FunctionSpec& at) {
+    Poly n2;
+    auto square = product(alg_, Product::scalar, v, sign_by_grade(v, reverse_sign));
+    if (auto it = square.find(0); it != square.end()) n2 = it->second;
+    if (n2.empty()) throw SpecError(at.where, "the argument of '" + std::string(info(at.kind).name) + "' has <X ~X> identically zero: it has no inverse");
+    if (is_constant(n2)) return constant_poly(Rational(1) / constant_value(n2));
+    Poly named = scalar_statement("n2", n2, f);
+    f.body.push_back("const F inv_n2 = F(1) / " + to_cpp(named, vars_) + ";");
+    return variable_poly(vars_.add("inv_n2"));
+  }
+
+  void function(const FunctionSpec& fs) {
+    vars_ = Variables();
+    ExpandedFunction f;
+    f.kind = fs.kind;
+    f.name = fs.kind == FunctionKind::grade ? "grade" + std::to_string(fs.grade) : info(fs.kind).name;
+    f.argument_types = fs.argument_types;
+    std::vector<SymMV> args;
+    const char* prefixes[] = {"a", "b"};
+    for (size_t i = 0; i < fs.argument_types.size(); ++i)
+      args.push_back(symbolic_argument(type(fs.argument_types[i]), prefixes[i], vars_));
+    const SymMV& a = args[0];
+    SymMV r;
+    std::optional<Poly> scalar;   // for functions whose value is a number
+    auto need_dual = [&](const BladeSum& value) {
+      if (value.empty()) throw SpecError(fs.where, "'" + std::string(info(fs.kind).name) + "' needs an invertible pseudoscalar, and this metric is degenerate");
+      return constant_mv(value);
+    };
+    switch (fs.kind) {
+      case FunctionKind::gp: r = product(alg_, Product::geometric, a, args[1]); break;
+      case FunctionKind::op: r = product(alg_, Product::outer, a, args[1]); break;
+      case FunctionKind::lc: r = product(alg_, Product::left_contraction, a, args[1]); break;
+      case FunctionKind::rc: r = product(alg_, Product::right_contraction, a, args[1]); break;
+      case FunctionKind::sp: r = product(alg_, Product::scalar, a, args[1]); break;
+      case FunctionKind::hip: r = product(alg_, Product::hestenes_inner, a, args[1]); break;
+      case FunctionKind::add: r = linear_combination(a, 1, args[1], 1); break;
+      case FunctionKind::sub: r = linear_combination(a, 1, args[1], -1); break;
+      case FunctionKind::neg: r = times(a, constant_poly(-1)); break;
+      case FunctionKind::scale:
+        f.scalar_argument = true;
+        r = times(a, variable_poly(vars_.add("s")));
+        break;
+      case FunctionKind::reverse: r = sign_by_grade(a, reverse_sign); break;
+      case FunctionKind::involution: r = sign_by_grade(a, involution_sign); break;
+      case FunctionKind::conjugate: r = sign_by_grade(a, conjugate_sign); break;
+      case FunctionKind::grade: r = select_grades(a, 1u << fs.grade); break;
+      case FunctionKind::dual: r = product(alg_, Product::left_contraction, a, need_dual(pseudoscalar_inverse(alg_))); break;
+      case FunctionKind::undual: r = product(alg_, Product::left_contraction, a, need_dual(pseudoscalar(alg_))); break;
+      case FunctionKind::norm2:
+      case FunctionKind::norm: {
+        auto square = product(alg_, Product::scalar, a, sign_by_grade(a, reverse_sign));
+        scalar = square.count(0) ? square[0] : Poly{};
+        break;
+      }
+      case FunctionKind::inverse: {
+        // Closed form only where X ~X is a scalar (blades, versors); otherwise
+        // the call falls back to the generic implementation's general inverse.
+        SymMV square = product(alg_, Product::geometric, a, sign_by_grade(a, reverse_sign));
+        if (grade_mask(square) & ~1u) {
+          out_.not_specialized.push_back("inverse(" + fs.argument_types[0] + "): X ~X is not a scalar; falls back to the generic general inverse");
+          return;
+        }
+        r = divide_by_norm2(sign_by_grade(a, reverse_sign), a, f, fs);
+        break;
+      }
+      case FunctionKind::versor_inverse: r = divide_by_norm2(sign_by_grade(a, reverse_sign), a, f, fs); break;
+      case FunctionKind::apply_versor: {
+        // V X V^-1 = (V X) ~V / <V ~V>_0, projected on the grades of X: a
+        // versor preserves grade, and the projection drops the parts that
+        // cancel only because V satisfies the versor constraints.
+        SymMV vx = stage(product(alg_, Product::geometric, a, args[1]), "vx", f);
+        unsigned grades = 0;
+        for (const Slot& s : type(fs.argument_types[1]).slots) grades |= 1u << grade_of(s.blade);
+        r = divide_by_norm2(select_grades(product(alg_, Product::geometric, vx, sign_by_grade(a, reverse_sign)), grades), a, f, fs);
+        break;
+      }
+      case FunctionKind::exp: {
+        // exp(B) for a 2-blade: B B = <B B>_0 is a scalar, negative for a
+        // rotation (cos, sin), positive for a boost (cosh, sinh), zero for a
+        // translation (1 + B).
+        auto square = product(alg_, Product::scalar, a, a);
+        Poly s2 = scalar_statement("s2", square.count(0) ? square[0] : Poly{}, f);
+        f.body.push_back("F c, sn;");
+        f.body.push_back("if (" + to_cpp(s2, vars_) + " < F(0)) { const F alpha = std::sqrt(-(" + to_cpp(s2, vars_) + ")); c = std::cos(alpha); sn = std::sin(alpha) / alpha; }");
+        f.body.push_back("else if (" + to_cpp(s2, vars_) + " > F(0)) { const F alpha = std::sqrt(" + to_cpp(s2, vars_) + "); c = std::cosh(alpha); sn = std::sinh(alpha) / alpha; }");
+        f.body.push_back("else { c = F(1); sn = F(1); }");
+        r = times(a, variable_poly(vars_.add("sn")));
+        r[0] = variable_poly(vars_.add("c"));
+        break;
+      }
+    }
+    if (scalar) {
+      f.result_type = "F";
+      std::string value = to_cpp(*scalar, vars_);
+      f.multiplications += count_multiplications(*scalar);
+      f.result_fields = {fs.kind == FunctionKind::norm ? "std::sqrt(std::abs(" + value + "))" : value};
+    } else {
+      f.result_type = fit_type(r, true);
+      if (f.result_type == "F") {
+        f.result_fields = {to_cpp(r.count(0) ? r[0] : Poly{}, vars_)};
+        if (r.count(0)) f.multiplications += count_multiplications(r[0]);
+      } else {
+        for (const Slot& s : type(f.result_type).slots) {
+          if (s.constant) continue;
+          Poly p;
+          if (r.count(s.blade)) add_to(p, r[s.blade], Rational(s.sign));
+          f.multiplications += count_multiplications(p);
+          f.result_fields.push_back(to_cpp(p, vars_));
+        }
+      }
+    }
+    out_.functions.push_back(std::move(f));
+  }
+
+  // The tightest declared type that holds the value's blades (its constant
+  // coordinates matching exactly), else a synthetic type. A function whose
+  // value is a scalar returns a plain number, "F".
+  std::string fit_type(const SymMV& value, bool scalar_is_number) {
+    bool scalar_only = true;
+    for (const auto& [blade, p] : value) scalar_only &= blade == 0;
+    if (scalar_only && scalar_is_number) return "F";
+    const TypeSpec* best = nullptr;
+    for (const TypeSpec& t : out_.types) {
+      bool fits = true;
+      for (const auto& [blade, p] : value) {
+        auto slot = std::find_if(t.slots.begin(), t.slots.end(), [&](const Slot& s) { return s.blade == blade; });
+        if (slot == t.slots.end()) { fits = false; break; }
+        if (slot->constant && !(is_constant(p) && constant_value(p) == *slot->constant * Rational(slot->sign))) fits = false;
+      }
+      for (const Slot& s : t.slots)
+        if (s.constant && !s.constant->is_zero() && !value.count(s.blade)) fits = false;
+      if (fits && (!best || t.slots.size() < best->slots.size())) best = &t;
+    }
+    if (best) return best->name;
+    TypeSpec synthetic;
+    synthetic.synthetic = true;
+    std::vector<Blade> blades;
+    for (const auto& [blade, p] : value) blades.push_back(blade);
+    std::stable_sort(blades.begin(), blades.end(), [](Blade x, Blade y) { return grade_of(x) < grade_of(y); });
+    unsigned grades = 0;
+    for (Blade b : blades) grades |= 1u << grade_of(b);
+    size_t full = 0;
+    for (int g = 0; g <= alg_.dimension(); ++g)
+      if (grades & (1u << g)) full += alg_.blades_of_grade(g).size();
+    if (full == blades.size()) {
+      synthetic.name = "grades";
+      for (int g = 0; g <= alg_.dimension(); ++g)
+        if (grades & (1u << g)) synthetic.name += "_" + std::to_string(g);
+    } else {
+      synthetic.name = "synthetic_" + std::to_string(++synthetic_count_);
+    }
+    for (Blade b : blades) synthetic.slots.push_back(Slot{b, 1, alg_.blade_identifier(b), std::nullopt});
+    out_.types.push_back(synthetic);
+    return synthetic.name;
+  }
+
+  const Spec& spec_;
+  const Algebra& alg_;
+  Expansion out_;
+  Variables vars_;
+  int synthetic_count_ = 0;
+};
+
+}  // namespace
+
+Expansion expand(const Spec& spec, const Algebra& alg) { return Expander(spec, alg).run(); }
+
+}  // namespace gaigen

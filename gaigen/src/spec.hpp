@@ -1,0 +1,85 @@
+// An algebra spec as read from its text file (see docs/spec-format.md).
+#pragma once
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "algebra.hpp"
+
+namespace gaigen {
+
+struct Location {
+  std::string file;
+  int line = 0, column = 0;
+  std::string str() const { return file + ":" + std::to_string(line) + ":" + std::to_string(column); }
+};
+
+// A spec error: "file:line:column: what is wrong".
+struct SpecError : std::runtime_error {
+  SpecError(const Location& at, const std::string& what) : std::runtime_error(at.str() + ": " + what) {}
+};
+
+// One coordinate of a specialized type: a basis blade as the spec wrote it
+// (sign -1 when its factors were not in basis order, e.g. e3^e1), and an
+// optional constant value.
+struct Slot {
+  Blade blade = 0;
+  int sign = 1;
+  std::string identifier;               // field name, from the spelling: e3^e1 -> e3_e1
+  std::optional<Rational> constant;
+};
+
+struct TypeSpec {
+  std::string name;
+  std::vector<Slot> slots;
+  bool synthetic = false;               // declared by the generator, not the spec
+  Location where;
+};
+
+struct ConstantSpec {
+  std::string name;
+  BladeSum value;
+  Location where;
+};
+
+// Function kinds, one per emitted function family.
+enum class FunctionKind {
+  gp, op, lc, rc, sp, hip,                              // products
+  add, sub, neg, scale,                                 // linear
+  reverse, involution, conjugate, grade,                // sign flips and grade selection
+  dual, undual, norm, norm2, inverse, versor_inverse,   // metric
+  apply_versor, exp,
+};
+
+struct FunctionInfo {
+  FunctionKind kind;
+  const char* name;
+  int type_arguments;   // specialized-type arguments
+  const char* meaning;
+};
+const std::vector<FunctionInfo>& function_table();
+const FunctionInfo& info(FunctionKind);
+
+struct FunctionSpec {
+  FunctionKind kind;
+  std::vector<std::string> argument_types;
+  int grade = -1;       // for grade selection
+  Location where;
+};
+
+struct Spec {
+  std::string file;
+  std::string name;
+  std::vector<std::string> basis;
+  std::vector<std::vector<Rational>> metric;
+  std::vector<std::string> float_types;   // "double", "float"
+  std::vector<TypeSpec> types;
+  std::vector<ConstantSpec> constants;
+  std::vector<FunctionSpec> functions;
+};
+
+Spec parse_spec_file(const std::string& path);
+Spec parse_spec(const std::string& text, const std::string& file);
+
+}  // namespace gaigen

@@ -1,0 +1,213 @@
+// Checks every generated function of an algebra, in both implementations,
+// against the brute-force reference built from the metric alone.
+#pragma once
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "clifford_reference.hpp"
+
+namespace checks {
+
+using Ref = gaigen_ref::Algebra;
+using RMV = Ref::MV;
+
+// Blade-bitmap coordinates of a generated multivector, and back.
+template <class MV> RMV to_ref(const MV& m, int size) {
+  RMV r(size);
+  for (int b = 0; b < size; ++b) r[b] = double(m.get(unsigned(b)));
+  return r;
+}
+template <class MV, class Alg> MV from_ref(const RMV& r) {
+  using F = std::remove_reference_t<decltype(MV().c[0])>;
+  F full[std::size(MV().c)];
+  for (size_t i = 0; i < std::size(full); ++i) full[i] = F(r[Alg::blade_at[i]]);
+  return MV::from_full(full, (1u << (Alg::dimension + 1)) - 1);
+}
+
+inline double max_abs(const RMV& a) {
+  double m = 0;
+  for (double x : a) m = std::max(m, std::abs(x));
+  return m;
+}
+
+// |x - expected| <= tol (1 + max|expected|), coordinate by coordinate.
+inline ::testing::AssertionResult close(const RMV& x, const RMV& expected, double tol) {
+  double scale = 1 + max_abs(expected);
+  for (size_t b = 0; b < x.size(); ++b)
+    if (!(std::abs(x[b] - expected[b]) <= tol * scale))
+      return ::testing::AssertionFailure() << "blade " << b << ": got " << x[b] << ", expected " << expected[b]
+                                           << " (tolerance " << tol * scale << ")";
+  return ::testing::AssertionSuccess();
+}
+
+inline RMV random_mv(const Ref& ref, std::mt19937& rng, const unsigned* blades = nullptr, int count = -1) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  RMV r(ref.size(), 0.0);
+  if (!blades) {
+    for (double& x : r) x = u(rng);
+  } else {
+    for (int i = 0; i < count; ++i) r[blades[i]] = u(rng);
+  }
+  return r;
+}
+
+inline bool in_blades(const RMV& x, const unsigned* blades, int count) {
+  for (size_t b = 0; b < x.size(); ++b) {
+    bool listed = false;
+    for (int i = 0; i < count; ++i) listed |= blades[i] == b;
+    if (!listed && std::abs(x[b]) > 1e-12) return false;
+  }
+  return true;
+}
+
+// A random versor in the span of a type's blades: a product of exponentials of
+// random bivectors in its grade-2 blades, or of random vectors in its grade-1 blades.
+inline RMV random_versor(const Ref& ref, std::mt19937& rng, const unsigned* blades, int count) {
+  std::vector<unsigned> two, one;
+  for (int i = 0; i < count; ++i) {
+    if (__builtin_popcount(blades[i]) == 2) two.push_back(blades[i]);
+    if (__builtin_popcount(blades[i]) == 1) one.push_back(blades[i]);
+  }
+  RMV v = ref.scalar(1);
+  if (!two.empty()) {
+    for (int k = 0; k < 2; ++k) v = ref.gp(v, ref.exp(ref.scale(random_mv(ref, rng, two.data(), int(two.size())), 0.8)));
+  } else {
+    int factors = 1;
+    for (int i = 0; i < count; ++i) factors = std::max(factors, __builtin_popcount(blades[i]));
+    for (int k = 0; k < factors; ++k) v = ref.gp(v, random_mv(ref, rng, one.data(), int(one.size())));
+  }
+  return v;
+}
+
+// A random 2-blade a ^ b with a and b in the span of the basis vectors that
+// appear in the type's grade-2 blades.
+inline RMV random_two_blade(const Ref& ref, std::mt19937& rng, const unsigned* blades, int count) {
+  unsigned vectors = 0;
+  for (int i = 0; i < count; ++i)
+    if (__builtin_popcount(blades[i]) == 2) vectors |= blades[i];
+  std::vector<unsigned> span;
+  for (int i = 0; i < ref.dimension(); ++i)
+    if (vectors & (1u << i)) span.push_back(1u << i);
+  return ref.scale(ref.outer(random_mv(ref, rng, span.data(), int(span.size())), random_mv(ref, rng, span.data(), int(span.size()))), 1.5);
+}
+
+inline RMV reference_call(const Ref& ref, const std::string& kind, int grade, const RMV* a, double s) {
+  if (kind == "gp") return ref.gp(a[0], a[1]);
+  if (kind == "op") return ref.outer(a[0], a[1]);
+  if (kind == "lc") return ref.lc(a[0], a[1]);
+  if (kind == "rc") return ref.rc(a[0], a[1]);
+  if (kind == "sp") return ref.scalar(ref.scalar_product(a[0], a[1]));
+  if (kind == "hip") return ref.hestenes_inner(a[0], a[1]);
+  if (kind == "add") return ref.add(a[0], a[1]);
+  if (kind == "sub") return ref.sub(a[0], a[1]);
+  if (kind == "neg") return ref.neg(a[0]);
+  if (kind == "scale") return ref.scale(a[0], s);
+  if (kind == "reverse") return ref.reverse(a[0]);
+  if (kind == "involution") return ref.involution(a[0]);
+  if (kind == "conjugate") return ref.conjugate(a[0]);
+  if (kind == "grade") return ref.grade(a[0], grade);
+  if (kind == "dual") return ref.dual(a[0]);
+  if (kind == "undual") return ref.undual(a[0]);
+  if (kind == "norm") return ref.scalar(ref.norm(a[0]));
+  if (kind == "norm2") return ref.scalar(ref.norm2(a[0]));
+  if (kind == "inverse") return ref.inverse_general(a[0]);
+  if (kind == "versor_inverse") return ref.versor_inverse(a[0]);
+  if (kind == "apply_versor") return ref.apply_versor(a[0], a[1]);
+  if (kind == "exp") return ref.exp(a[0]);
+  ADD_FAILURE() << "no reference for " << kind;
+  return ref.zero();
+}
+
+// The generic implementation of the same function, on generic multivectors.
+template <class MV, class F> MV generic_call(const std::string& kind, int grade_index, const MV* a, F s) {
+  if (kind == "gp") return gp(a[0], a[1]);
+  if (kind == "op") return op(a[0], a[1]);
+  if (kind == "lc") return lc(a[0], a[1]);
+  if (kind == "rc") return rc(a[0], a[1]);
+  if (kind == "sp") return MV(sp(a[0], a[1]));
+  if (kind == "hip") return hip(a[0], a[1]);
+  if (kind == "add") return add(a[0], a[1]);
+  if (kind == "sub") return sub(a[0], a[1]);
+  if (kind == "neg") return neg(a[0]);
+  if (kind == "scale") return scale(a[0], s);
+  if (kind == "reverse") return reverse(a[0]);
+  if (kind == "involution") return involution(a[0]);
+  if (kind == "conjugate") return conjugate(a[0]);
+  if (kind == "grade") return grade(a[0], grade_index);
+  if (kind == "dual") return dual(a[0]);
+  if (kind == "undual") return undual(a[0]);
+  if (kind == "norm") return MV(norm(a[0]));
+  if (kind == "norm2") return MV(norm2(a[0]));
+  if (kind == "inverse") return inverse(a[0]);
+  if (kind == "versor_inverse") return versor_inverse(a[0]);
+  if (kind == "apply_versor") return apply_versor(a[0], a[1]);
+  if (kind == "exp") return exp(a[0]);
+  ADD_FAILURE() << "no generic function " << kind;
+  return MV();
+}
+
+// Alg: the algebra's namespace tables (dimension, blade_at); Entries: its
+// testing::entries for one float type.
+template <class Alg, class MV, class F, class Entries>
+void check_all_functions(const Ref& ref, const Entries& entries, double tol, int trials = 20) {
+  std::mt19937 rng(20031);
+  int checked = 0;
+  for (const auto& e : entries) {
+    SCOPED_TRACE(e.signature);
+    std::string kind = e.kind;
+    for (int t = 0; t < trials; ++t) {
+      RMV in[2];
+      for (int k = 0; k < e.arity; ++k) {
+        bool versor_argument = k == 0 && (kind == "apply_versor" || kind == "versor_inverse");
+        if (versor_argument) {
+          in[k] = random_versor(ref, rng, e.blades[k], e.blade_count[k]);
+          ASSERT_TRUE(in_blades(in[k], e.blades[k], e.blade_count[k])) << "the random versor is not in the argument type";
+        } else if (kind == "exp") {
+          in[k] = random_two_blade(ref, rng, e.blades[k], e.blade_count[k]);
+          ASSERT_TRUE(in_blades(in[k], e.blades[k], e.blade_count[k])) << "the random 2-blade is not in the argument type";
+        } else {
+          in[k] = random_mv(ref, rng, e.blades[k], e.blade_count[k]);
+        }
+      }
+      MV args[2] = {from_ref<MV, Alg>(in[0]), e.arity > 1 ? from_ref<MV, Alg>(in[1]) : MV()};
+      F s = F(0.75);
+      MV specialized = e.call(args, s);   // args now hold the inputs as the type sees them
+      RMV effective[2] = {to_ref(args[0], ref.size()), e.arity > 1 ? to_ref(args[1], ref.size()) : RMV()};
+      RMV expected = reference_call(ref, kind, e.grade, effective, double(s));
+      EXPECT_TRUE(close(to_ref(specialized, ref.size()), expected, tol)) << "specialized, trial " << t;
+      MV generic = generic_call<MV, F>(kind, e.grade, args, s);
+      EXPECT_TRUE(close(to_ref(generic, ref.size()), expected, tol)) << "generic, trial " << t;
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, int(std::size(entries)));
+  EXPECT_GT(checked, 10);
+}
+
+// The generic implementation on random full multivectors (all grades), for
+// every function that is defined on them.
+template <class Alg, class MV, class F>
+void check_generic_on_full(const Ref& ref, double tol) {
+  std::mt19937 rng(7);
+  const char* kinds[] = {"gp", "op", "lc", "rc", "sp", "hip", "add", "sub", "neg", "scale", "reverse",
+                         "involution", "conjugate", "dual", "undual", "norm2", "inverse"};
+  for (const char* kind : kinds) {
+    SCOPED_TRACE(kind);
+    for (int t = 0; t < 10; ++t) {
+      RMV in[2] = {random_mv(ref, rng), random_mv(ref, rng)};
+      MV args[2] = {from_ref<MV, Alg>(in[0]), from_ref<MV, Alg>(in[1])};
+      RMV expected = reference_call(ref, kind, -1, in, 0.5);
+      EXPECT_TRUE(close(to_ref(generic_call<MV, F>(kind, -1, args, F(0.5)), ref.size()), expected, tol * (std::string(kind) == "inverse" ? 100 : 1)));
+    }
+    for (int g = 0; g <= Alg::dimension; ++g) {
+      RMV in[1] = {random_mv(ref, rng)};
+      MV a[1] = {from_ref<MV, Alg>(in[0])};
+      EXPECT_TRUE(close(to_ref(generic_call<MV, F>("grade", g, a, F(0)), ref.size()), ref.grade(in[0], g), tol));
+    }
+  }
+}
+
+}  // namespace checks
