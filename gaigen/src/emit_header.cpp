@@ -66,7 +66,7 @@ void emit_conversions(std::ostringstream& o, const TypeSpec& t) {
   unsigned grades = 0;
   for (const Slot& s : t.slots) grades |= 1u << grade_of(s.blade);
   o << "  grades = " << grades << "u;\n  return mv::from_full(full, grades);\n}\n";
-  o << "template <> inline " << t.name << " from_mv<" << t.name << ">(const mv& m) {\n  " << t.name << " r;\n";
+  o << "template <> inline " << t.name << " from_mv<" << t.name << ">([[maybe_unused]] const mv& m) {\n  " << t.name << " r;\n";
   for (const Slot& s : t.slots)
     if (!s.constant) o << "  r." << s.identifier << " = " << (s.sign < 0 ? "-" : "") << "m.get(" << s.blade << "u);\n";
   o << "  return r;\n}\n\n";

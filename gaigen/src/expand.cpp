@@ -1,6 +1,7 @@
 #include "expand.hpp"
 
 #include <algorithm>
+#include <regex>
 
 namespace gaigen {
 
@@ -204,7 +205,23 @@ private:
         }
       }
     }
+    drop_unused_statements(f);
     out_.functions.push_back(std::move(f));
+  }
+
+  // Removes intermediates that no later statement or result field reads (for
+  // example staged blades that the final grade projection does not need).
+  static void drop_unused_statements(ExpandedFunction& f) {
+    for (size_t i = f.body.size(); i-- > 0;) {
+      const std::string& line = f.body[i];
+      if (line.rfind("const F ", 0) != 0) continue;
+      std::string name = line.substr(8, line.find(' ', 8) - 8);
+      std::regex word("\\b" + name + "\\b");
+      bool used = std::regex_search(f.result_factor, word);
+      for (size_t j = i + 1; j < f.body.size() && !used; ++j) used = std::regex_search(f.body[j], word);
+      for (const auto& field : f.result_fields) used = used || std::regex_search(field, word);
+      if (!used) f.body.erase(f.body.begin() + long(i));
+    }
   }
 
   // The tightest declared type that holds the value's blades (its constant

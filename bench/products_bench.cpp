@@ -1,0 +1,78 @@
+// Generic (2003 Gaigen, runtime grade dispatch) against specialized (typed
+// straight-line code) for a few c3ga products, in the same process, on
+// pre-generated seeded inputs. Run: build/bin/bench_products
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include "c3ga.hpp"
+
+namespace {
+
+using namespace c3ga::f64;
+constexpr int count = 1024;   // inputs cycled through, so no single value is folded
+
+struct Inputs {
+  std::vector<vector> vectors;
+  std::vector<rotor> rotors;
+  std::vector<versor> versors;
+  std::vector<line> lines;
+  Inputs() {
+    std::mt19937 rng(2003);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int i = 0; i < count; ++i) {
+      vectors.push_back(vector{u(rng), u(rng), u(rng), u(rng), u(rng)});
+      versor r = exp(dualLine{u(rng), u(rng), u(rng), 0, 0, 0});
+      rotors.push_back(rotor{r.scalar, r.e1_e2, r.e2_e3, r.e3_e1});
+      versors.push_back(from_mv<versor>(to_mv(gp(rotors.back(), translator{u(rng), u(rng), u(rng)}))));
+      normalizedPoint p{u(rng), u(rng), u(rng), 0}, q{u(rng), u(rng), u(rng), 0};
+      p.ni = 0.5 * (p.e1 * p.e1 + p.e2 * p.e2 + p.e3 * p.e3);
+      q.ni = 0.5 * (q.e1 * q.e1 + q.e2 * q.e2 + q.e3 * q.e3);
+      lines.push_back(op(op(p, q), niType{}));
+    }
+  }
+};
+const Inputs& inputs() { static const Inputs in; return in; }
+
+// Times op(a[i], b[i]) over the pre-generated input arrays.
+template <class A, class B, class Op> void run(benchmark::State& state, const std::vector<A>& a, const std::vector<B>& b, Op op) {
+  size_t i = 0;
+  for (auto _ : state) {
+    auto r = op(a[i], b[i]);
+    benchmark::DoNotOptimize(r);
+    i = (i + 1) % count;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+template <class T> std::vector<mv> generic(const std::vector<T>& v) {
+  std::vector<mv> out;
+  for (const T& x : v) out.push_back(to_mv(x));
+  return out;
+}
+template <class T> std::vector<T> shifted(std::vector<T> v) {
+  std::rotate(v.begin(), v.begin() + 1, v.end());
+  return v;
+}
+
+const auto gp_op = [](const auto& a, const auto& b) { return gp(a, b); };
+const auto apply_op = [](const auto& v, const auto& x) { return apply_versor(v, x); };
+
+void VectorTimesVector_Specialized(benchmark::State& s) { run(s, inputs().vectors, shifted(inputs().vectors), gp_op); }
+void VectorTimesVector_Generic(benchmark::State& s) { run(s, generic(inputs().vectors), generic(shifted(inputs().vectors)), gp_op); }
+void RotorTimesRotor_Specialized(benchmark::State& s) { run(s, inputs().rotors, shifted(inputs().rotors), gp_op); }
+void RotorTimesRotor_Generic(benchmark::State& s) { run(s, generic(inputs().rotors), generic(shifted(inputs().rotors)), gp_op); }
+void VersorAppliedToLine_Specialized(benchmark::State& s) { run(s, inputs().versors, inputs().lines, apply_op); }
+void VersorAppliedToLine_Generic(benchmark::State& s) { run(s, generic(inputs().versors), generic(inputs().lines), apply_op); }
+
+}  // namespace
+
+BENCHMARK(VectorTimesVector_Specialized);
+BENCHMARK(VectorTimesVector_Generic);
+BENCHMARK(RotorTimesRotor_Specialized);
+BENCHMARK(RotorTimesRotor_Generic);
+BENCHMARK(VersorAppliedToLine_Specialized);
+BENCHMARK(VersorAppliedToLine_Generic);
+BENCHMARK_MAIN();
