@@ -107,10 +107,11 @@ class Bsp {
   struct Edge {
     double t;
     uint32_t prim;
-    uint8_t start;  // 1 = start (low side), 0 = end; ends sort before starts at equal t
+    uint8_t start;  // 1 = start (low side), 0 = end; starts sort before ends at equal t, so
+                    // that a triangle flat in the splitting plane lands in one child
     bool operator<(const Edge& o) const {
       if (t != o.t) return t < o.t;
-      if (start != o.start) return start < o.start;
+      if (start != o.start) return start > o.start;
       return prim < o.prim;
     }
   };

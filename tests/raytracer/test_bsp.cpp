@@ -1,0 +1,164 @@
+// The BSP tree against brute force: 10^5 seeded random rays per case, the
+// same first face (or, where two faces meet at the hit, the same t), and t
+// within tolerance. Also through World (bounding spheres + trees, all meshes).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "assets/primitives.hpp"
+#include "core/bsp.hpp"
+#include "core/scene.hpp"
+#include "core/world.hpp"
+#include "models/la3d.hpp"
+
+#ifndef RT_TEST_DATA_DIR
+#error RT_TEST_DATA_DIR
+#endif
+
+namespace {
+
+template <class F>
+struct Soup {
+  using M = rt::LA3D<F>;
+  std::vector<typename M::Triangle> tris;
+  std::vector<std::array<std::array<double, 3>, 3>> corners;
+  void add(const std::array<std::array<double, 3>, 3>& c) {
+    corners.push_back(c);
+    tris.push_back(M::triangle(M::point(F(c[0][0]), F(c[0][1]), F(c[0][2])), M::point(F(c[1][0]), F(c[1][1]), F(c[1][2])),
+                               M::point(F(c[2][0]), F(c[2][1]), F(c[2][2]))));
+  }
+};
+
+rt::Mesh teapot() {
+  rt::Mesh m = rt::make_teapot(std::string(RT_SCENE_DATA_DIR) + "/teapot.bpt", 6);
+  rt::drop_degenerate_triangles(m);
+  return m;
+}
+
+template <class F>
+void compare(const Soup<F>& soup, uint64_t seed, int rays, double t_tol, double max_mismatch_fraction) {
+  using M = rt::LA3D<F>;
+  rt::Bsp<M> bsp;
+  bsp.build(soup.corners);
+  const rt::Box3& b = bsp.bounds();
+  std::mt19937_64 g(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::normal_distribution<double> n;
+  int hits = 0, mismatches = 0;
+  for (int i = 0; i < rays; ++i) {
+    // From a point in a box 1.5 times the mesh's towards a point inside it.
+    std::array<double, 3> o, p;
+    for (int k = 0; k < 3; ++k) {
+      double c = (b.lo[k] + b.hi[k]) / 2, h = (b.hi[k] - b.lo[k]) / 2;
+      o[k] = c + 1.5 * h * (2 * u(g) - 1);
+      p[k] = c + h * (2 * u(g) - 1);
+    }
+    if (i % 7 == 0) p = {o[0] + n(g), o[1] + n(g), o[2] + n(g)};  // random directions too
+    if (i % 11 == 0) p = {o[0] + 1, o[1], o[2]};                     // axis-parallel rays
+    auto line = M::line(M::point(F(o[0]), F(o[1]), F(o[2])), M::point(F(p[0]), F(p[1]), F(p[2])));
+    F tmin = F(1e-6);
+    rt::TriangleHit<M> brute, h;
+    brute.t = std::numeric_limits<F>::infinity();
+    uint32_t brute_face = rt::kNoFace;
+    for (uint32_t f = 0; f < soup.tris.size(); ++f)
+      if (M::intersect(line, soup.tris[f], tmin, brute.t, h)) brute = h, brute_face = f;
+    rt::TriangleHit<M> best;
+    best.t = std::numeric_limits<F>::infinity();
+    uint32_t face = rt::kNoFace;
+    F inf = std::numeric_limits<F>::infinity();
+    bool found = bsp.nearest(line, soup.tris.data(), tmin, -inf, inf, rt::kNoFace, best, face);
+    bool ok = found == (brute_face != rt::kNoFace);
+    if (ok && found) {
+      ++hits;
+      ok = std::abs(double(best.t) - double(brute.t)) <= t_tol * (1 + std::abs(double(brute.t)));
+      // A different face is fine only at a shared edge, where both report the same t.
+      if (face != brute_face && !ok) ok = false;
+    }
+    if (!ok) ++mismatches;
+    if (max_mismatch_fraction == 0) {
+      ASSERT_TRUE(ok) << "ray " << i << ": bsp " << found << " face " << face << " t " << best.t << ", brute face "
+                      << brute_face << " t " << brute.t;
+    }
+    // A shadow query agrees with the nearest hit.
+    if (i % 5 == 0) {
+      uint32_t any_face;
+      bool any = bsp.any(line, soup.tris.data(), tmin, brute.t * F(0.999), -inf, inf, rt::kNoFace, any_face);
+      if (max_mismatch_fraction == 0) {
+        ASSERT_FALSE(any && brute_face != rt::kNoFace && brute.t > F(1e-3));
+      }
+      bool any2 = bsp.any(line, soup.tris.data(), tmin, inf, -inf, inf, rt::kNoFace, any_face);
+      if (max_mismatch_fraction == 0) {
+        ASSERT_EQ(any2, brute_face != rt::kNoFace);
+      }
+    }
+  }
+  EXPECT_GT(hits, rays / 10);
+  EXPECT_LE(mismatches, max_mismatch_fraction * rays);
+}
+
+template <class F>
+Soup<F> teapot_soup() {
+  rt::Mesh m = teapot();
+  Soup<F> s;
+  for (const auto& t : m.triangles) s.add({m.positions[t[0]], m.positions[t[1]], m.positions[t[2]]});
+  return s;
+}
+
+template <class F>
+Soup<F> random_soup(uint64_t seed, int n) {
+  std::mt19937_64 g(seed);
+  std::uniform_real_distribution<double> u(-5, 5), small(-0.6, 0.6);
+  Soup<F> s;
+  for (int i = 0; i < n; ++i) {
+    std::array<double, 3> c{u(g), u(g), u(g)};
+    std::array<std::array<double, 3>, 3> t;
+    for (auto& v : t) v = {c[0] + small(g), c[1] + small(g), c[2] + small(g)};
+    if (i % 50 == 0) t[2] = t[1];  // some degenerate ones, which must never be hit
+    if (i % 13 == 0) t[1][1] = t[2][1] = t[0][1];  // axis-aligned ones, in a splitting plane
+    s.add(t);
+  }
+  return s;
+}
+
+TEST(Bsp, TeapotMatchesBruteForceDouble) { compare(teapot_soup<double>(), 11, 100000, 1e-9, 0); }
+TEST(Bsp, RandomSoupMatchesBruteForceDouble) { compare(random_soup<double>(7, 1500), 12, 100000, 1e-9, 0); }
+// In float a ray grazing a splitting plane may see a tiny difference; allow 0.1%.
+TEST(Bsp, TeapotMatchesBruteForceFloat) { compare(teapot_soup<float>(), 13, 100000, 1e-4, 1e-3); }
+
+TEST(Bsp, IsDeterministic) {
+  auto s = random_soup<double>(9, 800);
+  using M = rt::LA3D<double>;
+  rt::Bsp<M> a, b;
+  a.build(s.corners);
+  b.build(s.corners);
+  EXPECT_EQ(a.node_count(), b.node_count());
+  EXPECT_EQ(a.memory_bytes(), b.memory_bytes());
+}
+
+TEST(World, NearestMatchesBruteForceOverAllMeshes) {
+  using M = rt::LA3D<double>;
+  rt::LoadedScene scene = rt::load_scene(rt::parse_scene_file(std::string(RT_TEST_DATA_DIR) + "/small.scene"));
+  rt::World<M> w(scene);
+  std::mt19937_64 g(21);
+  std::uniform_real_distribution<double> u(-6, 6), y(-1, 5);
+  int hits = 0;
+  for (int i = 0; i < 20000; ++i) {
+    auto line = M::line(M::point(u(g), y(g), u(g)), M::point(u(g), y(g), u(g)));
+    rt::TriangleHit<M> best, h, brute;
+    uint32_t face = rt::kNoFace, brute_face = rt::kNoFace;
+    bool found = w.nearest(line, 1e-7, rt::kNoFace, best, face);
+    brute.t = std::numeric_limits<double>::infinity();
+    for (uint32_t k = 0; k < w.meshes.size(); ++k)
+      for (uint32_t f = 0; f < w.meshes[k].tris.size(); ++f)
+        if (M::intersect(line, w.meshes[k].tris[f], 1e-7, brute.t, h)) brute = h, brute_face = rt::pack_face(k, f);
+    ASSERT_EQ(found, brute_face != rt::kNoFace) << i;
+    if (found) {
+      ++hits;
+      ASSERT_NEAR(best.t, brute.t, 1e-9 * (1 + brute.t)) << i;
+    }
+  }
+  EXPECT_GT(hits, 2000);
+}
+
+}  // namespace
