@@ -159,14 +159,21 @@ std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Exp
   if (e.functions.empty()) o << "    {\"\", \"\"},\n";
   o << "};\n\n";
   o << "// ---- the two implementations, as traits a model is written against ----\n\n";
+  o << "// The specialized structs under their spec names, in both traits: build a\n"
+       "// value as Impl::from(typename Impl::typed::normalizedPoint{...}).\n";
+  o << "struct typed {\n";
+  for (const auto& t : e.types) o << "  using " << t.name << " = " << float_namespace(ftype) << "::" << t.name << ";\n";
+  o << "};\n\n";
   o << "// Every type is itself; constants are the specialized constants.\n";
-  o << "struct specialized {\n  using F = " << ftype << ";\n  static constexpr const char* name = \"specialized\";\n";
+  o << "struct specialized {\n  using F = " << ftype << ";\n  static constexpr const char* name = \"specialized\";\n  using typed = "
+    << float_namespace(ftype) << "::typed;\n";
   for (const auto& t : e.types) o << "  using " << t.name << " = " << float_namespace(ftype) << "::" << t.name << ";\n";
   o << "  template <class T> static const T& from(const T& x) { return x; }\n";
   for (const auto& c : spec.constants) o << "  static constexpr const auto& " << c.name << "() { return " << float_namespace(ftype) << "::" << c.name << "; }\n";
   o << "};\n\n";
   o << "// Every type is the generic multivector, as in the 2003 Gaigen.\n";
-  o << "struct generic {\n  using F = " << ftype << ";\n  static constexpr const char* name = \"generic\";\n";
+  o << "struct generic {\n  using F = " << ftype << ";\n  static constexpr const char* name = \"generic\";\n  using typed = "
+    << float_namespace(ftype) << "::typed;\n";
   for (const auto& t : e.types) o << "  using " << t.name << " = mv;\n";
   o << "  template <class T> static mv from(const T& x) { return to_mv(x); }\n";
   for (const auto& c : spec.constants)
@@ -289,7 +296,12 @@ GeneratedCode emit(const Spec& spec, const Algebra& alg, const Expansion& e) {
   h << "\n#pragma once\n#include <algorithm>\n#include <atomic>\n#include <cmath>\n#include <cstdint>\n#include <string>\n#include <type_traits>\n#include <vector>\n\n";
   h << "namespace " << spec.name << " {\n\n" << emit_tables(alg) << runtime_support;
   for (const auto& ftype : spec.float_types) h << emit_float_namespace(spec, alg, e, ftype);
-  h << "}  // namespace " << spec.name << "\n";
+  h << "// The implementations by float type: " << spec.name << "::impl<double>::specialized, ...\n";
+  h << "template <class F> struct impl;\n";
+  for (const auto& ftype : spec.float_types)
+    h << "template <> struct impl<" << ftype << "> {\n  using specialized = " << float_namespace(ftype) << "::specialized;\n  using generic = "
+      << float_namespace(ftype) << "::generic;\n};\n";
+  h << "\n}  // namespace " << spec.name << "\n";
   out.header = h.str();
 
   std::ostringstream s;

@@ -103,3 +103,23 @@ TEST(Listing, SpecializedFunctionsAreListed) {
 }
 
 }  // namespace
+
+namespace {
+
+// A computation written once against the implementation traits runs in both.
+template <class A> typename A::F point_distance_squared(typename A::F x, typename A::F y, typename A::F z) {
+  using F = typename A::F;
+  using P = typename A::typed::normalizedPoint;
+  auto p = A::from(P{x, y, z, F(0.5) * (x * x + y * y + z * z)});
+  auto o = A::from(P{0, 0, 0, 0});
+  return F(-2) * F(lc(p, o));
+}
+
+TEST(Traits, OneComputationInBothImplementations) {
+  EXPECT_DOUBLE_EQ((point_distance_squared<c3ga::impl<double>::specialized>(1, 2, 2)), 9.0);
+  EXPECT_DOUBLE_EQ((point_distance_squared<c3ga::impl<double>::generic>(1, 2, 2)), 9.0);
+  EXPECT_FLOAT_EQ(point_distance_squared<c3ga::impl<float>::generic>(1, 2, 2), 9.0f);
+  EXPECT_EQ(c3ga::impl<double>::generic::ni().get(c3ga::blade::ni), 1.0);
+}
+
+}  // namespace
