@@ -1,6 +1,8 @@
-# One line per configuration of a model (see rt_add_model in ../CMakeLists.txt).
-# The GA models of issue 4 add e.g.
-#   rt_add_model(MODEL 5dga IMPL specialized PRECISION double TYPE rt::C3GA<double, rt::c3ga_specialized>
-#                HEADER models/c3ga.hpp LIBRARIES c3ga_specialized)
-rt_add_model(MODEL 3dla PRECISION double TYPE rt::LA3D<double> HEADER models/la3d.hpp)
-rt_add_model(MODEL 3dla PRECISION float  TYPE rt::LA3D<float>  HEADER models/la3d.hpp)
+# One file per model, each adding its configurations with rt_add_model (see
+# ../CMakeLists.txt), e.g.
+#   rt_add_model(MODEL 5dga IMPL specialized PRECISION double
+#                TYPE "rt::GA5D<double, c3ga::impl<double>::specialized>"
+#                HEADER models/ga5d.hpp LIBRARIES c3ga)
+foreach(model la3d ga3d la4d ga4d ga5d)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${model}.cmake OPTIONAL)
+endforeach()
