@@ -80,3 +80,8 @@ foreach(id IN LISTS rt_ids)
   target_link_libraries(raytrace PRIVATE rtm_${id})
 endforeach()
 add_dependencies(raytrace rt_textures)
+
+# Tools beside the ray tracer (imgdiff).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt)
+  add_subdirectory(tools)
+endif()
