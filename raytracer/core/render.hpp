@@ -67,6 +67,7 @@ class Renderer {
   using Point = typename M::Point;
   using Plane = typename M::Plane;
 
+  // `scene` must outlive the renderer (materials and textures are used from it).
   Renderer(const LoadedScene& scene, RenderSettings s) : scene_(scene), world_(scene), s_(s) {
     const SceneDesc& d = scene.desc;
     eps_ = F(world_.radius * (sizeof(F) >= 8 ? 1e-7 : 1e-4));
@@ -79,13 +80,20 @@ class Renderer {
     for (int y = 0; y < s.height; y += s.tile_size)
       for (int x = 0; x < s.width; x += s.tile_size)
         tiles_.push_back({x, y, std::min(x + s.tile_size, s.width), std::min(y + s.tile_size, s.height), int(tiles_.size())});
+    records_.resize(tiles_.size());
   }
 
   const World<M>& world() const { return world_; }
   const std::vector<Tile>& tiles() const { return tiles_; }
   const RenderSettings& settings() const { return s_; }
-  bool has_prepass() const { return !records_.empty(); }
-  void clear_prepass() { records_.clear(); }
+  // Whether render_tile replays the prepass record (set by prepass(), or by
+  // use_prepass(true) after prepass_tile() ran on every tile).
+  bool has_prepass() const { return replay_; }
+  void use_prepass(bool on) { replay_ = on; }
+  void clear_prepass() {
+    replay_ = false;
+    for (auto& r : records_) std::vector<uint32_t>().swap(r);
+  }
   std::size_t prepass_bytes() const {
     std::size_t n = 0;
     for (const auto& r : records_) n += r.capacity() * sizeof(uint32_t);
@@ -102,9 +110,8 @@ class Renderer {
     Ctx ctx{counts, nullptr, nullptr, 0};
     return run_tile<Pass::Direct>(tile, &image, cancel, ctx);
   }
-  // Records the first faces for one tile.
+  // Records the first faces for one tile (tiles may be done concurrently).
   bool prepass_tile(const Tile& tile, const std::atomic<bool>* cancel, RayCounts& counts) {
-    if (records_.size() != tiles_.size()) records_.resize(tiles_.size());
     std::vector<uint32_t>& rec = records_[tile.index];
     rec.clear();
     Ctx ctx{counts, &rec, nullptr, 0};
@@ -114,8 +121,10 @@ class Renderer {
   // All tiles on `threads` threads (0 = all cores). on_tile is called after
   // each tile (from worker threads) with the number of tiles done.
   RayCounts prepass(int threads, const std::function<void(int)>& on_tile = {}) {
-    records_.assign(tiles_.size(), {});
-    return for_tiles(threads, on_tile, [&](const Tile& t, RayCounts& c) { prepass_tile(t, nullptr, c); });
+    replay_ = false;
+    RayCounts c = for_tiles(threads, on_tile, [&](const Tile& t, RayCounts& c) { prepass_tile(t, nullptr, c); });
+    replay_ = true;
+    return c;
   }
   RayCounts render(Image& image, int threads, const std::function<void(int)>& on_tile = {}) const {
     image = make_image(s_.width, s_.height);
@@ -285,7 +294,8 @@ class Renderer {
   Color ambient_, background_;
   std::vector<Color> light_colors_;
   std::vector<Tile> tiles_;
-  std::vector<std::vector<uint32_t>> records_;
+  std::vector<std::vector<uint32_t>> records_;  // per tile, for the prepass
+  bool replay_ = false;
 };
 
 }  // namespace rt
