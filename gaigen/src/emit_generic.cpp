@@ -3,6 +3,8 @@
 // dispatches each product to a kernel per pair of grade parts.
 #include <sstream>
 
+#include <algorithm>
+
 #include "emit.hpp"
 
 namespace gaigen {
@@ -54,6 +56,47 @@ std::string kernel(const Algebra& alg, Product p, int r, int s, unsigned& result
 
 }  // namespace
 
+// The outermorphism struct: per grade k the matrix of f on the grade-k
+// blades, and make_om, which builds them from the images of the basis
+// vectors by f(e_j ^ B) = f(e_j) ^ f(B), staged grade by grade.
+std::string emit_outermorphism(const Algebra& alg) {
+  int n = alg.dimension();
+  std::ostringstream o;
+  o << "// An outermorphism f: g<k>[row][column] is the row-blade coordinate of the\n"
+       "// image of the column blade, for the grade-k blades in bitmap order.\n"
+       "struct om {\n";
+  for (int g = 1; g <= n; ++g) {
+    size_t k = alg.blades_of_grade(g).size();
+    o << "  F g" << g << "[" << k << "][" << k << "];\n";
+  }
+  o << "};\n\n";
+  o << "// The outermorphism of the linear map with m[i][j] = the " << alg.basis_names()[0]
+    << "..-coordinate i of f(basis vector j).\n";
+  o << "inline om make_om(const F (&m)[" << n << "][" << n << "]) {\n  om M;\n";
+  o << "  for (int i = 0; i < " << n << "; ++i)\n    for (int j = 0; j < " << n << "; ++j) M.g1[i][j] = m[i][j];\n";
+  for (int g = 2; g <= n; ++g) {
+    std::vector<Blade> blades = alg.blades_of_grade(g), lower = alg.blades_of_grade(g - 1);
+    for (size_t c = 0; c < blades.size(); ++c) {
+      Blade b = blades[c];
+      int j = __builtin_ctz(b);
+      Blade rest = b & ~(1u << j);
+      size_t rc = std::find(lower.begin(), lower.end(), rest) - lower.begin();
+      Variables v;
+      SymMV image_j, image_rest;
+      for (int i = 0; i < n; ++i) image_j[1u << i] = variable_poly(v.add("m[" + std::to_string(i) + "][" + std::to_string(j) + "]"));
+      for (size_t r = 0; r < lower.size(); ++r)
+        image_rest[lower[r]] = variable_poly(v.add("M.g" + std::to_string(g - 1) + "[" + std::to_string(r) + "][" + std::to_string(rc) + "]"));
+      SymMV image = product(alg, Product::outer, image_j, image_rest);
+      for (size_t r = 0; r < blades.size(); ++r) {
+        auto it = image.find(blades[r]);
+        o << "  M.g" << g << "[" << r << "][" << c << "] = " << (it == image.end() ? std::string("F(0)") : to_cpp(it->second, v)) << ";\n";
+      }
+    }
+  }
+  o << "  return M;\n}\n\n";
+  return o.str();
+}
+
 // The mv class and the declarations of its functions (inside a float namespace).
 std::string emit_generic_interface(const Algebra& alg) {
   int n = alg.dimension();
@@ -83,6 +126,7 @@ std::string emit_generic_interface(const Algebra& alg) {
        "  // The full grade-major array of the coordinates.\n"
        "  void to_full(F* full) const;\n"
        "};\n\n";
+  o << emit_outermorphism(alg);
   o << "mv gp(const mv& a, const mv& b);\nmv op(const mv& a, const mv& b);\nmv lc(const mv& a, const mv& b);\n"
        "mv rc(const mv& a, const mv& b);\nF sp(const mv& a, const mv& b);\nmv hip(const mv& a, const mv& b);\n"
        "mv add(const mv& a, const mv& b);\nmv sub(const mv& a, const mv& b);\nmv neg(const mv& a);\n"
@@ -97,6 +141,7 @@ std::string emit_generic_interface(const Algebra& alg) {
        "mv versor_inverse(const mv& a);\n"
        "mv apply_versor(const mv& v, const mv& x);  // V X V^-1, grade-preserving\n"
        "mv exp(const mv& a);       // exp of a 2-blade\n"
+       "mv apply_om(const om& M, const mv& a);   // f(X) for the outermorphism M\n"
        "inline mv to_mv(const mv& a) { return a; }\n\n";
   return o.str();
 }
@@ -233,6 +278,19 @@ std::string emit_generic_source(const Algebra& alg, const BladeSum& pseudo, cons
        "  else if (s2 > F(0)) { const F alpha = std::sqrt(s2); c = std::cosh(alpha); sn = std::sinh(alpha) / alpha; }\n"
        "  else { c = F(1); sn = F(1); }\n"
        "  return add(mv(c), scale(a, sn));\n}\n\n"
+       "mv apply_om(const om& M, const mv& a) {\n"
+       "  F in[" << alg.size() << "], out[" << alg.size() << "] = {};\n  a.to_full(in);\n"
+       "  out[0] = in[0];\n"
+       "  const F* matrices[] = {nullptr";
+  for (int g = 1; g <= n; ++g) o << ", &M.g" << g << "[0][0]";
+  o << "};\n"
+       "  for (int g = 1; g <= dimension; ++g) {\n"
+       "    if (!(a.gu & (1u << g))) continue;\n"
+       "    const int k = grade_size[g], s = grade_start[g];\n"
+       "    for (int r = 0; r < k; ++r)\n"
+       "      for (int c = 0; c < k; ++c) out[s + r] += matrices[g][r * k + c] * in[s + c];\n"
+       "  }\n"
+       "  return mv::from_full(out, a.gu);\n}\n\n"
        "// The general inverse: solve L_a x = 1 for the left multiplication matrix\n"
        "// L_a, by Gaussian elimination with partial pivoting.\n"
        "mv inverse(const mv& a) {\n"

@@ -33,7 +33,7 @@ std::string slot_list(const Algebra& alg, const TypeSpec& t) {
 }
 
 std::string signature(const ExpandedFunction& f) {
-  std::string s = f.name + "(";
+  std::string s = f.name + (f.om_argument ? "(om, " : "(");
   for (size_t i = 0; i < f.argument_types.size(); ++i) s += (i ? ", " : "") + f.argument_types[i];
   if (f.scalar_argument) s += ", F";
   return s + ")";
@@ -76,7 +76,7 @@ void emit_conversions(std::ostringstream& o, const TypeSpec& t) {
 void emit_function(std::ostringstream& o, const ExpandedFunction& f) {
   const char* names[] = {"a", "b"};
   o << "// " << signature(f) << " -> " << f.result_type << "  (" << info(f.kind).meaning << ", " << f.multiplications << " multiplications)\n";
-  o << "inline " << f.result_type << " " << f.name << "(";
+  o << "inline " << f.result_type << " " << f.name << "(" << (f.om_argument ? "const om& M, " : "");
   for (size_t i = 0; i < f.argument_types.size(); ++i)
     o << (i ? ", " : "") << "[[maybe_unused]] const " << f.argument_types[i] << "& " << names[i];
   if (f.scalar_argument) o << ", F s";
@@ -113,6 +113,8 @@ void emit_fallbacks(std::ostringstream& o, int dimension) {
   for (const Family& f : unary)
     o << "template <algebra_type A> " << f.result << " " << f.name << "(const A& a) { count_fallback<" << id++
       << ", A>(\"" << f.name << "\"); return " << f.name << "(to_mv(a)); }\n";
+  o << "template <algebra_type A> mv apply_om(const om& M, const A& a) { count_fallback<" << id++
+    << ", A>(\"apply_om\"); return apply_om(M, to_mv(a)); }\n";
   o << "template <algebra_type A> mv scale(const A& a, F s) { count_fallback<" << id++ << ", A>(\"scale\"); return scale(to_mv(a), s); }\n";
   for (int g = 0; g <= dimension; ++g)
     o << "template <algebra_type A> mv grade" << g << "(const A& a) { count_fallback<" << id++ << ", A>(\"grade" << g
@@ -169,6 +171,8 @@ std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Exp
     << float_namespace(ftype) << "::typed;\n";
   for (const auto& t : e.types) o << "  using " << t.name << " = " << float_namespace(ftype) << "::" << t.name << ";\n";
   o << "  template <class T> static const T& from(const T& x) { return x; }\n";
+  o << "  using om = " << float_namespace(ftype) << "::om;\n  static om make_om(const F (&m)[" << alg.dimension() << "][" << alg.dimension()
+    << "]) { return " << float_namespace(ftype) << "::make_om(m); }\n";
   for (const auto& c : spec.constants) o << "  static constexpr const auto& " << c.name << "() { return " << float_namespace(ftype) << "::" << c.name << "; }\n";
   o << "};\n\n";
   o << "// Every type is the generic multivector, as in the 2003 Gaigen.\n";
@@ -176,6 +180,8 @@ std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Exp
     << float_namespace(ftype) << "::typed;\n";
   for (const auto& t : e.types) o << "  using " << t.name << " = mv;\n";
   o << "  template <class T> static mv from(const T& x) { return to_mv(x); }\n";
+  o << "  using om = " << float_namespace(ftype) << "::om;\n  static om make_om(const F (&m)[" << alg.dimension() << "][" << alg.dimension()
+    << "]) { return " << float_namespace(ftype) << "::make_om(m); }\n";
   for (const auto& c : spec.constants)
     o << "  static const mv& " << c.name << "() { static const mv value = to_mv(" << float_namespace(ftype) << "::" << c.name << "); return value; }\n";
   o << "};\n\n";
@@ -255,6 +261,8 @@ std::string emit_testing(const Spec& spec, const Expansion& e) {
     std::string ns = spec.name + "::" + float_namespace(ftype) + "::testing";
     o << "namespace " << ns << " {\n\n";
     o << "inline mv result_to_mv(F x) { return mv(x); }\ntemplate <class T> mv result_to_mv(const T& x) { return to_mv(x); }\n";
+    o << "// The linear map that apply_om entries apply: m[i][j] = coordinate i of f(e_j).\n";
+    o << "inline F om_matrix[" << spec.basis.size() << "][" << spec.basis.size() << "] = {};\n";
     o << "// Each call restricts args[i] to its specialized type (setting constant\n"
          "// coordinates), stores that back, and returns the function's value.\n";
     o << "struct entry {\n  const char* kind;\n  int grade;\n  const char* signature;\n  int arity;\n  bool scalar_argument;\n"
@@ -265,7 +273,7 @@ std::string emit_testing(const Spec& spec, const Expansion& e) {
       const char* names[] = {"a", "b"};
       for (size_t k = 0; k < f.argument_types.size(); ++k)
         o << "  const auto " << names[k] << " = from_mv<" << f.argument_types[k] << ">(args[" << k << "]);\n  args[" << k << "] = to_mv(" << names[k] << ");\n";
-      o << "  return result_to_mv(" << f.name << "(a" << (f.argument_types.size() > 1 ? ", b" : "") << (f.scalar_argument ? ", s" : "") << "));\n}\n";
+      o << "  return result_to_mv(" << f.name << "(" << (f.om_argument ? "make_om(om_matrix), " : "") << "a" << (f.argument_types.size() > 1 ? ", b" : "") << (f.scalar_argument ? ", s" : "") << "));\n}\n";
     }
     o << "\ninline constexpr entry entries[] = {\n";
     for (size_t i = 0; i < e.functions.size(); ++i) {

@@ -170,6 +170,7 @@ private:
         r = divide_by_norm2(select_grades(product(alg_, Product::geometric, vx, sign_by_grade(a, reverse_sign)), grades), a, f, fs);
         break;
       }
+      case FunctionKind::apply_om: break;   // expanded below, once the arguments are known
       case FunctionKind::exp: {
         // exp(B) for a 2-blade: B B = <B B>_0 is a scalar, negative for a
         // rotation (cos, sin), positive for a boost (cosh, sinh), zero for a
@@ -184,6 +185,23 @@ private:
         r[0] = variable_poly(vars_.add("c"));
         break;
       }
+    }
+    if (fs.kind == FunctionKind::apply_om) {
+      // f(X) = Σ x_B f(B): each coordinate times the column of B in the
+      // matrix of its grade (M.g<k>[row][column], blades in bitmap order).
+      f.om_argument = true;
+      r.clear();
+      for (const auto& [blade, x] : a) {
+        int g = grade_of(blade);
+        if (g == 0) { add_to(r[0], x); continue; }
+        std::vector<Blade> same = alg_.blades_of_grade(g);
+        size_t column = std::find(same.begin(), same.end(), blade) - same.begin();
+        for (size_t row = 0; row < same.size(); ++row) {
+          std::string entry = "M.g" + std::to_string(g) + "[" + std::to_string(row) + "][" + std::to_string(column) + "]";
+          add_to(r[same[row]], x * variable_poly(vars_.add(entry)));
+        }
+      }
+      for (auto it = r.begin(); it != r.end();) it = it->second.empty() ? r.erase(it) : std::next(it);
     }
     if (scalar) {
       f.result_type = "F";

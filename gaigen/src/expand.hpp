@@ -14,6 +14,7 @@ struct ExpandedFunction {
   std::string name;                        // C++ name: gp, dual, grade2, ...
   std::vector<std::string> argument_types; // specialized type names
   bool scalar_argument = false;            // scale(x, s)
+  bool om_argument = false;                // apply_om(M, x): an outermorphism first
   std::vector<std::string> body;           // statements before the return
   std::string result_type;                 // a type name, or "F" for a scalar
   std::vector<std::string> result_fields;  // one expression per non-constant slot (or the scalar)

@@ -32,6 +32,7 @@ const std::vector<FunctionInfo>& function_table() {
       {FunctionKind::versor_inverse, "versor_inverse", 1, "versor inverse, ~X / <X ~X>_0"},
       {FunctionKind::apply_versor, "apply_versor", 2, "versor application, V X V^-1"},
       {FunctionKind::exp, "exp", 1, "exponential of a 2-blade"},
+      {FunctionKind::apply_om, "apply_om", 1, "outermorphism application, f(X)"},
   };
   return table;
 }

@@ -149,10 +149,31 @@ template <class MV, class F> MV generic_call(const std::string& kind, int grade_
   return MV();
 }
 
+// The outermorphism of the linear map m (m[i][j] = coordinate i of f(e_j))
+// applied to x, from outer products of the images of the basis vectors.
+inline RMV reference_outermorphism(const Ref& ref, const std::vector<std::vector<double>>& m, const RMV& x) {
+  RMV out = ref.zero();
+  for (int b = 0; b < ref.size(); ++b) {
+    if (x[b] == 0) continue;
+    RMV image = ref.scalar(x[b]);
+    for (int j = 0; j < ref.dimension(); ++j)
+      if (b & (1 << j)) {
+        std::vector<double> column(ref.dimension());
+        for (int i = 0; i < ref.dimension(); ++i) column[i] = m[i][j];
+        image = ref.outer(image, ref.vector(column));
+      }
+    out = ref.add(out, image);
+  }
+  return out;
+}
+
 // Alg: the algebra's namespace tables (dimension, blade_at); Entries: its
-// testing::entries for one float type.
+// testing::entries for one float type. For apply_om entries, om_matrix is the
+// map the testing header applies, and generic_om applies it generically.
 template <class Alg, class MV, class F, class Entries>
-void check_all_functions(const Ref& ref, const Entries& entries, double tol, int trials = 20) {
+void check_all_functions(const Ref& ref, const Entries& entries, double tol, int trials = 20,
+                         const std::vector<std::vector<double>>& om_matrix = {},
+                         MV (*generic_om)(const MV&) = nullptr) {
   std::mt19937 rng(20031);
   int checked = 0;
   for (const auto& e : entries) {
@@ -176,9 +197,13 @@ void check_all_functions(const Ref& ref, const Entries& entries, double tol, int
       F s = F(0.75);
       MV specialized = e.call(args, s);   // args now hold the inputs as the type sees them
       RMV effective[2] = {to_ref(args[0], ref.size()), e.arity > 1 ? to_ref(args[1], ref.size()) : RMV()};
-      RMV expected = reference_call(ref, kind, e.grade, effective, double(s));
+      if (kind == "apply_om") {
+        ASSERT_TRUE(generic_om) << "no outermorphism given for apply_om";
+      }
+      RMV expected = kind == "apply_om" ? reference_outermorphism(ref, om_matrix, effective[0])
+                                        : reference_call(ref, kind, e.grade, effective, double(s));
       EXPECT_TRUE(close(to_ref(specialized, ref.size()), expected, tol)) << "specialized, trial " << t;
-      MV generic = generic_call<MV, F>(kind, e.grade, args, s);
+      MV generic = kind == "apply_om" ? generic_om(args[0]) : generic_call<MV, F>(kind, e.grade, args, s);
       EXPECT_TRUE(close(to_ref(generic, ref.size()), expected, tol)) << "generic, trial " << t;
     }
     ++checked;
