@@ -125,3 +125,25 @@ TEST(Render, FloatIsCloseToDouble) {
 }
 
 }  // namespace
+
+namespace {
+
+// Degenerate triangles (the teapot's poles) are dropped at load and counted;
+// none is left to be hit, and no render pixel is NaN.
+TEST(Render, DegenerateTrianglesAreDroppedAndNeverHit) {
+  const rt::LoadedScene& s = scene();
+  EXPECT_EQ(s.dropped_total(), 8u * 3u);  // teapot at 3 subdivisions: 8 per subdivision
+  for (const rt::Mesh& m : s.meshes)
+    for (const auto& t : m.triangles) EXPECT_GT(rt::triangle_double_area(m, t), 0);
+  // A degenerate triangle kept on purpose is never hit by any primary ray.
+  using M = rt::LA3D<double>;
+  auto r = make<M>();
+  M::Point p = M::point(0.5, 1, 0);
+  M::Triangle degenerate = M::triangle(p, M::point(1, 2, 0), M::point(1.5, 3, 0));  // collinear
+  rt::TriangleHit<M> h;
+  for (int y = 0; y < r.settings().height; ++y)
+    for (int x = 0; x < r.settings().width; ++x)
+      ASSERT_FALSE(M::intersect(r.primary_ray(x, y), degenerate, 0, 1e30, h));
+}
+
+}  // namespace
