@@ -73,6 +73,7 @@ class Parser {
         s.ambient = vec3(l, 1);
       } else if (k == "camera") {
         expect(l, 1);
+        const Line& head = l;
         block(l, [&](const Line& b) {
           const std::string& w = b.words[0];
           if (w == "position") expect(b, 4), s.camera.position = vec3(b, 1);
@@ -85,6 +86,11 @@ class Parser {
           } else
             unknown(b, "camera");
         });
+        const CameraDesc& c = s.camera;
+        Vec3d v{c.look_at[0] - c.position[0], c.look_at[1] - c.position[1], c.look_at[2] - c.position[2]};
+        Vec3d x{v[1] * c.up[2] - v[2] * c.up[1], v[2] * c.up[0] - v[0] * c.up[2], v[0] * c.up[1] - v[1] * c.up[0]};
+        if (v[0] == 0 && v[1] == 0 && v[2] == 0) fail(head, "camera position and look_at are the same point");
+        if (x[0] == 0 && x[1] == 0 && x[2] == 0) fail(head, "camera up is parallel to the view direction");
       } else if (k == "light") {
         expect(l, 1);
         LightDesc light;

@@ -76,6 +76,11 @@ TEST(Parser, ZeroSizeImage) {
   EXPECT_EQ(error_of("image 0 240\n"), "t.scene:1: image size must be positive, got 0x240");
 }
 
+TEST(Parser, DegenerateCamera) {
+  EXPECT_EQ(error_of(kHead + "camera\n position 0 5 0\n look_at 0 0 0\n up 0 1 0\nend\n"),
+            "t.scene:5: camera up is parallel to the view direction");
+}
+
 TEST(Parser, MissingEnd) {
   EXPECT_EQ(error_of(kHead + "object o\n sphere 1 8 8\n"), "t.scene:5: 'object' block has no 'end'");
 }
