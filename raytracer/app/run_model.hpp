@@ -61,20 +61,21 @@ class Progress {
 
 // Checks before any work that the output can be written (no output is left
 // behind on error: write_png writes a temporary file and renames it).
-inline void check_output_path(const std::string& out) {
+inline void check_output_path(const std::string& flag, const std::string& out) {
   namespace fs = std::filesystem;
   fs::path p(out);
   fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw UsageError("--out: directory '" + dir.string() + "' does not exist");
-  if (fs::is_directory(p, ec)) throw UsageError("--out: '" + out + "' is a directory");
+  if (!fs::is_directory(dir, ec)) throw UsageError(flag + ": directory '" + dir.string() + "' does not exist");
+  if (fs::is_directory(p, ec)) throw UsageError(flag + ": '" + out + "' is a directory");
 }
 
 template <Model M>
 int run_model(const Options& o, ModelInfo info) {
   using clock = std::chrono::steady_clock;
   auto seconds = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
-  check_output_path(o.out);
+  check_output_path("--out", o.out);
+  if (!o.stats_json.empty()) check_output_path("--stats-json", o.stats_json);
   auto t_start = clock::now();
   SceneDesc desc = parse_scene_file(o.scene);
   if (o.width > 0) desc.width = o.width, desc.height = o.height;

@@ -47,3 +47,5 @@ rt_cli_test(undefined_material 1 "bad-material.scene:4: material 'nowhere' is no
 rt_cli_test(texture_not_png 1 "bad-texture.scene:3: texture: .*not a PNG" raytrace --scene @DATA@/bad-texture.scene --model 3dla --out @OUT@)
 rt_cli_test(zero_size_scene 1 "bad-size.scene:2: image size must be positive" raytrace --scene @DATA@/bad-size.scene --model 3dla --out @OUT@)
 rt_cli_test(missing_out_dir 2 "--out: directory .* does not exist" raytrace --scene @DATA@/small.scene --model 3dla --out ${rt_out}/no/such/dir.png)
+rt_cli_test(missing_json_dir 2 "--stats-json: directory .* does not exist" raytrace ${small} --model 3dla --stats-json ${rt_out}/no/such/dir.json)
+rt_cli_test(no_arguments 2 "--scene FILE is required" raytrace)
