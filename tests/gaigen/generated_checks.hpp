@@ -63,16 +63,26 @@ inline bool in_blades(const RMV& x, const unsigned* blades, int count) {
   return true;
 }
 
-// A random versor in the span of a type's blades: a product of exponentials of
-// random bivectors in its grade-2 blades, or of random vectors in its grade-1 blades.
+// A random versor in the span of a type's blades: for a type of one grade k,
+// a k-blade (the outer product of k random vectors in the span of its basis
+// vectors); else a product of exponentials of random bivectors in its grade-2
+// blades, or of random vectors in its grade-1 blades.
 inline RMV random_versor(const Ref& ref, std::mt19937& rng, const unsigned* blades, int count) {
   std::vector<unsigned> two, one;
+  unsigned grades = 0, vectors = 0;
   for (int i = 0; i < count; ++i) {
     if (__builtin_popcount(blades[i]) == 2) two.push_back(blades[i]);
     if (__builtin_popcount(blades[i]) == 1) one.push_back(blades[i]);
+    grades |= 1u << __builtin_popcount(blades[i]);
+    vectors |= blades[i];
   }
   RMV v = ref.scalar(1);
-  if (!two.empty()) {
+  if (__builtin_popcount(grades) == 1 && grades > 1) {
+    std::vector<unsigned> span;
+    for (int i = 0; i < ref.dimension(); ++i)
+      if (vectors & (1u << i)) span.push_back(1u << i);
+    for (int k = 0; k < __builtin_ctz(grades); ++k) v = ref.outer(v, random_mv(ref, rng, span.data(), int(span.size())));
+  } else if (!two.empty()) {
     for (int k = 0; k < 2; ++k) v = ref.gp(v, ref.exp(ref.scale(random_mv(ref, rng, two.data(), int(two.size())), 0.8)));
   } else {
     int factors = 1;
@@ -236,3 +246,54 @@ void check_generic_on_full(const Ref& ref, double tol) {
 }
 
 }  // namespace checks
+
+namespace checks {
+
+// Fills the testing header's outermorphism matrix with a fixed well-conditioned
+// map, and returns the same numbers for the reference.
+template <class F, size_t N> std::vector<std::vector<double>> set_om_matrix(F (&m)[N][N]) {
+  std::mt19937 rng(34);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  std::vector<std::vector<double>> out(N, std::vector<double>(N));
+  for (size_t i = 0; i < N; ++i)
+    for (size_t j = 0; j < N; ++j) {
+      m[i][j] = F((i == j ? 1.0 : 0.0) + u(rng));
+      out[i][j] = double(m[i][j]);
+    }
+  return out;
+}
+
+}  // namespace checks
+
+// The checks of one generated algebra NAME (its NAME_testing.hpp included),
+// against the reference for the metric given last, written in the test and
+// not read from the spec; FLOAT_TOLERANCE for the float implementations.
+#define GENERATED_ALGEBRA_TESTS(NAME, FLOAT_TOLERANCE, ...)                                               \
+  namespace {                                                                                             \
+  struct NAME##_tables {                                                                                  \
+    static constexpr int dimension = NAME::dimension;                                                     \
+    static constexpr const int* blade_at = NAME::blade_at;                                                \
+  };                                                                                                      \
+  const checks::Ref& NAME##_reference() {                                                                 \
+    static const checks::Ref ref(std::vector<std::vector<double>>__VA_ARGS__);                            \
+    return ref;                                                                                           \
+  }                                                                                                       \
+  TEST(NAME, SpecializedAndGenericDoubleMatchReference) {                                                 \
+    using NAME::f64::mv;                                                                                 \
+    auto m = checks::set_om_matrix(NAME::f64::testing::om_matrix);                                                   \
+    checks::check_all_functions<NAME##_tables, mv, double>(NAME##_reference(), NAME::f64::testing::entries, 1e-10, 20, m, \
+        +[](const mv& x) { return apply_om(NAME::f64::make_om(NAME::f64::testing::om_matrix), x); });                           \
+  }                                                                                                       \
+  TEST(NAME, SpecializedAndGenericFloatMatchReference) {                                                  \
+    using NAME::f32::mv;                                                                                 \
+    auto m = checks::set_om_matrix(NAME::f32::testing::om_matrix);                                                   \
+    checks::check_all_functions<NAME##_tables, mv, float>(NAME##_reference(), NAME::f32::testing::entries, FLOAT_TOLERANCE, 20, m, \
+        +[](const mv& x) { return apply_om(NAME::f32::make_om(NAME::f32::testing::om_matrix), x); });                           \
+  }                                                                                                       \
+  TEST(NAME, GenericOnFullMultivectorsDouble) {                                                           \
+    checks::check_generic_on_full<NAME##_tables, NAME::f64::mv, double>(NAME##_reference(), 1e-10);      \
+  }                                                                                                       \
+  TEST(NAME, GenericOnFullMultivectorsFloat) {                                                            \
+    checks::check_generic_on_full<NAME##_tables, NAME::f32::mv, float>(NAME##_reference(), FLOAT_TOLERANCE); \
+  }                                                                                                       \
+  }
