@@ -69,13 +69,18 @@ Diff compare(const rt::Image& ref, const rt::Image& img) {
   return d;
 }
 
-void expect_identical_images(const rt::Image& ref, const rt::Image& img) {
+// Issue 4's criteria (double): no pixel NaN or black where 3dla's is not,
+// fewer than 0.05% of the pixels off by more than 2/255 in any channel, mean
+// absolute difference below 0.1/255. `over2_fraction` and `mean` loosen the
+// last two for float.
+void expect_identical_images(const rt::Image& ref, const rt::Image& img, double over2_fraction = 0.0005,
+                             double mean = 0.1) {
   Diff d = compare(ref, img);
   std::printf("  pixels %d, NaN/black where 3dla is not %d, over 2/255 %d (%.4f%%), mean |diff| %.5f/255\n", d.pixels,
               d.nan_or_black, d.over2, 100.0 * d.over2 / d.pixels, d.mean);
   EXPECT_EQ(d.nan_or_black, 0);
-  EXPECT_LT(d.over2, 0.0005 * d.pixels);
-  EXPECT_LT(d.mean, 0.1);
+  EXPECT_LT(d.over2, over2_fraction * d.pixels);
+  EXPECT_LT(d.mean, mean);
 }
 
 using Spec = rt::GA3D<double, e3ga::impl<double>::specialized>;
@@ -88,5 +93,64 @@ const rt::Image& la_double() {
 
 TEST(GA3DRender, SpecializedDoubleMatches3DLA) { expect_identical_images(la_double(), render<Spec>()); }
 TEST(GA3DRender, GenericDoubleMatches3DLA) { expect_identical_images(la_double(), render<Gen>()); }
+
+// In float, against 3dla's float render. Stated tolerance: fewer than 1% of
+// the pixels off by more than 2/255 and a mean below 0.25/255 (the rotor and
+// the matrix round differently in float, and the glass's repeated refractions
+// amplify it; 3dla's own float render is much further from its double one).
+using SpecF = rt::GA3D<float, e3ga::impl<float>::specialized>;
+using GenF = rt::GA3D<float, e3ga::impl<float>::generic>;
+const rt::Image& la_float() {
+  static rt::Image img = render<rt::LA3D<float>>();
+  return img;
+}
+TEST(GA3DRender, SpecializedFloatMatches3DLAFloat) { expect_identical_images(la_float(), render<SpecF>(), 0.01, 0.25); }
+TEST(GA3DRender, GenericFloatMatches3DLAFloat) { expect_identical_images(la_float(), render<GenF>(), 0.01, 0.25); }
+
+// The prepass replays to the identical image in the model too.
+TEST(GA3DRender, PrepassGivesTheIdenticalImage) {
+  rt::RenderSettings rs;
+  rs.width = scene().desc.width;
+  rs.height = scene().desc.height;
+  rs.max_depth = scene().desc.max_depth;
+  rt::Renderer<Spec> r(scene(), rs);
+  rt::Image direct, replayed;
+  r.render(direct, 2);
+  r.prepass(2);
+  r.render(replayed, 2);
+  EXPECT_TRUE(direct.rgb == replayed.rgb);
+}
+
+// The specialized implementation takes no generic fallback anywhere: scene
+// set-up (transforms, triangles, BSP planes), BSP traversal, the prepass and
+// the replayed render, in both float types.
+template <class M>
+void expect_no_fallbacks() {
+  e3ga::reset_fallbacks();
+  rt::RenderSettings rs;
+  rs.width = scene().desc.width;
+  rs.height = scene().desc.height;
+  rs.max_depth = scene().desc.max_depth;
+  rt::Renderer<M> r(scene(), rs);
+  rt::Image img;
+  r.render(img, 1);
+  r.prepass(1);
+  r.render(img, 1);
+  EXPECT_EQ(e3ga::fallback_total(), 0u);
+  for (const auto& f : e3ga::fallback_report())
+    if (f.count) ADD_FAILURE() << "fallback " << f.function << "(" << f.arguments << ") x" << f.count;
+}
+TEST(GA3DRender, NoFallbacksInTheSpecializedDoubleRender) { expect_no_fallbacks<Spec>(); }
+TEST(GA3DRender, NoFallbacksInTheSpecializedFloatRender) { expect_no_fallbacks<SpecF>(); }
+
+// The counter works: the generic implementation's values passed to a
+// specialized-only pairing would be counted (a sanity check of the test).
+TEST(GA3DRender, FallbacksAreCounted) {
+  e3ga::reset_fallbacks();
+  e3ga::f64::rotor R{1, 0, 0, 0};
+  (void)gp(R, e3ga::f64::trivector{1});  // gp(rotor, trivector) is not in the spec
+  EXPECT_EQ(e3ga::fallback_total(), 1u);
+  e3ga::reset_fallbacks();
+}
 
 }  // namespace
