@@ -47,6 +47,9 @@ function(rt_add_model)
   target_link_libraries(${exe} PRIVATE rtm_${RT_ID})
   add_dependencies(${exe} rt_textures)
   set_property(GLOBAL APPEND PROPERTY RT_MODEL_IDS ${RT_ID})
+  # For the microbenchmarks (bench/): every configuration's name, type and header.
+  set_property(GLOBAL APPEND PROPERTY RT_MODEL_CONFIGS "${exe}|${A_TYPE}|${A_HEADER}")
+  set_property(GLOBAL APPEND PROPERTY RT_MODEL_LIBRARIES ${A_LIBRARIES})
   set_property(GLOBAL APPEND PROPERTY RT_MODEL_ENTRIES "{\"${A_MODEL}\", \"${RT_IMPL}\", \"${A_PRECISION}\", &${RT_ID}_run}")
 endfunction()
 
