@@ -7,6 +7,7 @@ packages=(
   libpng-dev zlib1g-dev libfltk1.3-dev
   libbenchmark-dev libgtest-dev libgmock-dev
   nlohmann-json3-dev libtinyobjloader-dev
+  libembree-dev gnuplot-nox
 )
 missing=()
 for p in "${packages[@]}"; do
