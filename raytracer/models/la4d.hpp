@@ -223,7 +223,7 @@ struct LA4D {
     hit.b1 = b1;
     hit.b2 = b2;
     Vec3 vn = cross_product(l.v, tri.p.n);
-    hit.point = {madd(l.q.xyz, t, l.u), F(1)}; (void)vn;  // (25) q = ((v x n + delta u) / (u . n) : 1)
+    hit.point = {mul(r, madd(vn, tri.p.delta, l.u)), F(1)};  // (25) q = ((v x n + delta u) / (u . n) : 1)
     return true;
   }
   // Line-sphere (26)-(29), as parameters on l.
