@@ -1,0 +1,108 @@
+// Whole renders of tests/raytracer/data/small.scene by the 4D GA model, in
+// both implementations, against 3D LA's (issue 4's "identical images"
+// criteria, measured by rt_image_compare), and no generic fallback in the
+// specialized implementation.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "assets/image.hpp"
+#include "core/render.hpp"
+#include "core/scene.hpp"
+#include "models/ga4d.hpp"
+#include "models/la3d.hpp"
+#include "tools/image_compare.hpp"
+
+namespace {
+
+const rt::LoadedScene& scene() {
+  static rt::LoadedScene s = rt::load_scene(rt::parse_scene_file(std::string(RT_TEST_DATA_DIR) + "/small.scene"));
+  return s;
+}
+
+template <class M>
+rt::Renderer<M> make() {
+  rt::RenderSettings rs;
+  rs.width = scene().desc.width;
+  rs.height = scene().desc.height;
+  rs.max_depth = scene().desc.max_depth;
+  return rt::Renderer<M>(scene(), rs);
+}
+
+template <class M>
+rt::Image render(int threads = 2) {
+  rt::Image img;
+  make<M>().render(img, threads);
+  return img;
+}
+
+const rt::Image& la_double() {
+  static rt::Image img = render<rt::LA3D<double>>();
+  return img;
+}
+
+void expect_identical_images(const rt::Image& ref, const rt::Image& img, double over2 = 0.0005, double mean = 0.1) {
+  rt::ImageDiff d = rt::compare_images(ref, img);
+  std::printf("  pixels %zu, NaN/black where 3dla is not %zu, over 2/255 %zu (%.4f%%), mean |diff| %.5f/255, max %.0f/255\n",
+              d.pixels, d.nan_or_black_where_reference_is_not, d.pixels_over_2_of_255, 100 * d.fraction_over_2_of_255(),
+              d.mean_abs_diff, d.max_abs_diff);
+  EXPECT_EQ(d.nan_or_black_where_reference_is_not, 0u);
+  EXPECT_LT(d.fraction_over_2_of_255(), over2);
+  EXPECT_LT(d.mean_abs_diff, mean);
+}
+
+using SpecD = rt::GA4D<double, h3ga::impl<double>::specialized>;
+using GenD = rt::GA4D<double, h3ga::impl<double>::generic>;
+using SpecF = rt::GA4D<float, h3ga::impl<float>::specialized>;
+using GenF = rt::GA4D<float, h3ga::impl<float>::generic>;
+
+TEST(GA4DRender, SpecializedDoubleMatches3DLA) { expect_identical_images(la_double(), render<SpecD>()); }
+TEST(GA4DRender, GenericDoubleMatches3DLA) { expect_identical_images(la_double(), render<GenD>()); }
+
+// Float against 3dla in float, with the looser bound of the core's own
+// float-vs-double test (at most 2% of the channels off by more than 2/255).
+TEST(GA4DRender, FloatIsCloseTo3DLAFloat) {
+  rt::Image ref = render<rt::LA3D<float>>();
+  for (const rt::Image& img : {render<SpecF>(), render<GenF>()}) {
+    rt::ImageDiff d = rt::compare_images(ref, img);
+    std::printf("  float: over 2/255 %zu (%.4f%%), mean |diff| %.5f/255\n", d.pixels_over_2_of_255,
+                100 * d.fraction_over_2_of_255(), d.mean_abs_diff);
+    EXPECT_EQ(d.nan_or_black_where_reference_is_not, 0u);
+    EXPECT_LT(d.fraction_over_2_of_255(), 0.02);
+  }
+}
+
+// The prepass replays to the identical image (the same function on the same line).
+TEST(GA4DRender, PrepassGivesTheIdenticalImage) {
+  auto r = make<SpecD>();
+  rt::Image direct, replayed;
+  r.render(direct, 2);
+  r.prepass(2);
+  r.render(replayed, 2);
+  EXPECT_EQ(direct.rgb, replayed.rgb);
+}
+
+// The specialized implementation renders without a single generic fallback
+// (every function it calls is in algebras/h3ga.gaspec), in both float types,
+// with and without the prepass.
+TEST(GA4DRender, SpecializedTakesNoFallback) {
+  h3ga::reset_fallbacks();
+  {
+    auto r = make<SpecD>();
+    rt::Image img;
+    r.render(img, 2);
+    r.prepass(2);
+    r.render(img, 2);
+    render<SpecF>();
+  }
+  for (const auto& f : h3ga::fallback_report())
+    EXPECT_EQ(f.count, 0u) << f.function << "(" << f.arguments << ") fell back " << f.count << " times";
+  EXPECT_EQ(h3ga::fallback_total(), 0u);
+  // ... while the generic implementation is, by construction, all generic
+  // (its calls are on mv and are not fallbacks either).
+  render<GenD>();
+  EXPECT_EQ(h3ga::fallback_total(), 0u);
+}
+
+}  // namespace
