@@ -24,6 +24,7 @@
 
 #include "assets/image.hpp"
 #include "core/model.hpp"
+#include "core/ray_record.hpp"
 #include "core/scene.hpp"
 #include "core/world.hpp"
 
@@ -104,17 +105,17 @@ class Renderer {
   // false if cancelled (the tile is then partly written).
   bool render_tile(const Tile& tile, Image& image, const std::atomic<bool>* cancel, RayCounts& counts) const {
     if (has_prepass()) {
-      Ctx ctx{counts, nullptr, &records_[tile.index], 0};
+      Ctx ctx{counts, nullptr, &records_[tile.index], 0, nullptr};
       return run_tile<Pass::Replay>(tile, &image, cancel, ctx);
     }
-    Ctx ctx{counts, nullptr, nullptr, 0};
+    Ctx ctx{counts, nullptr, nullptr, 0, nullptr};
     return run_tile<Pass::Direct>(tile, &image, cancel, ctx);
   }
   // Records the first faces for one tile (tiles may be done concurrently).
   bool prepass_tile(const Tile& tile, const std::atomic<bool>* cancel, RayCounts& counts) {
     std::vector<uint32_t>& rec = records_[tile.index];
     rec.clear();
-    Ctx ctx{counts, &rec, nullptr, 0};
+    Ctx ctx{counts, &rec, nullptr, 0, nullptr};
     return run_tile<Pass::Record>(tile, nullptr, cancel, ctx);
   }
 
@@ -129,6 +130,19 @@ class Renderer {
   RayCounts render(Image& image, int threads, const std::function<void(int)>& on_tile = {}) const {
     image = make_image(s_.width, s_.height);
     return for_tiles(threads, on_tile, [&](const Tile& t, RayCounts& c) { render_tile(t, image, nullptr, c); });
+  }
+
+  // Traces every tile in order on the calling thread, as render() does
+  // without a prepass, and reports every ray to `observer` in spawn order
+  // (core/ray_record.hpp). `image`, if not null, gets the render.
+  RayCounts observe(RayObserver<M>& observer, Image* image = nullptr) const {
+    if (image) *image = make_image(s_.width, s_.height);
+    RayCounts counts;
+    for (const Tile& t : tiles_) {
+      Ctx ctx{counts, nullptr, nullptr, 0, &observer};
+      run_tile<Pass::Direct>(t, image, nullptr, ctx);
+    }
+    return counts;
   }
 
   // The primary ray through pixel (x, y): made in camera space and moved by
@@ -147,6 +161,7 @@ class Renderer {
     std::vector<uint32_t>* record;      // Record: appended
     const std::vector<uint32_t>* replay;  // Replay: read in order
     std::size_t next;
+    RayObserver<M>* observer;  // observe() only: every ray is reported to it
   };
 
   template <class Fn>
@@ -177,7 +192,7 @@ class Renderer {
       if (cancel && cancel->load(std::memory_order_relaxed)) return false;
       for (int x = tile.x0; x < tile.x1; ++x) {
         ++ctx.counts.primary;
-        Color c = trace<P>(primary_ray(x, y), 0, kNoFace, ctx);
+        Color c = trace<P>(primary_ray(x, y), 0, kNoFace, ctx, RayKind::Primary);
         if (image) {
           float* px = image->at(x, y);
           px[0] = c.r, px[1] = c.g, px[2] = c.b;
@@ -188,7 +203,8 @@ class Renderer {
   }
 
   template <Pass P>
-  bool find(const Line& ray, uint32_t skip, TriangleHit<M>& hit, uint32_t& face, Ctx& ctx) const {
+  bool find(const Line& ray, uint32_t skip, TriangleHit<M>& hit, uint32_t& face, Ctx& ctx, RayKind kind,
+            int depth) const {
     if constexpr (P == Pass::Replay) {
       face = (*ctx.replay)[ctx.next++];
       if (face == kNoFace) return false;
@@ -197,27 +213,33 @@ class Renderer {
     } else {
       bool found = world_.nearest(ray, eps_, skip, hit, face);
       if constexpr (P == Pass::Record) ctx.record->push_back(found ? face : kNoFace);
+      if (ctx.observer)
+        ctx.observer->ray(kind, depth, ray, eps_, std::numeric_limits<F>::infinity(), skip, found ? face : kNoFace,
+                          found ? hit.t : std::numeric_limits<F>::infinity());
       return found;
     }
   }
 
   template <Pass P>
-  bool shadowed(const Line& ray, F tmax, uint32_t skip, Ctx& ctx) const {
+  bool shadowed(const Line& ray, F tmax, uint32_t skip, Ctx& ctx, int depth) const {
     if constexpr (P == Pass::Replay) {
       return (*ctx.replay)[ctx.next++] != kNoFace;
     } else {
       uint32_t face = kNoFace;
       bool hit = world_.occluded(ray, eps_, tmax, skip, face);
       if constexpr (P == Pass::Record) ctx.record->push_back(hit ? face : kNoFace);
+      if (ctx.observer)
+        ctx.observer->ray(RayKind::Shadow, depth, ray, eps_, tmax, skip, hit ? face : kNoFace,
+                          std::numeric_limits<F>::infinity());
       return hit;
     }
   }
 
   template <Pass P>
-  Color trace(const Line& ray, int depth, uint32_t from, Ctx& ctx) const {
+  Color trace(const Line& ray, int depth, uint32_t from, Ctx& ctx, RayKind kind) const {
     TriangleHit<M> hit;
     uint32_t face = kNoFace;
-    if (!find<P>(ray, from, hit, face, ctx)) return background_;
+    if (!find<P>(ray, from, hit, face, ctx, kind, depth)) return background_;
     const auto& md = world_.meshes[face_mesh(face)];
     uint32_t f = face_index(face);
     const MaterialDesc& mat = scene_.desc.materials[md.material];
@@ -258,7 +280,7 @@ class Renderer {
       Line shadow = M::line(hit.point, lp);
       F dist = M::distance(hit.point, lp);
       ++ctx.counts.shadow;
-      if (shadowed<P>(shadow, dist - eps_, face, ctx)) continue;
+      if (shadowed<P>(shadow, dist - eps_, face, ctx, depth)) continue;
       float cd = float(M::cos_angle(shadow, ps)) * side;
       if (cd > 0) result += (cd * light_colors_[i]) * kd * surface;
       if (specular) {
@@ -273,14 +295,14 @@ class Renderer {
         Line refracted;
         if (M::refract(ray, ps, hit.point, eta, refracted)) {
           ++ctx.counts.refracted;
-          result += kt * trace<P>(refracted, depth + 1, face, ctx);
+          result += kt * trace<P>(refracted, depth + 1, face, ctx, RayKind::Refracted);
         } else {
           kr += kt;  // total internal reflection: the transmitted part is reflected
         }
       }
       if (kr > 0) {
         ++ctx.counts.reflected;
-        result += kr * trace<P>(reflected, depth + 1, face, ctx);
+        result += kr * trace<P>(reflected, depth + 1, face, ctx, RayKind::Reflected);
       }
     }
     return result;

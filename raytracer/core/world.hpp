@@ -152,7 +152,11 @@ struct World {
 
   // Nearest hit over all meshes with tmin < t; `skip` is a packed face to ignore.
   bool nearest(const Line& line, F tmin, uint32_t skip, TriangleHit<M>& hit, uint32_t& packed) const {
-    hit.t = std::numeric_limits<F>::infinity();
+    return nearest(line, tmin, std::numeric_limits<F>::infinity(), skip, hit, packed);
+  }
+  // The same, bounded: the nearest hit with tmin < t < tmax.
+  bool nearest(const Line& line, F tmin, F tmax, uint32_t skip, TriangleHit<M>& hit, uint32_t& packed) const {
+    hit.t = tmax;
     bool found = false;
     for (std::size_t k = 0; k < meshes.size(); ++k) {
       const MeshData& md = meshes[k];
