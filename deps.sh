@@ -3,7 +3,7 @@
 # Sourced by run.sh and test.sh; one list, so the two cannot drift apart.
 set -euo pipefail
 packages=(
-  build-essential cmake ninja-build pkg-config
+  build-essential cmake ninja-build pkg-config python3
   libpng-dev zlib1g-dev libfltk1.3-dev
   libbenchmark-dev libgtest-dev libgmock-dev
   nlohmann-json3-dev libtinyobjloader-dev
