@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
-# The main job: the generated algebras' summaries, then the paper scene rendered.
+# The main job: the generated algebras' summaries, then the paper scene
+# rendered by every model, with the image differences against 3dla.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 echo "==== gaigen: the three algebras (generated into build/generated/ at build time) ===="
 for a in e3ga h3ga c3ga; do
   build/bin/gaigen "algebras/$a.gaspec" --summary
 done
-echo "==== the paper scene ===="
+echo "==== the paper scene, 3dla ===="
 scripts/render-paper.sh
+echo "==== the paper scene, every model ===="
+scripts/render-all.sh
