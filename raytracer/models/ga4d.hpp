@@ -90,6 +90,7 @@ struct GA4D {
   using Vector4 = typename A::vector;  // a homogeneous point of any weight
   using Blade2 = typename A::line;
   using Blade3 = typename A::plane;
+  using Biv3 = typename A::bivector3;
 
   using Point = typename A::point;
   using Direction = typename A::direction;
@@ -126,19 +127,21 @@ struct GA4D {
   }
   static Sphere sphere(const Point& c, F rho) { return {c, rho, F(1) / (rho * rho)}; }
   static Triangle triangle(const Point& a, const Point& b, const Point& c) {
-    Blade2 ab = op(a, b);
-    Plane p = op(ab, c);                                     // (33) p = q1 ^ q2 ^ q3
-    F s = F(norm(lc(A::e0(), p)));                           // |e0 . p| = |N|, twice the area
+    Direction e1 = sub(b, a), e2 = sub(c, a);
+    Biv3 B = op(e1, e2);  // e0 . (a ^ b ^ c) = (b - a) ^ (c - a) = N I3, |N| twice the area
+    F B2 = F(norm2(B));
     Triangle tri;
-    if (!(s > 0) || !std::isfinite(s)) {  // degenerate: the zero plane, which no line meets (t = 0/0)
+    if (!(B2 > 0) || !std::isfinite(B2)) {  // degenerate: the zero plane, which no line meets (t = 0/0)
       tri.p = A::from(typename typed::plane{0, 0, 0, 0});
       tri.w1 = tri.w2 = A::from(typename typed::vector{0, 0, 0, 0});
       return tri;
     }
-    Plane inv = versor_inverse(p);  // of a ^ b ^ c itself: the weights are ratios to it
-    tri.p = scale(p, F(1) / s);
-    tri.w1 = lc(op(c, a), inv);  // b1 = (x ^ c ^ a) . p^-1 = x . ((c ^ a) . p^-1)
-    tri.w2 = lc(ab, inv);        // b2 = (x ^ a ^ b) . p^-1 = x . ((a ^ b) . p^-1)
+    tri.p = op(a, scale(B, F(1) / std::sqrt(B2)));  // (33) p = a ^ b ^ c = a ^ ((b - a) ^ (c - a)), made unit
+    // B^-1 = ~B / |B|^2 = -B / |B|^2
+    Direction m1 = scale(lc(e2, B), F(-1) / B2);  // m1 = e2 . B^-1:     b1 = ((x - a) ^ e2) B^-1 = (x - a) . m1
+    Direction m2 = scale(lc(e1, B), F(1) / B2);   // m2 = -(e1 . B^-1):  b2 = (e1 ^ (x - a)) B^-1 = (x - a) . m2
+    tri.w1 = lc(a, op(A::e0(), m1));  // a . (e0 ^ m1) = m1 - (a . m1) e0, so x . w1 = (x - a) . m1
+    tri.w2 = lc(a, op(A::e0(), m2));
     return tri;
   }
   static const Plane& plane_of(const Triangle& tri) { return tri.p; }
@@ -180,21 +183,23 @@ struct GA4D {
   static Line apply(const Transform& M, const Line& l) { return {apply(M, l.r), apply_om(M, l.l)}; }  // (35)
 
   // ---- intersections ----
-  // Line-plane (36) q = p* . l, as its parameter t = -(p ^ r)* / (p ^ u)*
+  // Line-plane (36) q = p* . l, as its parameter t = -(r . p*) / (u . p*)
   // (see the header comment).
   static Crossing<F> cross(const Line& l, const Plane& p) {
-    F pu = F(dual(op(p, dir(l))));  // (p ^ u)* = u . n
-    F pr = F(dual(op(p, l.r)));     // (p ^ r)*, the signed distance of r
-    if (pu == 0) return {std::numeric_limits<F>::infinity(), pr > 0};
-    return {-pr / pu, pu < 0};
+    auto pd = dual(p);               // p* = delta e0 - n
+    F pu = F(lc(dir(l), pd));        // u . p* = -(u . n)
+    F pr = F(lc(l.r, pd));           // r . p*, minus the signed distance of r
+    if (pu == 0) return {std::numeric_limits<F>::infinity(), pr < 0};
+    return {-pr / pu, pu > 0};       // (36)
   }
   // Line-triangle: (36) against the supporting plane, then the inside test
   // by the barycentric weights b1 = q . w1, b2 = q . w2.
   static bool intersect(const Line& l, const Triangle& tri, F tmin, F tmax, TriangleHit<GA4D>& hit) {
     Direction u = dir(l);
-    F t = -F(dual(op(tri.p, l.r))) / F(dual(op(tri.p, u)));  // (36)
-    if (!(t > tmin && t < tmax)) return false;               // also rejects NaN (parallel, degenerate)
-    Point q = add(l.r, scale(u, t));                         // (36) q = p* . l / (e0 . (p* . l))
+    auto pd = dual(tri.p);                                // p*
+    F t = -F(lc(l.r, pd)) / F(lc(u, pd));                 // (36)
+    if (!(t > tmin && t < tmax)) return false;            // also rejects NaN (parallel, degenerate)
+    Point q = add(l.r, scale(u, t));                      // (36) q = p* . l / (e0 . (p* . l))
     F b1 = F(lc(q, tri.w1));
     if (!(b1 >= 0)) return false;
     F b2 = F(lc(q, tri.w2));
@@ -247,10 +252,10 @@ struct GA4D {
   }
 
   // ---- angles and distances ----
-  static F cos_angle(const Line& l, const Plane& p) { return F(dual(op(p, dir(l)))); }  // (p ^ u)* = u . n
+  static F cos_angle(const Line& l, const Plane& p) { return -F(lc(dir(l), dual(p))); }  // -(u . p*) = u . n
   static F cos_angle(const Line& a, const Line& b) { return F(lc(dir(a), dir(b))); }
   static F distance(const Point& a, const Point& b) { return F(norm(sub(a, b))); }
-  static F signed_distance(const Point& q, const Plane& p) { return F(dual(op(p, q))); }  // (p ^ q)*
+  static F signed_distance(const Point& q, const Plane& p) { return -F(lc(q, dual(p))); }  // -(q . p*)
 
   static std::array<double, 3> coordinates(const Point& q) {
     return {double(q.get(h3ga::blade::e1)), double(q.get(h3ga::blade::e2)), double(q.get(h3ga::blade::e3))};

@@ -218,7 +218,7 @@ TYPED_TEST(Fixture, ReflectionAndRefraction) {
     auto lp = LA::plane(this->lv(q), this->lv(n));
     this->near_line(M::reflect(gl, gp, this->gp(q)), LA::reflect(ll, lp, this->lv(q)), this->tol2, "reflected");
     for (double eta : {1 / 1.5, 1.5, 1.0, 2.4}) {
-      typename M::Line gout;
+      typename M::Line gout{};
       LA::Line lout;
       bool lok = LA::refract(ll, lp, this->lv(q), eta, lout);
       double k = 1 - eta * eta + std::pow(LA::dot(lp.n, ll.u), 2) * eta * eta;
