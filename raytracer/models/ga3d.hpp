@@ -32,8 +32,10 @@
 //    B = e1 ^ e2, a point q of the plane has barycentric weights
 //    b1 = ((q - a) ^ e2) B^-1 = (q - a) . (e2 . B^-1) and
 //    b2 = (e1 ^ (q - a)) B^-1 = -(q - a) . (e1 . B^-1); the vectors
-//    m1 = e2 . B^-1, m2 = -(e1 . B^-1) and the scalars m1 . a, m2 . a are
-//    precomputed per triangle (the 3D GA counterpart of LA's edge planes).
+//    m1 = e2 . B^-1, m2 = -(e1 . B^-1) (with B^-1 = ~B / |B|^2 = -B / |B|^2)
+//    and the scalars m1 . a, m2 . a are precomputed per triangle (the 3D GA
+//    counterpart of LA's edge planes), as are the face plane's b and delta.
+//    Per line-triangle test that is (16) plus two inner products, as in LA.
 //  * Reflection: u' = b u b (17) with two generated geometric products and
 //    the grade-1 part (the trivector part of b u b is zero).
 //  * Line-sphere: equations (7)-(9) of 3D LA with the inner product lc.
