@@ -47,7 +47,10 @@
 //    the edge through corner 0 and 2 (resp. 1 and 0), divided by u . n, is
 //    exactly the barycentric weight of corner 1 (resp. 2) of the point where
 //    l meets the plane. So no intersection point is needed for the inside
-//    test, and no division beyond the one for t.
+//    test, and no division beyond the one for t. The range test on t comes
+//    first: the division-free order (the signs of side(l, e) against u . n
+//    first, t last) was measured slower on the paper scene (~5% on the full
+//    render), as it spends two Plücker products on every candidate.
 //  * Line-sphere (26)-(29): the moment of the translated line v_t is
 //    perpendicular to u_t, so |q_c - q_s| = |v_t x u_t| = |v_t| (u unit) and
 //    the parameter of q_c is u . (q_s - q_l); q_c itself is never needed.
@@ -191,8 +194,8 @@ struct LA4D {
     // (21) take l apart into a point and its direction: the reference point q_l
     // (instead of v x u, so that the reference moves with the line) and (u : 0).
     Point q = mul(T.M, l.q);                          // (22) q' = M (q : 1)
-    Vec3 u = mul(T.M, Direction{l.u, F(0)}).xyz;      // (23) l' = (M u : M u x q')
-    return {u, cross_product(u, q.xyz), q};
+    Vec3 u = mul(T.M, Direction{l.u, F(0)}).xyz;      // M (u : 0)
+    return {u, cross_product(u, q.xyz), q};           // (23) l' = (M u : M u x q')
   }
   static Plane apply(const Transform& T, const Plane& p) {
     Vec4 c = mul(T.MinvT, Vec4{p.n, -p.delta});  // (24) p' = M^-T p, p as the covector (n, -delta)
