@@ -20,9 +20,11 @@
 //
 // Choices where the paper leaves one (written down here, as asked):
 //  * Rotation: the Motion's axis a and angle phi give the rotation plane
-//    b = a I (undual), R = exp(-phi/2 b) by the generated exp; points, lines'
-//    points and directions, and planes' bivectors are all moved by the
-//    generated apply_versor(R, x) = R x R^-1 (= R x R~ for this unit R).
+//    b = a I (undual), R = exp(-phi/2 b) by the generated exp. Such an R is
+//    unit, so R^-1 = R~ (the paper's remark under (13)): the transform keeps
+//    R and R~, and points, lines' points and directions, and planes'
+//    bivectors are moved by the two geometric products R x R~ and the grade
+//    of x (no division per application, unlike apply_versor's V x V^-1).
 //  * Plane orientation: plane(at, n) takes b = undual(n) / |n|, so b* = n
 //    and the positive side is where (x ^ b)* - delta > 0.
 //  * BSP crossing and line-triangle test: the parameter of equation (16),
@@ -82,7 +84,8 @@ struct GA3D {
     F rho{}, inv_rho2{};  // radius and 1 / rho^2 (for equation 8)
   };
   struct Transform {
-    rotor R;   // R = exp(-phi/2 b)
+    rotor R;   // R = exp(-phi/2 b), unit
+    rotor Rr;  // its reverse R~ = R^-1
     vector t;  // translation, after the rotation
   };
   // Per-triangle data for the line-triangle test: the supporting plane, and
@@ -138,18 +141,19 @@ struct GA3D {
     double phi;
     m.axis_angle(axis, phi);
     bivector b = undual(direction(F(axis[0]), F(axis[1]), F(axis[2])));  // the unit plane of rotation
-    return {exp(scale(b, F(-phi / 2))),                                   // R = exp(-phi/2 b)
-            point(F(m.t[0]), F(m.t[1]), F(m.t[2]))};
+    rotor R = exp(scale(b, F(-phi / 2)));                                 // R = exp(-phi/2 b)
+    return {R, reverse(R), point(F(m.t[0]), F(m.t[1]), F(m.t[2]))};
   }
-  // A direction is only rotated: (13) v' = R v R^-1.
-  static Direction rotate(const Transform& T, const Direction& v) { return apply_versor(T.R, v); }
-  static Point apply(const Transform& T, const Point& q) { return add(apply_versor(T.R, q), T.t); }  // (13) + t
+  // (13) v' = R v R^-1 = R v R~ (R is unit); a direction is only rotated.
+  static vector sandwich(const Transform& T, const vector& v) { return grade1(gp(gp(T.R, v), T.Rr)); }
+  static Direction rotate(const Transform& T, const Direction& v) { return sandwich(T, v); }
+  static Point apply(const Transform& T, const Point& q) { return add(sandwich(T, q), T.t); }  // (13) + t
   static Line apply(const Transform& T, const Line& l) {
-    return {add(apply_versor(T.R, l.q), T.t),  // q_l' = R q_l R^-1 + t, as in 3D LA (2)
-            apply_versor(T.R, l.u)};           // u' = R u R^-1 (3)
+    return {add(sandwich(T, l.q), T.t),  // q_l' = R q_l R~ + t, as in 3D LA (2)
+            sandwich(T, l.u)};           // u' = R u R~ (3)
   }
   static Plane apply(const Transform& T, const Plane& p) {
-    bivector b = apply_versor(T.R, p.b);           // (14) b' = R b R^-1
+    bivector b = grade2(gp(gp(T.R, p.b), T.Rr));     // (14) b' = R b R^-1 = R b R~
     return {b, p.delta + scalar(dual(op(T.t, b)))};  // (15) delta' = delta + (t ^ b')*
   }
 
