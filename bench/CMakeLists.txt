@@ -35,3 +35,4 @@ ${registrations}  benchmark::Initialize(&argc, argv);
 add_executable(bench_models ${CMAKE_CURRENT_BINARY_DIR}/models_bench_main.cpp)
 target_include_directories(bench_models PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bench_models PRIVATE rt_core benchmark::benchmark ${rt_libraries})
+add_subdirectory(embree)

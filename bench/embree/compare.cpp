@@ -1,0 +1,121 @@
+#include "compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace rt::embree_bench {
+
+namespace {
+
+constexpr uint32_t kNone = 0xffffffffu;
+
+using V = std::array<double, 3>;
+V sub(const V& a, const V& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double dot(const V& a, const V& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+V cross(const V& a, const V& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+double norm(const V& a) { return std::sqrt(dot(a, a)); }
+
+// The ray against one triangle in double (no inside test): t and the signed
+// distance of the hit point to the triangle's boundary (negative outside).
+struct EdgeProbe {
+  bool parallel = false;
+  double t = 0, edge_distance = 0;
+};
+
+EdgeProbe probe(const RayRecord& r, const MeshVertices& m, uint32_t tri) {
+  const auto& ix = m.triangles[tri];
+  const V &p0 = m.positions[ix[0]], &p1 = m.positions[ix[1]], &p2 = m.positions[ix[2]];
+  V o{r.origin[0], r.origin[1], r.origin[2]}, d{r.direction[0], r.direction[1], r.direction[2]};
+  V e1 = sub(p1, p0), e2 = sub(p2, p0);
+  V N = cross(e1, e2);
+  double area2 = norm(N);
+  EdgeProbe p;
+  double dn = dot(d, N);
+  if (!(std::abs(dn) > 1e-12 * area2)) {
+    p.parallel = true;
+    return p;
+  }
+  p.t = dot(sub(p0, o), N) / dn;
+  V q{o[0] + p.t * d[0], o[1] + p.t * d[1], o[2] + p.t * d[2]};
+  // Barycentric weights by sub-areas, then distance to each edge = weight x height.
+  double b0 = dot(cross(sub(p1, q), sub(p2, q)), N) / (area2 * area2);
+  double b1 = dot(cross(sub(p2, q), sub(p0, q)), N) / (area2 * area2);
+  double b2 = 1 - b0 - b1;
+  double h0 = area2 / norm(sub(p2, p1)), h1 = area2 / norm(sub(p0, p2)), h2 = area2 / norm(e1);
+  p.edge_distance = std::min({b0 * h0, b1 * h1, b2 * h2});
+  return p;
+}
+
+std::string face_str(uint32_t f) {
+  if (f == kNone) return "none";
+  return std::to_string(f >> 24) + ":" + std::to_string(f & 0xffffffu);
+}
+
+}  // namespace
+
+Tolerances default_tolerances(double scene_radius, bool single_precision) {
+  double k = single_precision ? 100 : 1;
+  return {1e-5 * scene_radius * k, 1e-6 * scene_radius * k};
+}
+
+std::vector<Answer> recorded_answers(const std::vector<RayRecord>& rays) {
+  std::vector<Answer> out(rays.size());
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const RayRecord& r = rays[i];
+    out[i] = r.mesh < 0 ? Answer{kNone, std::numeric_limits<double>::infinity()}
+                        : Answer{(uint32_t(r.mesh) << 24) | uint32_t(r.tri), r.t};
+  }
+  return out;
+}
+
+Agreement compare(const std::vector<RayRecord>& rays, const std::vector<Answer>& a, const std::vector<Answer>& b,
+                  const std::vector<MeshVertices>& geometry, Tolerances tol, std::size_t max_examples) {
+  Agreement g;
+  g.rays = rays.size();
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const RayRecord& r = rays[i];
+    const Answer &x = a[i], &y = b[i];
+    if (x.face != kNone) ++g.hits_a;
+    if (y.face != kNone) ++g.hits_b;
+    if (x.face == y.face) {
+      ++g.same;
+      if (x.face != kNone) {
+        double dt = std::abs(x.t - y.t);
+        g.max_dt = std::max(g.max_dt, dt);
+        if (!(dt <= tol.t)) ++g.same_t_off;
+      }
+      continue;
+    }
+    // Two surfaces at the same place (e.g. the glass standing on the table):
+    // either triangle is the first one.
+    if (x.face != kNone && y.face != kNone && std::abs(x.t - y.t) <= tol.t) {
+      ++g.coplanar_ties;
+      continue;
+    }
+    // The nearer hit is the one the other engine missed.
+    const Answer& n = (y.face == kNone || (x.face != kNone && x.t <= y.t)) ? x : y;
+    uint32_t mesh = n.face >> 24, tri = n.face & 0xffffffu;
+    EdgeProbe p = probe(r, geometry[mesh], tri);
+    if (p.parallel || std::abs(p.edge_distance) <= tol.edge) {
+      ++g.edge_ties;
+    } else if (n.t - r.tmin <= tol.t || r.tmax - n.t <= tol.t) {
+      ++g.bound_ties;
+    } else {
+      ++g.mismatches;
+      if (g.examples.size() < max_examples) {
+        char buf[400];
+        std::snprintf(buf, sizeof buf,
+                      "ray %zu (%s, depth %d): model %s t=%.9g, Embree %s t=%.9g; nearer hit %.3g from its "
+                      "triangle's boundary (tol %.3g), t-tmin %.3g, tmax-t %.3g",
+                      i, kind_name(r.kind), int(r.depth), face_str(x.face).c_str(), x.t, face_str(y.face).c_str(), y.t,
+                      p.edge_distance, tol.edge, n.t - r.tmin, r.tmax - n.t);
+        g.examples.push_back(buf);
+      }
+    }
+  }
+  return g;
+}
+
+}  // namespace rt::embree_bench

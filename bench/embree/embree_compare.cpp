@@ -1,0 +1,265 @@
+// embree_compare: recorded rays (record_rays) replayed single-threaded
+// through every model configuration's traversal alone (World<M>::nearest:
+// bounding spheres and BSP trees) and through Embree 3's rtcIntersect1 on the
+// same triangles; rays per second (median of the passes) and agreement of the
+// first hit. The configurations are every one rt_add_model registered
+// (generated list, bench/embree/CMakeLists.txt).
+//
+//   embree_compare --rays RAYS --scene FILE [--passes N] [--models A,B,...]
+//                  [--markdown FILE] [--robust] [--wall] [--examples N]
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "assets/error.hpp"
+#include "compare.hpp"
+#include "core/scene.hpp"
+#include "embree_scene.hpp"
+#include "ray_file.hpp"
+#include "replay.hpp"
+
+namespace rt::embree_bench {
+extern const ModelConfig kConfigs[];
+extern const std::size_t kConfigCount;
+}  // namespace rt::embree_bench
+
+namespace {
+
+using namespace rt::embree_bench;
+using clock_type = std::chrono::steady_clock;
+
+constexpr const char* kUsage =
+    "usage: embree_compare --rays RAYS --scene FILE [--passes N] [--models A,B,...] [--markdown FILE]\n"
+    "                      [--robust] [--wall] [--examples N]\n"
+    "  --models: comma-separated substrings of configuration names (e.g. 3dla,5dga-specialized-double)\n"
+    "  --robust: build the Embree scene with RTC_SCENE_FLAG_ROBUST\n"
+    "  --wall: time passes by the wall clock (default: the thread's CPU time)\n";
+
+int usage(const std::string& msg) {
+  std::fprintf(stderr, "embree_compare: error: %s\n%s", msg.c_str(), kUsage);
+  return 2;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Seconds of fn(): the calling thread's CPU time (CLOCK_THREAD_CPUTIME_ID),
+// so that other processes on a shared machine do not count; or wall-clock
+// time with --wall. Both engines run their queries on the calling thread.
+bool g_wall = false;
+double now_seconds() {
+  if (g_wall) return std::chrono::duration<double>(clock_type::now().time_since_epoch()).count();
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+template <class Fn>
+double timed(Fn&& fn) {
+  double a = now_seconds();
+  fn();
+  return now_seconds() - a;
+}
+
+bool same_answers(const std::vector<Answer>& a, const std::vector<Answer>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].face != b[i].face || !(a[i].t == b[i].t || (std::isinf(a[i].t) && std::isinf(b[i].t)))) return false;
+  return true;
+}
+
+struct Row {
+  std::string name;
+  std::string error;
+  double model_s = 0, embree_s = 0;  // medians
+  double world_build_s = 0, embree_build_s = 0;
+  Tolerances tol{};
+  Agreement g;
+  uint64_t same_as_recording = 0;
+  bool deterministic = true;
+};
+
+std::string pct(uint64_t n, uint64_t of) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.3f%%", of ? 100.0 * double(n) / double(of) : 0.0);
+  return b;
+}
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+std::string display_name(const std::string& exe) { return exe.rfind("rt-", 0) == 0 ? exe.substr(3) : exe; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string rays_file, scene_file, markdown;
+  int passes = 3, max_examples = 5;
+  bool robust = false;
+  std::vector<std::string> filters;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
+      return argv[++i];
+    };
+    try {
+      if (a == "--rays") rays_file = value();
+      else if (a == "--scene") scene_file = value();
+      else if (a == "--markdown") markdown = value();
+      else if (a == "--passes") passes = std::stoi(value());
+      else if (a == "--examples") max_examples = std::stoi(value());
+      else if (a == "--robust") robust = true;
+      else if (a == "--wall") g_wall = true;
+      else if (a == "--models") {
+        std::stringstream ss(value());
+        for (std::string s; std::getline(ss, s, ',');)
+          if (!s.empty()) filters.push_back(s);
+      } else if (a == "--help" || a == "-h") {
+        std::printf("%s", kUsage);
+        return 0;
+      } else {
+        return usage("unknown option '" + a + "'");
+      }
+    } catch (const std::exception& e) {
+      return usage(a + ": " + e.what());
+    }
+  }
+  if (rays_file.empty()) return usage("--rays RAYS is required");
+  if (scene_file.empty()) return usage("--scene FILE is required");
+  if (passes < 1) return usage("--passes: expected N >= 1");
+
+  try {
+    RayFile rf = read_rays(rays_file);
+    rt::SceneDesc desc = rt::parse_scene_file(scene_file);
+    rt::LoadedScene scene = rt::load_scene(std::move(desc));
+    uint64_t by_kind[4] = {0, 0, 0, 0};
+    for (const RayRecord& r : rf.rays) ++by_kind[r.kind & 3];
+    for (const RayRecord& r : rf.rays)
+      if (r.mesh >= int(scene.meshes.size()) || r.skip_mesh >= int(scene.meshes.size()) ||
+          (r.mesh >= 0 && r.tri >= int(scene.meshes[r.mesh].triangles.size())))
+        throw std::runtime_error(rays_file + ": rays name faces the scene '" + scene_file + "' does not have");
+    if (rf.scene != scene_file)
+      std::fprintf(stderr, "embree_compare: note: the rays were recorded from '%s'\n", rf.scene.c_str());
+
+    EmbreeDevice device("threads=1");
+    std::vector<Answer> recorded = recorded_answers(rf.rays);
+    std::vector<Row> rows;
+    for (std::size_t c = 0; c < kConfigCount; ++c) {
+      const ModelConfig& cfg = kConfigs[c];
+      std::string name = display_name(cfg.name);
+      if (!filters.empty() &&
+          std::none_of(filters.begin(), filters.end(), [&](const std::string& f) { return name.find(f) != std::string::npos; }))
+        continue;
+      Row row;
+      row.name = name;
+      std::fprintf(stderr, "embree_compare: %-28s", name.c_str());
+      try {
+        std::unique_ptr<ModelReplay> model;
+        row.world_build_s = timed([&] { model = cfg.make(scene); });
+        EmbreeScene es(device, model->vertices(), robust);
+        row.embree_build_s = es.build_seconds();
+        std::vector<double> ts_model, ts_embree;
+        std::vector<Answer> am, ae, am0, ae0;
+        // Alternating passes, so that drift of the machine hits both alike.
+        for (int p = 0; p < passes; ++p) {
+          ts_embree.push_back(timed([&] { es.trace(rf.rays, ae); }));
+          ts_model.push_back(timed([&] { model->trace(rf.rays, am); }));
+          if (p == 0) {
+            am0 = am, ae0 = ae;
+          } else if (!same_answers(am, am0) || !same_answers(ae, ae0)) {
+            row.deterministic = false;
+          }
+          std::fprintf(stderr, ".");
+        }
+        row.model_s = median(ts_model);
+        row.embree_s = median(ts_embree);
+        row.tol = default_tolerances(model->scene_radius(), model->single_precision());
+        row.g = compare(rf.rays, am, ae, model->vertices(), row.tol, std::size_t(max_examples));
+        for (std::size_t i = 0; i < am.size(); ++i) row.same_as_recording += am[i].face == recorded[i].face;
+        std::fprintf(stderr, " model %.3f Mrays/s, Embree %.3f Mrays/s\n", rf.rays.size() / row.model_s / 1e6,
+                     rf.rays.size() / row.embree_s / 1e6);
+      } catch (const std::exception& e) {
+        row.error = e.what();
+        std::fprintf(stderr, " failed: %s\n", e.what());
+      }
+      rows.push_back(std::move(row));
+    }
+    if (rows.empty()) throw std::runtime_error("no configuration matches --models");
+
+    std::ostringstream md;
+    double n = double(rf.rays.size());
+    md << "Rays: `" << rays_file << "`, " << rf.rays.size() << " rays recorded by 3dla double from `" << rf.scene
+       << "` at " << rf.width << "x" << rf.height << " (primary " << by_kind[0] << ", shadow " << by_kind[1]
+       << ", reflected " << by_kind[2] << ", refracted " << by_kind[3] << "); scene `" << scene_file << "`, "
+       << scene.triangles() << " triangles in " << scene.meshes.size() << " meshes.\n\n";
+    md << "Each ray replayed on 1 thread as one nearest-hit query over (tmin, tmax), skipping the face it leaves from. "
+          "Model: `World<M>::nearest` (bounding sphere, then the mesh's SAH kd-tree; `M::cross` per node, "
+          "`M::intersect` per triangle), the ray made as `M::line(M::point(o), M::point(o + d))`. Embree: "
+       << device.describe() << ", `rtcIntersect1`, RTC_BUILD_QUALITY_HIGH" << (robust ? ", RTC_SCENE_FLAG_ROBUST" : "")
+       << ", the same triangles in float, the skipped face rejected by a context filter. Rays per second: the median of "
+       << passes << " alternating passes, timed by " << (g_wall ? "the wall clock" : "the thread's CPU time (CLOCK_THREAD_CPUTIME_ID)") << ".\n\n";
+    md << "| configuration | model Mrays/s | Embree Mrays/s | Embree ÷ model | same first triangle | coplanar ties | edge ties "
+          "| bound ties | mismatches | same triangle, t off | max \\|Δt\\| (same triangle) | model = recording |\n";
+    md << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const Row& r : rows) {
+      if (!r.error.empty()) {
+        md << "| " << r.name << " | failed: " << r.error << " |" << std::string(10, '|') << "\n";
+        continue;
+      }
+      md << "| " << r.name << " | " << fmt("%.3f", n / r.model_s / 1e6) << " | " << fmt("%.3f", n / r.embree_s / 1e6)
+         << " | " << fmt("%.2f", r.model_s / r.embree_s) << " | " << r.g.same << " (" << pct(r.g.same, r.g.rays) << ")"
+         << " | " << r.g.coplanar_ties << " | " << r.g.edge_ties << " | " << r.g.bound_ties << " | " << r.g.mismatches << " | " << r.g.same_t_off
+         << " | " << fmt("%.2g", r.g.max_dt) << " | " << pct(r.same_as_recording, r.g.rays) << " |\n";
+    }
+    md << "\nTolerances (R = scene radius, half the diagonal of the scene's box): t within 1e-5 R, edge ties within "
+          "1e-6 R of the triangle's boundary, for double models; 100x looser for float models.";
+    if (!rows.empty() && rows[0].error.empty())
+      md << " For " << rows[0].name << ": R = " << fmt("%.4g", rows[0].tol.t / (rows[0].tol.t > 0 ? 1e-5 : 1)) << ", t tol "
+         << fmt("%.2g", rows[0].tol.t) << ", edge tol " << fmt("%.2g", rows[0].tol.edge) << ".";
+    md << " A different first triangle is a *coplanar tie* when both hit at t within the t tolerance (two surfaces in the same place: the glass's bottom lies in the table's top), an *edge tie* when the nearer of the two hits is within the edge tolerance "
+          "of its triangle's boundary (recomputed in double), a *bound tie* when its t is within the t tolerance of "
+          "tmin or tmax; anything else is a *mismatch*. *model = recording*: the replay's first triangle equals the "
+          "recorded one (3dla double's own render).\n";
+    for (const Row& r : rows) {
+      if (!r.deterministic) md << "\n**" << r.name << ": the passes gave different answers.**\n";
+      if (!r.g.examples.empty()) {
+        md << "\nMismatches of " << r.name << " (first " << r.g.examples.size() << "):\n";
+        for (const auto& e : r.g.examples) md << "- " << e << "\n";
+      }
+    }
+    for (const Row& r : rows)
+      if (r.name == "3dla-double" && r.error.empty()) {
+        double ratio = r.model_s / r.embree_s;
+        md << "\nTarget (issue 5): 3dla traversal within 3x of Embree's rays per second: Embree ÷ 3dla-double = "
+           << fmt("%.2f", ratio) << ", " << (ratio <= 3 ? "met" : "missed") << ".\n";
+      }
+    std::string text = md.str();
+    std::printf("%s", text.c_str());
+    if (!markdown.empty()) {
+      std::ofstream f(markdown);
+      f << text;
+      if (!f) throw std::runtime_error("cannot write '" + markdown + "'");
+    }
+    return 0;
+  } catch (const rt::InputError& e) {
+    std::fprintf(stderr, "embree_compare: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "embree_compare: error: %s\n", e.what());
+    return 1;
+  }
+}
