@@ -7,7 +7,7 @@
 // glass's base (y = 0) and the table top (y = 0) are coplanar, with opposite
 // normals. Which of the two a ray meets first there is decided by the last
 // bit of two equal parameters, in 3dla as in any other model, so those
-// pixels flip between models by chance (3 of the 3072 here, all on that
+// pixels flip between models by chance (2 of the 3072 here, both on that
 // base, traced one by one). The criteria are therefore checked exactly on
 // the scene with the glass lifted by 1e-3, where there is no such tie; the
 // scene as stored is checked with the same criteria except that it may have
