@@ -3,6 +3,7 @@
 // difference image, and imgdiff's output and exit codes.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
