@@ -9,7 +9,8 @@
 //   line       (r, l)                           l = q1 ^ q2 (32), scaled so that its
 //                                               direction e0 . l is a unit vector;
 //                                               r, a point on it, is the reference (t = 0)
-//   plane      p = q1 ^ q2 ^ q3                 (33), scaled so that |e0 . p| = 1
+//   plane      p = q1 ^ q2 ^ q3                 (33), scaled so that |e0 . p| = 1, and
+//                                               oriented so that p* = n - delta e0
 //   sphere     (q_s, rho)                       centre and radius
 //   transform  M                                the outermorphism operator (34): a 4x4
 //                                               matrix on vectors, 6x6 on lines, 4x4 on planes
@@ -28,29 +29,36 @@
 //    2-blade does not single one out; line(a, b) keeps a beside l = a ^ b,
 //    and every operation that moves a line moves its reference point with
 //    it (M r, or the hit point for reflected and refracted lines).
-//  * Orientation. a ^ b ^ c for counter-clockwise a, b, c has e0 . p = N I3
-//    with N = (b - a) x (c - a), and then p ^ x = ((x - a) . N) I4 for a
-//    point x; so the signed distance of x to a unit p is (p ^ x)*, and the
-//    cosine between p's normal and a unit direction u is (p ^ u)*.
-//    plane(at, n) = at ^ (n . I3) (the plane through at whose attitude is
-//    the Euclidean bivector of n) has the same orientation. The normal
-//    itself, needed only for Snell's law, is the 3D dual n = (e0 . p) I3^-1,
-//    as in the paper's section 4.2.5 ("dual with respect to the correct
-//    subspace").
+//  * Orientation. A plane is oriented so that its dual is
+//        p* = p I4^-1 = n - delta e0,
+//    n its unit normal (towards the positive side) and delta its distance
+//    to the origin; then its attitude is e0 . p = n I3^-1 = n*, the 3D dual
+//    of n, the signed distance of a point x is x . p*, and the cosine
+//    between the normal and a unit direction u is u . p*. plane(at, n) is
+//    at ^ n*. The plane of a counter-clockwise triangle (a, b, c) is thus
+//    -(a ^ b ^ c) = a ^ c ^ b. The normal itself, needed only for Snell's
+//    law, is the 3D undual n = (e0 . p) I3 ("dual with respect to the
+//    correct subspace", as the paper says of (36); its section 4.2.5 uses
+//    the same n = b* in 3D GA). The spec stores a plane by the coordinates
+//    of e1^e2^e3, e0^e3^e2, e0^e1^e3, e0^e2^e1, which are exactly those of
+//    p*: taking the dual costs nothing.
 //  * Line-plane, as a parameter (BSP crossing and triangle test). Equation
 //    (36) q = p* . l with l = r ^ u expands as
 //        p* . (r ^ u) = (p* . r) u - (p* . u) r,
 //    which normalised by e0 . q = -(p* . u) is q = r + t u with
-//    t = -(p* . r) / (p* . u) = -(p ^ r)* / (p ^ u)*  (as x . p* = -(p ^ x)*).
-//    So the crossing parameter is the ratio of two outer products with the
-//    plane (3 multiplications each), and the point q = r + t u is formed
-//    only when t lies in the interval.
-//  * Inside test of a triangle (a, b, c). A point x of the plane
-//    p = a ^ b ^ c has the barycentric weights b1 = (a ^ x ^ c) / p and
-//    b2 = (a ^ b ^ x) / p (ratios of coplanar 3-blades), and since
-//    (x ^ B) . p^-1 = x . (B . p^-1), they are inner products of x with two
-//    vectors precomputed per triangle, w1 = (c ^ a) . p^-1 and
-//    w2 = (a ^ b) . p^-1 (the 4D GA counterpart of LA's edge planes).
+//        t = -(r . p*) / (u . p*),
+//    two inner products with p* (3 multiplications each); the point q is
+//    formed only when t lies in the interval. (This is also exactly how
+//    3D LA rounds its equation (6), which keeps the two images identical
+//    where coplanar faces, as the glass standing on the table, tie.)
+//  * Inside test of a triangle (a, b, c) with B = (b - a) ^ (c - a), the
+//    attitude of a ^ b ^ c. A point x of the plane has the barycentric
+//    weights b1 = (e0 . (a ^ x ^ c)) / (e0 . (a ^ b ^ c))
+//    = ((x - a) ^ (c - a)) B^-1 = (x - a) . m1 with m1 = (c - a) . B^-1,
+//    and likewise b2 = (x - a) . m2 with m2 = -((b - a) . B^-1). As 4D
+//    vectors w = a . (e0 ^ m) = m - (a . m) e0, precomputed per triangle,
+//    they are one inner product with the point: b1 = x . w1, b2 = x . w2
+//    (the 4D GA counterpart of LA's edge planes).
 //  * Line-sphere (37)-(40): (38) gives the projection of the origin onto
 //    l_t, a homogeneous point of weight 1 / (1 + |q_c - q_s|^2); it is
 //    normalised by its e0 coordinate (as the paper does with (36)) before
@@ -62,7 +70,7 @@
 //    is the same line with the opposite direction, and the inverse keeps
 //    the reflected line directed away from the plane.
 //  * Snell's law (4.4.5): the line is taken apart into u = e0 . l and the
-//    point q = at, u is refracted by equation (12) with n = (e0 . p) I3^-1,
+//    point q = at, u is refracted by equation (12) with n = (e0 . p) I3,
 //    and the new line is q ^ u'.
 //  * Points come back from the outermorphism as general homogeneous vectors
 //    (the generator cannot know that M keeps e0's coordinate 1). M's first
@@ -98,7 +106,7 @@ struct GA4D {
     Point r;   // the reference point
     Blade2 l;  // r ^ q (32), |e0 . l| = 1
   };
-  using Plane = Blade3;  // q1 ^ q2 ^ q3 (33), |e0 . p| = 1
+  using Plane = Blade3;  // q1 ^ q2 ^ q3 (33), |e0 . p| = 1, p* = n - delta e0
   struct Sphere {
     Point c;
     F rho{}, inv_rho2{};  // radius and 1 / rho^2 (for equation 39)
@@ -123,12 +131,12 @@ struct GA4D {
     return {a, scale(l, F(1) / norm(lc(A::e0(), l)))};       // e0 . l = q2 - q1, made unit
   }
   static Plane plane(const Point& at, const Direction& n) {
-    return op(at, lc(scale(n, F(1) / norm(n)), A::I3()));    // at ^ (n . I3)
+    return op(at, lc(scale(n, F(1) / norm(n)), A::I3inv()));  // at ^ n*, n* = n I3^-1
   }
   static Sphere sphere(const Point& c, F rho) { return {c, rho, F(1) / (rho * rho)}; }
   static Triangle triangle(const Point& a, const Point& b, const Point& c) {
     Direction e1 = sub(b, a), e2 = sub(c, a);
-    Biv3 B = op(e1, e2);  // e0 . (a ^ b ^ c) = (b - a) ^ (c - a) = N I3, |N| twice the area
+    Biv3 B = op(e1, e2);  // e0 . (a ^ b ^ c) = (b - a) ^ (c - a), |B| twice the area
     F B2 = F(norm2(B));
     Triangle tri;
     if (!(B2 > 0) || !std::isfinite(B2)) {  // degenerate: the zero plane, which no line meets (t = 0/0)
@@ -136,7 +144,7 @@ struct GA4D {
       tri.w1 = tri.w2 = A::from(typename typed::vector{0, 0, 0, 0});
       return tri;
     }
-    tri.p = op(a, scale(B, F(1) / std::sqrt(B2)));  // (33) p = a ^ b ^ c = a ^ ((b - a) ^ (c - a)), made unit
+    tri.p = op(a, scale(B, F(-1) / std::sqrt(B2)));  // (33) p = a ^ c ^ b = -(a ^ ((b - a) ^ (c - a))), made unit
     // B^-1 = ~B / |B|^2 = -B / |B|^2
     Direction m1 = scale(lc(e2, B), F(-1) / B2);  // m1 = e2 . B^-1:     b1 = ((x - a) ^ e2) B^-1 = (x - a) . m1
     Direction m2 = scale(lc(e1, B), F(1) / B2);   // m2 = -(e1 . B^-1):  b2 = (e1 ^ (x - a)) B^-1 = (x - a) . m2
@@ -186,11 +194,11 @@ struct GA4D {
   // Line-plane (36) q = p* . l, as its parameter t = -(r . p*) / (u . p*)
   // (see the header comment).
   static Crossing<F> cross(const Line& l, const Plane& p) {
-    auto pd = dual(p);               // p* = delta e0 - n
-    F pu = F(lc(dir(l), pd));        // u . p* = -(u . n)
-    F pr = F(lc(l.r, pd));           // r . p*, minus the signed distance of r
-    if (pu == 0) return {std::numeric_limits<F>::infinity(), pr < 0};
-    return {-pr / pu, pu > 0};       // (36)
+    auto pd = dual(p);          // p* = n - delta e0
+    F pu = F(lc(dir(l), pd));   // u . p* = u . n
+    F pr = F(lc(l.r, pd));      // r . p*, the signed distance of r
+    if (pu == 0) return {std::numeric_limits<F>::infinity(), pr > 0};
+    return {-pr / pu, pu < 0};  // (36)
   }
   // Line-triangle: (36) against the supporting plane, then the inside test
   // by the barycentric weights b1 = q . w1, b2 = q . w2.
@@ -238,11 +246,11 @@ struct GA4D {
     Blade2 lr = apply_versor(pt, lt);                  // (45) l_t' = p_t l_t p_t^-1
     return {at, add(lr, op(t, lc(A::e0(), lr)))};      // (46) l' = l_t' + t ^ (e0 . l_t')
   }
-  // Snell's law (4.4.5): u = e0 . l refracted by (12) with n = (e0 . p) I3^-1,
+  // Snell's law (4.4.5): u = e0 . l refracted by (12) with n = (e0 . p) I3,
   // the new line rebuilt from the point q = at.
   static bool refract(const Line& l, const Plane& p, const Point& at, F eta, Line& out) {
     Direction u = dir(l);
-    Direction n = lc(lc(A::e0(), p), A::I3inv());  // n = (e0 . p)* in 3D
+    Direction n = lc(lc(A::e0(), p), A::I3());     // n = (e0 . p) I3, the 3D undual of the attitude
     F nu = F(lc(n, u));
     F k = F(1) - eta * eta + nu * nu * eta * eta;  // (12), the radicand
     if (k < 0) return false;                       // total internal reflection
@@ -252,10 +260,10 @@ struct GA4D {
   }
 
   // ---- angles and distances ----
-  static F cos_angle(const Line& l, const Plane& p) { return -F(lc(dir(l), dual(p))); }  // -(u . p*) = u . n
+  static F cos_angle(const Line& l, const Plane& p) { return F(lc(dir(l), dual(p))); }  // u . p* = u . n
   static F cos_angle(const Line& a, const Line& b) { return F(lc(dir(a), dir(b))); }
   static F distance(const Point& a, const Point& b) { return F(norm(sub(a, b))); }
-  static F signed_distance(const Point& q, const Plane& p) { return -F(lc(q, dual(p))); }  // -(q . p*)
+  static F signed_distance(const Point& q, const Plane& p) { return F(lc(q, dual(p))); }  // q . p*
 
   static std::array<double, 3> coordinates(const Point& q) {
     return {double(q.get(h3ga::blade::e1)), double(q.get(h3ga::blade::e2)), double(q.get(h3ga::blade::e3))};

@@ -30,11 +30,12 @@ struct Ga {  // plain numbers out of a GA4D value, for comparison only
   static V3 d(const typename M::Direction& u) {
     return {double(u.get(h3ga::blade::e1)), double(u.get(h3ga::blade::e2)), double(u.get(h3ga::blade::e3))};
   }
-  // The plane's unit normal: e0 . p = n1 e2^e3 + n2 e3^e1 + n3 e1^e2; delta: the e1^e2^e3 coordinate.
+  // The plane's unit normal and distance from its dual p* = n - delta e0.
   static V3 n(const typename M::Plane& pl) {
-    return {double(pl.get(h3ga::blade::e0_e2_e3)), -double(pl.get(h3ga::blade::e0_e1_e3)), double(pl.get(h3ga::blade::e0_e1_e2))};
+    auto v = dual(pl);
+    return {double(v.get(h3ga::blade::e1)), double(v.get(h3ga::blade::e2)), double(v.get(h3ga::blade::e3))};
   }
-  static double delta(const typename M::Plane& pl) { return double(pl.get(h3ga::blade::e1_e2_e3)); }
+  static double delta(const typename M::Plane& pl) { return -double(dual(pl).get(h3ga::blade::e0)); }
   // Direction and moment of the line's 2-blade: l = e0 ^ u + m, m = r x u as a bivector.
   static V3 u(const typename M::Line& l) {
     return {double(l.l.get(h3ga::blade::e0_e1)), double(l.l.get(h3ga::blade::e0_e2)), double(l.l.get(h3ga::blade::e0_e3))};
