@@ -4,7 +4,7 @@
 find_package(embree 3 REQUIRED)
 
 # Ray files, recording through the renderer's observer, Embree scenes, agreement.
-add_library(rt_embree STATIC ray_file.cpp embree_scene.cpp compare.cpp)
+add_library(rt_embree STATIC ray_file.cpp embree_scene.cpp compare.cpp traversal_stats.cpp)
 target_include_directories(rt_embree PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rt_embree PUBLIC rt_core embree)
 

@@ -88,29 +88,41 @@ Agreement compare(const std::vector<RayRecord>& rays, const std::vector<Answer>&
       }
       continue;
     }
-    // Two surfaces at the same place (e.g. the glass standing on the table):
-    // either triangle is the first one.
-    if (x.face != kNone && y.face != kNone && std::abs(x.t - y.t) <= tol.t) {
-      ++g.coplanar_ties;
-      continue;
+    // The nearer hit is the one the other engine did not report. It must be a
+    // real hit (recomputed in double: the ray meets its triangle, up to the
+    // edge tolerance, at the reported t); then missing it is a tie when it is
+    // at the triangle's boundary or at a bound of the query interval, or when
+    // the other answer is an equally near real hit (coplanar surfaces).
+    bool x_nearer = y.face == kNone || (x.face != kNone && x.t <= y.t);
+    const Answer& n = x_nearer ? x : y;
+    const Answer& o = x_nearer ? y : x;
+    EdgeProbe p = probe(r, geometry[n.face >> 24], n.face & 0xffffffu);
+    auto real = [&](const EdgeProbe& q, const Answer& a) {
+      return q.parallel || (q.edge_distance >= -tol.edge && std::abs(q.t - a.t) <= tol.t);
+    };
+    bool n_real = real(p, n);
+    bool o_real = true;
+    EdgeProbe po;
+    if (o.face != kNone) {
+      po = probe(r, geometry[o.face >> 24], o.face & 0xffffffu);
+      o_real = real(po, o);
     }
-    // The nearer hit is the one the other engine missed.
-    const Answer& n = (y.face == kNone || (x.face != kNone && x.t <= y.t)) ? x : y;
-    uint32_t mesh = n.face >> 24, tri = n.face & 0xffffffu;
-    EdgeProbe p = probe(r, geometry[mesh], tri);
-    if (p.parallel || std::abs(p.edge_distance) <= tol.edge) {
+    if (n_real && o_real && (p.parallel || p.edge_distance <= tol.edge)) {
       ++g.edge_ties;
-    } else if (n.t - r.tmin <= tol.t || r.tmax - n.t <= tol.t) {
+    } else if (n_real && o_real && (n.t - r.tmin <= tol.t || r.tmax - n.t <= tol.t)) {
       ++g.bound_ties;
+    } else if (n_real && o_real && o.face != kNone && std::abs(o.t - n.t) <= tol.t) {
+      ++g.coplanar_ties;
     } else {
       ++g.mismatches;
       if (g.examples.size() < max_examples) {
         char buf[400];
         std::snprintf(buf, sizeof buf,
-                      "ray %zu (%s, depth %d): model %s t=%.9g, Embree %s t=%.9g; nearer hit %.3g from its "
-                      "triangle's boundary (tol %.3g), t-tmin %.3g, tmax-t %.3g",
+                      "ray %zu (%s, depth %d): first %s t=%.9g, second %s t=%.9g; the nearer hit is %s, %.3g "
+                      "inside its triangle's boundary (tol %.3g), t-tmin %.3g, tmax-t %.3g; the other is %s",
                       i, kind_name(r.kind), int(r.depth), face_str(x.face).c_str(), x.t, face_str(y.face).c_str(), y.t,
-                      p.edge_distance, tol.edge, n.t - r.tmin, r.tmax - n.t);
+                      n_real ? "real" : "not real", p.edge_distance, tol.edge, n.t - r.tmin, r.tmax - n.t,
+                      o.face == kNone ? "none" : o_real ? "real" : "not real");
         g.examples.push_back(buf);
       }
     }

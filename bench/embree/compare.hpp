@@ -3,18 +3,18 @@
 // traversal and Embree's), with edge ties told apart from real disagreements.
 //
 // Per ray: the same first triangle (or both none) is agreement; then |dt|
-// must be within tol.t (else counted as t_off). A different answer is a tie
-// when the nearer of the two hits (the one the other engine did not report)
-// is a near-miss by construction:
-//   edge tie:  the hit point, recomputed in double against that triangle's
-//              own vertices, lies within tol.edge of the triangle's boundary
-//              (an edge or vertex, shared with a neighbour or a silhouette),
-//              or the ray is parallel to the triangle's plane;
-//   bound tie: its t lies within tol.t of tmin or of tmax (the other engine
-//              put it just outside the query interval).
-// Before these: when both hit, at t within tol.t of each other, it is a
-// coplanar tie (two surfaces in the same place: the paper scene's glass
-// stands on the table, its bottom in the table's top plane).
+// must be within tol.t (else counted as t_off). Otherwise look at the nearer
+// of the two hits (the one the other engine did not report), recomputed in
+// double against its triangle's own vertices. Both answers must be real hits
+// (the ray meets the triangle at the reported t, up to the tolerances); then
+// the difference is a tie when
+//   edge tie:     the nearer hit lies within tol.edge of its triangle's
+//                 boundary (an edge or a vertex, shared with a neighbour or
+//                 a silhouette), or the ray is parallel to the triangle;
+//   bound tie:    its t lies within tol.t of tmin or of tmax (the other
+//                 engine put it just outside the query interval);
+//   coplanar tie: the other answer is a real hit within tol.t of it (two
+//                 surfaces in the same place).
 // Anything else is a mismatch.
 #include <cstdint>
 #include <string>
@@ -43,6 +43,7 @@ struct Agreement {
   std::vector<std::string> examples;  // the first few mismatches, described
 };
 
+// a[i], b[i]: the two engines' answers to rays[i] ("first", "second" in the examples).
 Agreement compare(const std::vector<RayRecord>& rays, const std::vector<Answer>& a, const std::vector<Answer>& b,
                   const std::vector<MeshVertices>& geometry, Tolerances tol, std::size_t max_examples = 5);
 

@@ -6,7 +6,8 @@
 // (generated list, bench/embree/CMakeLists.txt).
 //
 //   embree_compare --rays RAYS --scene FILE [--passes N] [--models A,B,...]
-//                  [--markdown FILE] [--robust] [--wall] [--examples N]
+//                  [--markdown FILE] [--robust] [--wall] [--by-kind] [--no-stats]
+//                  [--examples N]
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -25,6 +26,7 @@
 #include "embree_scene.hpp"
 #include "ray_file.hpp"
 #include "replay.hpp"
+#include "traversal_stats.hpp"
 
 namespace rt::embree_bench {
 extern const ModelConfig kConfigs[];
@@ -38,10 +40,12 @@ using clock_type = std::chrono::steady_clock;
 
 constexpr const char* kUsage =
     "usage: embree_compare --rays RAYS --scene FILE [--passes N] [--models A,B,...] [--markdown FILE]\n"
-    "                      [--robust] [--wall] [--examples N]\n"
+    "                      [--robust] [--wall] [--by-kind] [--no-stats] [--examples N]\n"
     "  --models: comma-separated substrings of configuration names (e.g. 3dla,5dga-specialized-double)\n"
     "  --robust: build the Embree scene with RTC_SCENE_FLAG_ROBUST\n"
-    "  --wall: time passes by the wall clock (default: the thread's CPU time)\n";
+    "  --wall: time passes by the wall clock (default: the thread's CPU time)\n"
+    "  --by-kind: also time each ray kind (primary, shadow, reflected, refracted) on its own\n"
+    "  --no-stats: skip the count of traversal steps per ray (3dla double)\n";
 
 int usage(const std::string& msg) {
   std::fprintf(stderr, "embree_compare: error: %s\n%s", msg.c_str(), kUsage);
@@ -86,6 +90,9 @@ struct Row {
   Tolerances tol{};
   Agreement g;
   uint64_t same_as_recording = 0;
+  Agreement vs_recording;
+  double kind_model_s[4] = {0, 0, 0, 0}, kind_embree_s[4] = {0, 0, 0, 0};
+  uint64_t kind_rays[4] = {0, 0, 0, 0};
   bool deterministic = true;
 };
 
@@ -108,7 +115,7 @@ std::string display_name(const std::string& exe) { return exe.rfind("rt-", 0) ==
 int main(int argc, char** argv) {
   std::string rays_file, scene_file, markdown;
   int passes = 3, max_examples = 5;
-  bool robust = false;
+  bool robust = false, by_kind_timing = false, stats = true;
   std::vector<std::string> filters;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -124,6 +131,8 @@ int main(int argc, char** argv) {
       else if (a == "--examples") max_examples = std::stoi(value());
       else if (a == "--robust") robust = true;
       else if (a == "--wall") g_wall = true;
+      else if (a == "--by-kind") by_kind_timing = true;
+      else if (a == "--no-stats") stats = false;
       else if (a == "--models") {
         std::stringstream ss(value());
         for (std::string s; std::getline(ss, s, ',');)
@@ -187,9 +196,26 @@ int main(int argc, char** argv) {
         }
         row.model_s = median(ts_model);
         row.embree_s = median(ts_embree);
+        if (by_kind_timing) {
+          for (int k = 0; k < 4; ++k) {
+            std::vector<RayRecord> sub;
+            for (const RayRecord& r : rf.rays)
+              if (r.kind == k) sub.push_back(r);
+            std::vector<double> tm, te;
+            std::vector<Answer> out;
+            for (int p = 0; p < passes; ++p) {
+              te.push_back(timed([&] { es.trace(sub, out); }));
+              tm.push_back(timed([&] { model->trace(sub, out); }));
+            }
+            row.kind_rays[k] = sub.size();
+            row.kind_model_s[k] = median(tm);
+            row.kind_embree_s[k] = median(te);
+          }
+        }
         row.tol = default_tolerances(model->scene_radius(), model->single_precision());
         row.g = compare(rf.rays, am, ae, model->vertices(), row.tol, std::size_t(max_examples));
         for (std::size_t i = 0; i < am.size(); ++i) row.same_as_recording += am[i].face == recorded[i].face;
+        row.vs_recording = compare(rf.rays, am, recorded, model->vertices(), row.tol, 0);
         std::fprintf(stderr, " model %.3f Mrays/s, Embree %.3f Mrays/s\n", rf.rays.size() / row.model_s / 1e6,
                      rf.rays.size() / row.embree_s / 1e6);
       } catch (const std::exception& e) {
@@ -212,8 +238,8 @@ int main(int argc, char** argv) {
        << device.describe() << ", `rtcIntersect1`, RTC_BUILD_QUALITY_HIGH" << (robust ? ", RTC_SCENE_FLAG_ROBUST" : "")
        << ", the same triangles in float, the skipped face rejected by a context filter. Rays per second: the median of "
        << passes << " alternating passes, timed by " << (g_wall ? "the wall clock" : "the thread's CPU time (CLOCK_THREAD_CPUTIME_ID)") << ".\n\n";
-    md << "| configuration | model Mrays/s | Embree Mrays/s | Embree ÷ model | same first triangle | coplanar ties | edge ties "
-          "| bound ties | mismatches | same triangle, t off | max \\|Δt\\| (same triangle) | model = recording |\n";
+    md << "| configuration | model Mrays/s | Embree Mrays/s | Embree ÷ model | same first triangle | edge ties | bound ties "
+          "| coplanar ties | mismatches | same triangle, t off | max \\|Δt\\| (same triangle) | model vs recording: same, mismatches |\n";
     md << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const Row& r : rows) {
       if (!r.error.empty()) {
@@ -222,24 +248,59 @@ int main(int argc, char** argv) {
       }
       md << "| " << r.name << " | " << fmt("%.3f", n / r.model_s / 1e6) << " | " << fmt("%.3f", n / r.embree_s / 1e6)
          << " | " << fmt("%.2f", r.model_s / r.embree_s) << " | " << r.g.same << " (" << pct(r.g.same, r.g.rays) << ")"
-         << " | " << r.g.coplanar_ties << " | " << r.g.edge_ties << " | " << r.g.bound_ties << " | " << r.g.mismatches << " | " << r.g.same_t_off
-         << " | " << fmt("%.2g", r.g.max_dt) << " | " << pct(r.same_as_recording, r.g.rays) << " |\n";
+         << " | " << r.g.edge_ties << " | " << r.g.bound_ties << " | " << r.g.coplanar_ties << " | " << r.g.mismatches << " | " << r.g.same_t_off
+         << " | " << fmt("%.2g", r.g.max_dt) << " | " << pct(r.same_as_recording, r.g.rays) << ", " << r.vs_recording.mismatches << " |\n";
     }
     md << "\nTolerances (R = scene radius, half the diagonal of the scene's box): t within 1e-5 R, edge ties within "
           "1e-6 R of the triangle's boundary, for double models; 100x looser for float models.";
     if (!rows.empty() && rows[0].error.empty())
       md << " For " << rows[0].name << ": R = " << fmt("%.4g", rows[0].tol.t / (rows[0].tol.t > 0 ? 1e-5 : 1)) << ", t tol "
          << fmt("%.2g", rows[0].tol.t) << ", edge tol " << fmt("%.2g", rows[0].tol.edge) << ".";
-    md << " A different first triangle is a *coplanar tie* when both hit at t within the t tolerance (two surfaces in the same place: the glass's bottom lies in the table's top), an *edge tie* when the nearer of the two hits is within the edge tolerance "
-          "of its triangle's boundary (recomputed in double), a *bound tie* when its t is within the t tolerance of "
-          "tmin or tmax; anything else is a *mismatch*. *model = recording*: the replay's first triangle equals the "
-          "recorded one (3dla double's own render).\n";
+    md << " A different first triangle is a tie only if both answers are real hits (recomputed in double against the "
+          "triangle's own vertices, the ray meets it within the edge tolerance, at the reported t within the t "
+          "tolerance): an *edge tie* when the nearer hit lies within the edge tolerance of its triangle's boundary "
+          "(an edge or vertex), a *bound tie* when its t is within the t tolerance of tmin or tmax, a *coplanar tie* "
+          "when the other answer is a hit just as near (two surfaces in the same place); anything else is a *mismatch*. *model vs recording*: how often the replay's first triangle "
+          "equals the recorded one (3dla double's own render, from the renderer's own line rather than one rebuilt "
+          "from plain numbers), and the mismatches among the rest, by the same rules.\n";
     for (const Row& r : rows) {
       if (!r.deterministic) md << "\n**" << r.name << ": the passes gave different answers.**\n";
       if (!r.g.examples.empty()) {
         md << "\nMismatches of " << r.name << " (first " << r.g.examples.size() << "):\n";
         for (const auto& e : r.g.examples) md << "- " << e << "\n";
       }
+    }
+    if (by_kind_timing) {
+      md << "\nBy ray kind (each kind replayed on its own), model / Embree Mrays/s:\n\n"
+            "| configuration | primary | shadow | reflected | refracted |\n|---|---:|---:|---:|---:|\n";
+      for (const Row& r : rows) {
+        if (!r.error.empty()) continue;
+        md << "| " << r.name;
+        for (int k = 0; k < 4; ++k)
+          md << " | " << fmt("%.3f", r.kind_rays[k] / r.kind_model_s[k] / 1e6) << " / "
+             << fmt("%.3f", r.kind_rays[k] / r.kind_embree_s[k] / 1e6);
+        md << " |\n";
+      }
+    }
+    if (stats) {
+      TraversalStats ts = traversal_stats(scene, rf.rays);
+      auto per = [](uint64_t a, uint64_t n) { return fmt("%.2f", n ? double(a) / double(n) : 0.0); };
+      md << "\nThe models' traversal per ray (counted on 3dla double; the trees and decisions are the same in every "
+            "model up to rounding): bounding-sphere tests, node crossings (`M::cross`), line-triangle tests "
+            "(`M::intersect`).\n\n| rays | count | sphere tests | node crossings | triangle tests |\n"
+            "|---|---:|---:|---:|---:|\n";
+      md << "| all | " << ts.all.rays << " | " << per(ts.all.spheres, ts.all.rays) << " | "
+         << per(ts.all.crossings, ts.all.rays) << " | " << per(ts.all.triangles, ts.all.rays) << " |\n";
+      for (int k = 0; k < 4; ++k) {
+        const auto& c = ts.by_kind[k];
+        md << "| " << kind_name(k) << " | " << c.rays << " | " << per(c.spheres, c.rays) << " | "
+           << per(c.crossings, c.rays) << " | " << per(c.triangles, c.rays) << " |\n";
+      }
+      md << "\nTriangle tests per ray by mesh:";
+      for (std::size_t k = 0; k < ts.triangles_by_mesh.size(); ++k)
+        md << (k ? "; " : " ") << ts.mesh_names[k] << " (" << ts.mesh_triangles[k] << " triangles, "
+           << ts.mesh_nodes[k] << " nodes) " << per(ts.triangles_by_mesh[k], ts.all.rays);
+      md << ".\n";
     }
     for (const Row& r : rows)
       if (r.name == "3dla-double" && r.error.empty()) {

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "compare.hpp"
 #include "core/render.hpp"
@@ -156,6 +157,46 @@ TEST(Replay, SkippedFaceIsSkippedByEmbree) {
     if (r.skip_mesh < 0) continue;
     ASSERT_NE(ae[i].face, (uint32_t(r.skip_mesh) << 24) | uint32_t(r.skip_tri)) << i;
   }
+}
+
+// The classifier on a unit square in z = 0 made of two triangles sharing the
+// diagonal (mesh 0), and a copy of the first triangle (mesh 1).
+TEST(Compare, TellsTiesFromMismatches) {
+  MeshVertices square{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 2, 3}}};
+  MeshVertices copy{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}, {{0, 1, 2}}};
+  std::vector<MeshVertices> geometry{square, copy};
+  auto ray = [](double x, double y, double tmin = 1e-6, double tmax = std::numeric_limits<double>::infinity()) {
+    RayRecord r{};
+    r.origin[0] = x, r.origin[1] = y, r.origin[2] = 1;
+    r.direction[2] = -1;
+    r.tmin = tmin, r.tmax = tmax;
+    return r;
+  };
+  const uint32_t tri0 = 0, tri1 = 1, copy0 = 1u << 24, none = rt::kNoFace;
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<RayRecord> rays;
+  std::vector<Answer> a, b;
+  auto add = [&](RayRecord r, Answer x, Answer y) { rays.push_back(r), a.push_back(x), b.push_back(y); };
+  add(ray(0.8, 0.2), {tri0, 1}, {tri0, 1 + 1e-9});      // same
+  add(ray(0.8, 0.2), {tri0, 1}, {tri0, 1.01});          // same, t off
+  add(ray(0.5, 0.5), {tri0, 1}, {tri1, 1});             // on the shared diagonal: edge tie
+  add(ray(1 - 1e-8, 0.5), {tri0, 1}, {none, inf});      // grazing the square's edge: edge tie
+  add(ray(0.8, 0.2, 1 - 1e-9), {tri0, 1}, {none, inf});  // t at tmin: bound tie
+  add(ray(0.8, 0.2), {tri0, 1}, {copy0, 1});            // two surfaces in one place: coplanar tie
+  add(ray(0.8, 0.2), {tri0, 1}, {tri1, 1});             // tri1 is not hit there: mismatch
+  add(ray(0.8, 0.2), {tri0, 1}, {none, inf});           // a clear hit missed: mismatch
+  add(ray(0.8, 0.2), {tri0, 1}, {tri0 , 1}), add(ray(2, 2), {none, inf}, {none, inf});  // same, same
+  add(ray(2, 2), {none, inf}, {tri0, 1});               // a hit outside its triangle: mismatch
+  Agreement g = compare(rays, a, b, geometry, {1e-6, 1e-6}, 10);
+  EXPECT_EQ(g.rays, 11u);
+  EXPECT_EQ(g.same, 4u);
+  EXPECT_EQ(g.same_t_off, 1u);
+  EXPECT_EQ(g.edge_ties, 2u);
+  EXPECT_EQ(g.bound_ties, 1u);
+  EXPECT_EQ(g.coplanar_ties, 1u);
+  EXPECT_EQ(g.mismatches, 3u);
+  EXPECT_EQ(g.examples.size(), 3u);
+  EXPECT_NEAR(g.max_dt, 0.01, 1e-12);
 }
 
 }  // namespace
