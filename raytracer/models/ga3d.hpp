@@ -10,7 +10,8 @@
 //                                       distance to the origin: (x ^ b)* = delta on it;
 //                                       its normal is the dual n = b*
 //   sphere     (q_s, rho)               centre and radius, as in 3D LA
-//   transform  (R, t)                   a rotor R = exp(-phi/2 b) and a translation vector
+//   transform  (R, R~, t)               a unit rotor R = exp(-phi/2 b), its reverse, and a
+//                                       translation vector (rotation first)
 //
 // One source, two implementations: A = e3ga::impl<F>::specialized (every
 // type its own struct, every product a specialized inline function) or
@@ -42,6 +43,9 @@
 //    the grade-1 part (the trivector part of b u b is zero).
 //  * Line-sphere: equations (7)-(9) of 3D LA with the inner product lc.
 //  * cos_angle(l, p) = (u ^ b)* (= u . b*), signed_distance = (q ^ b)* - delta.
+//  * The spec stores bivector coordinates in the order of their duals
+//    (e2^e3, e3^e1, e1^e2), so b* = n is a relabelling and sums such as |b|^2
+//    or (q ^ b)* run in the order of 3D LA's dot products (the same rounding).
 #include <array>
 #include <cmath>
 #include <limits>
