@@ -65,10 +65,17 @@
 //    t is added back. The interval is reported as the parameters of q-+.
 //  * Reflection (41)-(46): the point q of (41) is the hit point the core
 //    already has (our triangle test computed it by (36)), so it is taken
-//    from `at`. (45) is computed as p_t l_t p_t^-1 by the generated
-//    apply_versor: for a unit plane p_t^-1 = -p_t, so the paper's p_t l_t p_t
-//    is the same line with the opposite direction, and the inverse keeps
-//    the reflected line directed away from the plane.
+//    from `at`. As q lies on l and on p, the translated l_t and p_t of (43)
+//    and (44) are exactly their parts through the origin: with l = q ^ u =
+//    (e0 + t) ^ u, l - t ^ u = e0 ^ u, and likewise p_t = e0 ^ (e0 . p). We
+//    form them so, in the spec types originLine (e0^e1 e0^e2 e0^e3) and
+//    originPlane (e0^e3^e2 ...), which makes (45) a product of two
+//    3-coordinate blades rather than of a general plane and line (and the
+//    rounding of the subtractions does not enter). (45) is computed as
+//    p_t l_t p_t^-1 by the generated apply_versor: for a unit plane
+//    p_t^-1 = -p_t, so the paper's p_t l_t p_t is the same line with the
+//    opposite direction, and the inverse keeps the reflected line directed
+//    away from the plane.
 //  * Snell's law (4.4.5): the line is taken apart into u = e0 . l and the
 //    point q = at, u is refracted by equation (12) with n = (e0 . p) I3,
 //    and the new line is q ^ u'.
@@ -99,6 +106,8 @@ struct GA4D {
   using Blade2 = typename A::line;
   using Blade3 = typename A::plane;
   using Biv3 = typename A::bivector3;
+  using OLine = typename A::originLine;    // e0 ^ u
+  using OPlane = typename A::originPlane;  // e0 ^ n*
 
   using Point = typename A::point;
   using Direction = typename A::direction;
@@ -240,11 +249,11 @@ struct GA4D {
   // origin, reflect there, translate back.
   static Line reflect(const Line& l, const Plane& p, const Point& at) {
     // (41) q = p* . l / (e0 . (p* . l)) is `at`, the hit point
-    Direction t = sub(at, A::e0());                    // (42) t = q - e0
-    Blade2 lt = sub(l.l, op(t, lc(A::e0(), l.l)));     // (43) l_t = l - t ^ (e0 . l)
-    Plane pt = sub(p, op(t, lc(A::e0(), p)));          // (44) p_t = p - t ^ (e0 . p)
-    Blade2 lr = apply_versor(pt, lt);                  // (45) l_t' = p_t l_t p_t^-1
-    return {at, add(lr, op(t, lc(A::e0(), lr)))};      // (46) l' = l_t' + t ^ (e0 . l_t')
+    Direction t = sub(at, A::e0());              // (42) t = q - e0
+    OLine lt = op(A::e0(), lc(A::e0(), l.l));    // (43) l_t = l - t ^ (e0 . l) = e0 ^ (e0 . l)
+    OPlane pt = op(A::e0(), lc(A::e0(), p));     // (44) p_t = p - t ^ (e0 . p) = e0 ^ (e0 . p)
+    OLine lr = apply_versor(pt, lt);             // (45) l_t' = p_t l_t p_t^-1
+    return {at, add(lr, op(t, lc(A::e0(), lr)))};  // (46) l' = l_t' + t ^ (e0 . l_t')
   }
   // Snell's law (4.4.5): u = e0 . l refracted by (12) with n = (e0 . p) I3,
   // the new line rebuilt from the point q = at.
