@@ -75,6 +75,18 @@
 #include "c3ga.hpp"
 #include "core/model.hpp"
 
+// The generated products are small inline functions, but in the ray tracer's
+// big traversal and shading functions GCC stops inlining them (a call to
+// lc(dualPlane, line) computes all four coordinates of the flat point where
+// the BSP needs one). Every function of the model is therefore inlined into
+// its caller with all the products it calls, so that the compiler sees the
+// straight-line code and drops what is not used.
+#if defined(__GNUC__)
+#define RT_GA5D_INLINE [[gnu::flatten]] inline
+#else
+#define RT_GA5D_INLINE inline
+#endif
+
 namespace rt {
 
 template <class F, class A>
@@ -101,23 +113,23 @@ struct GA5D {
   };
 
   // ---- primitives from plain coordinates ----
-  static Point point(F x, F y, F z) {  // (49)
+  RT_GA5D_INLINE static Point point(F x, F y, F z) {  // (49)
     return A::from(typename typed::normalizedPoint{x, y, z, F(0.5) * (x * x + y * y + z * z)});
   }
-  static Direction direction(F x, F y, F z) { return A::from(typename typed::freeVector{x, y, z}); }
-  static Line line(const Point& a, const Point& b) {
+  RT_GA5D_INLINE static Direction direction(F x, F y, F z) { return A::from(typename typed::freeVector{x, y, z}); }
+  RT_GA5D_INLINE static Line line(const Point& a, const Point& b) {
     auto l = op(op(a, b), A::einf());                      // (50) l = q1 ^ q2 ^ e_inf
     return {scale(l, F(1) / std::sqrt(F(lc(l, l)))), a};  // l . l = |q2 - q1|^2
   }
-  static Plane plane(const Point& at, const Direction& n) {
+  RT_GA5D_INLINE static Plane plane(const Point& at, const Direction& n) {
     auto p = lc(at, n);                 // at . (n ^ e_inf) = -(n + (n . at) ni), normal to n through at
     return {scale(p, F(-1) / norm(p))};  // p* = n + delta ni with |n| = 1
   }
-  static Sphere sphere(const Point& c, F rho) {  // s* = q_s + 1/2 rho^2 e_inf: the point's ni coordinate lowered
+  RT_GA5D_INLINE static Sphere sphere(const Point& c, F rho) {  // s* = q_s + 1/2 rho^2 e_inf: the point's ni coordinate lowered
     return A::from(typename typed::dualSphere{c.get(c3ga::blade::e1), c.get(c3ga::blade::e2), c.get(c3ga::blade::e3),
                                               c.get(c3ga::blade::ni) - F(0.5) * rho * rho});
   }
-  static Triangle triangle(const Point& a, const Point& b, const Point& c) {
+  RT_GA5D_INLINE static Triangle triangle(const Point& a, const Point& b, const Point& c) {
     auto p = dual(op(c, op(op(a, b), A::einf())));  // p = q1 ^ q2 ^ q3 ^ e_inf; p* = N + (N . q1) ni, N = (q2-q1)x(q3-q1)
     F weight = norm(p);
     Triangle tri;
@@ -134,13 +146,13 @@ struct GA5D {
     tri.m2 = scale(m2, F(1) / F(lc(c, m2)));
     return tri;
   }
-  static const Plane& plane_of(const Triangle& tri) { return tri.p; }
-  static Direction blend(const Direction& a, const Direction& b, const Direction& c, F wa, F wb, F wc) {
+  RT_GA5D_INLINE static const Plane& plane_of(const Triangle& tri) { return tri.p; }
+  RT_GA5D_INLINE static Direction blend(const Direction& a, const Direction& b, const Direction& c, F wa, F wb, F wc) {
     return add(add(scale(a, wa), scale(b, wb)), scale(c, wc));
   }
 
   // ---- rotation and translation: one versor V = T R (53), applied as V x V^-1 (54) ----
-  static Transform transform(const Motion& m) {
+  RT_GA5D_INLINE static Transform transform(const Motion& m) {
     Vec3d axis;
     double phi;
     m.axis_angle(axis, phi);
@@ -150,28 +162,28 @@ struct GA5D {
     auto T = A::from(typename typed::translator{F(-0.5 * m.t[0]), F(-0.5 * m.t[1]), F(-0.5 * m.t[2])});
     return gp(T, R);  // first the rotation, then the translation
   }
-  static Point apply(const Transform& V, const Point& q) { return as_point(apply_versor(V, q)); }  // (54)
-  static Direction rotate(const Transform& V, const Direction& d) { return apply_versor(V, d); }   // (54)
-  static Line apply(const Transform& V, const Line& l) { return {apply_versor(V, l.l), apply(V, l.q)}; }  // (54)
-  static Plane apply(const Transform& V, const Plane& p) { return {apply_versor(V, p.dual)}; }  // (54)
+  RT_GA5D_INLINE static Point apply(const Transform& V, const Point& q) { return as_point(apply_versor(V, q)); }  // (54)
+  RT_GA5D_INLINE static Direction rotate(const Transform& V, const Direction& d) { return apply_versor(V, d); }   // (54)
+  RT_GA5D_INLINE static Line apply(const Transform& V, const Line& l) { return {apply_versor(V, l.l), apply(V, l.q)}; }  // (54)
+  RT_GA5D_INLINE static Plane apply(const Transform& V, const Plane& p) { return {apply_versor(V, p.dual)}; }  // (54)
 
   // ---- intersections ----
   // Line-plane: the flat point (56) f = p* . l, here only its weight (see above).
-  static Crossing<F> cross(const Line& l, const Plane& p) {
+  RT_GA5D_INLINE static Crossing<F> cross(const Line& l, const Plane& p) {
     F w = F(lc(A::E0(), lc(p.dual, l.l)));  // (e_inf ^ e0) . (p* . l)  (56)
     F d = F(lc(l.q, p.dual));               // q_l . p*
     if (w == 0) return {std::numeric_limits<F>::infinity(), d > 0};
     return {-d / w, w < 0};
   }
-  // Line-triangle: the flat point (56), its point (57)-(60) by coordinates,
-  // then the inside test by the two edge planes.
-  static bool intersect(const Line& l, const Triangle& tri, F tmin, F tmax, TriangleHit<GA5D>& hit) {
-    auto f = lc(tri.p.dual, l.l);               // (56) f = p* . l
-    F iw = F(1) / F(lc(A::E0(), f));            // 1 / ((e_inf ^ e0) . f)
-    F t = -F(lc(l.q, tri.p.dual)) * iw;
+  // Line-triangle: the flat point (56), its point (57) by coordinates, then
+  // the inside test by the two edge planes.
+  RT_GA5D_INLINE static bool intersect(const Line& l, const Triangle& tri, F tmin, F tmax, TriangleHit<GA5D>& hit) {
+    F w = F(lc(A::E0(), lc(tri.p.dual, l.l)));  // (56) (e_inf ^ e0) . (p* . l)
+    F t = -F(lc(l.q, tri.p.dual)) / w;
     if (!(t > tmin && t < tmax)) return false;  // also rejects NaN (parallel, degenerate)
-    Point q = point(f.get(c3ga::blade::e1_ni) * iw, f.get(c3ga::blade::e2_ni) * iw,
-                    f.get(c3ga::blade::e3_ni) * iw);  // (57)-(60): f = w q ^ ni
+    auto u = direction_of(l.l);
+    Point q = point(l.q.get(c3ga::blade::e1) + t * u[0], l.q.get(c3ga::blade::e2) + t * u[1],
+                    l.q.get(c3ga::blade::e3) + t * u[2]);  // (57) f = q ^ e_inf (times -w): q = q_l + t u
     F b1 = F(lc(q, tri.m1));
     if (!(b1 >= 0)) return false;
     F b2 = F(lc(q, tri.m2));
@@ -184,7 +196,7 @@ struct GA5D {
   }
   // Line-sphere: the point pair (61), the sign of its square (62), its two
   // points (63) as parameters along l.
-  static bool intersect(const Line& l, const Sphere& s, F& t0, F& t1) {
+  RT_GA5D_INLINE static bool intersect(const Line& l, const Sphere& s, F& t0, F& t1) {
     auto r = lc(s, l.l);   // (61) r = s* . l
     F rho2 = F(sp(r, r));  // (62) r . r / (e_inf . r)^2, and (e_inf . r)^2 = 1
     if (rho2 < 0) return false;
@@ -196,10 +208,10 @@ struct GA5D {
   }
 
   // ---- reflection and refraction ----
-  static Line reflect(const Line& l, const Plane& p, const Point& at) {
+  RT_GA5D_INLINE static Line reflect(const Line& l, const Plane& p, const Point& at) {
     return {apply_versor(p.dual, involution(l.l)), at};  // (64) l' = -p l p^-1 (see above)
   }
-  static bool refract(const Line& l, const Plane& p, const Point& at, F eta, Line& out) {
+  RT_GA5D_INLINE static bool refract(const Line& l, const Plane& p, const Point& at, F eta, Line& out) {
     auto f = lc(p.dual, l.l);  // p* . l
     F w = F(lc(A::E0(), f));
     auto ln = w != 0 ? scale(dual(lc(f, undual(p.dual))), F(1) / w)  // (65) the normal line
@@ -213,12 +225,12 @@ struct GA5D {
   }
 
   // ---- angles and distances ----
-  static F cos_angle(const Line& l, const Plane& p) { return F(lc(A::E0(), lc(p.dual, l.l))); }  // (e_inf ^ e0) . (p* . l)
-  static F cos_angle(const Line& a, const Line& b) { return F(lc(a.l, b.l)); }              // l1 . l2
-  static F distance(const Point& a, const Point& b) { return std::sqrt(F(-2) * F(sp(a, b))); }  // X . Y = -1/2 d^2
-  static F signed_distance(const Point& q, const Plane& p) { return F(lc(q, p.dual)); }          // X . p*
+  RT_GA5D_INLINE static F cos_angle(const Line& l, const Plane& p) { return F(lc(A::E0(), lc(p.dual, l.l))); }  // (e_inf ^ e0) . (p* . l)
+  RT_GA5D_INLINE static F cos_angle(const Line& a, const Line& b) { return F(lc(a.l, b.l)); }              // l1 . l2
+  RT_GA5D_INLINE static F distance(const Point& a, const Point& b) { return std::sqrt(F(-2) * F(sp(a, b))); }  // X . Y = -1/2 d^2
+  RT_GA5D_INLINE static F signed_distance(const Point& q, const Plane& p) { return F(lc(q, p.dual)); }          // X . p*
 
-  static std::array<double, 3> coordinates(const Point& q) {
+  RT_GA5D_INLINE static std::array<double, 3> coordinates(const Point& q) {
     return {double(q.get(c3ga::blade::e1)), double(q.get(c3ga::blade::e2)), double(q.get(c3ga::blade::e3))};
   }
 
@@ -226,7 +238,12 @@ struct GA5D {
   // V x V^-1 of a point is typed `vector` (the generator cannot know that a
   // versor keeps the weight no = 1); read it back as a normalizedPoint. In
   // the generic implementation both are the one multivector type.
-  static Point as_point(const typename A::vector& x) {
+  // The unit direction u of a unit line, by coordinates: l = q1 ^ q2 ^ e_inf = e0 ^ u ^ e_inf + q1 ^ u ^ e_inf,
+  // so u is l's e0^e_i^e_inf coordinates (e0 ^ e_i ^ e_inf = -no ^ e_i ^ ni).
+  RT_GA5D_INLINE static std::array<F, 3> direction_of(const typename A::line& l) {
+    return {-l.get(c3ga::blade::no_e1_ni), -l.get(c3ga::blade::no_e2_ni), -l.get(c3ga::blade::no_e3_ni)};
+  }
+  RT_GA5D_INLINE static Point as_point(const typename A::vector& x) {
     if constexpr (std::is_same_v<typename A::vector, Point>)
       return x;
     else
