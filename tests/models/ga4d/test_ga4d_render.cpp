@@ -95,6 +95,21 @@ TEST(GA4DRender, SpecializedTakesNoFallback) {
     r.prepass(2);
     r.render(img, 2);
     render<SpecF>();
+    // and every function of the model once more, including those the core
+    // does not call (apply to a plane)
+    using M = SpecD;
+    auto T = M::transform(rt::Motion::rotation({1, 2, 3}, 0.7));
+    auto a = M::apply(T, M::point(1, 2, 3)), b = M::point(-1, 0.5, 2), c = M::point(0, -1, 1);
+    auto p = M::apply(T, M::plane(a, M::rotate(T, M::direction(0, 0, 1))));
+    auto l = M::apply(T, M::line(b, a));
+    auto tri = M::triangle(a, b, c);
+    rt::TriangleHit<M> h;
+    double t0, t1;
+    M::Line out;
+    (void)M::cross(l, p), (void)M::intersect(l, tri, 0, 1e30, h), (void)M::intersect(l, M::sphere(c, 2), t0, t1);
+    (void)M::reflect(l, p, a), (void)M::refract(l, M::plane_of(tri), a, 1.3, out);
+    (void)M::cos_angle(l, p), (void)M::cos_angle(l, l), (void)M::distance(a, b), (void)M::signed_distance(c, p);
+    (void)M::blend(M::direction(1, 0, 0), M::direction(0, 1, 0), M::direction(0, 0, 1), 1, 2, 3);
   }
   for (const auto& f : h3ga::fallback_report())
     EXPECT_EQ(f.count, 0u) << f.function << "(" << f.arguments << ") fell back " << f.count << " times";
