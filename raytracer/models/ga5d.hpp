@@ -41,10 +41,14 @@
 //    the normal), and the signed distance q_l . p* of the reference point:
 //    t = -(q_l . p*) / w. Where only w is used (cross, cos_angle) the compiler
 //    keeps 3 of the 12 products of p* . l.
-//  * Point extraction from the flat point (eqs 57-60) is done, as in the
-//    paper's implementation, by direct coordinate manipulation: for a unit
-//    plane f = w (no + q) ^ ni, so q_i = f_{e_i^ni} / w (the no^ni coordinate
-//    is w), and the point is rebuilt by (49).
+//  * The point of the flat point (eq 57, f = q ^ e_inf up to its weight) is
+//    extracted, as in the paper's implementation, by direct coordinate
+//    manipulation rather than by eqs (58)-(60): it is the point of l at the
+//    parameter t just found, q = q_l + t u, with u read off l's e0^e_i^e_inf
+//    coordinates (3 products; reading it off f's own coordinates, f = w (no + q) ^ ni,
+//    q_i = f_{e_i^ni} / w, costs the 9 other products of p* . l). The point is
+//    then rebuilt by (49), whose ni coordinate the compiler computes only for a
+//    hit.
 //  * Line-sphere (61)-(63): r = s* . l, its square r . r decides; for a unit
 //    line (e_inf . r)^2 = 1, so r . r is the squared half chord rho^2 of eq
 //    62 (positive: two real points; negative: the line misses). The two
@@ -63,9 +67,17 @@
 //    sign of the weight, and l . l_n is the cosine of (66) (as n . u in
 //    eq 12). Only when l is parallel to p (weight 0: no intersection point)
 //    is the normal line taken through `at` instead, as at ^ p* ^ e_inf.
+//  * Triangles: p = q1 ^ q2 ^ q3 ^ e_inf, dualised and normalised; the edge
+//    plane through q1 and q3 normal to the face is (q1 ^ q3 ^ e_inf) ^ p*,
+//    dualised and scaled to 1 at q2 (likewise for corner 3), so the inside
+//    test is two inner products q . m*.
 //  * Distances: |x - y| = sqrt(-2 X . Y). (It loses relative precision when
 //    the points are much closer together than to the origin; in double that
 //    is far below the image's precision for scenes of this size.)
+//  * Directions (shading normals, bump gradients) are free vectors d ^ e_inf,
+//    so that the one versor V moves them too (V x V^-1 rotates a free vector
+//    and leaves it untranslated); the dual plane through a point a with
+//    normal d is -a . (d ^ e_inf), normalised.
 #include <array>
 #include <cmath>
 #include <limits>
@@ -75,12 +87,14 @@
 #include "c3ga.hpp"
 #include "core/model.hpp"
 
-// The generated products are small inline functions, but in the ray tracer's
-// big traversal and shading functions GCC stops inlining them (a call to
-// lc(dualPlane, line) computes all four coordinates of the flat point where
-// the BSP needs one). Every function of the model is therefore inlined into
-// its caller with all the products it calls, so that the compiler sees the
-// straight-line code and drops what is not used.
+// The generated products are small inline functions, but inside the ray
+// tracer's big traversal and shading functions GCC stops inlining them (an
+// out-of-line lc(dualPlane, line) computes all four coordinates of the flat
+// point where the BSP needs one). So every function of the model is compiled
+// with all the products it calls inlined ([[gnu::flatten]]): the compiler
+// sees straight-line code and drops what is not used. (Adding always_inline
+// would defeat it: the model function would be inlined first, and its
+// products then left to the caller's exhausted inlining budget.)
 #if defined(__GNUC__)
 #define RT_GA5D_INLINE [[gnu::flatten]] inline
 #else
@@ -235,14 +249,14 @@ struct GA5D {
   }
 
  private:
-  // V x V^-1 of a point is typed `vector` (the generator cannot know that a
-  // versor keeps the weight no = 1); read it back as a normalizedPoint. In
-  // the generic implementation both are the one multivector type.
   // The unit direction u of a unit line, by coordinates: l = q1 ^ q2 ^ e_inf = e0 ^ u ^ e_inf + q1 ^ u ^ e_inf,
   // so u is l's e0^e_i^e_inf coordinates (e0 ^ e_i ^ e_inf = -no ^ e_i ^ ni).
   RT_GA5D_INLINE static std::array<F, 3> direction_of(const typename A::line& l) {
     return {-l.get(c3ga::blade::no_e1_ni), -l.get(c3ga::blade::no_e2_ni), -l.get(c3ga::blade::no_e3_ni)};
   }
+  // V x V^-1 of a point is typed `vector` (the generator cannot know that a
+  // versor keeps the weight no = 1); read it back as a normalizedPoint. In
+  // the generic implementation both are the one multivector type.
   RT_GA5D_INLINE static Point as_point(const typename A::vector& x) {
     if constexpr (std::is_same_v<typename A::vector, Point>)
       return x;
@@ -252,3 +266,5 @@ struct GA5D {
 };
 
 }  // namespace rt
+
+#undef RT_GA5D_INLINE

@@ -428,6 +428,25 @@ TYPED_TEST(GA5DvsLA3D, TotalInternalReflection) {
   }
 }
 
+// A line in the plane (no intersection point, the weight of p* . l is 0): the
+// normal line of (65) is taken through `at`, and (66) gives eq. (12)'s answer.
+TYPED_TEST(GA5DvsLA3D, RefractionOfALineInThePlane) {
+  using F = typename TestFixture::F;
+  using GA = typename TestFixture::GA;
+  using LA = typename TestFixture::LA;
+  for (double eta : {0.5, 0.8, 0.99, 1.01, 1.5}) {
+    V3 a{-1, 0, 2}, b{3, 0, -1}, at{1, 0, 0.5};  // in the plane y = 0
+    auto pg = GA::plane(this->gP({0, 0, 0}), this->gD({0, 1, 0}));
+    auto pl = LA::plane(this->lP({0, 0, 0}), this->lD({0, 1, 0}));
+    typename GA::Line og{};
+    typename LA::Line ol{};
+    bool g = GA::refract(GA::line(this->gP(a), this->gP(b)), pg, this->gP(at), F(eta), og);
+    bool l = LA::refract(LA::line(this->lP(a), this->lP(b)), pl, this->lP(at), F(eta), ol);
+    EXPECT_EQ(g, l) << eta;
+    if (g && l) this->same_line(og, ol, 10, "refracted in-plane line", 0);
+  }
+}
+
 TYPED_TEST(GA5DvsLA3D, DegenerateTriangleNeverHitsNorMakesNaN) {
   using F = typename TestFixture::F;
   using GA = typename TestFixture::GA;
