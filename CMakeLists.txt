@@ -15,7 +15,7 @@ add_compile_options(-Wall -Wextra)
 find_package(Threads REQUIRED)
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
-find_package(FLTK REQUIRED CONFIG)   # Debian ships FLTK 1.3 without a version file
+find_package(FLTK REQUIRED CONFIG)   # Debian ships FLTK 1.3 without a version file; its config needs /usr/bin/fluid (package fluid)
 find_package(benchmark REQUIRED)
 find_package(GTest REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config python3
-  libpng-dev zlib1g-dev libfltk1.3-dev
+  libpng-dev zlib1g-dev libfltk1.3-dev fluid
   libbenchmark-dev libgtest-dev libgmock-dev
   nlohmann-json3-dev libtinyobjloader-dev
   libembree-dev gnuplot-nox

@@ -78,10 +78,17 @@ inline RMV random_versor(const Ref& ref, std::mt19937& rng, const unsigned* blad
   }
   RMV v = ref.scalar(1);
   if (__builtin_popcount(grades) == 1 && grades > 1) {
+    // A blade: the basis vectors every blade of the type shares (e0 in
+    // e0^e1 e0^e2 e0^e3), then random vectors in the span of the others.
+    unsigned common = vectors;
+    for (int i = 0; i < count; ++i) common &= blades[i];
     std::vector<unsigned> span;
-    for (int i = 0; i < ref.dimension(); ++i)
-      if (vectors & (1u << i)) span.push_back(1u << i);
-    for (int k = 0; k < __builtin_ctz(grades); ++k) v = ref.outer(v, random_mv(ref, rng, span.data(), int(span.size())));
+    for (int i = 0; i < ref.dimension(); ++i) {
+      if (common & (1u << i)) v = ref.outer(v, ref.basis_blade(1u << i));
+      else if (vectors & (1u << i)) span.push_back(1u << i);
+    }
+    for (int k = __builtin_popcount(common); k < __builtin_ctz(grades); ++k)
+      v = ref.outer(v, random_mv(ref, rng, span.data(), int(span.size())));
   } else if (!two.empty()) {
     for (int k = 0; k < 2; ++k) v = ref.gp(v, ref.exp(ref.scale(random_mv(ref, rng, two.data(), int(two.size())), 0.8)));
   } else {
