@@ -1,9 +1,11 @@
 // Generic (2003 Gaigen, runtime grade dispatch) against specialized (typed
 // straight-line code) for a few c3ga products, in the same process, on
-// pre-generated seeded inputs. Run: build/bin/bench_products
+// pre-generated seeded inputs: the products of issue 2 and the flat point and
+// point pair of the 5D GA model. Run: build/bin/bench_products
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -19,6 +21,8 @@ struct Inputs {
   std::vector<rotor> rotors;
   std::vector<versor> versors;
   std::vector<line> lines;
+  std::vector<dualPlane> planes;
+  std::vector<dualSphere> spheres;
   Inputs() {
     std::mt19937 rng(2003);
     std::uniform_real_distribution<double> u(-1, 1);
@@ -31,6 +35,11 @@ struct Inputs {
       p.ni = 0.5 * (p.e1 * p.e1 + p.e2 * p.e2 + p.e3 * p.e3);
       q.ni = 0.5 * (q.e1 * q.e1 + q.e2 * q.e2 + q.e3 * q.e3);
       lines.push_back(op(op(p, q), niType{}));
+      double nx = u(rng), ny = u(rng), nz = u(rng), n = std::sqrt(nx * nx + ny * ny + nz * nz);
+      planes.push_back(dualPlane{nx / n, ny / n, nz / n, u(rng)});   // p* = n + delta ni
+      dualSphere s{u(rng), u(rng), u(rng), 0};                      // s* = c + 1/2 (c^2 - rho^2) ni
+      s.ni = 0.5 * (s.e1 * s.e1 + s.e2 * s.e2 + s.e3 * s.e3 - 0.25);
+      spheres.push_back(s);
     }
   }
 };
@@ -58,6 +67,7 @@ template <class T> std::vector<T> shifted(std::vector<T> v) {
 }
 
 const auto gp_op = [](const auto& a, const auto& b) { return gp(a, b); };
+const auto lc_op = [](const auto& a, const auto& b) { return lc(a, b); };
 const auto apply_op = [](const auto& v, const auto& x) { return apply_versor(v, x); };
 
 void VectorTimesVector_Specialized(benchmark::State& s) { run(s, inputs().vectors, shifted(inputs().vectors), gp_op); }
@@ -67,6 +77,12 @@ void RotorTimesRotor_Generic(benchmark::State& s) { run(s, generic(inputs().roto
 void VersorAppliedToLine_Specialized(benchmark::State& s) { run(s, inputs().versors, inputs().lines, apply_op); }
 void VersorAppliedToLine_Generic(benchmark::State& s) { run(s, generic(inputs().versors), generic(inputs().lines), apply_op); }
 
+// The paper's intersections: the flat point p* . l (eq. 56), the point pair s* . l (eq. 61).
+void FlatPoint_Specialized(benchmark::State& s) { run(s, inputs().planes, inputs().lines, lc_op); }
+void FlatPoint_Generic(benchmark::State& s) { run(s, generic(inputs().planes), generic(inputs().lines), lc_op); }
+void PointPair_Specialized(benchmark::State& s) { run(s, inputs().spheres, inputs().lines, lc_op); }
+void PointPair_Generic(benchmark::State& s) { run(s, generic(inputs().spheres), generic(inputs().lines), lc_op); }
+
 }  // namespace
 
 BENCHMARK(VectorTimesVector_Specialized);
@@ -75,4 +91,8 @@ BENCHMARK(RotorTimesRotor_Specialized);
 BENCHMARK(RotorTimesRotor_Generic);
 BENCHMARK(VersorAppliedToLine_Specialized);
 BENCHMARK(VersorAppliedToLine_Generic);
+BENCHMARK(FlatPoint_Specialized);
+BENCHMARK(FlatPoint_Generic);
+BENCHMARK(PointPair_Specialized);
+BENCHMARK(PointPair_Generic);
 BENCHMARK_MAIN();
