@@ -1,0 +1,70 @@
+#pragma once
+// The accuracy tool's view of one ray tracer configuration (a model in one
+// implementation and precision): replay rays through it, and render with it.
+// Type-erased so that each configuration is compiled in its own generated
+// source (bench/accuracy/CMakeLists.txt) and the tool holds them in one list.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "assets/image.hpp"
+#include "core/render.hpp"
+#include "core/scene.hpp"
+
+namespace rt::accuracy {
+
+// The reference's precision (see docs/results/accuracy.md: long double, the
+// x87 80-bit format, 64-bit significand, 11 bits beyond double).
+using Real = long double;
+using Vec3L = std::array<Real, 3>;
+
+// One ray to replay: the line from a towards b. Plain doubles, so that every
+// configuration (the reference too) builds its line from the same numbers;
+// queried for t in (the configuration's own epsilon, tmax), ignoring `skip`.
+struct RayInput {
+  std::array<double, 3> a{}, b{};
+  double tmax = 0;
+  uint32_t skip = kNoFace;
+  uint8_t kind = 0;  // RayKind
+};
+
+// What a configuration computed for one ray, read back to plain numbers.
+struct RayAnswer {
+  uint32_t face = kNoFace;  // nearest hit, packed (kNoFace: none)
+  bool refracts = false;    // false when there is no hit or on total internal reflection
+  Vec3L point{};            // the hit point
+  Vec3L reflected{};        // direction of the reflected line, in the face's plane
+  Vec3L refracted{};        // direction of the refracted line (when refracts)
+};
+
+struct ConfigInfo {
+  std::string model, impl, precision;  // impl "none" for 3dla, 4dla; precision "long double" for the reference
+  std::string label() const { return impl == "none" ? model + " " + precision : model + " " + impl + " " + precision; }
+  // As in the executables' names without "rt-", e.g. "3dga-generic-float"; the reference is "reference".
+  std::string id() const {
+    if (precision == "long double") return "reference";
+    return impl == "none" ? model + "-" + precision : model + "-" + impl + "-" + precision;
+  }
+};
+
+class Config {
+ public:
+  virtual ~Config() = default;
+  virtual const ConfigInfo& info() const = 0;
+  // Builds the model's world (BSP included) for `scene`, which must outlive
+  // the configuration or the next build.
+  virtual void build(const LoadedScene& scene, const RenderSettings& rs) = 0;
+  // One full render on the calling thread (World/BSP build excluded, as in
+  // figure4's "full render"); returns its seconds.
+  virtual double render(Image& image) const = 0;
+  virtual void trace(const std::vector<RayInput>& rays, std::vector<RayAnswer>& out) const = 0;
+  virtual void release() = 0;  // frees the world
+};
+
+// Every registered configuration (generated from rt_add_model's
+// RT_MODEL_CONFIGS), in no particular order.
+std::vector<std::unique_ptr<Config>> make_all_configs();
+
+}  // namespace rt::accuracy
