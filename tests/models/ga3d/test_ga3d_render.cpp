@@ -2,15 +2,11 @@
 // both implementations, against 3D LA's (issue 4's "identical images"
 // criteria), and no generic fallback in the specialized implementation.
 //
-// small.scene has coplanar faces: the bottoms of the glass and of the teapot
-// lie in the table top (y = 0). Where a ray meets that plane, which of the
-// coplanar faces comes first is decided by the last bit of rounding, and any
-// two correct models (even 3D LA with another, equally exact rotation
-// matrix) disagree on a few such pixels. So the renders are compared twice:
-// on small.scene as it is, with room for those few pixels, and on the same
-// scene with the glass and teapot lifted 1/1000 off the table, where the
-// issue's criteria hold as stated (in double, GA3D's 8-bit image is then
-// identical to 3dla's).
+// small.scene has no coplanar faces: the glass and the teapot stand 1 mm off
+// the table top, so no first hit is an exact tie between two faces decided
+// by the last bit of rounding. The criteria hold as stated, in double and in
+// float (measured: not one pixel off by more than 2/255; in double the 8-bit
+// images are identical, in float the mean difference is below 0.001/255).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -28,25 +24,13 @@ namespace {
 
 const std::string kSmall = std::string(RT_TEST_DATA_DIR) + "/small.scene";
 
-const rt::LoadedScene& small_scene() {
+const rt::LoadedScene& scene() {
   static rt::LoadedScene s = rt::load_scene(rt::parse_scene_file(kSmall));
   return s;
 }
-const rt::LoadedScene& lifted_scene() {
-  static rt::LoadedScene s = [] {
-    rt::SceneDesc d = rt::parse_scene_file(kSmall);
-    int lifted = 0;
-    for (auto& o : d.objects)
-      if (o.name == "glass" || o.name == "teapot") o.motion.t[1] += 0.001, ++lifted;
-    EXPECT_EQ(lifted, 2);
-    return rt::load_scene(d);
-  }();
-  return s;
-}
-const rt::LoadedScene& scene() { return small_scene(); }
 
 template <class M>
-rt::Image render(const rt::LoadedScene& sc = small_scene(), int threads = 2) {
+rt::Image render(const rt::LoadedScene& sc = scene(), int threads = 2) {
   rt::RenderSettings rs;
   rs.width = sc.desc.width;
   rs.height = sc.desc.height;
@@ -93,12 +77,11 @@ Diff compare(const rt::Image& ref, const rt::Image& img) {
   return d;
 }
 
-// Issue 4's criteria (double): no pixel NaN or black where 3dla's is not,
-// fewer than 0.05% of the pixels off by more than 2/255 in any channel, mean
-// absolute difference below 0.1/255. `over2_fraction` and `mean` loosen the
-// last two for float.
-void expect_identical_images(const rt::Image& ref, const rt::Image& img, double over2_fraction = 0.0005,
-                             double mean = 0.1) {
+// Issue 4's criteria: no pixel NaN or black where 3dla's is not, fewer than
+// 0.05% of the pixels off by more than 2/255 in any channel, mean absolute
+// difference below 0.1/255.
+void expect_identical_images(const rt::Image& ref, const rt::Image& img) {
+  constexpr double over2_fraction = 0.0005, mean = 0.1;
   Diff d = compare(ref, img);
   std::printf("  pixels %d, NaN/black where 3dla is not %d, over 2/255 %d (%.4f%%), mean |diff| %.5f/255\n", d.pixels,
               d.nan_or_black, d.over2, 100.0 * d.over2 / d.pixels, d.mean);
@@ -113,39 +96,16 @@ using SpecF = rt::GA3D<float, e3ga::impl<float>::specialized>;
 using GenF = rt::GA3D<float, e3ga::impl<float>::generic>;
 
 template <class M>
-const rt::Image& la(const rt::LoadedScene& sc) {
-  static rt::Image small = render<M>(small_scene()), lifted = render<M>(lifted_scene());
-  return &sc == &small_scene() ? small : lifted;
+const rt::Image& la() {
+  static rt::Image img = render<M>();
+  return img;
 }
 
-// small.scene as it is: the issue's criteria, except up to 0.15% (4 of the
-// 3072 pixels) over 2/255 for the coplanar faces (see the top).
-TEST(GA3DRender, SpecializedDoubleMatches3DLA) {
-  expect_identical_images(la<rt::LA3D<double>>(small_scene()), render<Spec>(), 0.0015);
-}
-TEST(GA3DRender, GenericDoubleMatches3DLA) {
-  expect_identical_images(la<rt::LA3D<double>>(small_scene()), render<Gen>(), 0.0015);
-}
-// Without coplanar faces: the issue's criteria as stated.
-TEST(GA3DRender, SpecializedDoubleMatches3DLAWithoutCoplanarFaces) {
-  expect_identical_images(la<rt::LA3D<double>>(lifted_scene()), render<Spec>(lifted_scene()));
-}
-TEST(GA3DRender, GenericDoubleMatches3DLAWithoutCoplanarFaces) {
-  expect_identical_images(la<rt::LA3D<double>>(lifted_scene()), render<Gen>(lifted_scene()));
-}
-
-// In float, against 3dla's float render. On small.scene as it is, a stated
-// tolerance: fewer than 1% of the pixels off by more than 2/255 and a mean
-// below 0.25/255 (in float the coplanar ties go either way more often);
-// without the coplanar faces, the issue's criteria as stated.
-TEST(GA3DRender, SpecializedFloatMatches3DLAFloat) {
-  expect_identical_images(la<rt::LA3D<float>>(small_scene()), render<SpecF>(), 0.01, 0.25);
-  expect_identical_images(la<rt::LA3D<float>>(lifted_scene()), render<SpecF>(lifted_scene()));
-}
-TEST(GA3DRender, GenericFloatMatches3DLAFloat) {
-  expect_identical_images(la<rt::LA3D<float>>(small_scene()), render<GenF>(), 0.01, 0.25);
-  expect_identical_images(la<rt::LA3D<float>>(lifted_scene()), render<GenF>(lifted_scene()));
-}
+TEST(GA3DRender, SpecializedDoubleMatches3DLA) { expect_identical_images(la<rt::LA3D<double>>(), render<Spec>()); }
+TEST(GA3DRender, GenericDoubleMatches3DLA) { expect_identical_images(la<rt::LA3D<double>>(), render<Gen>()); }
+// In float, against 3dla's float render, with the same criteria.
+TEST(GA3DRender, SpecializedFloatMatches3DLAFloat) { expect_identical_images(la<rt::LA3D<float>>(), render<SpecF>()); }
+TEST(GA3DRender, GenericFloatMatches3DLAFloat) { expect_identical_images(la<rt::LA3D<float>>(), render<GenF>()); }
 
 // The prepass replays to the identical image in the model too.
 TEST(GA3DRender, PrepassGivesTheIdenticalImage) {

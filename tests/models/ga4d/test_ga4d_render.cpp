@@ -42,7 +42,11 @@ const rt::Image& la_double() {
   return img;
 }
 
-void expect_identical_images(const rt::Image& ref, const rt::Image& img, double over2 = 0.0005, double mean = 0.1) {
+// Issue 4's criteria: no pixel NaN or black where 3dla's is not, fewer than
+// 0.05% of the pixels off by more than 2/255 in any channel, mean absolute
+// difference below 0.1/255.
+void expect_identical_images(const rt::Image& ref, const rt::Image& img) {
+  constexpr double over2 = 0.0005, mean = 0.1;
   rt::ImageDiff d = rt::compare_images(ref, img);
   std::printf("  pixels %zu, NaN/black where 3dla is not %zu, over 2/255 %zu (%.4f%%), mean |diff| %.5f/255, max %.0f/255\n",
               d.pixels, d.nan_or_black_where_reference_is_not, d.pixels_over_2_of_255, 100 * d.fraction_over_2_of_255(),
@@ -60,18 +64,15 @@ using GenF = rt::GA4D<float, h3ga::impl<float>::generic>;
 TEST(GA4DRender, SpecializedDoubleMatches3DLA) { expect_identical_images(la_double(), render<SpecD>()); }
 TEST(GA4DRender, GenericDoubleMatches3DLA) { expect_identical_images(la_double(), render<GenD>()); }
 
-// Float against 3dla in float, with the looser bound of the core's own
-// float-vs-double test (at most 2% of the channels off by more than 2/255).
-TEST(GA4DRender, FloatIsCloseTo3DLAFloat) {
-  rt::Image ref = render<rt::LA3D<float>>();
-  for (const rt::Image& img : {render<SpecF>(), render<GenF>()}) {
-    rt::ImageDiff d = rt::compare_images(ref, img);
-    std::printf("  float: over 2/255 %zu (%.4f%%), mean |diff| %.5f/255\n", d.pixels_over_2_of_255,
-                100 * d.fraction_over_2_of_255(), d.mean_abs_diff);
-    EXPECT_EQ(d.nan_or_black_where_reference_is_not, 0u);
-    EXPECT_LT(d.fraction_over_2_of_255(), 0.02);
-  }
+// Float against 3dla in float, with the same criteria (small.scene has no
+// coplanar faces, so no first hit is a tie decided by the last bit; measured:
+// not one pixel off by more than 2/255).
+const rt::Image& la_float() {
+  static rt::Image img = render<rt::LA3D<float>>();
+  return img;
 }
+TEST(GA4DRender, SpecializedFloatMatches3DLAFloat) { expect_identical_images(la_float(), render<SpecF>()); }
+TEST(GA4DRender, GenericFloatMatches3DLAFloat) { expect_identical_images(la_float(), render<GenF>()); }
 
 // The prepass replays to the identical image (the same function on the same line).
 TEST(GA4DRender, PrepassGivesTheIdenticalImage) {

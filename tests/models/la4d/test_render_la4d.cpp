@@ -3,15 +3,11 @@
 // 3dla's is not, fewer than 0.05% of the pixels off by more than 2/255 in any
 // channel, mean absolute difference below 0.1/255.
 //
-// The scene as stored has the glass standing exactly on the table: the
-// glass's base (y = 0) and the table top (y = 0) are coplanar, with opposite
-// normals. Which of the two a ray meets first there is decided by the last
-// bit of two equal parameters, in 3dla as in any other model, so those
-// pixels flip between models by chance (2 of the 3072 here, both on that
-// base, traced one by one). The criteria are therefore checked exactly on
-// the scene with the glass lifted by 1e-3, where there is no such tie; the
-// scene as stored is checked with the same criteria except that it may have
-// those few flipped pixels (at most 0.2%).
+// small.scene has no coplanar faces (the glass and the teapot stand 1 mm off
+// the table top), so no first hit is an exact tie between two faces decided
+// by the last bit of rounding, and the criteria hold as stated, in double and
+// in float (measured: not one pixel off by more than 2/255; in double the
+// 8-bit images are identical).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,14 +23,7 @@ namespace {
 
 const std::string kScene = std::string(RT_TEST_DATA_DIR) + "/small.scene";
 
-rt::LoadedScene load(double lift_glass) {
-  rt::SceneDesc d = rt::parse_scene_file(kScene);
-  bool found = false;
-  for (auto& o : d.objects)
-    if (o.name == "glass") o.motion.t[1] += lift_glass, found = true;
-  EXPECT_TRUE(found);
-  return rt::load_scene(std::move(d));
-}
+rt::LoadedScene load() { return rt::load_scene(rt::parse_scene_file(kScene)); }
 
 template <class M>
 rt::Image render(const rt::LoadedScene& s) {
@@ -58,28 +47,25 @@ rt::ImageDiff compare(const rt::LoadedScene& s) {
   return d;
 }
 
-TEST(LA4DRender, SmallSceneWithoutTheCoplanarTieMatches3dla) {
-  rt::ImageDiff d = compare(load(1e-3));
+TEST(LA4DRender, SmallSceneMatches3dla) {
+  rt::ImageDiff d = compare(load());
   EXPECT_EQ(d.nan_or_black_where_reference_is_not, 0u);
   EXPECT_LT(d.fraction_over_2_of_255(), 0.0005);
   EXPECT_LT(d.mean_abs_diff, 0.1);
 }
 
-TEST(LA4DRender, SmallSceneAsStoredMatches3dlaButForTheCoplanarTie) {
-  rt::ImageDiff d = compare(load(0));
-  EXPECT_EQ(d.nan_or_black_where_reference_is_not, 0u);
-  EXPECT_LE(d.fraction_over_2_of_255(), 0.002);
-  EXPECT_LT(d.mean_abs_diff, 0.1);
-}
-
-TEST(LA4DRender, FloatIsCloseTo3dlaFloat) {
-  rt::LoadedScene s = load(1e-3);
+// In float, against 3dla's float render, with the same criteria.
+TEST(LA4DRender, FloatMatches3dlaFloat) {
+  rt::LoadedScene s = load();
   rt::Image ref = render<rt::LA3D<float>>(s), img = render<rt::LA4D<float>>(s);
+  for (float v : img.rgb) EXPECT_FALSE(std::isnan(v));
   rt::ImageDiff d = rt::compare_images(ref, img);
-  std::printf("4dla vs 3dla, float: %zu over 2/255, mean %.5f/255\n", d.pixels_over_2_of_255, d.mean_abs_diff);
+  std::printf("4dla vs 3dla, float: %zu NaN/black, %zu over 2/255 (%.3f%%), mean %.5f/255, max %.0f/255\n",
+              d.nan_or_black_where_reference_is_not, d.pixels_over_2_of_255, 100 * d.fraction_over_2_of_255(),
+              d.mean_abs_diff, d.max_abs_diff);
   EXPECT_EQ(d.nan_or_black_where_reference_is_not, 0u);
-  EXPECT_LE(d.fraction_over_2_of_255(), 0.01);
-  EXPECT_LT(d.mean_abs_diff, 0.5);
+  EXPECT_LT(d.fraction_over_2_of_255(), 0.0005);
+  EXPECT_LT(d.mean_abs_diff, 0.1);
 }
 
 }  // namespace
