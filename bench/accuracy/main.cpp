@@ -146,6 +146,7 @@ int main(int argc, char** argv) {
       else
         std::cerr << "accuracy: " << s << "\n";
     };
+  Machine machine = this_machine(RT_SOURCE_ROOT);  // before the run: its load average and date
   try {
     Results r = run_accuracy(c.o);
     if (!c.quiet && tty) std::cerr << "\r\033[K";
@@ -156,7 +157,7 @@ int main(int argc, char** argv) {
       if (!c.plot.empty())
         link = fs::absolute(c.plot).lexically_normal().lexically_relative(fs::absolute(c.markdown).lexically_normal().parent_path()).string();
       std::ofstream out(c.markdown);
-      out << markdown_document(r, this_machine(RT_SOURCE_ROOT), c.command, link);
+      out << markdown_document(r, machine, c.command, link);
       if (!out) throw std::runtime_error(c.markdown + ": cannot write");
     }
   } catch (const std::exception& e) {

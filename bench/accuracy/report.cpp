@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 namespace rt::accuracy {
 
@@ -52,6 +53,9 @@ Machine this_machine(const std::string& source_dir) {
   m.date = buf;
   m.commit = first_line_of("git -C '" + source_dir + "' describe --always --dirty --abbrev=12 2>/dev/null");
   if (m.commit.empty()) m.commit = "unknown";
+  std::ifstream loadavg("/proc/loadavg");
+  double one = -1;
+  if (loadavg >> one) m.load = format("%.2f", one);
   return m;
 }
 
@@ -83,11 +87,13 @@ std::string markdown_document(const Results& r, const Machine& m, const std::str
      << "Every configuration's numerical error against a long double reference, beside its full-render time "
         "(issue 5, section 3). Written by `build/bin/accuracy` (`bench/accuracy/`); regenerate with\n\n"
      << "```\n" << command << "\n```\n\n"
-     << "Machine: " << m.cpu << "; " << m.date << "; commit " << m.commit << ".\n\n"
+     << "Machine: " << m.cpu << " (" << std::thread::hardware_concurrency() << " cores"
+     << (m.load.empty() ? std::string() : ", load average " + m.load + " when the run started") << "); " << m.date
+     << "; commit " << m.commit << ".\n\n"
      << "Scene `" << r.scene << "` at " << r.width << "x" << r.height << "; the reference render traced " << r.rays_traced
      << " rays, of which " << r.rays_sampled << " (evenly spaced in render order) are replayed by every configuration. ";
   if (r.times_from_figure4)
-    md << "Times: figure4's median full render (its `--json` output).\n\n";
+    md << "Times: figure4's median full render (its `--json` output, which must be of the same scene and size).\n\n";
   else
     md << "Times: median of " << r.runs << " single-thread full renders per configuration (min-max in brackets), "
        << "in alternating rounds A B C ... A B C ...; the render phase only, BSP traversal included, scene loading and "
@@ -134,13 +140,26 @@ void write_plot(const Results& r, const std::string& png, const std::string& gnu
   // Labels beside their points, pushed up (in log units) just enough not to
   // overlap the labels already placed at a similar time.
   double lo = pts[0].error, hi = pts[0].error;
-  for (const Point& p : pts) lo = std::min(lo, p.error), hi = std::max(hi, p.error);
+  double tmin = pts[0].time, tmax = pts[0].time;
+  for (const Point& p : pts) {
+    lo = std::min(lo, p.error), hi = std::max(hi, p.error);
+    tmin = std::min(tmin, p.time), tmax = std::max(tmax, p.time);
+  }
   double decades = std::log10(hi / lo) + 2, gap = decades * 16 / 520;  // ~16 px per label line
+  // A label spans about 5.5 px per character of the ~860 px wide plot, in log10 units of time.
+  double per_char = std::log10(tmax * 3.5 / (tmin / 1.6)) * 5.5 / 860;
+  auto span = [&](const Point& p) {
+    double x = std::log10(p.time * 1.06);
+    return std::make_pair(x, x + per_char * double(p.label.size()));
+  };
   std::sort(pts.begin(), pts.end(), [](const Point& a, const Point& b) { return a.error < b.error; });
   for (std::size_t i = 0; i < pts.size(); ++i) {
     double y = std::log10(pts[i].error);
-    for (std::size_t j = 0; j < i; ++j)
-      if (std::abs(std::log10(pts[i].time / pts[j].time)) < 0.25) y = std::max(y, std::log10(pts[j].label_y) + gap);
+    auto [a0, a1] = span(pts[i]);
+    for (std::size_t j = 0; j < i; ++j) {
+      auto [b0, b1] = span(pts[j]);
+      if (a0 < b1 && b0 < a1) y = std::max(y, std::log10(pts[j].label_y) + gap);
+    }
     pts[i].label_y = std::pow(10.0, y);
   }
   fs::path dir = fs::temp_directory_path() / ("accuracy-plot-" + std::to_string(getpid()));
@@ -158,10 +177,12 @@ void write_plot(const Results& r, const std::string& png, const std::string& gnu
            << "set logscale xy\nset grid\nset format y '10^{%T}'\n"
            << "set xlabel 'full render, 1 thread (s)'\n"
            << "set ylabel 'median hit point error |p - p_{ref}| / R'\n"
-           << "set offsets graph 0.02, graph 0.25, graph 0.08, graph 0.08\n"
+           << "set xrange [" << format("%.6g", tmin / 1.6) << ":" << format("%.6g", tmax * 3.5) << "]\n"
+           << "set offsets 0, 0, graph 0.08, graph 0.08\n"
            << "set key top right\n"
            << "plot '" << (dir / "points.dat").string() << "' using 2:($5==0?$3:1/0) with points pt 7 ps 1.3 lc rgb '#1f5fa8' title 'double', \\\n"
            << "     '' using 2:($5==1?$3:1/0) with points pt 5 ps 1.3 lc rgb '#c0392b' title 'float', \\\n"
+           << "     '' using 2:3:($2*0.05):($4-$3) with vectors nohead lc rgb '#a0a0a0' notitle, \\\n"
            << "     '' using ($2*1.06):4:1 with labels left font ',8' notitle\n";
   }
   pid_t pid = fork();

@@ -11,6 +11,7 @@ struct Machine {
   std::string cpu;     // /proc/cpuinfo "model name"
   std::string date;    // UTC, YYYY-MM-DD HH:MM
   std::string commit;  // git describe --always --dirty of the source tree
+  std::string load;    // 1-minute load average (other work on the machine skews the times)
 };
 Machine this_machine(const std::string& source_dir);
 
