@@ -83,7 +83,7 @@ class ModelConfig final : public Config {
   // reference's points to double precision; the reference is LA3D, whose
   // points are plain fields, so it is read directly.
   static Vec3L point_of(const typename M::Point& q) {
-    if constexpr (std::is_same_v<M, LA3D<Real>>) {
+    if constexpr (std::is_base_of_v<LA3D<Real>, M>) {
       return {q.x, q.y, q.z};
     } else {
       auto c = M::coordinates(q);

@@ -1,7 +1,9 @@
 #pragma once
 // The reference: 3D LA (raytracer/models/la3d.hpp, a template on its scalar)
-// instantiated with long double, here only (no rt-* executable). It renders
+// instantiated with long double, here only (no rt-* executable), with its
+// rotations computed in long double too. It renders
 // the reference image and records the rays the measured configurations replay.
+#include <cmath>
 #include <cstddef>
 #include <memory>
 #include <vector>
@@ -11,7 +13,38 @@
 
 namespace rt::accuracy {
 
-using Reference = LA3D<Real>;
+// LA3D<long double> with one change: its rotation matrix is computed from
+// the Motion's quaternion in long double. LA3D::transform takes Motion's
+// matrix(), computed in double; that would leave the reference's vertices
+// with double's rounding (shared with 3dla and 4dla double, which use the
+// same matrix, and not with the GA models, which build their rotors from the
+// axis and angle). The quaternion itself, as parsed and composed in double,
+// is the common input of every configuration.
+struct Reference : LA3D<Real> {
+  using Base = LA3D<Real>;
+  static Transform transform(const Motion& m) {
+    Real w = m.q[0], x = m.q[1], y = m.q[2], z = m.q[3];
+    Real n = std::sqrt(w * w + x * x + y * y + z * z);  // the rotation q stands for, whatever its rounding
+    w /= n, x /= n, y /= n, z /= n;
+    Transform T;
+    Real R[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
+                    {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
+                    {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) T.R[i][j] = R[i][j];
+    T.t = {Real(m.t[0]), Real(m.t[1]), Real(m.t[2])};
+    return T;
+  }
+  // The concept asks for TriangleHit<Reference>; LA3D's test fills TriangleHit<LA3D>.
+  using Base::intersect;
+  static bool intersect(const Line& l, const Triangle& tri, Real tmin, Real tmax, TriangleHit<Reference>& hit) {
+    TriangleHit<Base> h;
+    if (!Base::intersect(l, tri, tmin, tmax, h)) return false;
+    hit.t = h.t, hit.b1 = h.b1, hit.b2 = h.b2, hit.point = h.point;
+    return true;
+  }
+};
+static_assert(Model<Reference>);
 
 // A fresh reference configuration (label "3dla long double").
 std::unique_ptr<Config> make_reference();
