@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "c3ga.hpp"
@@ -85,14 +86,24 @@ void PointPair_Generic(benchmark::State& s) { run(s, generic(inputs().spheres), 
 
 }  // namespace
 
-BENCHMARK(VectorTimesVector_Specialized);
-BENCHMARK(VectorTimesVector_Generic);
-BENCHMARK(RotorTimesRotor_Specialized);
-BENCHMARK(RotorTimesRotor_Generic);
-BENCHMARK(VersorAppliedToLine_Specialized);
-BENCHMARK(VersorAppliedToLine_Generic);
-BENCHMARK(FlatPoint_Specialized);
-BENCHMARK(FlatPoint_Generic);
-BENCHMARK(PointPair_Specialized);
-BENCHMARK(PointPair_Generic);
-BENCHMARK_MAIN();
+// Named op/implementation, the form bench/bench_table.py turns into a table.
+int main(int argc, char** argv) {
+  const std::pair<const char*, void (*)(benchmark::State&)> benches[] = {
+      {"c3ga_vector_gp_vector/specialized", VectorTimesVector_Specialized},
+      {"c3ga_vector_gp_vector/generic", VectorTimesVector_Generic},
+      {"c3ga_rotor_gp_rotor/specialized", RotorTimesRotor_Specialized},
+      {"c3ga_rotor_gp_rotor/generic", RotorTimesRotor_Generic},
+      {"c3ga_versor_to_line/specialized", VersorAppliedToLine_Specialized},
+      {"c3ga_versor_to_line/generic", VersorAppliedToLine_Generic},
+      {"c3ga_flat_point/specialized", FlatPoint_Specialized},
+      {"c3ga_flat_point/generic", FlatPoint_Generic},
+      {"c3ga_point_pair/specialized", PointPair_Specialized},
+      {"c3ga_point_pair/generic", PointPair_Generic},
+  };
+  for (const auto& [name, fn] : benches) benchmark::RegisterBenchmark(name, fn);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -80,7 +80,7 @@ Options parse_options(int argc, char** argv, std::string_view fixed_model) {
   if (o.scene.empty()) throw UsageError("--scene FILE is required");
   if (o.model.empty()) throw UsageError("--model is required (3dla, 3dga, 4dla, 4dga, 5dga)");
   if (o.out.empty()) throw UsageError("--out FILE.png is required");
-  if (o.precision != "double" && o.precision != "float")
+  if (!o.precision.empty() && o.precision != "double" && o.precision != "float")
     throw UsageError("--precision: expected double or float, got '" + o.precision + "'");
   return o;
 }
@@ -88,9 +88,21 @@ Options parse_options(int argc, char** argv, std::string_view fixed_model) {
 const ModelEntry& select_model(const Options& o, std::span<const ModelEntry> built) {
   if (std::find(std::begin(kModelNames), std::end(kModelNames), o.model) == std::end(kModelNames))
     throw UsageError("--model: unknown model '" + o.model + "' (expected 3dla, 3dga, 4dla, 4dga or 5dga)");
-  std::string impl = o.impl;
+  // Unstated impl and precision: specialized and double, unless the program
+  // holds only one of them for this model (rt-5dga-generic-float).
+  auto only = [&](auto field, const std::string& fallback) {
+    std::string value;
+    for (const ModelEntry& e : built)
+      if (o.model == e.model) {
+        if (!value.empty() && value != field(e)) return fallback;
+        value = field(e);
+      }
+    return value.empty() ? fallback : value;
+  };
+  std::string impl = o.impl, precision = o.precision;
+  if (precision.empty()) precision = only([](const ModelEntry& e) { return std::string(e.precision); }, "double");
   if (is_ga_model(o.model)) {
-    if (impl.empty()) impl = "specialized";
+    if (impl.empty()) impl = only([](const ModelEntry& e) { return std::string(e.impl); }, "specialized");
     if (impl != "specialized" && impl != "generic")
       throw UsageError("--impl: expected specialized or generic, got '" + impl + "'");
   } else {
@@ -102,11 +114,11 @@ const ModelEntry& select_model(const Options& o, std::span<const ModelEntry> bui
   for (const ModelEntry& e : built) {
     if (o.model != e.model) continue;
     any = true;
-    if (impl == e.impl && o.precision == e.precision) return e;
+    if (impl == e.impl && precision == e.precision) return e;
   }
   if (!any) throw UsageError("--model: model " + o.model + " is not built yet");
   throw UsageError("--model: model " + o.model + (impl == "none" ? "" : " --impl " + impl) + " --precision " +
-                   o.precision + " is not built");
+                   precision + " is not built");
 }
 
 int main_with(int argc, char** argv, std::span<const ModelEntry> built, std::string_view fixed_model) {
@@ -117,6 +129,8 @@ int main_with(int argc, char** argv, std::span<const ModelEntry> built, std::str
   try {
     o = parse_options(argc, argv, fixed_model);
     e = &select_model(o, built);
+    o.impl = e->impl;
+    o.precision = e->precision;
   } catch (const UsageError& err) {
     if (std::string_view(err.what()) == "help") {
       std::cout << usage(program, fixed_model);

@@ -11,7 +11,7 @@ namespace rt::app {
 struct Options {
   std::string scene, model, out, stats_json;
   std::string impl;              // empty: the model's default
-  std::string precision = "double";
+  std::string precision;         // empty: double, or the only precision built
   int width = 0, height = 0;     // 0: the scene's size
   int depth = -1;                // -1: the scene's depth
   int threads = 0;               // 0: all cores

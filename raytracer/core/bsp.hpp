@@ -1,6 +1,7 @@
 #pragma once
 // One BSP (kd) tree per mesh, built once per model with the surface-area
-// heuristic (pbrt-style sweep over sorted bounding-box edges, deterministic:
+// heuristic (pbrt-style sweep over the triangles' bounding boxes clipped to
+// the cell, over the box around the mesh's bounding sphere; deterministic:
 // ties broken by position, edge kind and triangle index). The bounding boxes
 // come from the model's points in plain numbers (Model::coordinates), but the
 // splitting planes are the model's Planes and every traversal predicate is a
@@ -59,27 +60,30 @@ class Bsp {
 
   Bsp() = default;
 
-  // triangles: the model's triangles; corners: their vertices' plain coordinates.
-  void build(const std::vector<std::array<std::array<double, 3>, 3>>& corners, BspParams params = {}) {
+  // corners: the triangles' vertices' plain coordinates. `region`: the space
+  // the traversal's lines can enter with (the box around the mesh's bounding
+  // sphere); the tree cuts the empty space between it and the mesh away.
+  void build(const std::vector<std::array<std::array<double, 3>, 3>>& corners, const Box3& region = {},
+             BspParams params = {}) {
     nodes_.clear();
     planes_.clear();
     indices_.clear();
     std::size_t n = corners.size();
     params_ = params;
-    std::vector<Box3> boxes(n);
+    corners_ = &corners;
+    std::vector<Prim> prims(n);
     bounds_ = Box3{};
     for (std::size_t i = 0; i < n; ++i) {
-      for (const auto& c : corners[i]) boxes[i].add(c);
-      for (int k = 0; k < 3; ++k) bounds_.lo[k] = std::min(bounds_.lo[k], boxes[i].lo[k]),
-                                  bounds_.hi[k] = std::max(bounds_.hi[k], boxes[i].hi[k]);
+      prims[i].id = uint32_t(i);
+      for (const auto& c : corners[i]) prims[i].box.add(c), bounds_.add(c);
     }
+    for (int k = 0; k < 3; ++k) bounds_.lo[k] = std::min(bounds_.lo[k], region.lo[k]),
+                                bounds_.hi[k] = std::max(bounds_.hi[k], region.hi[k]);
     int depth = params.max_depth >= 0 ? params.max_depth : int(std::lround(8 + 1.3 * std::log2(std::max<std::size_t>(n, 1))));
-    std::vector<uint32_t> prims(n);
-    for (std::size_t i = 0; i < n; ++i) prims[i] = uint32_t(i);
     for (auto& e : edges_) e.resize(2 * n);
-    std::vector<uint32_t> scratch0, scratch1;
-    build_node(bounds_, boxes, prims, depth, 0);
+    build_node(bounds_, prims, depth, 0);
     for (auto& e : edges_) e = {};
+    corners_ = nullptr;
   }
 
   const Box3& bounds() const { return bounds_; }
@@ -107,7 +111,7 @@ class Bsp {
  private:
   struct Edge {
     double t;
-    uint32_t prim;
+    uint32_t prim;  // index into the node's prims
     uint8_t start;  // 1 = start (low side), 0 = end; starts sort before ends at equal t, so
                     // that a triangle flat in the splitting plane lands in one child
     bool operator<(const Edge& o) const {
@@ -170,20 +174,72 @@ class Bsp {
     return found;
   }
 
-  void make_leaf(const std::vector<uint32_t>& prims) {
+  // A triangle in a node: its bounding box clipped to the node's cell, so
+  // that long thin triangles (fans around an axis) stop crowding every cell
+  // their unclipped box overlaps ("perfect splits", Havran; Wald & Havran 2006).
+  struct Prim {
+    uint32_t id;
+    Box3 box;
+  };
+
+  // The bounding box of triangle `id` clipped to `cell` (Sutherland-Hodgman
+  // against the cell's six planes), within `within`. Conservative: when
+  // rounding clips the polygon away, the unclipped box within the cell.
+  Box3 clipped_box(uint32_t id, const Box3& cell, const Box3& within) const {
+    std::array<std::array<double, 3>, 9> poly, next;
+    int count = 3;
+    for (int j = 0; j < 3; ++j) poly[j] = (*corners_)[id][j];
+    for (int axis = 0; axis < 3 && count > 0; ++axis)
+      for (int side = 0; side < 2 && count > 0; ++side) {
+        double bound = side ? cell.hi[axis] : cell.lo[axis];
+        auto inside = [&](const std::array<double, 3>& p) { return side ? p[axis] <= bound : p[axis] >= bound; };
+        int m = 0;
+        for (int j = 0; j < count; ++j) {
+          const auto &a = poly[j], &b = poly[(j + 1) % count];
+          if (inside(a)) next[m++] = a;
+          if (inside(a) != inside(b) && m < 9) {
+            double u = (bound - a[axis]) / (b[axis] - a[axis]);
+            std::array<double, 3> x{a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1]), a[2] + u * (b[2] - a[2])};
+            x[axis] = bound;
+            next[m++] = x;
+          }
+        }
+        poly = next;
+        count = m;
+      }
+    Box3 out;
+    for (int j = 0; j < count; ++j) out.add(poly[j]);
+    if (count == 0) out = within;
+    for (int k = 0; k < 3; ++k) {
+      out.lo[k] = std::max({out.lo[k], cell.lo[k], within.lo[k]});
+      out.hi[k] = std::min({out.hi[k], cell.hi[k], within.hi[k]});
+      if (out.lo[k] > out.hi[k]) out.lo[k] = out.hi[k] = std::clamp(within.lo[k], cell.lo[k], cell.hi[k]);
+    }
+    return out;
+  }
+
+  void make_leaf(const std::vector<Prim>& prims) {
     Node nd;
     nd.b = (uint32_t(prims.size()) << 2) | 3;
     if (prims.size() == 1) {
-      nd.a = prims[0];
+      nd.a = prims[0].id;
     } else {
       nd.a = uint32_t(indices_.size());
-      indices_.insert(indices_.end(), prims.begin(), prims.end());
+      for (const Prim& p : prims) indices_.push_back(p.id);
     }
     nodes_.push_back(nd);
   }
 
-  void build_node(const Box3& box, const std::vector<Box3>& boxes, std::vector<uint32_t>& prims, int depth,
-                  int bad_refines) {
+  void sweep_edges(const std::vector<Prim>& prims, int axis) {
+    std::vector<Edge>& e = edges_[axis];
+    for (std::size_t i = 0; i < prims.size(); ++i) {
+      e[2 * i] = {prims[i].box.lo[axis], uint32_t(i), 1};
+      e[2 * i + 1] = {prims[i].box.hi[axis], uint32_t(i), 0};
+    }
+    std::sort(e.begin(), e.begin() + 2 * prims.size());
+  }
+
+  void build_node(const Box3& box, std::vector<Prim>& prims, int depth, int bad_refines) {
     std::size_t n = prims.size();
     if (n <= std::size_t(params_.max_leaf) || depth == 0) return make_leaf(prims);
     double total = box.area(), inv_total = total > 0 ? 1 / total : 0;
@@ -193,13 +249,8 @@ class Bsp {
     double d[3] = {box.hi[0] - box.lo[0], box.hi[1] - box.lo[1], box.hi[2] - box.lo[2]};
     int axis = box.longest();
     for (int retries = 0; retries < 3 && best_axis == -1; ++retries, axis = (axis + 1) % 3) {
-      std::vector<Edge>& e = edges_[axis];
-      for (std::size_t i = 0; i < n; ++i) {
-        const Box3& b = boxes[prims[i]];
-        e[2 * i] = {std::max(b.lo[axis], box.lo[axis]), prims[i], 1};
-        e[2 * i + 1] = {std::min(b.hi[axis], box.hi[axis]), prims[i], 0};
-      }
-      std::sort(e.begin(), e.begin() + 2 * n);
+      sweep_edges(prims, axis);
+      const std::vector<Edge>& e = edges_[axis];
       std::size_t below = 0, above = n;
       int o0 = (axis + 1) % 3, o1 = (axis + 2) % 3;
       for (std::size_t i = 0; i < 2 * n; ++i) {
@@ -220,23 +271,25 @@ class Bsp {
     if (best_cost > old_cost) ++bad_refines;
     if ((best_cost > 4 * old_cost && n < 16) || best_axis == -1 || bad_refines == 3) return make_leaf(prims);
 
-    // Re-sort the chosen axis (the retries may have overwritten it) and split.
-    std::vector<Edge>& e = edges_[best_axis];
-    for (std::size_t i = 0; i < n; ++i) {
-      const Box3& b = boxes[prims[i]];
-      e[2 * i] = {std::max(b.lo[best_axis], box.lo[best_axis]), prims[i], 1};
-      e[2 * i + 1] = {std::min(b.hi[best_axis], box.hi[best_axis]), prims[i], 0};
-    }
-    std::sort(e.begin(), e.begin() + 2 * n);
+    // Re-sort the chosen axis (the retries may have overwritten it) and split,
+    // clipping each triangle's box to the child cell it goes to.
+    sweep_edges(prims, best_axis);
+    const std::vector<Edge>& e = edges_[best_axis];
     double split = e[best_offset].t;
-    std::vector<uint32_t> lo_prims, hi_prims;
+    Box3 below_box = box, above_box = box;
+    below_box.hi[best_axis] = split;
+    above_box.lo[best_axis] = split;
+    std::vector<Prim> lo_prims, hi_prims;
     for (std::size_t i = 0; i < best_offset; ++i)
-      if (e[i].start == 1) lo_prims.push_back(e[i].prim);
+      if (e[i].start == 1) lo_prims.push_back(prims[e[i].prim]);
     for (std::size_t i = best_offset + 1; i < 2 * n; ++i)
-      if (e[i].start == 0) hi_prims.push_back(e[i].prim);
-    std::sort(lo_prims.begin(), lo_prims.end());
-    std::sort(hi_prims.begin(), hi_prims.end());
-    std::vector<uint32_t>().swap(prims);
+      if (e[i].start == 0) hi_prims.push_back(prims[e[i].prim]);
+    auto by_id = [](const Prim& a, const Prim& b) { return a.id < b.id; };
+    std::sort(lo_prims.begin(), lo_prims.end(), by_id);
+    std::sort(hi_prims.begin(), hi_prims.end(), by_id);
+    for (Prim& p : lo_prims) p.box = clipped_box(p.id, below_box, p.box);
+    for (Prim& p : hi_prims) p.box = clipped_box(p.id, above_box, p.box);
+    std::vector<Prim>().swap(prims);
 
     // The splitting plane, in the model: through a point of the split, normal +axis.
     using S = typename M::Scalar;
@@ -247,12 +300,9 @@ class Bsp {
     nodes_.push_back({uint32_t(planes_.size()), uint32_t(best_axis)});
     planes_.push_back(M::plane(M::point(pc[0], pc[1], pc[2]), M::direction(nc[0], nc[1], nc[2])));
 
-    Box3 below_box = box, above_box = box;
-    below_box.hi[best_axis] = split;
-    above_box.lo[best_axis] = split;
-    build_node(below_box, boxes, lo_prims, depth - 1, bad_refines);
+    build_node(below_box, lo_prims, depth - 1, bad_refines);
     nodes_[me].b = (uint32_t(nodes_.size()) << 2) | uint32_t(best_axis);
-    build_node(above_box, boxes, hi_prims, depth - 1, bad_refines);
+    build_node(above_box, hi_prims, depth - 1, bad_refines);
   }
 
   BspParams params_;
@@ -261,6 +311,7 @@ class Bsp {
   std::vector<typename M::Plane> planes_;
   std::vector<uint32_t> indices_;
   std::array<std::vector<Edge>, 3> edges_;
+  const std::vector<std::array<std::array<double, 3>, 3>>* corners_ = nullptr;  // during build only
 };
 
 }  // namespace rt

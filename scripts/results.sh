@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# Regenerates docs/results/ on this machine from a Release build: the Figure 4
+# table, the microbenchmarks, error against run time, and the Embree
+# comparison; then docs/results/README.md, which holds them all with the
+# commands that made them. Takes about 20 minutes on 2 cores.
+#   scripts/results.sh [--runs N]     (Figure 4 rounds, default 5)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+runs=5
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --runs) [ $# -ge 2 ] || { echo "results.sh: --runs needs a number" >&2; exit 2; }; runs="$2"; shift 2 ;;
+    *) echo "results.sh: unknown option '$1' (usage: scripts/results.sh [--runs N])" >&2; exit 2 ;;
+  esac
+done
+bin=build/bin
+for exe in figure4 bench_models bench_products record_rays embree_compare accuracy; do
+  [ -x "$bin/$exe" ] || { echo "results.sh: $bin/$exe is missing; run ./build.sh first" >&2; exit 1; }
+done
+out=docs/results
+work=build/results
+mkdir -p "$out" "$work"
+
+echo "== Figure 4 ($runs rounds)" >&2
+"$bin/figure4" --runs "$runs" --markdown "$work/figure4.md" --json "$out/figure4.json" >/dev/null
+
+echo "== microbenchmarks" >&2
+"$bin/bench_models" --benchmark_format=json --benchmark_repetitions=5 --benchmark_min_time=0.05 \
+  --benchmark_report_aggregates_only=true >"$work/ops.json"
+bench/bench_table.py "$work/ops.json" >"$work/ops.md"
+"$bin/bench_products" --benchmark_format=json --benchmark_repetitions=5 --benchmark_min_time=0.05 \
+  --benchmark_report_aggregates_only=true >"$work/products.json"
+bench/bench_table.py "$work/products.json" >"$work/products.md"
+
+echo "== Embree" >&2
+"$bin/record_rays" --scene scenes/paper.scene --out "$work/paper.rays" >"$work/record.txt"
+"$bin/embree_compare" --rays "$work/paper.rays" --scene scenes/paper.scene --passes 3 --by-kind \
+  --markdown "$out/embree.md" >/dev/null
+
+echo "== accuracy" >&2
+"$bin/accuracy" --scene scenes/paper.scene --markdown "$out/accuracy.md" --plot "$out/accuracy.png" >/dev/null
+
+cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
+commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
+{
+  echo "# Results"
+  echo
+  echo "Measured on $(date -u +%Y-%m-%d), $cpu, $(nproc) cores (shared, noisy: ratios within one"
+  echo "run, alternating configurations, medians), commit $commit, Release build."
+  echo "Regenerate everything with \`scripts/results.sh\` (about 20 minutes)."
+  echo
+  echo "## The paper's Figure 4"
+  echo
+  echo "\`build/bin/figure4 --runs $runs\` (JSON: [figure4.json](figure4.json))"
+  echo
+  cat "$work/figure4.md"
+  echo
+  echo "## Microbenchmarks: the paper's computations, ns per operation"
+  echo
+  echo "\`build/bin/bench_models --benchmark_format=json --benchmark_repetitions=5 > ops.json && bench/bench_table.py ops.json\`"
+  echo "(medians of 5 repetitions, seeded inputs; columns are the configurations' executables)"
+  echo
+  cat "$work/ops.md"
+  echo
+  echo "The central c3ga products, generic against specialized, ns per operation:"
+  echo "\`build/bin/bench_products --benchmark_format=json --benchmark_repetitions=5 > products.json && bench/bench_table.py products.json\`"
+  echo
+  cat "$work/products.md"
+  echo
+  echo "## Error against run time"
+  echo
+  echo "[accuracy.md](accuracy.md), made by \`build/bin/accuracy --scene scenes/paper.scene --markdown docs/results/accuracy.md --plot docs/results/accuracy.png\`:"
+  echo
+  echo "![error against run time](accuracy.png)"
+  echo
+  sed '1{/^# /d}' "$out/accuracy.md"
+  echo
+  echo "## The outside reference: Embree 3"
+  echo
+  echo "[embree.md](embree.md), made by \`build/bin/record_rays --scene scenes/paper.scene --out paper.rays\` and"
+  echo "\`build/bin/embree_compare --rays paper.rays --scene scenes/paper.scene --passes 3 --by-kind --markdown docs/results/embree.md\`."
+  echo
+  sed -n '/^| configuration | model Mrays/,/^$/p' "$out/embree.md"
+  grep '^Target (issue 5)' "$out/embree.md" || true
+} >"$out/README.md"
+echo "wrote $out/README.md" >&2
