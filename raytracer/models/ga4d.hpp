@@ -50,7 +50,7 @@
 //    two inner products with p* (3 multiplications each); the point q is
 //    formed only when t lies in the interval. (This is also exactly how
 //    3D LA rounds its equation (6), which keeps the two images identical
-//    where coplanar faces, as the glass standing on the table, tie.)
+//    where two coplanar faces tie for the first hit.)
 //  * Inside test of a triangle (a, b, c) with B = (b - a) ^ (c - a), the
 //    attitude of a ^ b ^ c. A point x of the plane has the barycentric
 //    weights b1 = (e0 . (a ^ x ^ c)) / (e0 . (a ^ b ^ c))

@@ -271,8 +271,8 @@ TYPED_TEST(GA3DvsLA3D, ReflectedAndRefractedLines) {
     this->near3(GA::coordinates(rg.u), LA::coordinates(rl.u), 1, "reflected direction", i);
     this->near(GA::cos_angle(rg, lg), LA::cos_angle(rl, ll), 1, "cos_angle(line, line)", i);
     this->near(GA::cos_angle(rg, pg), LA::cos_angle(rl, pl), 1, "cos_angle(reflected, plane)", i);
-    typename GA::Line tg;
-    typename LA::Line tl;
+    typename GA::Line tg{};
+    typename LA::Line tl{};
     bool okg = GA::refract(lg, pg, this->gP(at), F(eta), tg), okl = LA::refract(ll, pl, this->lP(at), F(eta), tl);
     double cos1 = dot(d, n), radicand = 1 - eta * eta * (1 - cos1 * cos1);
     if (std::abs(radicand) < 1e3 * this->tol) continue;  // the critical angle is tested below
