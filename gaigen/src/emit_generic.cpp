@@ -140,6 +140,7 @@ std::string emit_generic_interface(const Algebra& alg) {
        "mv inverse(const mv& a);   // general inverse (throws std::domain_error if there is none)\n"
        "mv versor_inverse(const mv& a);\n"
        "mv apply_versor(const mv& v, const mv& x);  // V X V^-1, grade-preserving\n"
+       "mv apply_unit_versor(const mv& v, const mv& x);  // V X ~V, grade-preserving: V X V^-1 for a unit versor (V ~V = 1)\n"
        "mv exp(const mv& a);       // exp of a 2-blade\n"
        "mv apply_om(const om& M, const mv& a);   // f(X) for the outermorphism M\n"
        "inline mv to_mv(const mv& a) { return a; }\n\n";
@@ -271,6 +272,9 @@ std::string emit_generic_source(const Algebra& alg, const BladeSum& pseudo, cons
        "mv versor_inverse(const mv& a) { return scale(reverse(a), F(1) / norm2(a)); }\n"
        "mv apply_versor(const mv& v, const mv& x) {\n"
        "  F full[" << alg.size() << "];\n  gp(gp(v, x), versor_inverse(v)).to_full(full);\n"
+       "  return mv::from_full(full, x.gu);\n}\n"
+       "mv apply_unit_versor(const mv& v, const mv& x) {\n"
+       "  F full[" << alg.size() << "];\n  gp(gp(v, x), reverse(v)).to_full(full);\n"
        "  return mv::from_full(full, x.gu);\n}\n"
        "mv exp(const mv& a) {\n"
        "  const F s2 = sp(a, a);\n  F c, sn;\n"

@@ -102,7 +102,8 @@ void emit_fallbacks(std::ostringstream& o, int dimension) {
        "template <class T> concept algebra_type = is_algebra_type<T>::value;\n";
   struct Family { const char* name; int arity; const char* result; };
   const Family binary[] = {{"gp", 2, "mv"}, {"op", 2, "mv"}, {"lc", 2, "mv"}, {"rc", 2, "mv"}, {"sp", 2, "F"},
-                           {"hip", 2, "mv"}, {"add", 2, "mv"}, {"sub", 2, "mv"}, {"apply_versor", 2, "mv"}};
+                           {"hip", 2, "mv"}, {"add", 2, "mv"}, {"sub", 2, "mv"}, {"apply_versor", 2, "mv"},
+                           {"apply_unit_versor", 2, "mv"}};
   const Family unary[] = {{"neg", 1, "mv"}, {"reverse", 1, "mv"}, {"involution", 1, "mv"}, {"conjugate", 1, "mv"},
                           {"dual", 1, "mv"}, {"undual", 1, "mv"}, {"norm", 1, "F"}, {"norm2", 1, "F"},
                           {"inverse", 1, "mv"}, {"versor_inverse", 1, "mv"}, {"exp", 1, "mv"}};

@@ -170,6 +170,17 @@ private:
         r = divide_by_norm2(select_grades(product(alg_, Product::geometric, vx, sign_by_grade(a, reverse_sign)), grades), a, f, fs);
         break;
       }
+      case FunctionKind::apply_unit_versor: {
+        // V X ~V for a unit versor (V ~V = 1, e.g. a rotor exp(B), a
+        // translator, their products, a unit vector): V X V^-1 without the
+        // division by <V ~V>_0 that apply_versor cannot fold (it does not
+        // know that V is unit), projected on the grades of X as there.
+        SymMV vx = stage(product(alg_, Product::geometric, a, args[1]), "vx", f);
+        unsigned grades = 0;
+        for (const Slot& s : type(fs.argument_types[1]).slots) grades |= 1u << grade_of(s.blade);
+        r = select_grades(product(alg_, Product::geometric, vx, sign_by_grade(a, reverse_sign)), grades);
+        break;
+      }
       case FunctionKind::apply_om: break;   // expanded below, once the arguments are known
       case FunctionKind::exp: {
         // exp(B) for a 2-blade: B B = <B B>_0 is a scalar, negative for a

@@ -49,7 +49,7 @@ enum class FunctionKind {
   add, sub, neg, scale,                                 // linear
   reverse, involution, conjugate, grade,                // sign flips and grade selection
   dual, undual, norm, norm2, inverse, versor_inverse,   // metric
-  apply_versor, exp, apply_om,
+  apply_versor, apply_unit_versor, exp, apply_om,
 };
 
 struct FunctionInfo {

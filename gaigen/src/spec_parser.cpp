@@ -31,6 +31,7 @@ const std::vector<FunctionInfo>& function_table() {
       {FunctionKind::inverse, "inverse", 1, "inverse"},
       {FunctionKind::versor_inverse, "versor_inverse", 1, "versor inverse, ~X / <X ~X>_0"},
       {FunctionKind::apply_versor, "apply_versor", 2, "versor application, V X V^-1"},
+      {FunctionKind::apply_unit_versor, "apply_unit_versor", 2, "unit versor application, V X ~V (= V X V^-1 when V ~V = 1)"},
       {FunctionKind::exp, "exp", 1, "exponential of a 2-blade"},
       {FunctionKind::apply_om, "apply_om", 1, "outermorphism application, f(X)"},
   };

@@ -61,7 +61,9 @@
 //    (I5 commutes with everything in 5D). That is the mirror image of l with
 //    its direction reversed (p* x p*^-1 negates each of the three vectors of
 //    q1 ^ q2 ^ e_inf); the reflected ray is the mirror image itself,
-//    l' = -p l p^-1 = p* l^ p*^-1 with l^ the grade involution of l.
+//    l' = -p l p^-1 = p* l^ p*^-1 with l^ the grade involution of l. As p* is
+//    unit (p* p* = n . n = 1), p*^-1 = p* = ~p*: the generated apply_unit_versor,
+//    p* l^ ~p*, with no division by <p* ~p*>_0.
 //  * Refraction (65)-(66): l_n = ((p* . l) . p)* / ((e_inf ^ e0) . (p* . l)) is
 //    the unit line through the intersection point along +n, whatever the
 //    sign of the weight, and l . l_n is the cosine of (66) (as n . u in
@@ -166,6 +168,8 @@ struct GA5D {
   }
 
   // ---- rotation and translation: one versor V = T R (53), applied as V x V^-1 (54) ----
+  // V is unit (R = exp(..) and T = 1 + 1/2 t ^ e_inf are, V ~V = 1), so V^-1 = ~V and
+  // (54) is the generated apply_unit_versor, V x ~V, with no division by <V ~V>_0.
   RT_GA5D_INLINE static Transform transform(const Motion& m) {
     Vec3d axis;
     double phi;
@@ -176,10 +180,10 @@ struct GA5D {
     auto T = A::from(typename typed::translator{F(-0.5 * m.t[0]), F(-0.5 * m.t[1]), F(-0.5 * m.t[2])});
     return gp(T, R);  // first the rotation, then the translation
   }
-  RT_GA5D_INLINE static Point apply(const Transform& V, const Point& q) { return as_point(apply_versor(V, q)); }  // (54)
-  RT_GA5D_INLINE static Direction rotate(const Transform& V, const Direction& d) { return apply_versor(V, d); }   // (54)
-  RT_GA5D_INLINE static Line apply(const Transform& V, const Line& l) { return {apply_versor(V, l.l), apply(V, l.q)}; }  // (54)
-  RT_GA5D_INLINE static Plane apply(const Transform& V, const Plane& p) { return {apply_versor(V, p.dual)}; }  // (54)
+  RT_GA5D_INLINE static Point apply(const Transform& V, const Point& q) { return as_point(apply_unit_versor(V, q)); }  // (54)
+  RT_GA5D_INLINE static Direction rotate(const Transform& V, const Direction& d) { return apply_unit_versor(V, d); }   // (54)
+  RT_GA5D_INLINE static Line apply(const Transform& V, const Line& l) { return {apply_unit_versor(V, l.l), apply(V, l.q)}; }  // (54)
+  RT_GA5D_INLINE static Plane apply(const Transform& V, const Plane& p) { return {apply_unit_versor(V, p.dual)}; }  // (54)
 
   // ---- intersections ----
   // Line-plane: the flat point (56) f = p* . l, here only its weight (see above).
@@ -223,7 +227,7 @@ struct GA5D {
 
   // ---- reflection and refraction ----
   RT_GA5D_INLINE static Line reflect(const Line& l, const Plane& p, const Point& at) {
-    return {apply_versor(p.dual, involution(l.l)), at};  // (64) l' = -p l p^-1 (see above)
+    return {apply_unit_versor(p.dual, involution(l.l)), at};  // (64) l' = -p l p^-1 = p* l^ p* (see above)
   }
   RT_GA5D_INLINE static bool refract(const Line& l, const Plane& p, const Point& at, F eta, Line& out) {
     auto f = lc(p.dual, l.l);  // p* . l

@@ -133,6 +133,8 @@ inline RMV reference_call(const Ref& ref, const std::string& kind, int grade, co
   if (kind == "inverse") return ref.inverse_general(a[0]);
   if (kind == "versor_inverse") return ref.versor_inverse(a[0]);
   if (kind == "apply_versor") return ref.apply_versor(a[0], a[1]);
+  // V X ~V = (V ~V) V X V^-1 for every versor (for a unit one, V X V^-1).
+  if (kind == "apply_unit_versor") return ref.scale(ref.apply_versor(a[0], a[1]), ref.norm2(a[0]));
   if (kind == "exp") return ref.exp(a[0]);
   ADD_FAILURE() << "no reference for " << kind;
   return ref.zero();
@@ -161,6 +163,7 @@ template <class MV, class F> MV generic_call(const std::string& kind, int grade_
   if (kind == "inverse") return inverse(a[0]);
   if (kind == "versor_inverse") return versor_inverse(a[0]);
   if (kind == "apply_versor") return apply_versor(a[0], a[1]);
+  if (kind == "apply_unit_versor") return apply_unit_versor(a[0], a[1]);
   if (kind == "exp") return exp(a[0]);
   ADD_FAILURE() << "no generic function " << kind;
   return MV();
@@ -199,7 +202,7 @@ void check_all_functions(const Ref& ref, const Entries& entries, double tol, int
     for (int t = 0; t < trials; ++t) {
       RMV in[2];
       for (int k = 0; k < e.arity; ++k) {
-        bool versor_argument = k == 0 && (kind == "apply_versor" || kind == "versor_inverse");
+        bool versor_argument = k == 0 && (kind == "apply_versor" || kind == "apply_unit_versor" || kind == "versor_inverse");
         if (versor_argument) {
           in[k] = random_versor(ref, rng, e.blades[k], e.blade_count[k]);
           ASSERT_TRUE(in_blades(in[k], e.blades[k], e.blade_count[k])) << "the random versor is not in the argument type";
