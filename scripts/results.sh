@@ -71,8 +71,6 @@ commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
   echo
   echo "[accuracy.md](accuracy.md), made by \`build/bin/accuracy --scene scenes/paper.scene --markdown docs/results/accuracy.md --plot docs/results/accuracy.png\`:"
   echo
-  echo "![error against run time](accuracy.png)"
-  echo
   sed '1{/^# /d}' "$out/accuracy.md"
   echo
   echo "## The outside reference: Embree 3"
