@@ -1,7 +1,7 @@
 #pragma once
 // One BSP (kd) tree per mesh, built once per model with the surface-area
 // heuristic (pbrt-style sweep over the triangles' bounding boxes clipped to
-// the cell, over the box around the mesh's bounding sphere; deterministic:
+// the cell; deterministic:
 // ties broken by position, edge kind and triangle index). The bounding boxes
 // come from the model's points in plain numbers (Model::coordinates), but the
 // splitting planes are the model's Planes and every traversal predicate is a
@@ -38,8 +38,10 @@ struct Box3 {
 
 struct BspParams {
   double traversal_cost = 1, intersect_cost = 80, empty_bonus = 0.5;
-  int max_leaf = 8;  // nodes with at most this many triangles become leaves (measured:
-                     // 8 is ~15% faster than 1 on the paper scene, with 6x fewer nodes)
+  int max_leaf = 16;  // nodes with at most this many triangles become leaves. Measured on
+                      // the paper scene's rays (3dla double, clipped boxes): 16 to 32 are
+                      // ~20% faster than 8 and ~40% faster than 1; a node crossing, with
+                      // its unpredictable branch, costs several triangle tests.
   int max_depth = -1;  // -1: 8 + 1.3 log2(n)
 };
 
@@ -60,11 +62,8 @@ class Bsp {
 
   Bsp() = default;
 
-  // corners: the triangles' vertices' plain coordinates. `region`: the space
-  // the traversal's lines can enter with (the box around the mesh's bounding
-  // sphere); the tree cuts the empty space between it and the mesh away.
-  void build(const std::vector<std::array<std::array<double, 3>, 3>>& corners, const Box3& region = {},
-             BspParams params = {}) {
+  // corners: the triangles' vertices' plain coordinates.
+  void build(const std::vector<std::array<std::array<double, 3>, 3>>& corners, BspParams params = {}) {
     nodes_.clear();
     planes_.clear();
     indices_.clear();
@@ -77,8 +76,6 @@ class Bsp {
       prims[i].id = uint32_t(i);
       for (const auto& c : corners[i]) prims[i].box.add(c), bounds_.add(c);
     }
-    for (int k = 0; k < 3; ++k) bounds_.lo[k] = std::min(bounds_.lo[k], region.lo[k]),
-                                bounds_.hi[k] = std::max(bounds_.hi[k], region.hi[k]);
     int depth = params.max_depth >= 0 ? params.max_depth : int(std::lround(8 + 1.3 * std::log2(std::max<std::size_t>(n, 1))));
     for (auto& e : edges_) e.resize(2 * n);
     build_node(bounds_, prims, depth, 0);

@@ -127,10 +127,7 @@ struct World {
       double r = std::sqrt(r2);
       r = r * (1 + 1e-5) + 1e-6 * (std::abs(centre[0]) + std::abs(centre[1]) + std::abs(centre[2]) + 1);
       md.bound = M::sphere(M::point(F(centre[0]), F(centre[1]), F(centre[2])), F(r));
-      Box3 region;
-      region.add({centre[0] - r, centre[1] - r, centre[2] - r});
-      region.add({centre[0] + r, centre[1] + r, centre[2] + r});
-      md.bsp.build(corners, region);
+      md.bsp.build(corners);
       triangles += nt;
     }
     for (const LightDesc& l : d.lights) lights.push_back(M::point(F(l.position[0]), F(l.position[1]), F(l.position[2])));

@@ -383,7 +383,9 @@ TYPED_TEST(GA3DvsLA3D, TotalInternalReflection) {
     EXPECT_EQ(okg, okl) << "phi - critical " << extra;
     V3 u = GA::coordinates(tg.u);
     EXPECT_FALSE(std::isnan(u[0]) || std::isnan(u[1]) || std::isnan(u[2]));
-    if (!okg) EXPECT_EQ(u[0], 7) << "out is untouched on total internal reflection";
+    if (!okg) {
+      EXPECT_EQ(u[0], 7) << "out is untouched on total internal reflection";
+    }
     V3 r = GA::coordinates(GA::reflect(lg, pg, this->gP({0, 0, 0})).u);
     this->near3(r, LA::coordinates(LA::reflect(ll, pl, this->lP({0, 0, 0})).u), 1, "reflected", 0);
   }
