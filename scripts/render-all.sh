@@ -23,6 +23,11 @@ for c in "${configs[@]}"; do
   read -r model impl <<<"$c"
   name="paper-$model${impl:+-$impl}"
   printf '%-28s ' "$name"
-  build/bin/imgdiff build/renders/paper-3dla.png "build/renders/$name.png" | tr '\n' ' '
-  echo
+  build/bin/imgdiff build/renders/paper-3dla.png "build/renders/$name.png" | awk '
+    /^pixels_over_2_of_255/ { over = $2 " " $3 }
+    /^mean_abs_diff/ { mean = $2 }
+    /^max_abs_diff/ { max = $2 }
+    /^nan_or_black_where_reference_is_not/ { bad = $2 }
+    END { printf "over 2/255: %s  mean: %s/255  max: %s/255  NaN or black: %s\n", over, mean, max, bad }'
+
 done
