@@ -29,5 +29,4 @@ for c in "${configs[@]}"; do
     /^max_abs_diff/ { max = $2 }
     /^nan_or_black_where_reference_is_not/ { bad = $2 }
     END { printf "over 2/255: %s  mean: %s/255  max: %s/255  NaN or black: %s\n", over, mean, max, bad }'
-
 done
