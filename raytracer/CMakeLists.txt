@@ -47,11 +47,31 @@ function(rt_add_model)
   target_link_libraries(${exe} PRIVATE rtm_${RT_ID})
   add_dependencies(${exe} rt_textures)
   set_property(GLOBAL APPEND PROPERTY RT_MODEL_IDS ${RT_ID})
-  # For the microbenchmarks (bench/): every configuration's name, type and header.
-  set_property(GLOBAL APPEND PROPERTY RT_MODEL_CONFIGS "${exe}|${A_TYPE}|${A_HEADER}")
+  # For the drivers in bench/ (read back with rt_model_configs below).
+  set_property(GLOBAL APPEND PROPERTY RT_MODEL_CONFIGS "${exe}|${A_TYPE}|${A_HEADER}|${A_MODEL}|${RT_IMPL}|${A_PRECISION}")
   set_property(GLOBAL APPEND PROPERTY RT_MODEL_LIBRARIES ${A_LIBRARIES})
   set_property(GLOBAL APPEND PROPERTY RT_MODEL_ENTRIES "{\"${A_MODEL}\", \"${RT_IMPL}\", \"${A_PRECISION}\", &${RT_ID}_run}")
 endfunction()
+
+# rt_model_configs(CONFIGS LIBRARIES): every configuration rt_add_model
+# registered, and the libraries they need. rt_config_fields(config) sets, in the
+# caller's scope, rt_exe, rt_type, rt_header, rt_model, rt_impl ("none" for the
+# LA models), rt_precision and rt_id (rt_exe as a C identifier) from one of them.
+macro(rt_model_configs configs libraries)
+  get_property(${configs} GLOBAL PROPERTY RT_MODEL_CONFIGS)
+  get_property(${libraries} GLOBAL PROPERTY RT_MODEL_LIBRARIES)
+  list(REMOVE_DUPLICATES ${libraries})
+endmacro()
+macro(rt_config_fields config)
+  string(REPLACE "|" ";" rt_parts "${config}")
+  list(GET rt_parts 0 rt_exe)
+  list(GET rt_parts 1 rt_type)
+  list(GET rt_parts 2 rt_header)
+  list(GET rt_parts 3 rt_model)
+  list(GET rt_parts 4 rt_impl)
+  list(GET rt_parts 5 rt_precision)
+  string(MAKE_C_IDENTIFIER "${rt_exe}" rt_id)
+endmacro()
 
 # The models: each line of raytracer/models/CMakeLists.txt is one configuration.
 add_subdirectory(models)
