@@ -44,7 +44,7 @@ std::string kernel(const Algebra& alg, Product p, int r, int s, unsigned& result
         std::string& t = terms[index[blade]];
         bool negative = c < Rational(0);
         Rational m = negative ? -c : c;
-        std::string factor = m == Rational(1) ? "" : (m.den() == 1 ? m.to_cpp() : "F(" + m.to_cpp() + ")") + "*";
+        std::string factor = m == Rational(1) ? "" : (m.den() == 1 ? m.to_cpp() : m.to_cpp_float()) + "*";
         std::string term = factor + "a[" + std::to_string(i) + "]*b[" + std::to_string(j) + "]";
         t += t.empty() ? (negative ? "-" : "") + term : (negative ? " - " : " + ") + term;
         result_grades |= 1u << grade_of(blade);
@@ -196,7 +196,7 @@ std::string emit_generic_source(const Algebra& alg, const BladeSum& pseudo, cons
        "  }\n"
        "  return mv::from_full(acc, touched);\n"
        "}\n\n"
-       "mv constant(std::initializer_list<std::pair<unsigned, F>> coordinates) {\n"
+       "[[maybe_unused]] mv constant(std::initializer_list<std::pair<unsigned, F>> coordinates) {\n"
        "  F full[" << alg.size() << "] = {};\n  unsigned grades = 0;\n"
        "  for (auto [b, v] : coordinates) { full[grade_start[grade_of_blade[b]] + index_in_grade[b]] = v; grades |= 1u << grade_of_blade[b]; }\n"
        "  return mv::from_full(full, grades);\n}\n\n"
@@ -216,7 +216,7 @@ std::string emit_generic_source(const Algebra& alg, const BladeSum& pseudo, cons
     << "constexpr int conjugate_signs[] = " << signs(conjugate_sign) << ";\n\n";
   auto constant_text = [&](const BladeSum& v) {
     std::string s = "constant({";
-    for (const auto& [b, c] : v) s += "{" + std::to_string(b) + "u, F(" + c.to_cpp() + ")}";
+    for (const auto& [b, c] : v) s += "{" + std::to_string(b) + "u, " + c.to_cpp_float() + "}";
     return s + "})";
   };
   o << "}  // namespace\n\n"
@@ -276,12 +276,36 @@ std::string emit_generic_source(const Algebra& alg, const BladeSum& pseudo, cons
        "mv apply_unit_versor(const mv& v, const mv& x) {\n"
        "  F full[" << alg.size() << "];\n  gp(gp(v, x), reverse(v)).to_full(full);\n"
        "  return mv::from_full(full, x.gu);\n}\n"
+       "// exp(a0 + A) = e^a0 exp(A), the scalar part a0 commuting with all. Where\n"
+       "// A A is a scalar s2 (up to round-off), the closed form cos/sin, cosh/sinh or\n"
+       "// 1 + A; elsewhere (a non-simple bivector, any other A) the Taylor series of\n"
+       "// x = A / 2^k, with x and x x at most 1/2 and 1/4, squared k times.\n"
+       "F largest_coordinate_(const mv& a) {\n"
+       "  F m = F(0);\n  for (int i = 0, k = a.size(); i < k; ++i) m = std::max(m, std::abs(a.c[i]));\n  return m;\n}\n"
        "mv exp(const mv& a) {\n"
-       "  const F s2 = sp(a, a);\n  F c, sn;\n"
-       "  if (s2 < F(0)) { const F alpha = std::sqrt(-s2); c = std::cos(alpha); sn = std::sin(alpha) / alpha; }\n"
-       "  else if (s2 > F(0)) { const F alpha = std::sqrt(s2); c = std::cosh(alpha); sn = std::sinh(alpha) / alpha; }\n"
-       "  else { c = F(1); sn = F(1); }\n"
-       "  return add(mv(c), scale(a, sn));\n}\n\n"
+       "  const F a0 = a.get(0);\n"
+       "  const mv A = a0 == F(0) ? a : sub(a, mv(a0));\n"
+       "  const mv square = gp(A, A);\n"
+       "  const F s2 = square.get(0), size = largest_coordinate_(A);\n"
+       "  const F rest = largest_coordinate_(sub(square, mv(s2)));\n"
+       "  mv e;\n"
+       "  if (rest <= F(64) * std::numeric_limits<F>::epsilon() * std::max(size * size, std::abs(s2))) {\n"
+       "    F c, sn;\n"
+       "    if (s2 < F(0)) { const F alpha = std::sqrt(-s2); c = std::cos(alpha); sn = std::sin(alpha) / alpha; }\n"
+       "    else if (s2 > F(0)) { const F alpha = std::sqrt(s2); c = std::cosh(alpha); sn = std::sinh(alpha) / alpha; }\n"
+       "    else { c = F(1); sn = F(1); }\n"
+       "    e = add(mv(c), scale(A, sn));\n"
+       "  } else {\n"
+       "    int halvings = 0;\n    F factor = F(1);\n"
+       "    const F square_size = largest_coordinate_(square);\n"
+       "    while (size * factor > F(0.5) || square_size * factor * factor > F(0.25)) { factor /= F(2); ++halvings; }\n"
+       "    const mv x = scale(A, factor);\n"
+       "    mv term(F(1));\n    e = term;\n"
+       "    for (int n = 1; n <= 40 && largest_coordinate_(term) > std::numeric_limits<F>::epsilon() * largest_coordinate_(e); ++n) {\n"
+       "      term = scale(gp(term, x), F(1) / F(n));\n      e = add(e, term);\n    }\n"
+       "    for (int k = 0; k < halvings; ++k) e = gp(e, e);\n"
+       "  }\n"
+       "  return a0 == F(0) ? e : scale(e, std::exp(a0));\n}\n\n"
        "mv apply_om(const om& M, const mv& a) {\n"
        "  F in[" << alg.size() << "], out[" << alg.size() << "] = {};\n  a.to_full(in);\n"
        "  out[0] = in[0];\n"

@@ -47,39 +47,38 @@ void emit_type(std::ostringstream& o, const Algebra& alg, const TypeSpec& t) {
     if (!s.constant) fields += (fields.empty() ? "" : ", ") + s.identifier;
   if (!fields.empty()) o << "  F " << fields << ";\n";
   for (const Slot& s : t.slots)
-    if (s.constant) o << "  static constexpr F " << s.identifier << " = F(" << s.constant->to_cpp() << ");\n";
+    if (s.constant) o << "  static constexpr F " << s.identifier << " = " << s.constant->to_cpp_float() << ";\n";
   o << "  static constexpr const char* name = \"" << t.name << "\";\n";
   o << "  static constexpr unsigned blades[] = {";
   for (size_t i = 0; i < t.slots.size(); ++i) o << (i ? ", " : "") << t.slots[i].blade << "u";
   o << "};\n";
   o << "  // The coordinate of a basis blade (a bitmap, see namespace blade).\n";
-  o << "  constexpr F get(unsigned b) const {\n    switch (b) {\n";
+  o << "  constexpr F get(unsigned blade_) const {\n    switch (blade_) {\n";
   for (const Slot& s : t.slots)
     o << "      case " << s.blade << "u: return " << (s.sign < 0 ? "-" : "") << s.identifier << ";\n";
   o << "      default: return F(0);\n    }\n  }\n};\n\n";
 }
 
 void emit_conversions(std::ostringstream& o, const TypeSpec& t) {
-  o << "inline mv to_mv(const " << t.name << "& x) {\n  F full[sizeof(mv::c) / sizeof(F)] = {};\n  unsigned grades = 0;\n";
-  for (const Slot& s : t.slots)
-    o << "  full[grade_start[" << grade_of(s.blade) << "] + index_in_grade[" << s.blade << "]] = " << (s.sign < 0 ? "-" : "") << "x." << s.identifier << ";\n";
   unsigned grades = 0;
   for (const Slot& s : t.slots) grades |= 1u << grade_of(s.blade);
-  o << "  grades = " << grades << "u;\n  return mv::from_full(full, grades);\n}\n";
-  o << "template <> inline " << t.name << " from_mv<" << t.name << ">([[maybe_unused]] const mv& m) {\n  " << t.name << " r;\n";
+  o << "inline mv to_mv(const " << t.name << "& x_) {\n  F full_[sizeof(mv::c) / sizeof(F)] = {};\n";
   for (const Slot& s : t.slots)
-    if (!s.constant) o << "  r." << s.identifier << " = " << (s.sign < 0 ? "-" : "") << "m.get(" << s.blade << "u);\n";
-  o << "  return r;\n}\n\n";
-  (void)grades;
+    o << "  full_[grade_start[" << grade_of(s.blade) << "] + index_in_grade[" << s.blade << "]] = " << (s.sign < 0 ? "-" : "") << "x_." << s.identifier << ";\n";
+  o << "  return mv::from_full(full_, " << grades << "u);\n}\n";
+  o << "template <> inline " << t.name << " from_mv<" << t.name << ">([[maybe_unused]] const mv& m_) {\n  " << t.name << " r_;\n";
+  for (const Slot& s : t.slots)
+    if (!s.constant) o << "  r_." << s.identifier << " = " << (s.sign < 0 ? "-" : "") << "m_.get(" << s.blade << "u);\n";
+  o << "  return r_;\n}\n\n";
 }
 
 void emit_function(std::ostringstream& o, const ExpandedFunction& f) {
-  const char* names[] = {"a", "b"};
+  const char* names[] = {"a_", "b_"};
   o << "// " << signature(f) << " -> " << f.result_type << "  (" << info(f.kind).meaning << ", " << f.multiplications << " multiplications)\n";
-  o << "inline " << f.result_type << " " << f.name << "(" << (f.om_argument ? "const om& M, " : "");
+  o << "inline " << f.result_type << " " << f.name << "(" << (f.om_argument ? "const om& M_, " : "");
   for (size_t i = 0; i < f.argument_types.size(); ++i)
     o << (i ? ", " : "") << "[[maybe_unused]] const " << f.argument_types[i] << "& " << names[i];
-  if (f.scalar_argument) o << ", F s";
+  if (f.scalar_argument) o << ", F s_";
   o << ") {\n";
   for (const auto& line : f.body) o << "  " << line << "\n";
   if (f.result_type == "F") {
@@ -109,17 +108,17 @@ void emit_fallbacks(std::ostringstream& o, int dimension) {
                           {"inverse", 1, "mv"}, {"versor_inverse", 1, "mv"}, {"exp", 1, "mv"}};
   int id = 0;
   for (const Family& f : binary)
-    o << "template <algebra_type A, algebra_type B> " << f.result << " " << f.name
-      << "(const A& a, const B& b) { count_fallback<" << id++ << ", A, B>(\"" << f.name << "\"); return " << f.name << "(to_mv(a), to_mv(b)); }\n";
+    o << "template <algebra_type A_, algebra_type B_> " << f.result << " " << f.name
+      << "(const A_& a_, const B_& b_) { count_fallback<" << id++ << ", A_, B_>(\"" << f.name << "\"); return " << f.name << "(to_mv(a_), to_mv(b_)); }\n";
   for (const Family& f : unary)
-    o << "template <algebra_type A> " << f.result << " " << f.name << "(const A& a) { count_fallback<" << id++
-      << ", A>(\"" << f.name << "\"); return " << f.name << "(to_mv(a)); }\n";
-  o << "template <algebra_type A> mv apply_om(const om& M, const A& a) { count_fallback<" << id++
-    << ", A>(\"apply_om\"); return apply_om(M, to_mv(a)); }\n";
-  o << "template <algebra_type A> mv scale(const A& a, F s) { count_fallback<" << id++ << ", A>(\"scale\"); return scale(to_mv(a), s); }\n";
+    o << "template <algebra_type A_> " << f.result << " " << f.name << "(const A_& a_) { count_fallback<" << id++
+      << ", A_>(\"" << f.name << "\"); return " << f.name << "(to_mv(a_)); }\n";
+  o << "template <algebra_type A_> mv apply_om(const om& M_, const A_& a_) { count_fallback<" << id++
+    << ", A_>(\"apply_om\"); return apply_om(M_, to_mv(a_)); }\n";
+  o << "template <algebra_type A_> mv scale(const A_& a_, F s_) { count_fallback<" << id++ << ", A_>(\"scale\"); return scale(to_mv(a_), s_); }\n";
   for (int g = 0; g <= dimension; ++g)
-    o << "template <algebra_type A> mv grade" << g << "(const A& a) { count_fallback<" << id++ << ", A>(\"grade" << g
-      << "\"); return grade(to_mv(a), " << g << "); }\n";
+    o << "template <algebra_type A_> mv grade" << g << "(const A_& a_) { count_fallback<" << id++ << ", A_>(\"grade" << g
+      << "\"); return grade(to_mv(a_), " << g << "); }\n";
   o << "\n";
 }
 
@@ -150,7 +149,7 @@ std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Exp
     for (const Slot& s : t.slots) {
       if (s.constant) continue;
       Rational v = c.value.count(s.blade) ? c.value.at(s.blade) * Rational(s.sign) : Rational(0);
-      o << (first ? "" : ", ") << "F(" << v.to_cpp() << ")";
+      o << (first ? "" : ", ") << v.to_cpp_float();
       first = false;
     }
     o << "};\n";
@@ -221,7 +220,32 @@ std::string emit_tables(const Algebra& alg) {
   return o.str();
 }
 
-const char* runtime_support = R"(// Fallback counting: every generic fallback is a site with a counter, linked
+const char* runtime_support = R"(// N/D rounded to nearest (ties to even) in F, at compile time: the exact
+// rational constants that no decimal or hexadecimal literal holds exactly.
+// Long division gives F's digits plus a guard bit and a sticky bit.
+template <class F, long long N, long long D> inline constexpr F ratio_ = [] {
+  static_assert(D > 0, "ratio_ needs a positive denominator");
+  if (N == 0) return F(0);
+  constexpr int digits = std::numeric_limits<F>::digits;
+  const unsigned long long d = D;
+  unsigned long long m = (N < 0 ? 0ull - static_cast<unsigned long long>(N) : static_cast<unsigned long long>(N)) / d;
+  unsigned long long r = (N < 0 ? 0ull - static_cast<unsigned long long>(N) : static_cast<unsigned long long>(N)) % d;
+  int exponent = 0;   // |N/D| = (m + r/d) 2^exponent
+  bool sticky = false;
+  while (m >= (1ull << (digits + 1))) { sticky |= (m & 1) != 0; m >>= 1; ++exponent; }
+  while (m < (1ull << digits)) { m = 2 * m + (r >= d - r ? 1 : 0); r = r >= d - r ? r - (d - r) : 2 * r; --exponent; }
+  sticky |= r != 0;
+  const bool guard = (m & 1) != 0;
+  m >>= 1;
+  ++exponent;
+  if (guard && (sticky || (m & 1) != 0)) ++m;
+  F value = F(m);
+  for (; exponent > 0; --exponent) value *= F(2);
+  for (; exponent < 0; ++exponent) value /= F(2);
+  return N < 0 ? -value : value;
+}();
+
+// Fallback counting: every generic fallback is a site with a counter, linked
 // into one list at its first use, so a profile can list what to specialize.
 struct fallback_site {
   const char* function;
@@ -260,27 +284,28 @@ std::string emit_testing(const Spec& spec, const Expansion& e) {
        "#pragma once\n#include \"" << spec.name << ".hpp\"\n\n";
   for (const auto& ftype : spec.float_types) {
     std::string ns = spec.name + "::" + float_namespace(ftype) + "::testing";
+    const std::string types = "::" + spec.name + "::" + float_namespace(ftype) + "::";   // qualified: 'entry' here is the struct below
     o << "namespace " << ns << " {\n\n";
-    o << "inline mv result_to_mv(F x) { return mv(x); }\ntemplate <class T> mv result_to_mv(const T& x) { return to_mv(x); }\n";
+    o << "inline mv result_to_mv(F x_) { return mv(x_); }\ntemplate <class T_> mv result_to_mv(const T_& x_) { return to_mv(x_); }\n";
     o << "// The linear map that apply_om entries apply: m[i][j] = coordinate i of f(e_j).\n";
     o << "inline F om_matrix[" << spec.basis.size() << "][" << spec.basis.size() << "] = {};\n";
     o << "// Each call restricts args[i] to its specialized type (setting constant\n"
          "// coordinates), stores that back, and returns the function's value.\n";
     o << "struct entry {\n  const char* kind;\n  int grade;\n  const char* signature;\n  int arity;\n  bool scalar_argument;\n"
-         "  const unsigned* blades[2];\n  int blade_count[2];\n  mv (*call)(mv* args, F s);\n};\n\n";
+         "  const unsigned* blades[2];\n  int blade_count[2];\n  mv (*call)(mv*, F);\n};\n\n";
     for (size_t i = 0; i < e.functions.size(); ++i) {
       const auto& f = e.functions[i];
-      o << "inline mv call_" << i << "(mv* args, [[maybe_unused]] F s) {\n";
-      const char* names[] = {"a", "b"};
+      o << "inline mv call_" << i << "(mv* args_, [[maybe_unused]] F s_) {\n";
+      const char* names[] = {"a_", "b_"};
       for (size_t k = 0; k < f.argument_types.size(); ++k)
-        o << "  const auto " << names[k] << " = from_mv<" << f.argument_types[k] << ">(args[" << k << "]);\n  args[" << k << "] = to_mv(" << names[k] << ");\n";
-      o << "  return result_to_mv(" << f.name << "(" << (f.om_argument ? "make_om(om_matrix), " : "") << "a" << (f.argument_types.size() > 1 ? ", b" : "") << (f.scalar_argument ? ", s" : "") << "));\n}\n";
+        o << "  const auto " << names[k] << " = from_mv<" << types << f.argument_types[k] << ">(args_[" << k << "]);\n  args_[" << k << "] = to_mv(" << names[k] << ");\n";
+      o << "  return result_to_mv(" << f.name << "(" << (f.om_argument ? "make_om(om_matrix), " : "") << "a_" << (f.argument_types.size() > 1 ? ", b_" : "") << (f.scalar_argument ? ", s_" : "") << "));\n}\n";
     }
     o << "\ninline constexpr entry entries[] = {\n";
     for (size_t i = 0; i < e.functions.size(); ++i) {
       const auto& f = e.functions[i];
       int grade = f.kind == FunctionKind::grade ? std::stoi(f.name.substr(5)) : -1;
-      std::string b0 = f.argument_types[0], b1 = f.argument_types.size() > 1 ? f.argument_types[1] : f.argument_types[0];
+      std::string b0 = types + f.argument_types[0], b1 = types + (f.argument_types.size() > 1 ? f.argument_types[1] : f.argument_types[0]);
       o << "    {\"" << info(f.kind).name << "\", " << grade << ", \"" << signature(f) << "\", " << f.argument_types.size() << ", "
         << (f.scalar_argument ? "true" : "false") << ", {" << b0 << "::blades, " << b1 << "::blades}, {int(std::size(" << b0
         << "::blades)), int(std::size(" << b1 << "::blades))}, call_" << i << "},\n";
@@ -302,7 +327,7 @@ GeneratedCode emit(const Spec& spec, const Algebra& alg, const Expansion& e) {
   for (int i = 0; i < alg.dimension(); ++i)
     for (int j = i; j < alg.dimension(); ++j)
       if (!alg.metric(i, j).is_zero()) h << " " << spec.basis[i] << "." << spec.basis[j] << "=" << alg.metric(i, j).to_string();
-  h << "\n#pragma once\n#include <algorithm>\n#include <atomic>\n#include <cmath>\n#include <cstdint>\n#include <string>\n#include <type_traits>\n#include <vector>\n\n";
+  h << "\n#pragma once\n#include <algorithm>\n#include <atomic>\n#include <cmath>\n#include <cstdint>\n#include <limits>\n#include <string>\n#include <type_traits>\n#include <vector>\n\n";
   h << "namespace " << spec.name << " {\n\n" << emit_tables(alg) << runtime_support;
   for (const auto& ftype : spec.float_types) h << emit_float_namespace(spec, alg, e, ftype);
   h << "// The implementations by float type: " << spec.name << "::impl<double>::specialized, ...\n";

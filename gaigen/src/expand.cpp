@@ -69,7 +69,7 @@ private:
                      (p.size() == 1 && p.begin()->first.size() == 1 &&
                       (p.begin()->second == Rational(1) || p.begin()->second == Rational(-1)));
       if (trivial) { out[blade] = p; continue; }
-      std::string name = prefix + "_" + alg_.blade_identifier(blade);
+      std::string name = prefix + "_" + alg_.blade_identifier(blade) + "_";
       f.body.push_back("const F " + name + " = " + to_cpp(p, vars_) + ";");
       f.multiplications += count_multiplications(p);
       out[blade] = variable_poly(vars_.add(name));
@@ -100,26 +100,37 @@ private:
     if (auto it = square.find(0); it != square.end()) n2 = it->second;
     if (n2.empty()) throw SpecError(at.where, "the argument of '" + std::string(info(at.kind).name) + "' has <X ~X> identically zero: it has no inverse");
     if (is_constant(n2)) return constant_poly(Rational(1) / constant_value(n2));
-    Poly named = scalar_statement("n2", n2, f);
-    f.body.push_back("const F inv_n2 = F(1) / " + to_cpp(named, vars_) + ";");
-    return variable_poly(vars_.add("inv_n2"));
+    Poly named = scalar_statement("n2_", n2, f);
+    f.body.push_back("const F inv_n2_ = F(1) / " + to_cpp(named, vars_) + ";");
+    return variable_poly(vars_.add("inv_n2_"));
   }
 
   void function(const FunctionSpec& fs) {
+    try {
+      expand_function(fs);
+    } catch (const std::overflow_error&) {
+      throw SpecError(fs.where, "the expansion of '" + std::string(info(fs.kind).name) +
+                                    "' on these types overflows gaigen's 64-bit rationals: the metric's entries are too large "
+                                    "for it (see docs/spec-format.md, Limits)");
+    }
+  }
+
+  void expand_function(const FunctionSpec& fs) {
     vars_ = Variables();
     ExpandedFunction f;
     f.kind = fs.kind;
     f.name = fs.kind == FunctionKind::grade ? "grade" + std::to_string(fs.grade) : info(fs.kind).name;
     f.argument_types = fs.argument_types;
     std::vector<SymMV> args;
-    const char* prefixes[] = {"a", "b"};
+    const char* prefixes[] = {"a_", "b_"};   // the generated code's own names end in '_'; no user name does
     for (size_t i = 0; i < fs.argument_types.size(); ++i)
       args.push_back(symbolic_argument(type(fs.argument_types[i]), prefixes[i], vars_));
     const SymMV& a = args[0];
     SymMV r;
     std::optional<Poly> scalar;   // for functions whose value is a number
     auto need_dual = [&](const BladeSum& value) {
-      if (value.empty()) throw SpecError(fs.where, "'" + std::string(info(fs.kind).name) + "' needs an invertible pseudoscalar, and this metric is degenerate");
+      if (pseudoscalar_inverse(alg_).empty())
+        throw SpecError(fs.where, "'" + std::string(info(fs.kind).name) + "' needs an invertible pseudoscalar, and this metric is degenerate (I I = 0)");
       return constant_mv(value);
     };
     switch (fs.kind) {
@@ -134,7 +145,7 @@ private:
       case FunctionKind::neg: r = times(a, constant_poly(-1)); break;
       case FunctionKind::scale:
         f.scalar_argument = true;
-        r = times(a, variable_poly(vars_.add("s")));
+        r = times(a, variable_poly(vars_.add("s_")));
         break;
       case FunctionKind::reverse: r = sign_by_grade(a, reverse_sign); break;
       case FunctionKind::involution: r = sign_by_grade(a, involution_sign); break;
@@ -183,17 +194,33 @@ private:
       }
       case FunctionKind::apply_om: break;   // expanded below, once the arguments are known
       case FunctionKind::exp: {
-        // exp(B) for a 2-blade: B B = <B B>_0 is a scalar, negative for a
-        // rotation (cos, sin), positive for a boost (cosh, sinh), zero for a
-        // translation (1 + B).
-        auto square = product(alg_, Product::scalar, a, a);
-        Poly s2 = scalar_statement("s2", square.count(0) ? square[0] : Poly{}, f);
-        f.body.push_back("F c, sn;");
-        f.body.push_back("if (" + to_cpp(s2, vars_) + " < F(0)) { const F alpha = std::sqrt(-(" + to_cpp(s2, vars_) + ")); c = std::cos(alpha); sn = std::sin(alpha) / alpha; }");
-        f.body.push_back("else if (" + to_cpp(s2, vars_) + " > F(0)) { const F alpha = std::sqrt(" + to_cpp(s2, vars_) + "); c = std::cosh(alpha); sn = std::sinh(alpha) / alpha; }");
-        f.body.push_back("else { c = F(1); sn = F(1); }");
-        r = times(a, variable_poly(vars_.add("sn")));
-        r[0] = variable_poly(vars_.add("c"));
+        // exp(a0 + A) = e^a0 exp(A), the scalar part a0 commuting with all. Where
+        // A A = s2 is a scalar for every value of the type (2-blades, or a
+        // vector and a bivector that anticommute), exp(A) = cos + sin A / alpha
+        // (s2 = -alpha^2 < 0), cosh + sinh A / alpha (s2 = alpha^2 > 0), or 1 + A.
+        // Elsewhere (a non-simple bivector: A A has a grade-4 part) no closed
+        // form is emitted, and the call falls back to the generic series.
+        SymMV A = a;
+        Poly a0 = A.count(0) ? A[0] : Poly{};
+        A.erase(0);
+        SymMV square = product(alg_, Product::geometric, A, A);
+        if (grade_mask(square) & ~1u) {
+          out_.not_specialized.push_back("exp(" + fs.argument_types[0] + "): A A is not a scalar for every value of the type; falls back to the generic exp (scaling and squaring)");
+          return;
+        }
+        Poly s2 = scalar_statement("s2_", square.count(0) ? square[0] : Poly{}, f);
+        const std::string v = to_cpp(s2, vars_);
+        f.body.push_back("F c_, sn_;");
+        f.body.push_back("if (" + v + " < F(0)) { const F alpha_ = std::sqrt(-(" + v + ")); c_ = std::cos(alpha_); sn_ = std::sin(alpha_) / alpha_; }");
+        f.body.push_back("else if (" + v + " > F(0)) { const F alpha_ = std::sqrt(" + v + "); c_ = std::cosh(alpha_); sn_ = std::sinh(alpha_) / alpha_; }");
+        f.body.push_back("else { c_ = F(1); sn_ = F(1); }");
+        if (!a0.empty()) {
+          f.body.push_back("const F e_ = std::exp(" + to_cpp(a0, vars_) + ");");
+          f.body.push_back("c_ *= e_;");
+          f.body.push_back("sn_ *= e_;");
+        }
+        r = times(A, variable_poly(vars_.add("sn_")));
+        r[0] = variable_poly(vars_.add("c_"));
         break;
       }
     }
@@ -208,7 +235,7 @@ private:
         std::vector<Blade> same = alg_.blades_of_grade(g);
         size_t column = std::find(same.begin(), same.end(), blade) - same.begin();
         for (size_t row = 0; row < same.size(); ++row) {
-          std::string entry = "M.g" + std::to_string(g) + "[" + std::to_string(row) + "][" + std::to_string(column) + "]";
+          std::string entry = "M_.g" + std::to_string(g) + "[" + std::to_string(row) + "][" + std::to_string(column) + "]";
           add_to(r[same[row]], x * variable_poly(vars_.add(entry)));
         }
       }
@@ -264,7 +291,8 @@ private:
     for (const TypeSpec& t : out_.types) {
       bool fits = true;
       for (const auto& [blade, p] : value) {
-        auto slot = std::find_if(t.slots.begin(), t.slots.end(), [&](const Slot& s) { return s.blade == blade; });
+        const Blade b = blade;   // a structured binding, which clang before 16 cannot capture
+        auto slot = std::find_if(t.slots.begin(), t.slots.end(), [b](const Slot& s) { return s.blade == b; });
         if (slot == t.slots.end()) { fits = false; break; }
         if (slot->constant && !(is_constant(p) && constant_value(p) == *slot->constant * Rational(slot->sign))) fits = false;
       }

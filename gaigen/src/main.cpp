@@ -2,10 +2,10 @@
 // and DIR/NAME.cpp. Output files appear only when the whole spec is valid.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "emit.hpp"
+#include "output.hpp"
 #include "summary.hpp"
 
 namespace fs = std::filesystem;
@@ -18,26 +18,6 @@ static int usage(const char* message) {
                "DIR/NAME.cpp: the generic and specialized implementations for each float type.\n"
                "--summary prints the algebra's types, functions and generated code size.\n";
   return 2;
-}
-
-// Writes every file to a temporary name first, then renames them all, so a
-// failure leaves no partial output.
-static void write_files(const std::vector<std::pair<fs::path, std::string>>& files) {
-  std::vector<fs::path> temporaries;
-  for (const auto& [path, text] : files) {
-    fs::path tmp = path;
-    tmp += ".tmp";
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-      for (const auto& t : temporaries) fs::remove(t);
-      fs::remove(tmp);
-      throw std::runtime_error("cannot write " + tmp.string());
-    }
-    temporaries.push_back(tmp);
-  }
-  for (size_t i = 0; i < files.size(); ++i) fs::rename(temporaries[i], files[i].first);
 }
 
 int main(int argc, char** argv) {
@@ -67,10 +47,16 @@ int main(int argc, char** argv) {
     gaigen::Spec spec = gaigen::parse_spec_file(spec_path);
     gaigen::Algebra algebra = gaigen::make_algebra(spec);
     gaigen::Expansion expansion = gaigen::expand(spec, algebra);
-    gaigen::GeneratedCode code = gaigen::emit(spec, algebra, expansion);
+    gaigen::GeneratedCode code;
+    try {
+      code = gaigen::emit(spec, algebra, expansion);
+    } catch (const std::overflow_error&) {   // the generic kernels hold every product of basis blades
+      throw gaigen::SpecError(spec.metric_where, "the products of basis blades in this metric overflow gaigen's 64-bit rationals "
+                                                 "(numerators and denominators within 2^63; see docs/spec-format.md, Limits)");
+    }
     if (!out_dir.empty()) {
       fs::create_directories(out_dir);
-      write_files({{fs::path(out_dir) / (spec.name + ".hpp"), code.header},
+      gaigen::write_files({{fs::path(out_dir) / (spec.name + ".hpp"), code.header},
                    {fs::path(out_dir) / (spec.name + ".cpp"), code.source},
                    {fs::path(out_dir) / (spec.name + "_testing.hpp"), code.testing}});
     }

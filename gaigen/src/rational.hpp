@@ -35,14 +35,22 @@ public:
   friend bool operator==(Rational a, Rational b) { return a.num_ == b.num_ && a.den_ == b.den_; }
   friend bool operator<(Rational a, Rational b) { return __int128(a.num_) * b.den_ < __int128(b.num_) * a.den_; }
 
-  // C++ literal for emission: "2", "-0.5", or "(1.0/3.0)" when not a finite decimal.
+  // An exact C++ literal, valid as the argument of F(...) wherever the float
+  // type F is declared: "2", "-0.5", "0x1p-20", or "ratio_<F, 1, 3>" (the
+  // generated header's compile-time, correctly rounded N/D).
   std::string to_cpp() const;
+  // The same as an expression of type F: "F(-0.5)", "ratio_<F, 1, 3>".
+  std::string to_cpp_float() const {
+    std::string literal = to_cpp();
+    return literal.rfind("ratio_", 0) == 0 ? literal : "F(" + literal + ")";
+  }
   std::string to_string() const {
     return den_ == 1 ? std::to_string(num_) : std::to_string(num_) + "/" + std::to_string(den_);
   }
 
-private:
+  // n/d reduced; std::overflow_error when it does not fit 64-bit terms.
   static Rational from_wide(__int128 n, __int128 d) {
+    if (d == 0) throw std::domain_error("rational with zero denominator");
     if (d < 0) { n = -n; d = -d; }
     __int128 a = n < 0 ? -n : n, b = d;
     while (b != 0) { __int128 t = a % b; a = b; b = t; }
@@ -51,6 +59,8 @@ private:
     if (n > limit || -n > limit || d > limit) throw std::overflow_error("rational overflow");
     return Rational(std::int64_t(n), std::int64_t(d));
   }
+
+private:
   constexpr void normalize() {
     if (den_ == 0) throw std::domain_error("rational with zero denominator");
     if (den_ < 0) { num_ = -num_; den_ = -den_; }

@@ -12,7 +12,10 @@ namespace gaigen {
 struct Location {
   std::string file;
   int line = 0, column = 0;
-  std::string str() const { return file + ":" + std::to_string(line) + ":" + std::to_string(column); }
+  // "file:line:column", or "file" for an error about the whole file.
+  std::string str() const {
+    return line == 0 ? file : file + ":" + std::to_string(line) + ":" + std::to_string(column);
+  }
 };
 
 // A spec error: "file:line:column: what is wrong".
@@ -73,12 +76,14 @@ struct Spec {
   std::string name;
   std::vector<std::string> basis;
   std::vector<std::vector<Rational>> metric;
+  Location metric_where;   // the largest metric entry (the basis statement if none): where an overflow of the algebra's constants is reported
   std::vector<std::string> float_types;   // "double", "float"
   std::vector<TypeSpec> types;
   std::vector<ConstantSpec> constants;
   std::vector<FunctionSpec> functions;
 };
 
+inline constexpr size_t max_spec_bytes = size_t(64) << 20;   // a spec file's size limit
 Spec parse_spec_file(const std::string& path);
 Spec parse_spec(const std::string& text, const std::string& file);
 

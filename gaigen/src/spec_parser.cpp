@@ -1,9 +1,15 @@
 // The spec reader: one statement per line, '#' starts a comment.
+#include <algorithm>
 #include <cctype>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <unordered_map>
+#include <unordered_set>
 
+#include "names.hpp"
 #include "spec.hpp"
 
 namespace gaigen {
@@ -72,7 +78,12 @@ std::vector<Token> tokenize(const std::string& line, const Location& at) {
     } else {
       Location here = at;
       here.column = int(start) + 1;
-      throw SpecError(here, std::string("syntax error: unexpected character '") + c + "'");
+      const unsigned char byte = static_cast<unsigned char>(c);
+      char shown[8];
+      std::snprintf(shown, sizeof shown, "0x%02X", byte);
+      throw SpecError(here, byte >= 0x20 && byte < 0x7F ? std::string("syntax error: unexpected character '") + c + "'"
+                                                         : std::string("syntax error: unexpected byte ") + shown +
+                                                               (byte >= 0x80 ? " (a spec is ASCII: names are C identifiers)" : ""));
     }
   }
   out.push_back({Token::end, "", int(line.size()) + 1});
@@ -89,6 +100,15 @@ public:
     pos_ = 0;
     if (peek().kind == Token::end) return;
     Token keyword = expect_identifier("a keyword");
+    try {
+      keyword_statement(keyword);
+    } catch (const std::overflow_error&) {
+      fail(keyword, "the values of this statement overflow gaigen's 64-bit rationals (numerators and denominators within 2^63)");
+    }
+    if (peek().kind != Token::end) fail(peek(), "syntax error: unexpected '" + peek().text + "' at end of statement");
+  }
+
+  void keyword_statement(const Token& keyword) {
     const std::string& k = keyword.text;
     if (k == "algebra") algebra();
     else if (k == "basis") basis();
@@ -98,7 +118,6 @@ public:
     else if (k == "constant") constant();
     else if (k == "function") function();
     else fail(keyword, "unknown keyword '" + k + "'");
-    if (peek().kind != Token::end) fail(peek(), "syntax error: unexpected '" + peek().text + "' at end of statement");
   }
 
   Spec finish(int last_line) {
@@ -143,30 +162,45 @@ private:
     Rational value = parse_number(t);
     return negative ? -value : value;
   }
+  // NUMBER := DIGITS | DIGITS '.' DIGITS | DIGITS '/' DIGITS, read exactly:
+  // a value the 64-bit rationals cannot hold is an error, never a round-off.
   Rational parse_number(const Token& t) {
     const std::string& s = t.text;
+    size_t slash = s.find('/'), dot = s.find('.');
+    bool well_formed = s.find_first_not_of("0123456789./") == std::string::npos &&
+                       (slash == std::string::npos || dot == std::string::npos) &&
+                       s.find('/', slash == std::string::npos ? s.size() : slash + 1) == std::string::npos &&
+                       s.find('.', dot == std::string::npos ? s.size() : dot + 1) == std::string::npos &&
+                       s.front() != '/' && s.front() != '.' && s.back() != '/' && s.back() != '.';
+    if (!well_formed) fail(t, "malformed number '" + s + "'");
     try {
-      size_t slash = s.find('/'), dot = s.find('.');
       if (slash != std::string::npos) {
-        if (dot != std::string::npos || s.find('/', slash + 1) != std::string::npos || slash == 0 || slash + 1 == s.size())
-          fail(t, "malformed number '" + s + "'");
-        Rational d(std::stoll(s.substr(slash + 1)));
+        Rational d = Rational::from_wide(digits_value(t, s.substr(slash + 1)), 1);
         if (d.is_zero()) fail(t, "malformed number '" + s + "': zero denominator");
-        return Rational(std::stoll(s.substr(0, slash))) / d;
+        return Rational::from_wide(digits_value(t, s.substr(0, slash)), 1) / d;
       }
-      if (dot != std::string::npos) {
-        if (s.find('.', dot + 1) != std::string::npos || dot + 1 == s.size()) fail(t, "malformed number '" + s + "'");
-        std::string digits = s.substr(0, dot) + s.substr(dot + 1);
-        std::int64_t den = 1;
-        for (size_t i = dot + 1; i < s.size(); ++i) den *= 10;
-        return Rational(std::stoll(digits), den);
+      if (dot == std::string::npos) return Rational::from_wide(digits_value(t, s), 1);
+      // I.F = IF / 10^|F|, trailing zeros of F dropped first (1.50 = 15/10).
+      std::string fraction = s.substr(dot + 1);
+      while (!fraction.empty() && fraction.back() == '0') fraction.pop_back();
+      __int128 den = 1;
+      for (size_t i = 0; i < fraction.size(); ++i) {
+        if (den > INT64_MAX) fail(t, "number '" + s + "' has more decimal places than gaigen's 64-bit rationals hold");
+        den *= 10;
       }
-      return Rational(std::stoll(s));
-    } catch (const std::out_of_range&) {
-      fail(t, "number '" + s + "' is out of range");
+      return Rational::from_wide(digits_value(t, s.substr(0, dot) + fraction), den);
     } catch (const std::overflow_error&) {
-      fail(t, "number '" + s + "' is out of range");
+      fail(t, "number '" + s + "' cannot be held exactly by gaigen's 64-bit rationals (numerator and denominator within 2^63)");
     }
+  }
+  // A string of decimal digits as an integer, or an error past 2^63.
+  __int128 digits_value(const Token& t, const std::string& digits) {
+    __int128 v = 0;
+    for (char c : digits) {
+      v = v * 10 + (c - '0');
+      if (v > INT64_MAX * __int128(10)) fail(t, "number '" + t.text + "' is out of range: gaigen's rationals hold integers within 2^63");
+    }
+    return v;
   }
 
   static std::string spelling(const Slot& s) {
@@ -207,36 +241,64 @@ private:
     return s;
   }
 
-  void check_new_name(const Token& t, const char* what) {
-    for (const auto& ty : spec_.types)
-      if (ty.name == t.text) fail(t, std::string("duplicate ") + what + " name '" + t.text + "': already declared as a type at line " + std::to_string(ty.where.line));
-    for (const auto& c : spec_.constants)
-      if (c.name == t.text) fail(t, std::string("duplicate ") + what + " name '" + t.text + "': already declared as a constant at line " + std::to_string(c.where.line));
-    static const std::set<std::string> reserved = {"mv", "scalar", "F", "specialized", "generic"};
-    if (reserved.count(t.text)) fail(t, "'" + t.text + "' is a reserved name");
-    for (const auto& f : function_table())
-      if (t.text == f.name) fail(t, "'" + t.text + "' is the name of a function");
-    for (const auto& b : spec_.basis)
-      if (b == t.text && std::string(what) == "type") fail(t, "type name '" + t.text + "' is also a basis name");
+  // A name the generated C++ can take (see names.hpp).
+  void check_usable_name(const Token& t, const std::string& what) {
+    std::string reason = reserved_name_reason(t.text);
+    if (!reason.empty()) fail(t, what + " name '" + t.text + "' cannot be used: " + reason);
+  }
+
+  void check_new_name(const Token& t, const std::string& what) {
+    if (auto it = declared_.find(t.text); it != declared_.end())
+      fail(t, "duplicate " + what + " name '" + t.text + "': already declared as a " + it->second.first + " at line " + std::to_string(it->second.second));
+    check_usable_name(t, what);
+    if (t.text == spec_.name) fail(t, what + " name '" + t.text + "' is also the algebra's name");
+    if (what == "type" && blade_identifiers_.count(t.text))   // a struct cannot have a field of its own name
+      fail(t, "type name '" + t.text + "' is also the name of a basis blade's coordinate");
+    declared_[t.text] = {what, at_.line};
   }
 
   void algebra() {
     Token name = expect_identifier("the algebra's name");
     if (!spec_.name.empty()) fail(name, "the algebra's name is given twice");
+    check_usable_name(name, "algebra");
     spec_.name = name.text;
   }
 
   void basis() {
     if (!spec_.basis.empty()) fail(tokens_[0], "the basis is given twice");
+    std::vector<Token> names;
     while (peek().kind == Token::identifier) {
       Token t = next();
       if (t.text == "scalar") fail(t, "'scalar' is reserved for the scalar blade");
       for (const auto& b : spec_.basis)
         if (b == t.text) fail(t, "duplicate basis name '" + t.text + "'");
+      check_usable_name(t, "basis");
+      if (t.text == spec_.name) fail(t, "basis name '" + t.text + "' is also the algebra's name");
       spec_.basis.push_back(t.text);
+      names.push_back(t);
       if (spec_.basis.size() > 8) fail(t, "too many basis vectors: at most 8 are supported");
     }
     if (spec_.basis.empty()) fail(peek(), "syntax error: expected basis names" + found());
+    spec_.metric_where = location(tokens_[0]);
+    // Each blade's coordinate is named by its factors joined with '_' (e1^e2 ->
+    // e1_e2, namespace blade): those names must differ and be usable.
+    std::unordered_map<std::string, Blade> identifiers;
+    for (Blade b = 1; b < (Blade(1) << spec_.basis.size()); ++b) {
+      std::string id, spelled;
+      int last = 0;
+      for (size_t i = 0; i < spec_.basis.size(); ++i)
+        if (b & (1u << i)) {
+          id += (id.empty() ? "" : "_") + spec_.basis[i];
+          spelled += (spelled.empty() ? "" : "^") + spec_.basis[i];
+          last = int(i);
+        }
+      auto [it, fresh] = identifiers.emplace(id, b);
+      if (!fresh)
+        fail(names[last], "basis name '" + spec_.basis[last] + "' makes the blade " + spelled + " and another blade share the coordinate name '" + id + "'");
+      if (std::string reason = reserved_name_reason(id); !reason.empty())
+        fail(names[last], "the coordinate name '" + id + "' of blade " + spelled + " cannot be used: " + reason);
+    }
+    for (const auto& [id, b] : identifiers) blade_identifiers_.insert(id);
     size_t n = spec_.basis.size();
     spec_.metric.assign(n, std::vector<Rational>(n, Rational(0)));
     given_.assign(n, std::vector<bool>(n, false));
@@ -257,6 +319,11 @@ private:
     if (given_[i][j] && !(spec_.metric[i][j] == value))
       fail(a, "metric entry " + a.text + "." + b.text + " is given twice with different values (" +
                   spec_.metric[i][j].to_string() + " and " + value.to_string() + ")");
+    auto size = [](Rational r) { return std::max<std::int64_t>(std::llabs(r.num()), r.den()); };
+    if (largest_entry_ < 0 || size(value) > largest_entry_) {
+      largest_entry_ = size(value);
+      spec_.metric_where = location(value_token);
+    }
     spec_.metric[i][j] = spec_.metric[j][i] = value;
     given_[i][j] = given_[j][i] = true;
   }
@@ -281,8 +348,14 @@ private:
     while (peek().kind == Token::identifier && peek().text != "where") {
       Token at = peek();
       Slot s = blade();
-      for (const auto& other : ty.slots)
+      for (const auto& other : ty.slots) {
         if (other.blade == s.blade) fail(at, "blade " + spelling(s) + " appears twice in type '" + ty.name + "'");
+        if (other.identifier == s.identifier)
+          fail(at, "blades " + spelling(other) + " and " + spelling(s) + " of type '" + ty.name + "' share the coordinate name '" + s.identifier + "'");
+      }
+      if (s.identifier == ty.name) fail(at, "the coordinate " + spelling(s) + " has the name of its type '" + ty.name + "'");
+      if (std::string reason = s.blade == 0 ? "" : reserved_name_reason(s.identifier); !reason.empty())
+        fail(at, "the coordinate name '" + s.identifier + "' of " + spelling(s) + " cannot be used: " + reason);
       ty.slots.push_back(s);
     }
     if (ty.slots.empty()) fail(peek(), "syntax error: expected the blades of type '" + ty.name + "'" + found());
@@ -300,6 +373,7 @@ private:
         slot->constant = s.sign == slot->sign ? value : -value;
       } while (accept(","));
     }
+    type_index_[ty.name] = spec_.types.size();
     spec_.types.push_back(std::move(ty));
   }
 
@@ -339,21 +413,20 @@ private:
     FunctionSpec fs{f->kind, {}, -1, location(name)};
     for (int k = 0; k < f->type_arguments; ++k) {
       Token t = expect_identifier("an argument type of '" + name.text + "'");
-      bool known = false;
-      for (const auto& ty : spec_.types) known |= ty.name == t.text;
-      if (!known) fail(t, "function '" + name.text + "' on undeclared type '" + t.text + "'");
+      if (!type_index_.count(t.text)) fail(t, "function '" + name.text + "' on undeclared type '" + t.text + "'");
       fs.argument_types.push_back(t.text);
     }
     if (f->kind == FunctionKind::grade) {
       if (peek().kind != Token::number) fail(peek(), "syntax error: expected the grade to select" + found());
       Token g = next();
-      if (g.text.find_first_not_of("0123456789") != std::string::npos || std::stoi(g.text) > int(spec_.basis.size()))
+      if (g.text.find_first_not_of("0123456789") != std::string::npos || g.text.size() > 2 || std::stoi(g.text) > int(spec_.basis.size()))
         fail(g, "grade '" + g.text + "' is out of range 0.." + std::to_string(spec_.basis.size()));
       fs.grade = std::stoi(g.text);
     }
-    for (const auto& other : spec_.functions)
-      if (other.kind == fs.kind && other.argument_types == fs.argument_types && other.grade == fs.grade)
-        fail(name, "function '" + name.text + "' on these types is given twice (first at line " + std::to_string(other.where.line) + ")");
+    std::string key = name.text + " " + std::to_string(fs.grade);
+    for (const auto& a : fs.argument_types) key += " " + a;
+    if (auto [it, fresh] = function_lines_.emplace(key, at_.line); !fresh)
+      fail(name, "function '" + name.text + "' on these types is given twice (first at line " + std::to_string(it->second) + ")");
     spec_.functions.push_back(std::move(fs));
   }
 
@@ -362,25 +435,36 @@ private:
   std::vector<Token> tokens_;
   size_t pos_ = 0;
   std::vector<std::vector<bool>> given_;
+  std::unordered_map<std::string, std::pair<std::string, int>> declared_;   // type and constant names: kind, line
+  std::unordered_set<std::string> blade_identifiers_;
+  std::int64_t largest_entry_ = -1;
+  std::unordered_map<std::string, size_t> type_index_;
+  std::unordered_map<std::string, int> function_lines_;   // kind, argument types, grade -> line
 };
 
 }  // namespace
 
 Spec parse_spec(const std::string& text, const std::string& file) {
   Parser parser(file);
-  std::istringstream in(text);
+  const std::string bom = "\xEF\xBB\xBF";   // a UTF-8 byte-order mark, as some editors write
+  std::istringstream in(text.compare(0, bom.size(), bom) == 0 ? text.substr(bom.size()) : text);
   std::string line;
   int number = 0;
   while (std::getline(in, line)) parser.statement(line, ++number);
-  return parser.finish(number);
+  return parser.finish(std::max(number, 1));
 }
 
 Spec parse_spec_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw SpecError({path, 0, 0}, "cannot open the spec file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse_spec(buffer.str(), path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in || std::filesystem::is_directory(path)) throw SpecError({path, 0, 0}, "cannot open the spec file");
+  // Read at most the limit and one byte more, so /dev/zero cannot exhaust memory.
+  std::string text(max_spec_bytes + 1, '\0');
+  in.read(text.data(), std::streamsize(text.size()));
+  text.resize(size_t(in.gcount()));
+  if (in.bad()) throw SpecError({path, 0, 0}, "cannot read the spec file");
+  if (text.size() > max_spec_bytes)
+    throw SpecError({path, 0, 0}, "the spec file is larger than " + std::to_string(max_spec_bytes >> 20) + " MiB");
+  return parse_spec(text, path);
 }
 
 }  // namespace gaigen

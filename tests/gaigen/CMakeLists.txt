@@ -2,15 +2,25 @@
 # brute-force reference, algebraic identities, and bad specs.
 add_subdirectory(reference)
 
-# A test-only algebra with a non-diagonal metric and every function kind.
-gaigen_algebra(skew4 ${CMAKE_CURRENT_SOURCE_DIR}/specs/skew4.gaspec)
+# Test-only algebras, one of each kind (docs/spec-format.md): a skewed
+# indefinite metric with every function kind (skew4), degenerate, null,
+# Lorentzian, skewed split, zero and one-dimensional metrics. Their generated
+# code must compile without any warning.
+set(test_algebras skew4 pga3 cga2 sta cl22 grassmann3 complex1 exactness)
+foreach(name IN LISTS test_algebras)
+  gaigen_algebra(${name} ${CMAKE_CURRENT_SOURCE_DIR}/specs/${name}.gaspec)
+  target_compile_options(${name} PRIVATE -Wshadow -Werror)
+endforeach()
 
 add_executable(gaigen_tests
   generated_e3ga_test.cpp generated_h3ga_test.cpp generated_c3ga_test.cpp generated_skew4_test.cpp
-  identities_test.cpp bad_spec_test.cpp rational_test.cpp)
-target_link_libraries(gaigen_tests PRIVATE e3ga h3ga c3ga skew4 gaigen_reference gaigen_core GTest::gtest_main)
+  generated_pga3_test.cpp generated_cga2_test.cpp generated_sta_test.cpp generated_cl22_test.cpp
+  generated_grassmann3_test.cpp generated_complex1_test.cpp exactness_test.cpp
+  identities_test.cpp bad_spec_test.cpp hostile_names_test.cpp output_test.cpp rational_test.cpp)
+target_link_libraries(gaigen_tests PRIVATE e3ga h3ga c3ga ${test_algebras} gaigen_reference gaigen_core GTest::gtest_main)
 target_compile_definitions(gaigen_tests PRIVATE
   GAIGEN_EXE="$<TARGET_FILE:gaigen>"
+  CXX_COMPILER="${CMAKE_CXX_COMPILER}"
   BAD_SPEC_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad"
   TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 add_dependencies(gaigen_tests gaigen)

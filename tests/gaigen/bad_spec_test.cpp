@@ -2,30 +2,18 @@
 // 1, and no output file. Each spec in bad/ states its expected message on its
 // first line: "# expect: LINE:COLUMN: MESSAGE".
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include "run_command.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome { int status; std::string output; };
-
-Outcome run(const std::string& command) {
-  Outcome r{-1, ""};
-  FILE* p = popen((command + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  std::array<char, 512> buffer;
-  while (fgets(buffer.data(), int(buffer.size()), p)) r.output += buffer.data();
-  int status = pclose(p);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+Outcome run(const std::string& command) { return run_command(command); }
 
 TEST(BadSpec, EveryClassGivesItsMessageAndNoOutput) {
   int specs = 0;
@@ -70,6 +58,27 @@ TEST(GoodSpec, WritesHeaderSourceAndTestingHeader) {
   EXPECT_TRUE(fs::exists(out / "tiny.cpp"));
   EXPECT_TRUE(fs::exists(out / "tiny_testing.hpp"));
   EXPECT_NE(r.output.find("gp(v, v) ->"), std::string::npos);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(BadSpec, EmptyFileIsLocatedAtLineOne) {
+  fs::path spec = fs::path(TEST_TMP_DIR) / "empty.gaspec";
+  fs::create_directories(TEST_TMP_DIR);
+  std::ofstream(spec).close();
+  Outcome r = run(std::string(GAIGEN_EXE) + " " + spec.string() + " --summary");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find(spec.string() + ":1:1: the spec has no 'algebra NAME' statement"), std::string::npos) << r.output;
+}
+
+TEST(GoodSpec, AByteOrderMarkIsAccepted) {
+  fs::path spec = fs::path(TEST_TMP_DIR) / "bom.gaspec";
+  fs::create_directories(TEST_TMP_DIR);
+  std::ofstream(spec) << "\xEF\xBB\xBF" "algebra bom\nbasis e1\nmetric e1.e1 = 1\ntype v = e1\nfunction gp v v\n";
+  Outcome r = run(std::string(GAIGEN_EXE) + " " + spec.string() + " --summary");
+  EXPECT_EQ(r.status, 0) << r.output;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 #include <string>
 
 #include "clifford_reference.hpp"
@@ -97,18 +98,6 @@ inline RMV random_versor(const Ref& ref, std::mt19937& rng, const unsigned* blad
     for (int k = 0; k < factors; ++k) v = ref.gp(v, random_mv(ref, rng, one.data(), int(one.size())));
   }
   return v;
-}
-
-// A random 2-blade a ^ b with a and b in the span of the basis vectors that
-// appear in the type's grade-2 blades.
-inline RMV random_two_blade(const Ref& ref, std::mt19937& rng, const unsigned* blades, int count) {
-  unsigned vectors = 0;
-  for (int i = 0; i < count; ++i)
-    if (__builtin_popcount(blades[i]) == 2) vectors |= blades[i];
-  std::vector<unsigned> span;
-  for (int i = 0; i < ref.dimension(); ++i)
-    if (vectors & (1u << i)) span.push_back(1u << i);
-  return ref.scale(ref.outer(random_mv(ref, rng, span.data(), int(span.size())), random_mv(ref, rng, span.data(), int(span.size()))), 1.5);
 }
 
 inline RMV reference_call(const Ref& ref, const std::string& kind, int grade, const RMV* a, double s) {
@@ -206,9 +195,8 @@ void check_all_functions(const Ref& ref, const Entries& entries, double tol, int
         if (versor_argument) {
           in[k] = random_versor(ref, rng, e.blades[k], e.blade_count[k]);
           ASSERT_TRUE(in_blades(in[k], e.blades[k], e.blade_count[k])) << "the random versor is not in the argument type";
-        } else if (kind == "exp") {
-          in[k] = random_two_blade(ref, rng, e.blades[k], e.blade_count[k]);
-          ASSERT_TRUE(in_blades(in[k], e.blades[k], e.blade_count[k])) << "the random 2-blade is not in the argument type";
+        } else if (kind == "exp") {   // any value of the type: exp is specialized only where its closed form holds
+          in[k] = ref.scale(random_mv(ref, rng, e.blades[k], e.blade_count[k]), 1.5);
         } else {
           in[k] = random_mv(ref, rng, e.blades[k], e.blade_count[k]);
         }
@@ -233,19 +221,36 @@ void check_all_functions(const Ref& ref, const Entries& entries, double tol, int
 }
 
 // The generic implementation on random full multivectors (all grades), for
-// every function that is defined on them.
+// every function that is defined on them. Where the reference finds no value
+// (dual or undual in a degenerate metric, a singular inverse), the generic
+// implementation must throw std::domain_error too.
 template <class Alg, class MV, class F>
 void check_generic_on_full(const Ref& ref, double tol) {
   std::mt19937 rng(7);
   const char* kinds[] = {"gp", "op", "lc", "rc", "sp", "hip", "add", "sub", "neg", "scale", "reverse",
-                         "involution", "conjugate", "dual", "undual", "norm2", "inverse"};
+                         "involution", "conjugate", "dual", "undual", "norm2", "inverse", "exp"};
+  const bool degenerate = [&] {   // no I^-1: undual, like dual, is refused (docs/spec-format.md)
+    try { ref.dual(ref.scalar(1)); return false; } catch (const std::domain_error&) { return true; }
+  }();
   for (const char* kind : kinds) {
     SCOPED_TRACE(kind);
+    const std::string k = kind;
     for (int t = 0; t < 10; ++t) {
       RMV in[2] = {random_mv(ref, rng), random_mv(ref, rng)};
       MV args[2] = {from_ref<MV, Alg>(in[0]), from_ref<MV, Alg>(in[1])};
-      RMV expected = reference_call(ref, kind, -1, in, 0.5);
-      EXPECT_TRUE(close(to_ref(generic_call<MV, F>(kind, -1, args, F(0.5)), ref.size()), expected, tol * (std::string(kind) == "inverse" ? 100 : 1)));
+      RMV expected;
+      if (degenerate && k == "undual") {
+        EXPECT_THROW((generic_call<MV, F>(kind, -1, args, F(0.5))), std::domain_error) << "trial " << t;
+        continue;
+      }
+      try {
+        expected = reference_call(ref, kind, -1, in, 0.5);
+      } catch (const std::domain_error&) {
+        EXPECT_THROW((generic_call<MV, F>(kind, -1, args, F(0.5))), std::domain_error) << "trial " << t;
+        continue;
+      }
+      EXPECT_TRUE(close(to_ref(generic_call<MV, F>(kind, -1, args, F(0.5)), ref.size()), expected, tol * (k == "inverse" || k == "exp" ? 100 : 1)))
+          << "trial " << t;
     }
     for (int g = 0; g <= Alg::dimension; ++g) {
       RMV in[1] = {random_mv(ref, rng)};

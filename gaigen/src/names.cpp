@@ -1,0 +1,74 @@
+#include "names.hpp"
+
+#include <regex>
+#include <unordered_set>
+
+#include "spec.hpp"
+
+namespace gaigen {
+
+namespace {
+
+const std::unordered_set<std::string>& cpp_keywords() {
+  static const std::unordered_set<std::string> words = {
+      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch",
+      "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr",
+      "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype", "default", "delete",
+      "do", "double", "dynamic_cast", "else", "enum", "explicit", "export", "extern", "false", "float", "for",
+      "friend", "goto", "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
+      "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register", "reinterpret_cast",
+      "requires", "return", "short", "signed", "sizeof", "static", "static_assert", "static_cast", "struct",
+      "switch", "template", "this", "thread_local", "throw", "true", "try", "typedef", "typeid", "typename",
+      "union", "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq",
+      // identifiers with special meaning, and the standard library's namespaces
+      "final", "override", "import", "module", "std", "posix"};
+  return words;
+}
+
+// The names the generated header and source declare, at namespace scope or
+// as struct members (see docs/spec-format.md, "The generated C++").
+const std::unordered_set<std::string>& generated_names() {
+  static const std::unordered_set<std::string> names = [] {
+    std::unordered_set<std::string> s = {
+        // the algebra's namespace
+        "dimension", "basis_names", "blade", "blade_names", "grade_of_blade", "grade_size", "grade_start",
+        "index_in_grade", "blade_at", "fallback_site", "fallback_head", "count_fallback", "fallback_record",
+        "fallback_report", "fallback_total", "reset_fallbacks", "function_entry", "impl", "f32", "f64",
+        // a float namespace
+        "F", "mv", "om", "make_om", "to_mv", "from_mv", "is_algebra_type", "algebra_type", "typed", "specialized",
+        "generic", "specialized_functions", "testing", "scalar",
+        // the specialized structs' members besides the coordinates
+        "get", "name", "blades",
+        // the testing namespace
+        "entry", "entries", "om_matrix", "result_to_mv",
+        // the generic source's internals
+        "kernel", "product_table", "run", "constant", "map_grades", "reverse_signs", "involution_signs",
+        "conjugate_signs"};
+    for (const auto& f : function_table()) s.insert(f.name);
+    return s;
+  }();
+  return names;
+}
+
+const std::unordered_set<std::string>& standard_header_names() {
+  static const std::unordered_set<std::string> names = {
+#include "reserved_names.inc"
+  };
+  return names;
+}
+
+}  // namespace
+
+std::string reserved_name_reason(const std::string& name) {
+  if (name.front() == '_' || name.back() == '_' || name.find("__") != std::string::npos)
+    return "names that begin or end with '_' or contain '__' are reserved (for C++ and for the generated code's internals)";
+  if (cpp_keywords().count(name)) return "'" + name + "' is a C++ keyword or a standard namespace";
+  static const std::regex numbered("(grade[0-9]+|call_[0-9]+|(gp|op|lc|rc|sp|hip)_[0-9]+_[0-9]+|(gp|op|lc|rc|sp|hip)_table)");
+  if (generated_names().count(name) || std::regex_match(name, numbered))
+    return "'" + name + "' is a name the generated code declares";
+  if (standard_header_names().count(name))
+    return "'" + name + "' is a macro or global name of the standard headers the generated code includes";
+  return "";
+}
+
+}  // namespace gaigen
