@@ -1,5 +1,21 @@
 # The algebra specs of the paper's three GA models; generated code goes to
-# build/generated/NAME/, never to git.
+# build/generated/NAME/, never to git. For profile-guided builds
+# (scripts/pgo.sh), GAIGEN_SPEC_DIR chooses the specs (algebras/thin has no
+# functions at all) and GAIGEN_PROFILE_DIR the profiles read back: every
+# NAME*.profile there is a profile of algebra NAME.
+set(GAIGEN_SPEC_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE PATH "Directory of the model algebras' specs")
+set(GAIGEN_PROFILE_DIR "" CACHE PATH "Directory of profiles to read back (empty: none)")
+option(GAIGEN_ONLY_USED "Keep only the functions the profiles saw called" OFF)
 foreach(algebra e3ga h3ga c3ga)
-  gaigen_algebra(${algebra} ${CMAKE_CURRENT_SOURCE_DIR}/${algebra}.gaspec)
+  set(profile_options)
+  if(GAIGEN_PROFILE_DIR)
+    file(GLOB profiles ${GAIGEN_PROFILE_DIR}/${algebra}*.profile)
+    if(profiles)
+      set(profile_options PROFILE ${profiles})
+      if(GAIGEN_ONLY_USED)
+        list(APPEND profile_options ONLY_USED)
+      endif()
+    endif()
+  endif()
+  gaigen_algebra(${algebra} ${GAIGEN_SPEC_DIR}/${algebra}.gaspec ${profile_options})
 endforeach()

@@ -29,8 +29,7 @@ struct Inputs {
     std::uniform_real_distribution<double> u(-1, 1);
     for (int i = 0; i < count; ++i) {
       vectors.push_back(vector{u(rng), u(rng), u(rng), u(rng), u(rng)});
-      versor r = exp(dualLine{u(rng), u(rng), u(rng), 0, 0, 0});
-      rotors.push_back(rotor{r.scalar, r.e1_e2, r.e2_e3, r.e3_e1});
+      rotors.push_back(exp(bivector{u(rng), u(rng), u(rng)}));
       versors.push_back(from_mv<versor>(to_mv(gp(rotors.back(), translator{u(rng), u(rng), u(rng)}))));
       normalizedPoint p{u(rng), u(rng), u(rng), 0}, q{u(rng), u(rng), u(rng), 0};
       p.ni = 0.5 * (p.e1 * p.e1 + p.e2 * p.e2 + p.e3 * p.e3);

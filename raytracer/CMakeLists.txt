@@ -10,7 +10,7 @@ endif()
 add_library(rt_core STATIC core/scene.cpp app/options.cpp)
 target_include_directories(rt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rt_core PUBLIC rt_assets Threads::Threads nlohmann_json::nlohmann_json)
-target_compile_definitions(rt_core PRIVATE RT_TEXTURE_DIR="${RT_TEXTURE_DIR}")
+target_compile_definitions(rt_core PRIVATE RT_TEXTURE_DIR="${RT_TEXTURE_DIR}" GAIGEN_PROFILED=$<BOOL:${GAIGEN_PROFILE}>)
 target_compile_features(rt_core PUBLIC cxx_std_20)
 
 # rt_add_model(MODEL <name> [IMPL <impl>] PRECISION double|float TYPE <C++ type>

@@ -72,7 +72,9 @@ void emit_conversions(std::ostringstream& o, const TypeSpec& t) {
   o << "  return r_;\n}\n\n";
 }
 
-void emit_function(std::ostringstream& o, const ExpandedFunction& f) {
+// With 'profiled' (gaigen --instrument), the function counts its call as
+// number 'index' and shows its arguments and result to the profile.
+void emit_function(std::ostringstream& o, const ExpandedFunction& f, size_t index, bool profiled) {
   const char* names[] = {"a_", "b_"};
   o << "// " << signature(f) << " -> " << f.result_type << "  (" << info(f.kind).meaning << ", " << f.multiplications << " multiplications)\n";
   o << "inline " << f.result_type << " " << f.name << "(" << (f.om_argument ? "const om& M_, " : "");
@@ -80,22 +82,33 @@ void emit_function(std::ostringstream& o, const ExpandedFunction& f) {
     o << (i ? ", " : "") << "[[maybe_unused]] const " << f.argument_types[i] << "& " << names[i];
   if (f.scalar_argument) o << ", F s_";
   o << ") {\n";
+  if (profiled) {
+    o << "  profile_::call(" << index << ");\n";
+    for (size_t i = 0; i < f.argument_types.size(); ++i) o << "  observe_(" << names[i] << ");\n";
+  }
   for (const auto& line : f.body) o << "  " << line << "\n";
   if (f.result_type == "F") {
     o << "  return " << f.result_fields[0] << ";\n";
   } else {
-    o << "  return " << f.result_type << "{";
+    o << (profiled ? "  const " + f.result_type + " r_" : "  return " + f.result_type) << "{";
     for (size_t i = 0; i < f.result_fields.size(); ++i) {
       o << (i ? ",\n      " : "");
       if (f.result_factor.empty()) o << f.result_fields[i];
       else o << "(" << f.result_fields[i] << ")*" << f.result_factor;
     }
     o << "};\n";
+    if (profiled) o << "  observe_(r_);\n  return r_;\n";
   }
   o << "}\n\n";
 }
 
-void emit_fallbacks(std::ostringstream& o, int dimension) {
+// Each fallback counts itself with its float type; with 'profiled', it also
+// shows its generic result's blades to the profile.
+void emit_fallbacks(std::ostringstream& o, int dimension, const std::string& ftype, bool profiled) {
+  const std::string site = "\", \"" + ftype + "\"); return ";
+  auto result = [&](const char* type, const std::string& call) {
+    return profiled && std::string(type) == "mv" ? "profile_::generic(" + call + ")" : call;
+  };
   o << "// Fallbacks: any combination of types without a specialization converts to\n"
        "// the generic multivector, correctly, and is counted (see fallback_report).\n"
        "template <class T> concept algebra_type = is_algebra_type<T>::value;\n";
@@ -108,21 +121,22 @@ void emit_fallbacks(std::ostringstream& o, int dimension) {
                           {"inverse", 1, "mv"}, {"versor_inverse", 1, "mv"}, {"exp", 1, "mv"}};
   int id = 0;
   for (const Family& f : binary)
-    o << "template <algebra_type A_, algebra_type B_> " << f.result << " " << f.name
-      << "(const A_& a_, const B_& b_) { count_fallback<" << id++ << ", A_, B_>(\"" << f.name << "\"); return " << f.name << "(to_mv(a_), to_mv(b_)); }\n";
+    o << "template <algebra_type A_, algebra_type B_> " << f.result << " " << f.name << "(const A_& a_, const B_& b_) { count_fallback<"
+      << id++ << ", A_, B_>(\"" << f.name << site << result(f.result, std::string(f.name) + "(to_mv(a_), to_mv(b_))") << "; }\n";
   for (const Family& f : unary)
-    o << "template <algebra_type A_> " << f.result << " " << f.name << "(const A_& a_) { count_fallback<" << id++
-      << ", A_>(\"" << f.name << "\"); return " << f.name << "(to_mv(a_)); }\n";
-  o << "template <algebra_type A_> mv apply_om(const om& M_, const A_& a_) { count_fallback<" << id++
-    << ", A_>(\"apply_om\"); return apply_om(M_, to_mv(a_)); }\n";
-  o << "template <algebra_type A_> mv scale(const A_& a_, F s_) { count_fallback<" << id++ << ", A_>(\"scale\"); return scale(to_mv(a_), s_); }\n";
+    o << "template <algebra_type A_> " << f.result << " " << f.name << "(const A_& a_) { count_fallback<" << id++ << ", A_>(\""
+      << f.name << site << result(f.result, std::string(f.name) + "(to_mv(a_))") << "; }\n";
+  o << "template <algebra_type A_> mv apply_om(const om& M_, const A_& a_) { count_fallback<" << id++ << ", A_>(\"apply_om"
+    << site << result("mv", "apply_om(M_, to_mv(a_))") << "; }\n";
+  o << "template <algebra_type A_> mv scale(const A_& a_, F s_) { count_fallback<" << id++ << ", A_>(\"scale" << site
+    << result("mv", "scale(to_mv(a_), s_)") << "; }\n";
   for (int g = 0; g <= dimension; ++g)
-    o << "template <algebra_type A_> mv grade" << g << "(const A_& a_) { count_fallback<" << id++ << ", A_>(\"grade" << g
-      << "\"); return grade(to_mv(a_), " << g << "); }\n";
+    o << "template <algebra_type A_> mv grade" << g << "(const A_& a_) { count_fallback<" << id++ << ", A_>(\"grade" << g << site
+      << result("mv", "grade(to_mv(a_), " + std::to_string(g) + ")") << "; }\n";
   o << "\n";
 }
 
-std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Expansion& e, const std::string& ftype) {
+std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Expansion& e, const std::string& ftype, bool profiled) {
   std::ostringstream o;
   o << "namespace " << float_namespace(ftype) << " {\n\nusing F = " << ftype << ";\n\n";
   o << emit_generic_interface(alg);
@@ -135,8 +149,9 @@ std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Exp
        "// coordinates of the target's blades; constant coordinates are not checked) ----\n\n";
   o << "template <class T> T from_mv(const mv& m);\n\n";
   for (const auto& t : e.types) emit_conversions(o, t);
+  if (profiled) o << emit_profile_record(alg, e);
   o << "// ---- specialized functions ----\n\n";
-  for (const auto& f : e.functions) emit_function(o, f);
+  for (size_t i = 0; i < e.functions.size(); ++i) emit_function(o, e.functions[i], i, profiled);
   for (const auto& note : e.not_specialized) o << "// Not specialized: " << note << "\n";
   o << "\n// ---- constants ----\n\n";
   for (const auto& c : spec.constants) {
@@ -154,7 +169,7 @@ std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Exp
     }
     o << "};\n";
   }
-  emit_fallbacks(o, alg.dimension());
+  emit_fallbacks(o, alg.dimension(), ftype, profiled);
   o << "// ---- what was generated: the specialized functions, listable ----\n\n";
   o << "inline constexpr function_entry specialized_functions[] = {\n";
   for (const auto& f : e.functions) o << "    {\"" << signature(f) << "\", \"" << f.result_type << "\"},\n";
@@ -185,6 +200,7 @@ std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Exp
   for (const auto& c : spec.constants)
     o << "  static const mv& " << c.name << "() { static const mv value = to_mv(" << float_namespace(ftype) << "::" << c.name << "); return value; }\n";
   o << "};\n\n";
+  if (profiled) o << emit_profile_writer(alg, e, ftype);
   o << "}  // namespace " << float_namespace(ftype) << "\n\n";
   return o.str();
 }
@@ -249,25 +265,38 @@ template <class F, long long N, long long D> inline constexpr F ratio_ = [] {
 // into one list at its first use, so a profile can list what to specialize.
 struct fallback_site {
   const char* function;
-  std::string arguments;
+  const char* float_type;
+  std::string arguments;   // "normalizedPoint, line"
+  std::string spec_line;   // the spec's words for it: "gp normalizedPoint line", "grade rotor 2"
   std::atomic<std::uint64_t> count{0};
   const fallback_site* next = nullptr;
-  fallback_site(const char* f, std::string a);
+  fallback_site(const char* f, const char* ftype, const std::vector<std::string>& types);
 };
 inline std::atomic<const fallback_site*> fallback_head{nullptr};
-inline fallback_site::fallback_site(const char* f, std::string a) : function(f), arguments(std::move(a)) {
+inline fallback_site::fallback_site(const char* f, const char* ftype, const std::vector<std::string>& types)
+    : function(f), float_type(ftype) {
+  std::string kind = f;
+  const bool grade = kind.size() > 5 && kind.compare(0, 5, "grade") == 0;
+  spec_line = grade ? "grade" : kind;
+  for (const auto& t : types) {
+    arguments += (arguments.empty() ? "" : ", ") + t;
+    spec_line += " " + t;
+  }
+  if (grade) spec_line += " " + kind.substr(5);
   const fallback_site* head = fallback_head.load();
   do { next = head; } while (!fallback_head.compare_exchange_weak(head, this));
 }
-template <int Function, class... A> void count_fallback(const char* function) {
-  static fallback_site site(function, [] { std::string s; ((s += (s.empty() ? "" : ", ") + std::string(A::name)), ...); return s; }());
+template <int Function, class... A> void count_fallback(const char* function, const char* float_type) {
+  // Never destroyed: a profile written at exit still reads every site.
+  static fallback_site& site = *new fallback_site(function, float_type, {std::string(A::name)...});
   site.count.fetch_add(1, std::memory_order_relaxed);
 }
-struct fallback_record { std::string function, arguments; std::uint64_t count; };
+struct fallback_record { std::string function, arguments; std::uint64_t count; std::string float_type, spec_line; };
 // The fallbacks taken so far, in any float type, with their counts.
 inline std::vector<fallback_record> fallback_report() {
   std::vector<fallback_record> out;
-  for (const fallback_site* s = fallback_head.load(); s; s = s->next) out.push_back({s->function, s->arguments, s->count.load()});
+  for (const fallback_site* s = fallback_head.load(); s; s = s->next)
+    out.push_back({s->function, s->arguments, s->count.load(), s->float_type, s->spec_line});
   return out;
 }
 inline std::uint64_t fallback_total() { std::uint64_t n = 0; for (const auto& r : fallback_report()) n += r.count; return n; }
@@ -317,7 +346,7 @@ std::string emit_testing(const Spec& spec, const Expansion& e) {
 
 }  // namespace
 
-GeneratedCode emit(const Spec& spec, const Algebra& alg, const Expansion& e) {
+GeneratedCode emit(const Spec& spec, const Algebra& alg, const Expansion& e, const EmitOptions& options) {
   GeneratedCode out;
   std::string banner = "// Generated by gaigen from " + spec.file + ". Do not edit: edit the spec.\n";
   std::ostringstream h;
@@ -327,9 +356,12 @@ GeneratedCode emit(const Spec& spec, const Algebra& alg, const Expansion& e) {
   for (int i = 0; i < alg.dimension(); ++i)
     for (int j = i; j < alg.dimension(); ++j)
       if (!alg.metric(i, j).is_zero()) h << " " << spec.basis[i] << "." << spec.basis[j] << "=" << alg.metric(i, j).to_string();
-  h << "\n#pragma once\n#include <algorithm>\n#include <atomic>\n#include <cmath>\n#include <cstdint>\n#include <limits>\n#include <string>\n#include <type_traits>\n#include <vector>\n\n";
-  h << "namespace " << spec.name << " {\n\n" << emit_tables(alg) << runtime_support;
-  for (const auto& ftype : spec.float_types) h << emit_float_namespace(spec, alg, e, ftype);
+  h << "\n#pragma once\n#include <algorithm>\n#include <atomic>\n#include <cmath>\n#include <cstdint>\n#include <limits>\n#include <string>\n#include <type_traits>\n#include <vector>\n";
+  if (options.instrument) h << "#include <array>\n#include <cstdio>\n#include <cstdlib>\n#include <fstream>\n#include <map>\n#include <mutex>\n#include <ostream>\n";
+  h << "\nnamespace " << spec.name << " {\n\n" << emit_tables(alg) << runtime_support;
+  if (options.instrument) h << emit_profile_runtime(spec);
+  for (const auto& ftype : spec.float_types) h << emit_float_namespace(spec, alg, e, ftype, options.instrument);
+  if (options.instrument) h << emit_profile_file_writer(spec);
   h << "// The implementations by float type: " << spec.name << "::impl<double>::specialized, ...\n";
   h << "template <class F> struct impl;\n";
   for (const auto& ftype : spec.float_types)

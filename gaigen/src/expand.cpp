@@ -1,6 +1,7 @@
 #include "expand.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <regex>
 
 namespace gaigen {
@@ -306,18 +307,7 @@ private:
     std::vector<Blade> blades;
     for (const auto& [blade, p] : value) blades.push_back(blade);
     std::stable_sort(blades.begin(), blades.end(), [](Blade x, Blade y) { return grade_of(x) < grade_of(y); });
-    unsigned grades = 0;
-    for (Blade b : blades) grades |= 1u << grade_of(b);
-    size_t full = 0;
-    for (int g = 0; g <= alg_.dimension(); ++g)
-      if (grades & (1u << g)) full += alg_.blades_of_grade(g).size();
-    if (full == blades.size()) {
-      synthetic.name = "grades";
-      for (int g = 0; g <= alg_.dimension(); ++g)
-        if (grades & (1u << g)) synthetic.name += "_" + std::to_string(g);
-    } else {
-      synthetic.name = "synthetic_" + std::to_string(++synthetic_count_);
-    }
+    synthetic.name = synthetic_type_name(alg_, blades);
     for (Blade b : blades) synthetic.slots.push_back(Slot{b, 1, alg_.blade_identifier(b), std::nullopt});
     out_.types.push_back(synthetic);
     return synthetic.name;
@@ -327,10 +317,67 @@ private:
   const Algebra& alg_;
   Expansion out_;
   Variables vars_;
-  int synthetic_count_ = 0;
 };
 
 }  // namespace
+
+// Named by content, so that the name is the same in every generation and a
+// profile can name it: whole grades "grades_0_2", else "synthetic_" and the
+// hexadecimal bitmap of the blades (bit b for blade b).
+std::string synthetic_type_name(const Algebra& alg, const std::vector<Blade>& blades) {
+  unsigned grades = 0;
+  for (Blade b : blades) grades |= 1u << grade_of(b);
+  size_t full = 0;
+  for (int g = 0; g <= alg.dimension(); ++g)
+    if (grades & (1u << g)) full += alg.blades_of_grade(g).size();
+  if (full == blades.size()) {
+    std::string name = "grades";
+    for (int g = 0; g <= alg.dimension(); ++g)
+      if (grades & (1u << g)) name += "_" + std::to_string(g);
+    return name;
+  }
+  std::string bits(alg.size() / 4 + (alg.size() < 4), '0');   // one hex digit per 4 blades, highest first
+  for (Blade b : blades) {
+    char& digit = bits[bits.size() - 1 - b / 4];
+    int value = (digit <= '9' ? digit - '0' : digit - 'a' + 10) | (1 << (b % 4));
+    digit = "0123456789abcdef"[value];
+  }
+  return "synthetic_" + bits;
+}
+
+std::optional<std::vector<Blade>> synthetic_type_blades(const Algebra& alg, const std::string& name) {
+  std::vector<Blade> blades;
+  if (name.rfind("grades_", 0) == 0) {
+    unsigned grades = 0;
+    for (size_t at = 6; at < name.size(); at += 2) {
+      if (name[at] != '_' || at + 1 >= name.size() || !std::isdigit(static_cast<unsigned char>(name[at + 1]))) return std::nullopt;
+      int g = name[at + 1] - '0';
+      if (g > alg.dimension() || (grades >> g & 1)) return std::nullopt;
+      grades |= 1u << g;
+    }
+    for (int g = 0; g <= alg.dimension(); ++g)
+      if (grades >> g & 1)
+        for (Blade b : alg.blades_of_grade(g)) blades.push_back(b);
+  } else if (name.rfind("synthetic_", 0) == 0) {
+    std::string bits = name.substr(10);
+    if (bits.size() != alg.size() / 4 + (alg.size() < 4)) return std::nullopt;
+    for (size_t i = 0; i < bits.size(); ++i) {
+      int value = std::isdigit(static_cast<unsigned char>(bits[i])) ? bits[i] - '0' : bits[i] >= 'a' && bits[i] <= 'f' ? bits[i] - 'a' + 10 : -1;
+      if (value < 0) return std::nullopt;
+      for (int k = 0; k < 4; ++k)
+        if (value >> k & 1) {
+          Blade b = Blade((bits.size() - 1 - i) * 4 + k);
+          if (b >= alg.size()) return std::nullopt;
+          blades.push_back(b);
+        }
+    }
+    std::stable_sort(blades.begin(), blades.end(), [](Blade x, Blade y) { return grade_of(x) < grade_of(y); });
+  } else {
+    return std::nullopt;
+  }
+  if (blades.empty() || synthetic_type_name(alg, blades) != name) return std::nullopt;
+  return blades;
+}
 
 Expansion expand(const Spec& spec, const Algebra& alg) { return Expander(spec, alg).run(); }
 

@@ -1,6 +1,7 @@
 // Symbolic expansion of each requested function on its argument types into
 // straight-line coordinate code, and the choice of its result type.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,11 @@ struct Expansion {
 // The algebra's pseudoscalar I and its inverse (empty for a degenerate metric).
 BladeSum pseudoscalar(const Algebra& alg);
 BladeSum pseudoscalar_inverse(const Algebra& alg);
+
+// The name of the synthetic type of these blades (grade-major order), and
+// back: the blades of a synthetic type's name, or nothing for another name.
+std::string synthetic_type_name(const Algebra& alg, const std::vector<Blade>& blades);
+std::optional<std::vector<Blade>> synthetic_type_blades(const Algebra& alg, const std::string& name);
 
 Algebra make_algebra(const Spec& spec);
 Expansion expand(const Spec& spec, const Algebra& alg);

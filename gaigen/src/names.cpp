@@ -33,7 +33,7 @@ const std::unordered_set<std::string>& generated_names() {
         // the algebra's namespace
         "dimension", "basis_names", "blade", "blade_names", "grade_of_blade", "grade_size", "grade_start",
         "index_in_grade", "blade_at", "fallback_site", "fallback_head", "count_fallback", "fallback_record",
-        "fallback_report", "fallback_total", "reset_fallbacks", "function_entry", "impl", "f32", "f64",
+        "fallback_report", "fallback_total", "reset_fallbacks", "function_entry", "impl", "f32", "f64", "write_profile",
         // a float namespace
         "F", "mv", "om", "make_om", "to_mv", "from_mv", "is_algebra_type", "algebra_type", "typed", "specialized",
         "generic", "specialized_functions", "testing", "scalar",
@@ -63,7 +63,8 @@ std::string reserved_name_reason(const std::string& name) {
   if (name.front() == '_' || name.back() == '_' || name.find("__") != std::string::npos)
     return "names that begin or end with '_' or contain '__' are reserved (for C++ and for the generated code's internals)";
   if (cpp_keywords().count(name)) return "'" + name + "' is a C++ keyword or a standard namespace";
-  static const std::regex numbered("(grade[0-9]+|call_[0-9]+|(gp|op|lc|rc|sp|hip)_[0-9]+_[0-9]+|(gp|op|lc|rc|sp|hip)_table)");
+  static const std::regex numbered(
+      "(grade[0-9]+|call_[0-9]+|(gp|op|lc|rc|sp|hip)_[0-9]+_[0-9]+|(gp|op|lc|rc|sp|hip)_table|synthetic_[0-9a-f]+|grades(_[0-9])+)");
   if (generated_names().count(name) || std::regex_match(name, numbered))
     return "'" + name + "' is a name the generated code declares";
   if (standard_header_names().count(name))

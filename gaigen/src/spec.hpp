@@ -73,6 +73,7 @@ struct FunctionSpec {
 
 struct Spec {
   std::string file;
+  std::string hash;                       // of the spec's text: "fnv1a64:0123456789abcdef"
   std::string name;
   std::vector<std::string> basis;
   std::vector<std::vector<Rational>> metric;

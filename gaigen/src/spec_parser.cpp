@@ -451,7 +451,13 @@ Spec parse_spec(const std::string& text, const std::string& file) {
   std::string line;
   int number = 0;
   while (std::getline(in, line)) parser.statement(line, ++number);
-  return parser.finish(std::max(number, 1));
+  Spec spec = parser.finish(std::max(number, 1));
+  std::uint64_t h = 14695981039346656037ull;   // FNV-1a, 64 bits
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  spec.hash = std::string("fnv1a64:") + hex;
+  return spec;
 }
 
 Spec parse_spec_file(const std::string& path) {

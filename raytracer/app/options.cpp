@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "assets/error.hpp"
@@ -16,7 +17,8 @@ std::string usage(std::string_view program, std::string_view fixed) {
                   (fixed.empty() ? " --model 3dla|3dga|4dla|4dga|5dga" : "") +
                   " --out FILE.png\n"
                   "       [--size WxH] [--depth N] [--threads N] [--precision double|float]\n"
-                  "       [--impl specialized|generic] [--prepass] [--stats-json FILE] [--quiet]\n";
+                  "       [--impl specialized|generic] [--prepass] [--stats-json FILE] [--quiet]\n"
+                  "       [--profile-out FILE]   (profiling builds: where the algebra's profile goes)\n";
   return s;
 }
 
@@ -49,6 +51,7 @@ Options parse_options(int argc, char** argv, std::string_view fixed_model) {
     else if (a == "--model") o.model = arg();
     else if (a == "--out") o.out = arg();
     else if (a == "--stats-json") o.stats_json = arg();
+    else if (a == "--profile-out") o.profile_out = arg();
     else if (a == "--impl") o.impl = arg();
     else if (a == "--precision") o.precision = arg();
     else if (a == "--depth") o.depth = to_int(a, arg(), 0);
@@ -131,6 +134,12 @@ int main_with(int argc, char** argv, std::span<const ModelEntry> built, std::str
     e = &select_model(o, built);
     o.impl = e->impl;
     o.precision = e->precision;
+    if (!o.profile_out.empty()) {
+      // The instrumented algebra writes its profile at exit, where this says.
+      if (!GAIGEN_PROFILED) throw UsageError("--profile-out: this build is not profiled (configure with -DGAIGEN_PROFILE=ON)");
+      if (!is_ga_model(o.model)) throw UsageError("--profile-out: model " + o.model + " has no generated algebra to profile");
+      setenv("GAIGEN_PROFILE_OUT", o.profile_out.c_str(), 1);
+    }
   } catch (const UsageError& err) {
     if (std::string_view(err.what()) == "help") {
       std::cout << usage(program, fixed_model);

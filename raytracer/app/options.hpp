@@ -10,6 +10,7 @@ namespace rt::app {
 
 struct Options {
   std::string scene, model, out, stats_json;
+  std::string profile_out;       // a profiling build's profile (GAIGEN_PROFILE=ON); empty: NAME.profile
   std::string impl;              // empty: the model's default
   std::string precision;         // empty: double, or the only precision built
   int width = 0, height = 0;     // 0: the scene's size

@@ -16,7 +16,7 @@ add_executable(gaigen_tests
   generated_e3ga_test.cpp generated_h3ga_test.cpp generated_c3ga_test.cpp generated_skew4_test.cpp
   generated_pga3_test.cpp generated_cga2_test.cpp generated_sta_test.cpp generated_cl22_test.cpp
   generated_grassmann3_test.cpp generated_complex1_test.cpp exactness_test.cpp
-  identities_test.cpp bad_spec_test.cpp hostile_names_test.cpp output_test.cpp rational_test.cpp)
+  identities_test.cpp bad_spec_test.cpp hostile_names_test.cpp output_test.cpp profile_test.cpp rational_test.cpp)
 target_link_libraries(gaigen_tests PRIVATE e3ga h3ga c3ga ${test_algebras} gaigen_reference gaigen_core GTest::gtest_main)
 target_compile_definitions(gaigen_tests PRIVATE
   GAIGEN_EXE="$<TARGET_FILE:gaigen>"

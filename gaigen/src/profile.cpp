@@ -1,0 +1,230 @@
+#include "profile.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "expand.hpp"
+
+namespace gaigen {
+
+namespace {
+
+struct Word {
+  std::string text;
+  int column;
+};
+
+std::vector<Word> words_of(const std::string& line) {
+  std::vector<Word> out;
+  for (size_t i = 0; i < line.size();) {
+    if (line[i] == ' ' || line[i] == '\t' || line[i] == '\r') { ++i; continue; }
+    size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
+    out.push_back({line.substr(start, i - start), int(start) + 1});
+  }
+  return out;
+}
+
+// A function as the spec writes it: kind, argument types, grade.
+using FunctionKey = std::tuple<FunctionKind, std::vector<std::string>, int>;
+
+class ProfileReader {
+ public:
+  ProfileReader(Spec& spec, const std::string& path) : spec_(spec), alg_(make_algebra(spec)), at_{path, 0, 0} {}
+
+  void read(std::map<FunctionKey, Location>& fallbacks, std::set<FunctionKey>& called) {
+    std::ifstream in(at_.file, std::ios::binary);
+    if (!in) throw SpecError(at_, "cannot open the profile");
+    std::string line;
+    bool header = false, algebra = false, hash = false, end = false;
+    while (std::getline(in, line)) {
+      ++at_.line;
+      if (at_.line == 1) {
+        if (line != "gaigen-profile 1") fail(1, "not a gaigen profile: the first line must be 'gaigen-profile 1'");
+        header = true;
+        continue;
+      }
+      words_ = words_of(line);
+      if (words_.empty() || words_[0].text[0] == '#') continue;
+      if (end) fail(words_[0].column, "text after the profile's 'end' line");
+      const std::string& k = words_[0].text;
+      if (k == "algebra") {
+        expect_words(2, 2);
+        if (words_[1].text != spec_.name)
+          fail(words_[1].column, "the profile is of algebra '" + words_[1].text + "', the spec of '" + spec_.name + "'");
+        algebra = true;
+      } else if (k == "generator") {
+        expect_words(2, 2);
+      } else if (k == "spec-hash") {
+        expect_words(2, 2);
+        if (words_[1].text != spec_.hash)
+          fail(words_[1].column, "the profile is from another version of the spec: its hash is " + words_[1].text + ", this spec's " +
+                                     spec_.hash + " (profile a build of this spec)");
+        hash = true;
+      } else if (k == "fallback" || k == "called") {
+        need(algebra && hash);
+        count(1);
+        float_type(2);
+        if (auto f = function(3)) {
+          if (k == "called") called.insert(*f);
+          else fallbacks.emplace(*f, Location{at_.file, at_.line, words_[3].column});
+        }
+      } else if (k == "uncalled") {
+        need(algebra && hash);
+        float_type(1);
+        function(2);
+      } else if (k == "generic") {
+        need(algebra && hash);
+        count(1);
+        float_type(2);
+        expect_words(4, 4 + int(alg_.size()));
+        for (size_t i = 3; i < words_.size(); ++i)
+          if (!(words_[i].text == "none" && words_.size() == 4)) blade(words_[i]);
+      } else if (k == "zero" || k == "same") {
+        need(algebra && hash);
+        expect_words(k == "zero" ? 5 : 6, k == "zero" ? 5 : 6);
+        count(1);
+        float_type(2);
+        coordinate(words_[3], words_[4]);
+        if (k == "same") {
+          char* end_of_value = nullptr;
+          std::strtod(words_[5].text.c_str(), &end_of_value);
+          if (*end_of_value != '\0') fail(words_[5].column, "value '" + words_[5].text + "' is not a number");
+        }
+      } else if (k == "suggest") {
+        need(algebra && hash);
+        if (words_.size() < 2 || words_[1].text != "function") fail(words_[0].column, "expected 'suggest function ...'");
+        function(2);
+      } else if (k == "end") {
+        expect_words(1, 1);
+        end = true;
+      } else {
+        fail(words_[0].column, "unknown profile line '" + k + "'");
+      }
+    }
+    if (in.bad()) throw SpecError(at_, "cannot read the profile");
+    Location last = at_;
+    last.line = std::max(at_.line, 1);
+    last.column = 1;
+    if (!header) throw SpecError(last, "the profile is empty");
+    if (!algebra || !hash) throw SpecError(last, "the profile is truncated: it has no 'algebra' or 'spec-hash' line");
+    if (!end) throw SpecError(last, "the profile is truncated: it has no 'end' line");
+  }
+
+ private:
+  [[noreturn]] void fail(int column, const std::string& what) {
+    Location here = at_;
+    here.column = column;
+    throw SpecError(here, what);
+  }
+  void need(bool header_seen) {
+    if (!header_seen) fail(words_[0].column, "'" + words_[0].text + "' before the profile's 'algebra' and 'spec-hash' lines");
+  }
+  void expect_words(int at_least, int at_most) {
+    if (int(words_.size()) < at_least) fail(int(words_.back().column + words_.back().text.size()), "the line is incomplete");
+    if (int(words_.size()) > at_most) fail(words_[size_t(at_most)].column, "unexpected '" + words_[size_t(at_most)].text + "'");
+  }
+  std::uint64_t count(size_t i) {
+    expect_words(int(i) + 1, 1 << 20);
+    const Word& w = words_[i];
+    if (w.text.find_first_not_of("0123456789") != std::string::npos) fail(w.column, "count '" + w.text + "' is not a number");
+    std::uint64_t n = 0;
+    for (char c : w.text)
+      if (__builtin_mul_overflow(n, 10u, &n) || __builtin_add_overflow(n, unsigned(c - '0'), &n))
+        fail(w.column, "count '" + w.text + "' overflows 64 bits");
+    return n;
+  }
+  void float_type(size_t i) {
+    expect_words(int(i) + 1, 1 << 20);
+    const Word& w = words_[i];
+    if (std::find(spec_.float_types.begin(), spec_.float_types.end(), w.text) == spec_.float_types.end())
+      fail(w.column, "float type '" + w.text + "' is not one of the spec's");
+  }
+  // A type the spec declares, or a synthetic type of the generation, which is
+  // then declared so that a function can take it.
+  bool type(const Word& w) {
+    if (w.text == "mv") return false;   // a generic argument: nothing to specialize
+    for (const auto& t : spec_.types)
+      if (t.name == w.text) return true;
+    auto blades = synthetic_type_blades(alg_, w.text);
+    if (!blades) fail(w.column, "unknown type '" + w.text + "'");
+    TypeSpec t{w.text, {}, true, {at_.file, at_.line, w.column}};
+    for (Blade b : *blades) t.slots.push_back(Slot{b, 1, alg_.blade_identifier(b), std::nullopt});
+    spec_.types.push_back(std::move(t));
+    return true;
+  }
+  // KIND TYPE [TYPE] [GRADE] from word i to the end of the line.
+  std::optional<FunctionKey> function(size_t i) {
+    expect_words(int(i) + 2, 1 << 20);
+    const Word& name = words_[i];
+    const FunctionInfo* f = nullptr;
+    for (const auto& candidate : function_table())
+      if (candidate.name == name.text) f = &candidate;
+    if (!f) fail(name.column, "unknown function '" + name.text + "'");
+    const size_t grade_words = f->kind == FunctionKind::grade ? 1 : 0;
+    expect_words(int(i + 1 + size_t(f->type_arguments) + grade_words), int(i + 1 + size_t(f->type_arguments) + grade_words));
+    std::vector<std::string> types;
+    bool specializable = true;
+    for (int k = 0; k < f->type_arguments; ++k) {
+      specializable = type(words_[i + 1 + size_t(k)]) && specializable;
+      types.push_back(words_[i + 1 + size_t(k)].text);
+    }
+    int grade = -1;
+    if (grade_words) {
+      const Word& g = words_.back();
+      if (g.text.empty() || g.text.size() > 2 || g.text.find_first_not_of("0123456789") != std::string::npos ||
+          std::stoi(g.text) > alg_.dimension())
+        fail(g.column, "grade '" + g.text + "' is out of range 0.." + std::to_string(alg_.dimension()));
+      grade = std::stoi(g.text);
+    }
+    if (!specializable) return std::nullopt;
+    return FunctionKey{f->kind, types, grade};
+  }
+  void blade(const Word& w) {
+    for (Blade b = 0; b < alg_.size(); ++b)
+      if (alg_.blade_name(b) == w.text) return;
+    fail(w.column, "unknown blade '" + w.text + "'");
+  }
+  void coordinate(const Word& type_word, const Word& field) {
+    type(type_word);
+    for (const auto& t : spec_.types)
+      if (t.name == type_word.text)
+        for (const Slot& s : t.slots)
+          if (s.identifier == field.text) return;
+    fail(field.column, "type '" + type_word.text + "' has no coordinate '" + field.text + "'");
+  }
+
+  Spec& spec_;
+  Algebra alg_;
+  Location at_;
+  std::vector<Word> words_;
+};
+
+FunctionKey key_of(const FunctionSpec& f) { return {f.kind, f.argument_types, f.grade}; }
+
+}  // namespace
+
+void apply_profiles(Spec& spec, const std::vector<std::string>& profile_paths, bool only_used) {
+  std::map<FunctionKey, Location> fallbacks;   // where each is first named, for errors in its expansion
+  std::set<FunctionKey> called;
+  for (const auto& path : profile_paths) ProfileReader(spec, path).read(fallbacks, called);
+  if (only_used) {
+    std::vector<FunctionSpec> kept;
+    for (const auto& f : spec.functions)
+      if (called.count(key_of(f))) kept.push_back(f);
+    spec.functions = std::move(kept);
+  }
+  std::set<FunctionKey> present;
+  for (const auto& f : spec.functions) present.insert(key_of(f));
+  for (const auto& [key, where] : fallbacks)
+    if (!present.count(key)) {
+      const auto& [kind, types, grade] = key;
+      spec.functions.push_back(FunctionSpec{kind, types, grade, where});
+    }
+}
+
+}  // namespace gaigen
