@@ -1,7 +1,7 @@
 # The generator: spec -> algebra -> symbolic expansion -> C++.
 add_library(gaigen_core STATIC
-  src/rational.cpp src/algebra.cpp src/spec_parser.cpp src/symbolic.cpp
-  src/expand.cpp src/emit_generic.cpp src/emit_header.cpp src/summary.cpp)
+  src/rational.cpp src/algebra.cpp src/congruence.cpp src/spec_parser.cpp src/symbolic.cpp
+  src/expand.cpp src/orthogonal_product.cpp src/emit_generic.cpp src/emit_header.cpp src/summary.cpp)
 target_include_directories(gaigen_core PUBLIC src)
 add_executable(gaigen src/main.cpp)
 target_link_libraries(gaigen PRIVATE gaigen_core)

@@ -2,10 +2,34 @@
 
 #include <cstdlib>
 
+#include "congruence.hpp"
+
 namespace gaigen {
 
 Algebra::Algebra(std::vector<std::string> basis_names, std::vector<std::vector<Rational>> metric)
-    : names_(std::move(basis_names)), metric_(std::move(metric)) {}
+    : names_(std::move(basis_names)), metric_(std::move(metric)), diagonal_(true) {
+  for (size_t i = 0; i < metric_.size(); ++i)
+    for (size_t j = 0; j < metric_.size(); ++j) diagonal_ = diagonal_ && (i == j || metric_[i][j].is_zero());
+}
+
+// Each factor of a that has to pass a factor of b below it flips the sign.
+int reordering_sign(Blade a, Blade b) {
+  int swaps = 0;
+  for (a >>= 1; a; a >>= 1) swaps += grade_of(a & b);
+  return swaps % 2 ? -1 : 1;
+}
+
+const OrthogonalBasis* Algebra::orthogonal() const {
+  if (!orthogonal_made_) {
+    orthogonal_made_ = true;
+    try {
+      orthogonal_ = make_orthogonal_basis(*this);
+    } catch (const std::overflow_error& e) {
+      orthogonal_note_ = e.what();
+    }
+  }
+  return orthogonal_.get();
+}
 
 static void accumulate(BladeSum& sum, Blade b, Rational c) {
   if (c.is_zero()) return;
@@ -42,7 +66,12 @@ const BladeSum& Algebra::geometric(Blade a, Blade b) const {
   auto key = std::make_pair(a, b);
   if (auto it = memo_.find(key); it != memo_.end()) return it->second;
   BladeSum result;
-  if (a == 0) {
+  if (diagonal_) {
+    // Orthogonal vectors: e_a e_b = ± (product of e_i e_i over the common i) e_{a^b}.
+    Rational c(reordering_sign(a, b));
+    for (Blade common = a & b; common; common &= common - 1) c *= metric_[__builtin_ctz(common)][__builtin_ctz(common)];
+    if (!c.is_zero()) result[a ^ b] = c;
+  } else if (a == 0) {
     result[b] = Rational(1);
   } else {
     int i = __builtin_ctz(a);
@@ -80,6 +109,7 @@ std::vector<int> product_grades(Product p, int r, int s, int n) {
 }
 
 BladeSum Algebra::product(Product p, Blade a, Blade b) const {
+  if (p == Product::outer) return a & b ? BladeSum{} : BladeSum{{a | b, Rational(reordering_sign(a, b))}};   // metric-free
   const BladeSum& full = geometric(a, b);
   if (p == Product::geometric) return full;
   std::vector<int> wanted = product_grades(p, grade_of(a), grade_of(b), dimension());

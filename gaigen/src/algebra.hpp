@@ -2,12 +2,15 @@
 // the metric (a symmetric bilinear form with rational entries) alone.
 #pragma once
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "rational.hpp"
 
 namespace gaigen {
+
+struct OrthogonalBasis;
 
 using Blade = unsigned;                       // bit i set: basis vector i is a factor
 using BladeSum = std::map<Blade, Rational>;   // a linear combination of basis blades
@@ -38,12 +41,26 @@ public:
   // then by bitmap.
   std::vector<Blade> blades_of_grade(int g) const;
 
+  // The metric diagonalized by congruence (congruence.hpp), made on first use:
+  // null for a diagonal metric, or when 64-bit rationals overflow (then
+  // orthogonal_note() says where and everything stays in the user basis).
+  const OrthogonalBasis* orthogonal() const;
+  const std::string& orthogonal_note() const { orthogonal(); return orthogonal_note_; }
+
 private:
   BladeSum vector_times(int i, const BladeSum& x) const;   // e_i x = e_i ⌋ x + e_i ∧ x
   std::vector<std::string> names_;
   std::vector<std::vector<Rational>> metric_;
+  bool diagonal_;
+  mutable bool orthogonal_made_ = false;
+  mutable std::shared_ptr<const OrthogonalBasis> orthogonal_;
+  mutable std::string orthogonal_note_;
   mutable std::map<std::pair<Blade, Blade>, BladeSum> memo_;
 };
+
+// e_a e_b = reordering_sign(a, b) e_{a^b} (times the squares of the common
+// factors) for orthogonal basis vectors; also the sign of e_a ^ e_b.
+int reordering_sign(Blade a, Blade b);
 
 // The grades a product of grade-r and grade-s blades may have.
 std::vector<int> product_grades(Product p, int r, int s, int dimension);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "congruence.hpp"
 #include "emit.hpp"
 
 namespace gaigen {
@@ -30,9 +31,22 @@ const KernelSet kernel_sets[] = {
     {"sp", Product::scalar},             {"hip", Product::hestenes_inner},
 };
 
+// The terms of the product of two basis blades, in the user basis or in the
+// orthogonal basis o.
+std::vector<BladeTerm> blade_terms(const Algebra& alg, const OrthogonalBasis* o, Product p, Blade a, Blade b) {
+  std::vector<BladeTerm> out;
+  if (o) {
+    if (auto t = orthogonal_blade_product(*o, p, a, b)) out.push_back(*t);
+  } else {
+    for (const auto& [blade, c] : alg.product(p, a, b)) out.push_back(BladeTerm{blade, {c}});
+  }
+  return out;
+}
+
 // acc[i] += Σ c a[p] b[q] for the grade-r part a and grade-s part b, with acc
 // indexed in grade-major order.
-std::string kernel(const Algebra& alg, Product p, int r, int s, unsigned& result_grades) {
+// In the orthogonal basis o (when given) each pair of blades gives one term.
+std::string kernel(const Algebra& alg, const OrthogonalBasis* o, Product p, int r, int s, unsigned& result_grades) {
   std::vector<Blade> order = grade_major_order(alg);
   std::vector<int> index(alg.size());
   for (size_t i = 0; i < order.size(); ++i) index[order[i]] = int(i);
@@ -40,21 +54,88 @@ std::string kernel(const Algebra& alg, Product p, int r, int s, unsigned& result
   std::map<int, std::string> terms;
   for (size_t i = 0; i < ra.size(); ++i)
     for (size_t j = 0; j < sb.size(); ++j)
-      for (const auto& [blade, c] : alg.product(p, ra[i], sb[j])) {
-        std::string& t = terms[index[blade]];
+      for (const BladeTerm& bt : blade_terms(alg, o, p, ra[i], sb[j])) {
+        std::string& t = terms[index[bt.blade]];
+        const Rational& c = bt.factors[0];
         bool negative = c < Rational(0);
         Rational m = negative ? -c : c;
         std::string factor = m == Rational(1) ? "" : (m.den() == 1 ? m.to_cpp() : "F(" + m.to_cpp() + ")") + "*";
+        for (size_t k = 1; k < bt.factors.size(); ++k) factor += "F(" + bt.factors[k].to_cpp() + ")*";
         std::string term = factor + "a[" + std::to_string(i) + "]*b[" + std::to_string(j) + "]";
         t += t.empty() ? (negative ? "-" : "") + term : (negative ? " - " : " + ") + term;
-        result_grades |= 1u << grade_of(blade);
+        result_grades |= 1u << grade_of(bt.blade);
       }
   std::string body;
   for (const auto& [i, t] : terms) body += "  acc[" + std::to_string(i) + "] += " + t + ";\n";
   return body;
 }
 
+// y = m x, straight-line, for one grade's change of basis.
+std::string matrix_function(const std::string& name, const Matrix& m) {
+  std::string body = "inline void " + name + "(const F* x, F* y) {\n";
+  Variables v;
+  for (size_t j = 0; j < m.size(); ++j) v.add("x[" + std::to_string(j) + "]");
+  for (size_t i = 0; i < m.size(); ++i) {
+    Poly row;
+    for (size_t j = 0; j < m.size(); ++j) add_to(row, variable_poly(int(j), m[i][j]));
+    body += "  y[" + std::to_string(i) + "] = " + to_cpp(row, v) + ";\n";
+  }
+  return body + "}\n";
+}
+
 }  // namespace
+
+// Whether the generic kernels multiply in the orthogonal basis. Compares the
+// geometric products of grade parts, lowest grades first: in the user basis
+// (the kernel terms) against the orthogonal basis (one term per pair of
+// blades, plus the changes of basis in and out, the outermorphism matrices'
+// nonzeros). A blade product in a non-diagonal metric has more terms the
+// higher its grades, so once the user basis costs more it stays behind, and
+// the products of the higher grades need not be computed in it.
+bool multiply_in_orthogonal_basis(const Algebra& alg) {
+  const OrthogonalBasis* o = alg.orthogonal();
+  if (!o) return false;
+  int n = alg.dimension();
+  size_t user = 0, orthogonal = 0;
+  for (int sum = 0; sum <= 2 * n; ++sum)
+    for (int r = std::max(0, sum - n); r <= std::min(sum, n); ++r) {
+      int s = sum - r;
+      orthogonal += nonzeros(o->to_orthogonal[r]) + nonzeros(o->to_orthogonal[s]);
+      for (int t : product_grades(Product::geometric, r, s, n)) orthogonal += nonzeros(o->to_user[t]);
+      for (Blade a : alg.blades_of_grade(r))
+        for (Blade b : alg.blades_of_grade(s)) {
+          user += alg.geometric(a, b).size();
+          orthogonal += orthogonal_blade_product(*o, Product::geometric, a, b).has_value();
+        }
+      if (user > orthogonal) return true;
+    }
+  return false;
+}
+
+// The changes of basis between the user basis and the orthogonal one, grade
+// by grade (for a non-diagonal metric; see congruence.hpp).
+std::string emit_orthogonal_conversions(const Algebra& alg) {
+  const OrthogonalBasis* o = alg.orthogonal();
+  if (!o) return "";
+  std::ostringstream out;
+  int n = alg.dimension();
+  out << "// The orthogonal basis f_k = sum_i T[i][k] e_i of this metric (T^T G T = D by\n"
+         "// congruence): f_k . f_k =";
+  for (const Rational& d : o->congruence.squares) out << " " << d.to_string();
+  out << ".\n// to_orthogonal_<g> maps the grade-g coordinates (bitmap order) from the user\n"
+         "// basis to the f basis (the outermorphism of T^-1), to_user_<g> back (of T).\n";
+  for (int g = 0; g <= n; ++g)
+    out << matrix_function("to_orthogonal_" + std::to_string(g), o->to_orthogonal[g])
+        << matrix_function("to_user_" + std::to_string(g), o->to_user[g]);
+  auto table = [&](const char* name) {
+    out << "inline void (*const " << name << "[])(const F*, F*) = {";
+    for (int g = 0; g <= n; ++g) out << (g ? ", " : "") << name << "_" << g;
+    out << "};\n";
+  };
+  table("to_orthogonal");
+  table("to_user");
+  return out.str() + "\n";
+}
 
 // The outermorphism struct: per grade k the matrix of f on the grade-k
 // blades, and make_om, which builds them from the images of the basis
@@ -144,6 +225,7 @@ std::string emit_generic_interface(const Algebra& alg) {
        "mv exp(const mv& a);       // exp of a 2-blade\n"
        "mv apply_om(const om& M, const mv& a);   // f(X) for the outermorphism M\n"
        "inline mv to_mv(const mv& a) { return a; }\n\n";
+  o << emit_orthogonal_conversions(alg);
   return o.str();
 }
 
@@ -154,7 +236,15 @@ std::string emit_generic_source(const Algebra& alg, const BladeSum& pseudo, cons
   std::vector<int> index(alg.size());
   for (size_t i = 0; i < order.size(); ++i) index[order[i]] = int(i);
   std::ostringstream o;
-  o << "namespace {\n\nusing kernel = void (*)(const F* a, const F* b, F* acc);\n"
+  bool orthogonal = multiply_in_orthogonal_basis(alg);
+  const OrthogonalBasis* kernel_basis = orthogonal ? alg.orthogonal() : nullptr;
+  o << "namespace {\n\n";
+  if (orthogonal)
+    o << "// The kernels multiply in the orthogonal basis (see to_orthogonal in the header),\n"
+         "// where a product of two basis blades is one signed, scaled blade.\n";
+  else if (!alg.orthogonal_note().empty())
+    o << "// The kernels multiply in the user basis: " << alg.orthogonal_note() << ".\n";
+  o << "using kernel = void (*)(const F* a, const F* b, F* acc);\n"
        "struct product_table { kernel k[" << n + 1 << "][" << n + 1 << "]; unsigned grades[" << n + 1 << "][" << n + 1 << "]; };\n\n";
   for (const KernelSet& ks : kernel_sets) {
     std::string table_k, table_g;
@@ -163,7 +253,7 @@ std::string emit_generic_source(const Algebra& alg, const BladeSum& pseudo, cons
       table_g += "  {";
       for (int s = 0; s <= n; ++s) {
         unsigned grades = 0;
-        std::string body = kernel(alg, ks.product, r, s, grades);
+        std::string body = kernel(alg, kernel_basis, ks.product, r, s, grades);
         std::string kname = std::string(ks.name) + "_" + std::to_string(r) + "_" + std::to_string(s);
         if (!body.empty()) {
           bool uses_a = body.find("a[") != std::string::npos;
@@ -180,22 +270,37 @@ std::string emit_generic_source(const Algebra& alg, const BladeSum& pseudo, cons
     }
     o << "constexpr product_table " << ks.name << "_table = {{\n" << table_k << "}, {\n" << table_g << "}};\n\n";
   }
+  if (orthogonal)
+    o << "// The stored grades of a, each mapped by its grade's change of basis.\n"
+         "void convert(const mv& a, void (*const* by_grade)(const F*, F*), F* out) {\n"
+         "  for (int g = 0, offset = 0; g <= dimension; ++g)\n"
+         "    if (a.gu & (1u << g)) { by_grade[g](a.c + offset, out + offset); offset += grade_size[g]; }\n"
+         "}\n\n";
   o << "mv run(const product_table& t, const mv& a, const mv& b) {\n"
        "  F acc[" << alg.size() << "] = {};\n"
-       "  unsigned touched = 0;\n"
-       "  const F* pa = a.c;\n"
+       "  unsigned touched = 0;\n";
+  if (orthogonal)
+    o << "  F xa[" << alg.size() << "], xb[" << alg.size() << "];\n"
+         "  convert(a, to_orthogonal, xa);\n  convert(b, to_orthogonal, xb);\n";
+  o << "  const F* pa = " << (orthogonal ? "xa" : "a.c") << ";\n"
        "  for (int r = 0; r <= dimension; ++r) {\n"
        "    if (!(a.gu & (1u << r))) continue;\n"
-       "    const F* pb = b.c;\n"
+       "    const F* pb = " << (orthogonal ? "xb" : "b.c") << ";\n"
        "    for (int s = 0; s <= dimension; ++s) {\n"
        "      if (!(b.gu & (1u << s))) continue;\n"
        "      if (t.k[r][s]) { t.k[r][s](pa, pb, acc); touched |= t.grades[r][s]; }\n"
        "      pb += grade_size[s];\n"
        "    }\n"
        "    pa += grade_size[r];\n"
-       "  }\n"
-       "  return mv::from_full(acc, touched);\n"
-       "}\n\n"
+       "  }\n";
+  if (orthogonal)
+    o << "  F user[" << alg.size() << "];\n"
+         "  for (int g = 0; g <= dimension; ++g)\n"
+         "    if (touched & (1u << g)) to_user[g](acc + grade_start[g], user + grade_start[g]);\n"
+         "  return mv::from_full(user, touched);\n";
+  else
+    o << "  return mv::from_full(acc, touched);\n";
+  o << "}\n\n"
        "mv constant(std::initializer_list<std::pair<unsigned, F>> coordinates) {\n"
        "  F full[" << alg.size() << "] = {};\n  unsigned grades = 0;\n"
        "  for (auto [b, v] : coordinates) { full[grade_start[grade_of_blade[b]] + index_in_grade[b]] = v; grades |= 1u << grade_of_blade[b]; }\n"

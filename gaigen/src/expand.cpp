@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <regex>
 
+#include "orthogonal_product.hpp"
+
 namespace gaigen {
 
 Algebra make_algebra(const Spec& spec) { return Algebra(spec.basis, spec.metric); }
@@ -123,12 +125,12 @@ private:
       return constant_mv(value);
     };
     switch (fs.kind) {
-      case FunctionKind::gp: r = product(alg_, Product::geometric, a, args[1]); break;
-      case FunctionKind::op: r = product(alg_, Product::outer, a, args[1]); break;
-      case FunctionKind::lc: r = product(alg_, Product::left_contraction, a, args[1]); break;
-      case FunctionKind::rc: r = product(alg_, Product::right_contraction, a, args[1]); break;
-      case FunctionKind::sp: r = product(alg_, Product::scalar, a, args[1]); break;
-      case FunctionKind::hip: r = product(alg_, Product::hestenes_inner, a, args[1]); break;
+      case FunctionKind::gp: r = shortest_product(alg_, Product::geometric, a, args[1], vars_, f.body, f.multiplications); break;
+      case FunctionKind::op: r = shortest_product(alg_, Product::outer, a, args[1], vars_, f.body, f.multiplications); break;
+      case FunctionKind::lc: r = shortest_product(alg_, Product::left_contraction, a, args[1], vars_, f.body, f.multiplications); break;
+      case FunctionKind::rc: r = shortest_product(alg_, Product::right_contraction, a, args[1], vars_, f.body, f.multiplications); break;
+      case FunctionKind::sp: r = shortest_product(alg_, Product::scalar, a, args[1], vars_, f.body, f.multiplications); break;
+      case FunctionKind::hip: r = shortest_product(alg_, Product::hestenes_inner, a, args[1], vars_, f.body, f.multiplications); break;
       case FunctionKind::add: r = linear_combination(a, 1, args[1], 1); break;
       case FunctionKind::sub: r = linear_combination(a, 1, args[1], -1); break;
       case FunctionKind::neg: r = times(a, constant_poly(-1)); break;
