@@ -150,6 +150,32 @@ std::vector<Matrix> outermorphism(const Algebra& alg, const Matrix& m) {
   return out;
 }
 
+// Compares the geometric products of grade parts, lowest grade sums first: in
+// the user basis (its terms) against the orthogonal basis (one term per pair
+// of blades, plus the changes of basis in and out, the outermorphism
+// matrices' nonzeros). A blade product in a non-diagonal metric has more
+// terms the higher its grades, so once the user basis costs more (summed over
+// the grade pairs so far) it stays behind, and the products of the higher
+// grades need not be computed in it.
+static int crossover(const Algebra& alg, const OrthogonalBasis& o) {
+  int n = alg.dimension();
+  size_t user = 0, orthogonal = 0;
+  for (int sum = 0; sum <= 2 * n; ++sum) {
+    for (int r = std::max(0, sum - n); r <= std::min(sum, n); ++r) {
+      int s = sum - r;
+      orthogonal += nonzeros(o.to_orthogonal[r]) + nonzeros(o.to_orthogonal[s]);
+      for (int t : product_grades(Product::geometric, r, s, n)) orthogonal += nonzeros(o.to_user[t]);
+      for (Blade a : alg.blades_of_grade(r))
+        for (Blade b : alg.blades_of_grade(s)) {
+          user += alg.geometric(a, b).size();
+          orthogonal += orthogonal_blade_product(o, Product::geometric, a, b).has_value();
+        }
+    }
+    if (user > orthogonal) return sum;
+  }
+  return 2 * n + 1;
+}
+
 std::shared_ptr<const OrthogonalBasis> make_orthogonal_basis(const Algebra& alg) {
   int n = alg.dimension();
   Matrix metric(n, Vector(n));
@@ -163,7 +189,9 @@ std::shared_ptr<const OrthogonalBasis> make_orthogonal_basis(const Algebra& alg)
   Congruence c = diagonalize(metric, alg.basis_names());
   try {
     auto to_user = outermorphism(alg, c.to_user), to_orthogonal = outermorphism(alg, c.to_orthogonal);
-    return std::make_shared<OrthogonalBasis>(OrthogonalBasis{c, to_user, to_orthogonal});
+    auto o = std::make_shared<OrthogonalBasis>(OrthogonalBasis{c, to_user, to_orthogonal});
+    o->crossover = crossover(alg, *o);
+    return o;
   } catch (const std::overflow_error&) {
     throw std::overflow_error("the change of basis to the orthogonal basis overflows 64-bit rationals");
   }

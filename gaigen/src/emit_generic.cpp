@@ -85,31 +85,10 @@ std::string matrix_function(const std::string& name, const Matrix& m) {
 
 }  // namespace
 
-// Whether the generic kernels multiply in the orthogonal basis. Compares the
-// geometric products of grade parts, lowest grades first: in the user basis
-// (the kernel terms) against the orthogonal basis (one term per pair of
-// blades, plus the changes of basis in and out, the outermorphism matrices'
-// nonzeros). A blade product in a non-diagonal metric has more terms the
-// higher its grades, so once the user basis costs more it stays behind, and
-// the products of the higher grades need not be computed in it.
+// The generic kernels multiply in the orthogonal basis when it is the cheaper
+// one for the geometric products of grade parts (see OrthogonalBasis::crossover).
 bool multiply_in_orthogonal_basis(const Algebra& alg) {
-  const OrthogonalBasis* o = alg.orthogonal();
-  if (!o) return false;
-  int n = alg.dimension();
-  size_t user = 0, orthogonal = 0;
-  for (int sum = 0; sum <= 2 * n; ++sum)
-    for (int r = std::max(0, sum - n); r <= std::min(sum, n); ++r) {
-      int s = sum - r;
-      orthogonal += nonzeros(o->to_orthogonal[r]) + nonzeros(o->to_orthogonal[s]);
-      for (int t : product_grades(Product::geometric, r, s, n)) orthogonal += nonzeros(o->to_user[t]);
-      for (Blade a : alg.blades_of_grade(r))
-        for (Blade b : alg.blades_of_grade(s)) {
-          user += alg.geometric(a, b).size();
-          orthogonal += orthogonal_blade_product(*o, Product::geometric, a, b).has_value();
-        }
-      if (user > orthogonal) return true;
-    }
-  return false;
+  return alg.orthogonal() && alg.orthogonal()->crossover <= 2 * alg.dimension();
 }
 
 // The changes of basis between the user basis and the orthogonal one, grade

@@ -125,7 +125,10 @@ SymMV shortest_product(const Algebra& alg, Product p, const SymMV& a, const SymM
   if (!o || p == Product::outer) return product(alg, p, a, b);   // the outer product needs no metric
   Variables user_vars = vars;
   Staged staged = staged_product(alg, *o, p, a, b, vars);
-  if (within(alg, p, a, b, staged.terms)) {
+  auto top_grade = [](const SymMV& x) { unsigned m = grade_mask(x); return m ? 31 - __builtin_clz(m) : 0; };
+  // From the crossover's grade sum on the orthogonal basis is the shorter
+  // (OrthogonalBasis::crossover); below it, count the user-basis terms.
+  if (top_grade(a) + top_grade(b) < o->crossover && within(alg, p, a, b, staged.terms)) {
     vars = user_vars;
     return product(alg, p, a, b);
   }
