@@ -244,7 +244,12 @@ void check_generic_on_full(const Ref& ref, double tol) {
     for (int t = 0; t < 10; ++t) {
       RMV in[2] = {random_mv(ref, rng), random_mv(ref, rng)};
       MV args[2] = {from_ref<MV, Alg>(in[0]), from_ref<MV, Alg>(in[1])};
-      RMV expected = reference_call(ref, kind, -1, in, 0.5);
+      RMV expected;
+      try {
+        expected = reference_call(ref, kind, -1, in, 0.5);
+      } catch (const std::domain_error&) {
+        break;   // dual, undual, inverse of a degenerate metric: undefined
+      }
       EXPECT_TRUE(close(to_ref(generic_call<MV, F>(kind, -1, args, F(0.5)), ref.size()), expected, tol * (std::string(kind) == "inverse" ? 100 : 1)));
     }
     for (int g = 0; g <= Alg::dimension; ++g) {
