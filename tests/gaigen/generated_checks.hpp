@@ -232,6 +232,15 @@ void check_all_functions(const Ref& ref, const Entries& entries, double tol, int
   EXPECT_GT(checked, 10);
 }
 
+inline bool degenerate(const Ref& ref) {
+  try {
+    ref.dual(ref.scalar(1));
+    return false;
+  } catch (const std::exception&) {
+    return true;
+  }
+}
+
 // The generic implementation on random full multivectors (all grades), for
 // every function that is defined on them.
 template <class Alg, class MV, class F>
@@ -247,9 +256,15 @@ void check_generic_on_full(const Ref& ref, double tol) {
       RMV expected;
       try {
         expected = reference_call(ref, kind, -1, in, 0.5);
-      } catch (const std::domain_error&) {
-        break;   // dual, undual, inverse of a degenerate metric: undefined
+      } catch (const std::exception&) {
+        // A degenerate metric: no dual, no general inverse. The generic dual
+        // and undual say so (undual too, as documented).
+        ASSERT_TRUE(std::string(kind) == "dual" || std::string(kind) == "inverse") << "the reference failed";
+        EXPECT_THROW((generic_call<MV, F>("dual", -1, args, F(0))), std::domain_error);
+        EXPECT_THROW((generic_call<MV, F>("undual", -1, args, F(0))), std::domain_error);
+        break;
       }
+      if (std::string(kind) == "undual" && degenerate(ref)) continue;   // checked with dual
       EXPECT_TRUE(close(to_ref(generic_call<MV, F>(kind, -1, args, F(0.5)), ref.size()), expected, tol * (std::string(kind) == "inverse" ? 100 : 1)));
     }
     for (int g = 0; g <= Alg::dimension; ++g) {
