@@ -14,7 +14,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 bin=build/bin
-for exe in figure4 bench_models bench_products record_rays embree_compare accuracy; do
+for exe in gaigen figure4 bench_models bench_products record_rays embree_compare accuracy; do
   [ -x "$bin/$exe" ] || { echo "results.sh: $bin/$exe is missing; run ./build.sh first" >&2; exit 1; }
 done
 out=docs/results
@@ -36,6 +36,9 @@ echo "== Embree" >&2
 "$bin/record_rays" --scene scenes/paper.scene --out "$work/paper.rays" >"$work/record.txt"
 "$bin/embree_compare" --rays "$work/paper.rays" --scene scenes/paper.scene --passes 3 --by-kind \
   --markdown "$out/embree.md" >/dev/null
+
+echo "== generator scale" >&2
+bench/gaigen_scale/gaigen_scale.py --gaigen "$bin/gaigen" --append bench/gaigen_scale/before.md --markdown "$out/gaigen-scale.md" --work "$work/gaigen_scale" 2>/dev/null
 
 echo "== accuracy" >&2
 "$bin/accuracy" --scene scenes/paper.scene --markdown "$out/accuracy.md" --plot "$out/accuracy.png" >/dev/null
@@ -80,5 +83,11 @@ commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
   echo
   sed -n '/^| configuration | model Mrays/,/^$/p' "$out/embree.md"
   grep '^Target (issue 5)' "$out/embree.md" || true
+  echo
+  echo "## Generator scale"
+  echo
+  echo "[gaigen-scale.md](gaigen-scale.md), made by \`bench/gaigen_scale/gaigen_scale.py --append bench/gaigen_scale/before.md --markdown docs/results/gaigen-scale.md\`:"
+  echo
+  sed -n '/^| n |/,/^$/p' "$out/gaigen-scale.md"
 } >"$out/README.md"
 echo "wrote $out/README.md" >&2

@@ -68,6 +68,7 @@ def main():
     ap.add_argument("--dims", default="3-8", help="a range such as 3-8")
     ap.add_argument("--seed", type=int, default=9)
     ap.add_argument("--markdown", help="write the table here (else stdout)")
+    ap.add_argument("--append", help="a markdown file to add after the table (earlier numbers)")
     ap.add_argument("--work", help="directory for specs and output (default: a temporary one)")
     args = ap.parse_args()
     low, high = (int(x) for x in args.dims.split("-"))
@@ -91,6 +92,16 @@ def main():
     table = ["| n | Euclidean: time | peak RSS | output | dense: time | peak RSS | output |",
              "|---|---|---|---|---|---|---|"] + ["| " + " | ".join(r) + " |" for r in rows]
     text = "\n".join(table) + "\n"
+    if args.markdown:
+        text = ("# Generator scale\n\n"
+                "gaigen on one type per grade and all six products (gp op lc rc sp hip) on every\n"
+                "pair of grades, single-threaded; output is the three generated files. Dense: a\n"
+                f"seeded random symmetric metric of small rationals, every entry nonzero (seed {args.seed}).\n"
+                "Regenerate with `bench/gaigen_scale/gaigen_scale.py --append bench/gaigen_scale/before.md --markdown docs/results/gaigen-scale.md`.\n\n"
+                + text)
+    if args.append:
+        with open(args.append) as f:
+            text += f.read()
     if args.markdown:
         with open(args.markdown, "w") as f:
             f.write(text)
