@@ -153,6 +153,16 @@ std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Exp
   o << "// ---- specialized functions ----\n\n";
   for (size_t i = 0; i < e.functions.size(); ++i) emit_function(o, e.functions[i], i, profiled);
   for (const auto& note : e.not_specialized) o << "// Not specialized: " << note << "\n";
+  emit_fallbacks(o, alg.dimension(), ftype, profiled);
+  o << "// ---- what was generated: the specialized functions, listable ----\n\n";
+  o << "inline constexpr function_entry specialized_functions[] = {\n";
+  for (const auto& f : e.functions) o << "    {\"" << signature(f) << "\", \"" << f.result_type << "\"},\n";
+  if (e.functions.empty()) o << "    {\"\", \"\"},\n";
+  o << "};\n\n";
+  if (profiled) o << emit_profile_writer(alg, e, ftype);
+  // The generic source (NAME.cpp) uses neither the constants nor the traits:
+  // it does not see them, so that no constant's name can meet its locals.
+  o << "#ifndef GAIGEN_GENERIC_SOURCE_\n";
   o << "\n// ---- constants ----\n\n";
   for (const auto& c : spec.constants) {
     std::string type;
@@ -169,13 +179,7 @@ std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Exp
     }
     o << "};\n";
   }
-  emit_fallbacks(o, alg.dimension(), ftype, profiled);
-  o << "// ---- what was generated: the specialized functions, listable ----\n\n";
-  o << "inline constexpr function_entry specialized_functions[] = {\n";
-  for (const auto& f : e.functions) o << "    {\"" << signature(f) << "\", \"" << f.result_type << "\"},\n";
-  if (e.functions.empty()) o << "    {\"\", \"\"},\n";
-  o << "};\n\n";
-  o << "// ---- the two implementations, as traits a model is written against ----\n\n";
+  o << "\n// ---- the two implementations, as traits a model is written against ----\n\n";
   o << "// The specialized structs under their spec names, in both traits: build a\n"
        "// value as Impl::from(typename Impl::typed::normalizedPoint{...}).\n";
   o << "struct typed {\n";
@@ -185,22 +189,22 @@ std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Exp
   o << "struct specialized {\n  using F = " << ftype << ";\n  static constexpr const char* name = \"specialized\";\n  using typed = "
     << float_namespace(ftype) << "::typed;\n";
   for (const auto& t : e.types) o << "  using " << t.name << " = " << float_namespace(ftype) << "::" << t.name << ";\n";
-  o << "  template <class T> static const T& from(const T& x) { return x; }\n";
-  o << "  using om = " << float_namespace(ftype) << "::om;\n  static om make_om(const F (&m)[" << alg.dimension() << "][" << alg.dimension()
-    << "]) { return " << float_namespace(ftype) << "::make_om(m); }\n";
+  o << "  template <class T_> static const T_& from(const T_& x_) { return x_; }\n";
+  o << "  using om = " << float_namespace(ftype) << "::om;\n  static om make_om(const F (&m_)[" << alg.dimension() << "][" << alg.dimension()
+    << "]) { return " << float_namespace(ftype) << "::make_om(m_); }\n";
   for (const auto& c : spec.constants) o << "  static constexpr const auto& " << c.name << "() { return " << float_namespace(ftype) << "::" << c.name << "; }\n";
   o << "};\n\n";
   o << "// Every type is the generic multivector, as in the 2003 Gaigen.\n";
   o << "struct generic {\n  using F = " << ftype << ";\n  static constexpr const char* name = \"generic\";\n  using typed = "
     << float_namespace(ftype) << "::typed;\n";
   for (const auto& t : e.types) o << "  using " << t.name << " = mv;\n";
-  o << "  template <class T> static mv from(const T& x) { return to_mv(x); }\n";
-  o << "  using om = " << float_namespace(ftype) << "::om;\n  static om make_om(const F (&m)[" << alg.dimension() << "][" << alg.dimension()
-    << "]) { return " << float_namespace(ftype) << "::make_om(m); }\n";
+  o << "  template <class T_> static mv from(const T_& x_) { return to_mv(x_); }\n";
+  o << "  using om = " << float_namespace(ftype) << "::om;\n  static om make_om(const F (&m_)[" << alg.dimension() << "][" << alg.dimension()
+    << "]) { return " << float_namespace(ftype) << "::make_om(m_); }\n";
   for (const auto& c : spec.constants)
-    o << "  static const mv& " << c.name << "() { static const mv value = to_mv(" << float_namespace(ftype) << "::" << c.name << "); return value; }\n";
-  o << "};\n\n";
-  if (profiled) o << emit_profile_writer(alg, e, ftype);
+    o << "  static const mv& " << c.name << "() { static const mv value_ = to_mv(" << float_namespace(ftype) << "::" << c.name << "); return value_; }\n";
+  o << "};\n";
+  o << "#endif  // GAIGEN_GENERIC_SOURCE_\n\n";
   o << "}  // namespace " << float_namespace(ftype) << "\n\n";
   return o.str();
 }
@@ -362,16 +366,17 @@ GeneratedCode emit(const Spec& spec, const Algebra& alg, const Expansion& e, con
   if (options.instrument) h << emit_profile_runtime(spec);
   for (const auto& ftype : spec.float_types) h << emit_float_namespace(spec, alg, e, ftype, options.instrument);
   if (options.instrument) h << emit_profile_file_writer(spec);
-  h << "// The implementations by float type: " << spec.name << "::impl<double>::specialized, ...\n";
+  h << "#ifndef GAIGEN_GENERIC_SOURCE_\n// The implementations by float type: " << spec.name << "::impl<double>::specialized, ...\n";
   h << "template <class F> struct impl;\n";
   for (const auto& ftype : spec.float_types)
     h << "template <> struct impl<" << ftype << "> {\n  using specialized = " << float_namespace(ftype) << "::specialized;\n  using generic = "
       << float_namespace(ftype) << "::generic;\n};\n";
+  h << "#endif  // GAIGEN_GENERIC_SOURCE_\n";
   h << "\n}  // namespace " << spec.name << "\n";
   out.header = h.str();
 
   std::ostringstream s;
-  s << banner << "#include \"" << spec.name << ".hpp\"\n\n#include <initializer_list>\n#include <limits>\n#include <stdexcept>\n#include <utility>\n\n";
+  s << banner << "#define GAIGEN_GENERIC_SOURCE_   // the header without the constants and traits\n#include \"" << spec.name << ".hpp\"\n\n#include <initializer_list>\n#include <limits>\n#include <stdexcept>\n#include <utility>\n\n";
   BladeSum pseudo = pseudoscalar(alg), pseudo_inverse = pseudoscalar_inverse(alg);
   std::string body = emit_generic_source(alg, pseudo, pseudo_inverse);
   for (const auto& ftype : spec.float_types)

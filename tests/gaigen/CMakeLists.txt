@@ -4,9 +4,10 @@ add_subdirectory(reference)
 
 # Test-only algebras, one of each kind (docs/spec-format.md): a skewed
 # indefinite metric with every function kind (skew4), degenerate, null,
-# Lorentzian, skewed split, zero and one-dimensional metrics. Their generated
-# code must compile without any warning.
-set(test_algebras skew4 pga3 cga2 sta cl22 grassmann3 complex1 exactness)
+# Lorentzian, skewed split, zero and one-dimensional metrics, and dense
+# metrics whose products run in the orthogonal basis (dense6, cl33,
+# degenerate5). Their generated code must compile without any warning.
+set(test_algebras skew4 pga3 cga2 sta cl22 grassmann3 complex1 exactness dense6 cl33 degenerate5)
 foreach(name IN LISTS test_algebras)
   gaigen_algebra(${name} ${CMAKE_CURRENT_SOURCE_DIR}/specs/${name}.gaspec)
   target_compile_options(${name} PRIVATE -Wshadow -Werror)
@@ -16,6 +17,7 @@ add_executable(gaigen_tests
   generated_e3ga_test.cpp generated_h3ga_test.cpp generated_c3ga_test.cpp generated_skew4_test.cpp
   generated_pga3_test.cpp generated_cga2_test.cpp generated_sta_test.cpp generated_cl22_test.cpp
   generated_grassmann3_test.cpp generated_complex1_test.cpp exactness_test.cpp
+  generated_dense6_test.cpp generated_cl33_test.cpp generated_degenerate5_test.cpp
   identities_test.cpp bad_spec_test.cpp hostile_names_test.cpp output_test.cpp profile_test.cpp rational_test.cpp)
 target_link_libraries(gaigen_tests PRIVATE e3ga h3ga c3ga ${test_algebras} gaigen_reference gaigen_core GTest::gtest_main)
 target_compile_definitions(gaigen_tests PRIVATE

@@ -237,6 +237,7 @@ void check_generic_on_full(const Ref& ref, double tol) {
     const std::string k = kind;
     for (int t = 0; t < 10; ++t) {
       RMV in[2] = {random_mv(ref, rng), random_mv(ref, rng)};
+      if (k == "exp") in[0] = ref.scale(in[0], 0.2);   // exp grows fast: keep its value well within float
       MV args[2] = {from_ref<MV, Alg>(in[0]), from_ref<MV, Alg>(in[1])};
       RMV expected;
       if (degenerate && k == "undual") {

@@ -181,14 +181,17 @@ TEST(HostileNames, AcceptedNamesCompileWithoutWarnings) {
              "function inverse a\nfunction dual a\nfunction apply_om s\nfunction norm c\nfunction gp s b\n";
     }
     std::ofstream(dir / "s.gaspec") << text;
-    Outcome g = run_command(std::string(GAIGEN_EXE) + " " + (dir / "s.gaspec").string() + " --out " + dir.string());
-    ASSERT_EQ(g.status, 0) << g.output;
-    std::string name = std::string(basis) == "m r x g" ? "y" : "x";
-    std::ofstream(dir / "use.cpp") << "#include \"" << name << "_testing.hpp\"\nint main() { return 0; }\n";
-    std::string flags = " -std=c++20 -Wall -Wextra -Wshadow -Werror -fsyntax-only -I" + dir.string() + " ";
-    for (const std::string source : {name + ".cpp", std::string("use.cpp")}) {
-      Outcome c = run_command(std::string(CXX_COMPILER) + flags + (dir / source).string());
-      EXPECT_EQ(c.status, 0) << source << ":\n" << c.output.substr(0, 4000);
+    for (const std::string instrument : {"", " --instrument"}) {   // a profiling build too
+      SCOPED_TRACE(instrument);
+      Outcome g = run_command(std::string(GAIGEN_EXE) + " " + (dir / "s.gaspec").string() + instrument + " --out " + dir.string());
+      ASSERT_EQ(g.status, 0) << g.output;
+      std::string name = std::string(basis) == "m r x g" ? "y" : "x";
+      std::ofstream(dir / "use.cpp") << "#include \"" << name << "_testing.hpp\"\nint main() { return 0; }\n";
+      std::string flags = " -std=c++20 -Wall -Wextra -Wshadow -Werror -fsyntax-only -I" + dir.string() + " ";
+      for (const std::string source : {name + ".cpp", std::string("use.cpp")}) {
+        Outcome c = run_command(std::string(CXX_COMPILER) + flags + (dir / source).string());
+        EXPECT_EQ(c.status, 0) << source << ":\n" << c.output.substr(0, 4000);
+      }
     }
   }
 }
