@@ -7,7 +7,7 @@ if(NOT DEFINED RT_TEXTURE_DIR)
 endif()
 
 # The model-neutral part of the core (scene format, loading) and the command line.
-add_library(rt_core STATIC core/scene.cpp app/options.cpp)
+add_library(rt_core STATIC core/scene.cpp core/workers.cpp app/options.cpp)
 target_include_directories(rt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rt_core PUBLIC rt_assets Threads::Threads nlohmann_json::nlohmann_json)
 target_compile_definitions(rt_core PRIVATE RT_TEXTURE_DIR="${RT_TEXTURE_DIR}")

@@ -4,8 +4,10 @@
 #include <charconv>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 
 #include "assets/error.hpp"
+#include "assets/limits.hpp"
 
 namespace rt::app {
 
@@ -21,11 +23,13 @@ std::string usage(std::string_view program, std::string_view fixed) {
 }
 
 namespace {
-int to_int(const std::string& flag, const std::string& v, int lo) {
+int to_int(const std::string& flag, const std::string& v, int lo, int hi = std::numeric_limits<int>::max()) {
   int x = 0;
   auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+  if (ec == std::errc::result_out_of_range) throw UsageError(flag + ": number '" + v + "' is out of range");
   if (ec != std::errc() || p != v.data() + v.size()) throw UsageError(flag + ": malformed number '" + v + "'");
-  if (x < lo) throw UsageError(flag + ": must be >= " + std::to_string(lo) + ", got " + v);
+  if (x < lo || x > hi)
+    throw UsageError(flag + ": must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + v);
   return x;
 }
 }  // namespace
@@ -51,7 +55,7 @@ Options parse_options(int argc, char** argv, std::string_view fixed_model) {
     else if (a == "--stats-json") o.stats_json = arg();
     else if (a == "--impl") o.impl = arg();
     else if (a == "--precision") o.precision = arg();
-    else if (a == "--depth") o.depth = to_int(a, arg(), 0);
+    else if (a == "--depth") o.depth = to_int(a, arg(), 0, limits::kMaxDepth);
     else if (a == "--threads") o.threads = to_int(a, arg(), 0);
     else if (a == "--prepass" && !has_inline) o.prepass = true;
     else if (a == "--quiet" && !has_inline) o.quiet = true;
@@ -62,7 +66,7 @@ Options parse_options(int argc, char** argv, std::string_view fixed_model) {
       std::string w = v.substr(0, x), h = v.substr(x + 1);
       int W = to_int("--size", w, 0), H = to_int("--size", h, 0);
       if (W == 0 || H == 0) throw UsageError("--size: zero-size image " + v);
-      if (W > 65536 || H > 65536) throw UsageError("--size: image too large " + v);
+      if (std::string problem = limits::image_size_problem(W, H); !problem.empty()) throw UsageError("--size: " + problem);
       o.width = W, o.height = H;
       have_size = true;
     } else if (a == "--help" || a == "-h") {

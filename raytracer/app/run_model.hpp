@@ -8,14 +8,13 @@
 
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "app/options.hpp"
+#include "app/output_paths.hpp"
 #include "assets/error.hpp"
 #include "assets/image.hpp"
 #include "core/render.hpp"
@@ -59,27 +58,23 @@ class Progress {
   std::mutex m_;
 };
 
-// Checks before any work that the output can be written (no output is left
-// behind on error: write_png writes a temporary file and renames it).
-inline void check_output_path(const std::string& flag, const std::string& out) {
-  namespace fs = std::filesystem;
-  fs::path p(out);
-  fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw UsageError(flag + ": directory '" + dir.string() + "' does not exist");
-  if (fs::is_directory(p, ec)) throw UsageError(flag + ": '" + out + "' is a directory");
-}
-
 template <Model M>
 int run_model(const Options& o, ModelInfo info) {
   using clock = std::chrono::steady_clock;
   auto seconds = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
   check_output_path("--out", o.out);
-  if (!o.stats_json.empty()) check_output_path("--stats-json", o.stats_json);
+  if (!o.stats_json.empty()) {
+    check_output_path("--stats-json", o.stats_json);
+    if (same_file(o.out, o.stats_json)) throw UsageError("--stats-json: '" + o.stats_json + "' is also --out");
+  }
   auto t_start = clock::now();
   SceneDesc desc = parse_scene_file(o.scene);
+  check_not_an_input("--out", o.out, desc);
+  if (!o.stats_json.empty()) check_not_an_input("--stats-json", o.stats_json, desc);
+  // Nothing is replaced until everything has succeeded.
+  std::unique_ptr<AtomicFile> png_file = create_output("--out", o.out), json_file;
+  if (!o.stats_json.empty()) json_file = create_output("--stats-json", o.stats_json);
   if (o.width > 0) desc.width = o.width, desc.height = o.height;
-  if (desc.width <= 0 || desc.height <= 0) throw InputError(o.scene + ": zero-size image");
   if (o.depth >= 0) desc.max_depth = o.depth;
   LoadedScene scene = load_scene(std::move(desc));
   auto t_loaded = clock::now();
@@ -91,8 +86,8 @@ int run_model(const Options& o, ModelInfo info) {
   Renderer<M> renderer(scene, rs);
   auto t_built = clock::now();
 
-  int threads = o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   int ntiles = int(renderer.tiles().size());
+  int threads = worker_count(o.threads, ntiles);
   RayCounts pre_counts;
   double s_prepass = 0;
   if (o.prepass) {
@@ -106,7 +101,7 @@ int run_model(const Options& o, ModelInfo info) {
   auto t_r0 = clock::now();
   RayCounts counts = renderer.render(image, threads, std::ref(bar));
   auto t_r1 = clock::now();
-  write_png(o.out, image);
+  write_png(png_file->stream(), o.out, image);
   auto t_end = clock::now();
 
   double s_load = seconds(t_start, t_loaded), s_build = seconds(t_loaded, t_built), s_render = seconds(t_r0, t_r1);
@@ -144,15 +139,12 @@ int run_model(const Options& o, ModelInfo info) {
     j["seconds_render"] = s_render;
     j["seconds_total"] = s_total;
     j["peak_rss_bytes"] = rss;
-    std::string tmp = o.stats_json + ".tmp";
-    {
-      std::ofstream f(tmp);
-      if (!f) throw std::runtime_error("cannot write '" + o.stats_json + "'");
-      f << j.dump(2) << "\n";
-      if (!f) throw std::runtime_error("cannot write '" + o.stats_json + "'");
-    }
-    std::filesystem::rename(tmp, o.stats_json);
+    const std::string text = j.dump(2) + "\n";
+    if (std::fwrite(text.data(), 1, text.size(), json_file->stream()) != text.size())
+      throw std::runtime_error(o.stats_json + ": write error");
+    json_file->commit();
   }
+  png_file->commit();
   return 0;
 }
 

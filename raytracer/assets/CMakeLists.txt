@@ -6,7 +6,10 @@ add_library(rt_assets
   bezier_patches.cpp
   detail/revolve.cpp
   obj_loader.cpp
+  obj_check.cpp
+  input_file.cpp
   image.cpp
+  atomic_file.cpp
   texture.cpp
   procedural.cpp
 )

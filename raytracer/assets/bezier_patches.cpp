@@ -1,12 +1,13 @@
 #include "assets/bezier_patches.hpp"
 
 #include <charconv>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "assets/detail/vec_ops.hpp"
 #include "assets/error.hpp"
+#include "assets/input_file.hpp"
+#include "assets/limits.hpp"
 
 namespace rt {
 
@@ -24,8 +25,7 @@ struct Record {
 class RecordReader {
  public:
   explicit RecordReader(const std::string& path) : path_(path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open file");
+    std::istringstream in(read_input_file(path));
     std::string text;
     for (int line = 1; std::getline(in, text); ++line) {
       last_line_ = line;
@@ -35,7 +35,6 @@ class RecordReader {
       for (std::string w; words >> w;) record.words.push_back(w);
       if (!record.words.empty()) records_.push_back(std::move(record));
     }
-    if (in.bad()) throw InputError(path + ": read error");
   }
 
   // The next record, or an error naming what was expected at the end of the file.
@@ -171,6 +170,9 @@ Vec3d outward_normal(const BezierPatch& patch, double u, double v) {
 
 Mesh tessellate_bezier_patches(const std::vector<BezierPatch>& patches, int subdivisions) {
   if (subdivisions < 1) throw std::invalid_argument("tessellate_bezier_patches: subdivisions >= 1");
+  limits::check_triangle_count(std::to_string(patches.size()) + " patches of " + std::to_string(subdivisions) + "x" +
+                                   std::to_string(subdivisions) + " quads",
+                               2 * patches.size() * std::uint64_t(subdivisions) * std::uint64_t(subdivisions));
   const uint32_t side = static_cast<uint32_t>(subdivisions) + 1;
   Mesh mesh;
   for (const BezierPatch& patch : patches) {

@@ -11,7 +11,10 @@
 #include <memory>
 #include <stdexcept>
 
+#include "assets/atomic_file.hpp"
 #include "assets/error.hpp"
+#include "assets/input_file.hpp"
+#include "assets/limits.hpp"
 
 namespace rt {
 
@@ -41,11 +44,6 @@ void on_png_error(png_structp png, png_const_charp message) {
 }
 
 void on_png_warning(png_structp, png_const_charp) {}  // warnings do not stop a read or write
-
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
-using FilePtr = std::unique_ptr<std::FILE, FileCloser>;
 
 // The decoder's plain state, shared across setjmp.
 struct PngReader {
@@ -84,9 +82,8 @@ bool decode_rows(PngReader& r, png_bytepp rows) {
 
 }  // namespace
 
-Image read_png(const std::string& path) {
-  FilePtr file(std::fopen(path.c_str(), "rb"));
-  if (!file) throw InputError(path + ": cannot open: " + std::strerror(errno));
+Image read_png(const std::string& path, std::int64_t max_pixels) {
+  FilePtr file = open_input_file(path);
   png_byte signature[8] = {};
   if (std::fread(signature, 1, 8, file.get()) != 8 || png_sig_cmp(signature, 0, 8) != 0)
     throw InputError(path + ": not a PNG file");
@@ -99,9 +96,14 @@ Image read_png(const std::string& path) {
     ~Cleanup() { png_destroy_read_struct(&r.png, r.info ? &r.info : nullptr, nullptr); }
   } cleanup{r};
   if (!r.png || !r.info) throw std::runtime_error(path + ": out of memory for libpng");
+  // libpng's own default allows 10^6 x 10^6; the pixel count is checked below.
+  png_set_user_limits(r.png, limits::kMaxImageSide, limits::kMaxImageSide);
 
   if (!decode_header(r, file.get())) throw InputError(path + ": unreadable PNG: " + r.errors.message);
   if (r.width == 0 || r.height == 0) throw InputError(path + ": image has zero size");
+  if (std::int64_t(r.width) * r.height > max_pixels)
+    throw InputError(path + ": image of " + std::to_string(r.width) + "x" + std::to_string(r.height) +
+                     " pixels, over the limit of " + std::to_string(max_pixels) + " pixels");
   const std::size_t bytes_per_value = r.bit_depth == 16 ? 2 : 1;
   if (r.row_bytes != std::size_t(r.width) * 3 * bytes_per_value)
     throw InputError(path + ": unsupported PNG pixel layout");
@@ -146,8 +148,12 @@ png_byte to_byte(float v) {
   return png_byte(clamped * 255.0f + 0.5f);
 }
 
-// Writes the whole PNG to an open file; throws on failure.
-void write_png_file(std::FILE* file, const std::string& path, const Image& image) {
+}  // namespace
+
+void write_png(std::FILE* file, const std::string& path, const Image& image) {
+  if (image.width <= 0 || image.height <= 0 ||
+      image.rgb.size() != std::size_t(3) * image.width * image.height)
+    throw std::runtime_error(path + ": cannot write an empty or inconsistent image");
   std::vector<png_byte> pixels(image.rgb.size());
   std::transform(image.rgb.begin(), image.rgb.end(), pixels.begin(), to_byte);
   std::vector<png_bytep> rows(image.height);
@@ -165,34 +171,10 @@ void write_png_file(std::FILE* file, const std::string& path, const Image& image
     throw std::runtime_error(path + ": cannot write PNG: " + w.errors.message);
 }
 
-}  // namespace
-
 void write_png(const std::string& path, const Image& image) {
-  if (image.width <= 0 || image.height <= 0 ||
-      image.rgb.size() != std::size_t(3) * image.width * image.height)
-    throw std::runtime_error(path + ": cannot write an empty or inconsistent image");
-  const std::string temporary = path + ".tmp";
-  std::FILE* file = std::fopen(temporary.c_str(), "wb");
-  if (!file) throw std::runtime_error(temporary + ": cannot create: " + std::strerror(errno));
-  try {
-    write_png_file(file, path, image);
-  } catch (...) {
-    std::fclose(file);
-    std::remove(temporary.c_str());
-    throw;
-  }
-  // fflush + fclose report a full disk that the buffered writes did not.
-  const bool flushed = std::fflush(file) == 0 && !std::ferror(file);
-  const bool closed = std::fclose(file) == 0;
-  if (!flushed || !closed) {
-    std::remove(temporary.c_str());
-    throw std::runtime_error(path + ": write error: " + std::strerror(errno));
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    const int error = errno;
-    std::remove(temporary.c_str());
-    throw std::runtime_error(path + ": cannot rename from " + temporary + ": " + std::strerror(error));
-  }
+  AtomicFile file(path);
+  write_png(file.stream(), path, image);
+  file.commit();
 }
 
 }  // namespace rt

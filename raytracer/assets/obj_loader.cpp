@@ -2,13 +2,15 @@
 
 #include <tiny_obj_loader.h>
 
-#include <fstream>
 #include <map>
 #include <regex>
 #include <tuple>
 
 #include "assets/detail/vec_ops.hpp"
 #include "assets/error.hpp"
+#include "assets/input_file.hpp"
+#include "assets/limits.hpp"
+#include "assets/obj_check.hpp"
 
 namespace rt {
 
@@ -32,12 +34,13 @@ using CornerKey = std::tuple<int, int, int>;  // position, normal, uv index in t
 }  // namespace
 
 Mesh load_obj(const std::string& path) {
-  if (!std::ifstream(path)) throw InputError(path + ": cannot open file");
+  const std::string text = read_input_file(path);
+  limits::check_triangle_count(path + ": the faces", check_obj_text(text, path));
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
-  tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(path, config)) throw_loader_error(path, reader.Error());
+  tinyobj::ObjReader reader;  // materials are not used: no .mtl is read
+  if (!reader.ParseFromString(text, "", config)) throw_loader_error(path, reader.Error());
 
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
   const int position_count = int(attrib.vertices.size() / 3);
@@ -50,7 +53,7 @@ Mesh load_obj(const std::string& path) {
   std::map<CornerKey, uint32_t> vertex_of_corner;
   auto vertex_for = [&](const tinyobj::index_t& corner) -> uint32_t {
     if (corner.vertex_index < 0 || corner.vertex_index >= position_count)
-      throw InputError(path + ": a face refers to a vertex that does not exist");
+      throw InputError(path + ": a face refers to a vertex that does not exist");  // check_obj_text names the line
     if (corner.normal_index >= normal_count || corner.texcoord_index >= uv_count)
       throw InputError(path + ": a face refers to a normal or texture coordinate that does not exist");
     const CornerKey key{corner.vertex_index, corner.normal_index, corner.texcoord_index};

@@ -19,13 +19,15 @@
 #include <functional>
 #include <limits>
 #include <memory>
-#include <thread>
+#include <stdexcept>
 #include <vector>
 
 #include "assets/image.hpp"
+#include "assets/limits.hpp"
 #include "core/model.hpp"
 #include "core/ray_record.hpp"
 #include "core/scene.hpp"
+#include "core/workers.hpp"
 #include "core/world.hpp"
 
 namespace rt {
@@ -69,7 +71,12 @@ class Renderer {
   using Plane = typename M::Plane;
 
   // `scene` must outlive the renderer (materials and textures are used from it).
+  // Throws std::invalid_argument for sizes or a depth over limits.hpp's.
   Renderer(const LoadedScene& scene, RenderSettings s) : scene_(scene), world_(scene), s_(s) {
+    if (std::string problem = limits::image_size_problem(s.width, s.height); !problem.empty())
+      throw std::invalid_argument(problem);
+    if (s.max_depth < 0 || s.max_depth > limits::kMaxDepth || s.tile_size < 1)
+      throw std::invalid_argument("depth must be in 0.." + std::to_string(limits::kMaxDepth));
     const SceneDesc& d = scene.desc;
     eps_ = F(world_.radius * (sizeof(F) >= 8 ? 1e-7 : 1e-4));
     double aspect = double(s.width) / s.height;
@@ -119,8 +126,9 @@ class Renderer {
     return run_tile<Pass::Record>(tile, nullptr, cancel, ctx);
   }
 
-  // All tiles on `threads` threads (0 = all cores). on_tile is called after
-  // each tile (from worker threads) with the number of tiles done.
+  // All tiles on worker_count(threads, tiles) threads (0 = all cores).
+  // on_tile is called after each tile (from worker threads) with the number
+  // of tiles done. Throws std::runtime_error if a thread cannot start.
   RayCounts prepass(int threads, const std::function<void(int)>& on_tile = {}) {
     replay_ = false;
     RayCounts c = for_tiles(threads, on_tile, [&](const Tile& t, RayCounts& c) { prepass_tile(t, nullptr, c); });
@@ -166,21 +174,17 @@ class Renderer {
 
   template <class Fn>
   RayCounts for_tiles(int threads, const std::function<void(int)>& on_tile, Fn&& fn) const {
-    if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
-    threads = std::min<int>(threads, int(tiles_.size()));
+    threads = worker_count(threads, int(tiles_.size()));
     std::atomic<int> next{0}, done{0};
+    std::atomic<bool> stop{false};
     std::vector<RayCounts> counts(threads);
-    auto worker = [&](int w) {
-      for (int i; (i = next.fetch_add(1)) < int(tiles_.size());) {
+    run_workers(threads, stop, [&](int w) {
+      for (int i; !stop && (i = next.fetch_add(1)) < int(tiles_.size());) {
         fn(tiles_[i], counts[w]);
         int d = done.fetch_add(1) + 1;
         if (on_tile) on_tile(d);
       }
-    };
-    std::vector<std::thread> pool;
-    for (int w = 1; w < threads; ++w) pool.emplace_back(worker, w);
-    worker(0);
-    for (auto& t : pool) t.join();
+    });
     RayCounts total;
     for (const auto& c : counts) total += c;
     return total;
@@ -192,7 +196,7 @@ class Renderer {
       if (cancel && cancel->load(std::memory_order_relaxed)) return false;
       for (int x = tile.x0; x < tile.x1; ++x) {
         ++ctx.counts.primary;
-        Color c = trace<P>(primary_ray(x, y), 0, kNoFace, ctx, RayKind::Primary);
+        Color c = trace<P>(primary_ray(x, y), 0, 1.f, kNoFace, ctx, RayKind::Primary);
         if (image) {
           float* px = image->at(x, y);
           px[0] = c.r, px[1] = c.g, px[2] = c.b;
@@ -235,8 +239,11 @@ class Renderer {
     }
   }
 
+  // `weight`: the product of the reflectivities and transparencies along the
+  // ray's path, the most it can add to the pixel; rays under
+  // limits::kMinRayWeight are not traced (the ray-weight cutoff).
   template <Pass P>
-  Color trace(const Line& ray, int depth, uint32_t from, Ctx& ctx, RayKind kind) const {
+  Color trace(const Line& ray, int depth, float weight, uint32_t from, Ctx& ctx, RayKind kind) const {
     TriangleHit<M> hit;
     uint32_t face = kNoFace;
     if (!find<P>(ray, from, hit, face, ctx, kind, depth)) return background_;
@@ -294,20 +301,23 @@ class Renderer {
         F eta = front ? F(1 / mat.ior) : F(mat.ior);
         Line refracted;
         if (M::refract(ray, ps, hit.point, eta, refracted)) {
-          ++ctx.counts.refracted;
-          result += kt * trace<P>(refracted, depth + 1, face, ctx, RayKind::Refracted);
+          if (weight * kt >= kMinWeight) {
+            ++ctx.counts.refracted;
+            result += kt * trace<P>(refracted, depth + 1, weight * kt, face, ctx, RayKind::Refracted);
+          }
         } else {
           kr += kt;  // total internal reflection: the transmitted part is reflected
         }
       }
-      if (kr > 0) {
+      if (kr > 0 && weight * kr >= kMinWeight) {
         ++ctx.counts.reflected;
-        result += kr * trace<P>(reflected, depth + 1, face, ctx, RayKind::Reflected);
+        result += kr * trace<P>(reflected, depth + 1, weight * kr, face, ctx, RayKind::Reflected);
       }
     }
     return result;
   }
 
+  static constexpr float kMinWeight = float(limits::kMinRayWeight);
   const LoadedScene& scene_;
   World<M> world_;
   RenderSettings s_;

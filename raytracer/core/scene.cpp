@@ -1,5 +1,6 @@
 #include "core/scene.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -8,6 +9,8 @@
 #include <unordered_map>
 
 #include "assets/error.hpp"
+#include "assets/input_file.hpp"
+#include "assets/limits.hpp"
 #include "assets/obj_loader.hpp"
 #include "assets/primitives.hpp"
 
@@ -19,6 +22,26 @@ namespace rt {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+
+double norm(const Vec3d& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+// v / |v|. When |v| squared would underflow or overflow (denormal or huge
+// components), v is first scaled by its largest component; zero stays zero.
+Vec3d unit(const Vec3d& v) {
+  double n = norm(v);
+  if (n > 1e-150 && n < 1e150) return {v[0] / n, v[1] / n, v[2] / n};
+  const double m = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
+  if (!(m > 0)) return {0, 0, 0};
+  const Vec3d s{v[0] / m, v[1] / m, v[2] / m};
+  n = norm(s);
+  return {s[0] / n, s[1] / n, s[2] / n};
+}
+
+Vec3d cross(const Vec3d& a, const Vec3d& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+std::string distance_limit() { return "the limit of " + std::to_string(int(limits::kMaxCoordinate)) + " from the origin"; }
 
 struct Line {
   std::vector<std::string> words;
@@ -60,11 +83,12 @@ class Parser {
         expect(l, 3);
         s.width = integer(l, 1);
         s.height = integer(l, 2);
-        if (s.width <= 0 || s.height <= 0) fail(l, "image size must be positive, got " + l.words[1] + "x" + l.words[2]);
+        if (std::string problem = limits::image_size_problem(s.width, s.height); !problem.empty()) fail(l, problem);
       } else if (k == "depth") {
         expect(l, 2);
         s.max_depth = integer(l, 1);
-        if (s.max_depth < 0) fail(l, "depth must be >= 0");
+        if (s.max_depth < 0 || s.max_depth > limits::kMaxDepth)
+          fail(l, "depth must be in 0.." + std::to_string(limits::kMaxDepth) + ", got " + l.words[1]);
       } else if (k == "background") {
         expect(l, 4);
         s.background = vec3(l, 1);
@@ -76,8 +100,8 @@ class Parser {
         const Line& head = l;
         block(l, [&](const Line& b) {
           const std::string& w = b.words[0];
-          if (w == "position") expect(b, 4), s.camera.position = vec3(b, 1);
-          else if (w == "look_at") expect(b, 4), s.camera.look_at = vec3(b, 1);
+          if (w == "position") expect(b, 4), s.camera.position = point(b, 1);
+          else if (w == "look_at") expect(b, 4), s.camera.look_at = point(b, 1);
           else if (w == "up") expect(b, 4), s.camera.up = vec3(b, 1);
           else if (w == "fov") {
             expect(b, 2);
@@ -86,17 +110,17 @@ class Parser {
           } else
             unknown(b, "camera");
         });
-        const CameraDesc& c = s.camera;
-        Vec3d v{c.look_at[0] - c.position[0], c.look_at[1] - c.position[1], c.look_at[2] - c.position[2]};
-        Vec3d x{v[1] * c.up[2] - v[2] * c.up[1], v[2] * c.up[0] - v[0] * c.up[2], v[0] * c.up[1] - v[1] * c.up[0]};
-        if (v[0] == 0 && v[1] == 0 && v[2] == 0) fail(head, "camera position and look_at are the same point");
-        if (x[0] == 0 && x[1] == 0 && x[2] == 0) fail(head, "camera up is parallel to the view direction");
+        try {
+          camera_frame(s.camera);
+        } catch (const std::invalid_argument& e) {
+          fail(head, e.what());
+        }
       } else if (k == "light") {
         expect(l, 1);
         LightDesc light;
         block(l, [&](const Line& b) {
           const std::string& w = b.words[0];
-          if (w == "position") expect(b, 4), light.position = vec3(b, 1);
+          if (w == "position") expect(b, 4), light.position = point(b, 1);
           else if (w == "color") expect(b, 4), light.color = vec3(b, 1);
           else
             unknown(b, "light");
@@ -132,10 +156,16 @@ class Parser {
           } else
             unknown(b, "material");
         });
+        // Each ray's children then weigh no more than it does, so the
+        // ray-weight cutoff bounds the rays per pixel.
+        if (!(m.reflectivity >= 0 && m.transparency >= 0 && m.reflectivity + m.transparency <= 1))
+          fail(l, "material '" + m.name + "': reflectivity and transparency must be >= 0 and add up to at most 1");
         material_index[m.name] = int(s.materials.size());
         s.materials.push_back(m);
       } else if (k == "object") {
         expect(l, 2);
+        if (int(s.objects.size()) == limits::kMaxObjects)
+          fail(l, "more than " + std::to_string(limits::kMaxObjects) + " objects");
         ObjectDesc o;
         o.name = l.words[1];
         o.where = where(l);
@@ -156,7 +186,7 @@ class Parser {
           } else if (w == "sphere") {
             expect(b, 4), mesh();
             m.kind = MeshDesc::Kind::Sphere;
-            m.radius = number(b, 1);
+            m.radius = length(b, 1);
             m.rings = integer(b, 2);
             m.segments = integer(b, 3);
             if (!(m.radius > 0) || m.rings < 2 || m.segments < 3)
@@ -164,7 +194,7 @@ class Parser {
           } else if (w == "box") {
             expect(b, 4), mesh();
             m.kind = MeshDesc::Kind::Box;
-            m.half_extents = vec3(b, 1);
+            m.half_extents = {length(b, 1), length(b, 2), length(b, 3)};
             if (!(m.half_extents[0] > 0 && m.half_extents[1] > 0 && m.half_extents[2] > 0))
               fail(b, "box half extents must be positive");
           } else if (w == "lathe") {
@@ -178,7 +208,7 @@ class Parser {
             else if (b.words[2] == "open") m.closed_profile = false;
             else fail(b, "lathe profile must be 'closed' or 'open', got '" + b.words[2] + "'");
             for (std::size_t i = 3; i < b.words.size(); i += 2) {
-              double r = number(b, i), h = number(b, i + 1);
+              double r = length(b, i), h = length(b, i + 1);
               if (r < 0) fail(b, "lathe radius must be >= 0");
               m.profile.push_back({r, h});
             }
@@ -200,7 +230,7 @@ class Parser {
             o.motion = then(o.motion, Motion::rotation(axis, number(b, 4) * kPi / 180));
           } else if (w == "translate") {
             expect(b, 4);
-            o.motion = then(o.motion, Motion::translation(vec3(b, 1)));
+            o.motion = then(o.motion, Motion::translation(point(b, 1)));
           } else
             unknown(b, "object");
         });
@@ -250,14 +280,30 @@ class Parser {
     const std::string& w = l.words[i];
     int v = 0;
     auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+    if (ec == std::errc::result_out_of_range) fail(l, "integer '" + w + "' is out of range");
     if (ec != std::errc() || p != w.data() + w.size()) fail(l, "malformed integer '" + w + "'");
     return v;
   }
   Vec3d vec3(const Line& l, std::size_t i) const { return {number(l, i), number(l, i + 1), number(l, i + 2)}; }
+  // A position or translation: within limits::kMaxCoordinate of the origin.
+  Vec3d point(const Line& l, std::size_t i) const {
+    Vec3d p = vec3(l, i);
+    if (!(norm(p) <= limits::kMaxCoordinate)) fail(l, "'" + l.words[0] + "' is beyond " + distance_limit());
+    return p;
+  }
+  double length(const Line& l, std::size_t i) const {
+    double v = number(l, i);
+    if (!(std::abs(v) <= limits::kMaxCoordinate)) fail(l, "'" + l.words[0] + "' value " + l.words[i] + " is beyond " + distance_limit());
+    return v;
+  }
+  // A file the scene names, checked now so that the error names this line.
   std::string existing(const Line& l, const std::string& name) const {
     std::string p = resolve_path(name, file_);
-    std::ifstream f(p, std::ios::binary);
-    if (!f) fail(l, "cannot read file '" + p + "'");
+    try {
+      open_input_file(p);
+    } catch (const InputError& e) {
+      fail(l, e.what());
+    }
     return p;
   }
   template <class Fn>
@@ -301,14 +347,20 @@ std::string resolve_path(const std::string& name, const std::string& scene_file)
 
 SceneDesc parse_scene(const std::string& text, const std::string& file) { return Parser(text, file).parse(); }
 
-SceneDesc parse_scene_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a scene file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_scene(ss.str(), path);
+SceneDesc parse_scene_file(const std::string& path) { return parse_scene(read_input_file(path), path); }
+
+CameraFrame camera_frame(const CameraDesc& c) {
+  const Vec3d view{c.position[0] - c.look_at[0], c.position[1] - c.look_at[1], c.position[2] - c.look_at[2]};
+  CameraFrame f;
+  f.back = unit(view);
+  if (f.back == Vec3d{0, 0, 0}) throw std::invalid_argument("camera position and look_at are the same point");
+  if (unit(c.up) == Vec3d{0, 0, 0}) throw std::invalid_argument("camera up is zero");
+  // The sine of the angle between up and the view: below 1e-9 the frame is not defined.
+  if (!(norm(cross(unit(c.up), f.back)) >= 1e-9))
+    throw std::invalid_argument("camera up is parallel to the view direction");
+  f.right = unit(cross(c.up, f.back));
+  f.up = cross(f.back, f.right);
+  return f;
 }
 
 std::size_t LoadedScene::triangles() const {
@@ -324,6 +376,8 @@ std::size_t LoadedScene::dropped_total() const {
 
 LoadedScene load_scene(SceneDesc desc) {
   LoadedScene out;
+  std::uint64_t triangles = 0;
+  std::int64_t texture_pixels = 0;  // all textures together, against limits::kMaxTexturePixels
   for (const ObjectDesc& o : desc.objects) {
     Mesh m;
     try {
@@ -342,8 +396,19 @@ LoadedScene load_scene(SceneDesc desc) {
     if (o.mesh.scale != 1)
       for (Vec3d& p : m.positions)
         for (double& c : p) c *= o.mesh.scale;
+    // A rotation keeps distances from the origin, the translation adds at most its length.
+    double reach = 0;
+    for (const Vec3d& p : m.positions) reach = std::max(reach, norm(p));
+    if (!(reach + norm(o.motion.t) <= limits::kMaxCoordinate))
+      throw InputError(o.where + ": object '" + o.name + "' reaches beyond " + distance_limit());
     out.dropped.push_back(drop_degenerate_triangles(m));
     if (m.triangles.empty()) throw InputError(o.where + ": object '" + o.name + "' has no triangles");
+    triangles += m.triangles.size();
+    try {
+      limits::check_triangle_count("the objects up to this one", triangles);
+    } catch (const InputError& e) {
+      throw InputError(o.where + ": object '" + o.name + "': " + e.what());
+    }
     out.meshes.push_back(std::move(m));
   }
   std::unordered_map<std::string, std::shared_ptr<const Texture>> cache;
@@ -352,10 +417,11 @@ LoadedScene load_scene(SceneDesc desc) {
     if (auto it = cache.find(path); it != cache.end()) return it->second;
     auto t = std::make_shared<Texture>();
     try {
-      t->image = read_png(path);
+      t->image = read_png(path, limits::kMaxTexturePixels - texture_pixels);
     } catch (const std::exception& e) {
       throw InputError(where + ": texture: " + e.what());
     }
+    texture_pixels += std::int64_t(t->image.width) * t->image.height;
     cache[path] = t;
     return t;
   };

@@ -66,7 +66,15 @@ struct SceneDesc {
   std::vector<ObjectDesc> objects;
 };
 
-// Parses a scene file. Throws InputError "file:line: what is wrong".
+// The camera's orthonormal frame: right x up = back, back points from
+// look_at to the eye. Throws std::invalid_argument when it is not defined
+// (eye at look_at, zero up, up parallel to the view).
+struct CameraFrame {
+  Vec3d right, up, back;
+};
+CameraFrame camera_frame(const CameraDesc& camera);
+
+// Parses a scene file (see assets/input_file.hpp for the files refused). Throws InputError "file:line: what is wrong".
 SceneDesc parse_scene_file(const std::string& path);
 // Parses scene text; `file` names it in messages and is the base directory
 // for relative paths.

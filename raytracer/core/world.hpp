@@ -132,20 +132,9 @@ struct World {
     }
     for (const LightDesc& l : d.lights) lights.push_back(M::point(F(l.position[0]), F(l.position[1]), F(l.position[2])));
     // Camera: a right-handed frame (right, up, back) at the eye, as a model transformation.
-    const CameraDesc& c = d.camera;
-    auto sub = [](Vec3d a, Vec3d b) { return Vec3d{a[0] - b[0], a[1] - b[1], a[2] - b[2]}; };
-    auto crs = [](Vec3d a, Vec3d b) {
-      return Vec3d{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-    };
-    auto unit = [](Vec3d a) {
-      double n = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-      return Vec3d{a[0] / n, a[1] / n, a[2] / n};
-    };
-    Vec3d back = unit(sub(c.position, c.look_at));
-    Vec3d right = unit(crs(c.up, back));
-    Vec3d up = crs(back, right);
+    const auto [right, up, back] = camera_frame(d.camera);
     std::array<std::array<double, 3>, 3> R{{{right[0], up[0], back[0]}, {right[1], up[1], back[1]}, {right[2], up[2], back[2]}}};
-    camera = M::transform(Motion::from_matrix(R, c.position));
+    camera = M::transform(Motion::from_matrix(R, d.camera.position));
     double dx = all.hi[0] - all.lo[0], dy = all.hi[1] - all.lo[1], dz = all.hi[2] - all.lo[2];
     radius = std::max(1e-3, 0.5 * std::sqrt(dx * dx + dy * dy + dz * dz));
   }
