@@ -55,19 +55,25 @@ struct PngReader {
   std::size_t row_bytes = 0;
 };
 
-// Reads the header and sets up conversion to 8- or 16-bit RGB.
+// Reads the chunks before the pixels: the header's size, nothing allocated for rows yet.
 bool decode_header(PngReader& r, std::FILE* file) {
   if (setjmp(png_jmpbuf(r.png))) return false;
   png_init_io(r.png, file);
   png_set_sig_bytes(r.png, 8);
   png_read_info(r.png, r.info);
+  r.width = png_get_image_width(r.png, r.info);
+  r.height = png_get_image_height(r.png, r.info);
+  return true;
+}
+
+// Sets up conversion to 8- or 16-bit RGB (this allocates the row buffers).
+bool decode_setup(PngReader& r) {
+  if (setjmp(png_jmpbuf(r.png))) return false;
   png_set_expand(r.png);  // palette -> RGB, low-bit gray -> 8 bits, tRNS -> alpha
   png_set_gray_to_rgb(r.png);
   png_set_strip_alpha(r.png);
   png_set_interlace_handling(r.png);
   png_read_update_info(r.png, r.info);
-  r.width = png_get_image_width(r.png, r.info);
-  r.height = png_get_image_height(r.png, r.info);
   r.bit_depth = png_get_bit_depth(r.png, r.info);
   r.row_bytes = png_get_rowbytes(r.png, r.info);
   return true;
@@ -96,14 +102,17 @@ Image read_png(const std::string& path, std::int64_t max_pixels) {
     ~Cleanup() { png_destroy_read_struct(&r.png, r.info ? &r.info : nullptr, nullptr); }
   } cleanup{r};
   if (!r.png || !r.info) throw std::runtime_error(path + ": out of memory for libpng");
-  // libpng's own default allows 10^6 x 10^6; the pixel count is checked below.
-  png_set_user_limits(r.png, limits::kMaxImageSide, limits::kMaxImageSide);
+  // Any size gets through libpng's header check, to be refused below with the limit named.
+  png_set_user_limits(r.png, PNG_UINT_31_MAX, PNG_UINT_31_MAX);
 
   if (!decode_header(r, file.get())) throw InputError(path + ": unreadable PNG: " + r.errors.message);
   if (r.width == 0 || r.height == 0) throw InputError(path + ": image has zero size");
-  if (std::int64_t(r.width) * r.height > max_pixels)
+  if (r.width > std::uint32_t(limits::kMaxImageSide) || r.height > std::uint32_t(limits::kMaxImageSide) ||
+      std::int64_t(r.width) * r.height > max_pixels)
     throw InputError(path + ": image of " + std::to_string(r.width) + "x" + std::to_string(r.height) +
-                     " pixels, over the limit of " + std::to_string(max_pixels) + " pixels");
+                     " pixels, over the limit of " + std::to_string(max_pixels) + " pixels (sides at most " +
+                     std::to_string(limits::kMaxImageSide) + ")");
+  if (!decode_setup(r)) throw InputError(path + ": unreadable PNG: " + r.errors.message);
   const std::size_t bytes_per_value = r.bit_depth == 16 ? 2 : 1;
   if (r.row_bytes != std::size_t(r.width) * 3 * bytes_per_value)
     throw InputError(path + ": unsupported PNG pixel layout");

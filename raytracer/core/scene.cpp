@@ -358,7 +358,11 @@ CameraFrame camera_frame(const CameraDesc& c) {
   // The sine of the angle between up and the view: below 1e-9 the frame is not defined.
   if (!(norm(cross(unit(c.up), f.back)) >= 1e-9))
     throw std::invalid_argument("camera up is parallel to the view direction");
-  f.right = unit(cross(c.up, f.back));
+  // An up too small or large to square is replaced by its direction first
+  // (a denormal's few bits would otherwise skew the cross product).
+  const double up_length = norm(c.up);
+  const Vec3d up = up_length > 1e-150 && up_length < 1e150 ? c.up : unit(c.up);
+  f.right = unit(cross(up, f.back));
   f.up = cross(f.back, f.right);
   return f;
 }
@@ -417,11 +421,14 @@ LoadedScene load_scene(SceneDesc desc) {
     if (auto it = cache.find(path); it != cache.end()) return it->second;
     auto t = std::make_shared<Texture>();
     try {
-      t->image = read_png(path, limits::kMaxTexturePixels - texture_pixels);
+      t->image = read_png(path, limits::kMaxTexturePixels);
     } catch (const std::exception& e) {
       throw InputError(where + ": texture: " + e.what());
     }
     texture_pixels += std::int64_t(t->image.width) * t->image.height;
+    if (texture_pixels > limits::kMaxTexturePixels)
+      throw InputError(where + ": texture: the scene's textures together have " + std::to_string(texture_pixels) +
+                       " pixels, over the limit of " + std::to_string(limits::kMaxTexturePixels));
     cache[path] = t;
     return t;
   };

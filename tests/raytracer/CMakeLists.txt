@@ -1,5 +1,5 @@
 # Tests: raytracer (core, 3D LA model, scene format, command line).
-add_executable(raytracer_tests test_la3d.cpp test_bsp.cpp test_parser.cpp test_render.cpp)
+add_executable(raytracer_tests test_la3d.cpp test_bsp.cpp test_parser.cpp test_render.cpp test_workers.cpp)
 target_link_libraries(raytracer_tests PRIVATE rt_core GTest::gtest_main)
 get_target_property(rt_scene_data rt_assets RT_SCENE_DATA_DIR)
 target_compile_definitions(raytracer_tests PRIVATE
@@ -8,7 +8,7 @@ target_compile_definitions(raytracer_tests PRIVATE
 add_dependencies(raytracer_tests rt_textures)
 gtest_discover_tests(raytracer_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS raytracer)
 
-# The command line: exit codes, messages, no output image on error.
+# The command line on good input: exit codes, statistics (bad input: the table below).
 set(rt_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(rt_out ${CMAKE_CURRENT_BINARY_DIR}/cli)
 file(MAKE_DIRECTORY ${rt_out})
@@ -32,21 +32,16 @@ set(small --scene @DATA@/small.scene --out @OUT@ --quiet)
 rt_cli_test(ok_stats_json 0 "triangles +[0-9]+" raytrace ${small} --model 3dla --stats-json ${rt_out}/ok.json --prepass)
 rt_cli_test(ok_single_model 0 "model +3dla +impl none +precision float" rt-3dla-float ${small} --precision float)
 rt_cli_test(single_model_defaults 0 "model +5dga +impl generic +precision float" rt-5dga-generic-float ${small})
-rt_cli_test(unknown_model 2 "unknown model '6dga'" raytrace ${small} --model 6dga)
 rt_cli_test(ok_ga_model_generic 0 "model +5dga +impl generic +precision double" raytrace ${small} --model 5dga --impl generic)
-rt_cli_test(impl_for_la 2 "--impl: model 3dla has no implementations" raytrace ${small} --model 3dla --impl generic)
-rt_cli_test(other_model_in_single 2 "contains only model 3dla" rt-3dla-double ${small} --model 4dla)
-rt_cli_test(precision_not_built 2 "3dla --precision float is not built" rt-3dla-double ${small} --precision float)
-rt_cli_test(bad_precision 2 "--precision: expected double or float" raytrace ${small} --model 3dla --precision half)
-rt_cli_test(zero_size_option 2 "--size: zero-size image 0x48" raytrace ${small} --model 3dla --size 0x48)
-rt_cli_test(malformed_size 2 "--size: malformed number" raytrace ${small} --model 3dla --size 64xz)
-rt_cli_test(unknown_option 2 "unknown option '--colour'" raytrace ${small} --model 3dla --colour)
-rt_cli_test(missing_scene 1 "nowhere.scene: cannot read file" raytrace --scene @DATA@/nowhere.scene --model 3dla --out @OUT@)
-rt_cli_test(unknown_keyword 1 "bad-keyword.scene:4: unknown keyword 'colour'" raytrace --scene @DATA@/bad-keyword.scene --model 3dla --out @OUT@)
-rt_cli_test(malformed_number 1 "bad-number.scene:2: malformed number 'O.2'" raytrace --scene @DATA@/bad-number.scene --model 3dla --out @OUT@)
-rt_cli_test(undefined_material 1 "bad-material.scene:4: material 'nowhere' is not defined" raytrace --scene @DATA@/bad-material.scene --model 3dla --out @OUT@)
-rt_cli_test(texture_not_png 1 "bad-texture.scene:3: texture: .*not a PNG" raytrace --scene @DATA@/bad-texture.scene --model 3dla --out @OUT@)
-rt_cli_test(zero_size_scene 1 "bad-size.scene:2: image size must be positive" raytrace --scene @DATA@/bad-size.scene --model 3dla --out @OUT@)
-rt_cli_test(missing_out_dir 2 "--out: directory .* does not exist" raytrace --scene @DATA@/small.scene --model 3dla --out ${rt_out}/no/such/dir.png)
-rt_cli_test(missing_json_dir 2 "--stats-json: directory .* does not exist" raytrace ${small} --model 3dla --stats-json ${rt_out}/no/such/dir.json)
-rt_cli_test(no_arguments 2 "--scene FILE is required" raytrace)
+
+# Every bad input, one row each: bad_inputs.table, run by test_bad_inputs.cpp.
+add_executable(raytracer_bad_inputs test_bad_inputs.cpp)
+target_link_libraries(raytracer_bad_inputs PRIVATE GTest::gtest_main PNG::PNG)
+target_compile_features(raytracer_bad_inputs PRIVATE cxx_std_20)
+target_compile_definitions(raytracer_bad_inputs PRIVATE
+  RT_BAD_INPUT_TABLE="${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.table"
+  RT_TEST_DATA_DIR="${rt_data}"
+  RT_BIN_DIR="$<TARGET_FILE_DIR:raytrace>")
+add_dependencies(raytracer_bad_inputs raytrace rt-3dla-double rt_textures)
+gtest_discover_tests(raytracer_bad_inputs TEST_PREFIX "raytrace_bad_input." DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS raytracer TIMEOUT 120)

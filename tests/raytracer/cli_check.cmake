@@ -1,7 +1,8 @@
 # Runs one command line of the ray tracer and checks it:
 #   cmake -DEXE=... -DARGS="a|b|c" -DRC=<expected exit code> -DMATCH=<regex on stderr+stdout>
 #         -DOUT=<output png> [-DJSON=<stats json to check>] -P cli_check.cmake
-# On an expected failure (RC != 0) the output image must not exist afterwards.
+# On an expected failure (RC != 0) the output image must not exist afterwards
+# (the failures themselves are rows of bad_inputs.table).
 string(REPLACE "|" ";" ARGS "${ARGS}")
 file(REMOVE "${OUT}" "${OUT}.tmp")
 if(JSON)

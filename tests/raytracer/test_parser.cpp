@@ -91,7 +91,7 @@ TEST_F(Dir, MissingSceneFile) {
     rt::parse_scene_file(p);
     FAIL();
   } catch (const rt::InputError& e) {
-    EXPECT_EQ(std::string(e.what()), p + ": cannot read file");
+    EXPECT_EQ(std::string(e.what()), p + ": cannot read file: No such file or directory");
   }
 }
 
@@ -101,7 +101,8 @@ TEST_F(Dir, MissingMeshFile) {
     rt::parse_scene_file(scene);
     FAIL();
   } catch (const rt::InputError& e) {
-    EXPECT_EQ(std::string(e.what()), scene + ":6: cannot read file '" + (dir / "missing.obj").string() + "'");
+    EXPECT_EQ(std::string(e.what()),
+              scene + ":6: " + (dir / "missing.obj").string() + ": cannot read file: No such file or directory");
   }
 }
 

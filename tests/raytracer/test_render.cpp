@@ -147,3 +147,28 @@ TEST(Render, DegenerateTrianglesAreDroppedAndNeverHit) {
 }
 
 }  // namespace
+
+namespace {
+
+// A camera up vector too small to square (denormal) still gives its direction.
+TEST(Render, DenormalCameraUpIsADirection) {
+  using M = rt::LA3D<double>;
+  auto render_with_up = [](rt::Vec3d up) {
+    rt::SceneDesc d = scene().desc;
+    d.camera.up = up;
+    rt::LoadedScene s = scene();
+    s.desc = d;
+    rt::RenderSettings rs;
+    rs.width = 32, rs.height = 24, rs.max_depth = 2;
+    rt::Renderer<M> r(s, rs);
+    rt::Image image;
+    r.render(image, 1);
+    return image;
+  };
+  rt::Image tiny = render_with_up({1e-320, 0, 0}), unit = render_with_up({1, 0, 0});
+  EXPECT_TRUE(same(tiny, unit));
+  const rt::CameraFrame f = rt::camera_frame(scene().desc.camera);
+  EXPECT_NEAR(f.up[1], 1, 0.1);
+}
+
+}  // namespace
