@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <vector>
 
 #include "assets/error.hpp"
 #include "assets/limits.hpp"
@@ -26,9 +27,9 @@ FilePtr open_input_file(const std::string& path) {
 std::string read_input_file(const std::string& path) {
   FilePtr file = open_input_file(path);
   std::string text;
-  char buffer[1 << 16];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0;) {
-    text.append(buffer, n);
+  std::vector<char> buffer(1 << 16);
+  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), file.get())) > 0;) {
+    text.append(buffer.data(), n);
     if (std::int64_t(text.size()) > limits::kMaxInputFileBytes)  // it grew since the check
       throw InputError(path + ": file over the limit of " + std::to_string(limits::kMaxInputFileBytes) + " bytes");
   }

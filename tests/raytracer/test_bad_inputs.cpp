@@ -52,6 +52,7 @@ struct Case {
   std::vector<std::string> outputs;  // besides out.png: replaced on success, kept on error
   long long memory_mib = 200;   // peak RSS bound of the child
   long long address_mib = 2048; // RLIMIT_AS of the child (none under AddressSanitizer)
+  long long stack_kib = 0;      // RLIMIT_STACK of the child, 0: as inherited
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -102,6 +103,8 @@ std::vector<Case> read_table(const std::string& path) {
       c->outputs.push_back(w.at(1));
     } else if (w[0] == "memory") {
       c->memory_mib = std::stoll(w.at(1));
+    } else if (w[0] == "stack") {
+      c->stack_kib = std::stoll(w.at(1));
     } else if (w[0] == "address-space") {
       c->address_mib = std::stoll(w.at(1));
     } else if (w[0] == "file" || w[0] == "dir") {
@@ -193,7 +196,7 @@ struct ChildResult {
   std::string output;
 };
 
-ChildResult run_child(const std::vector<std::string>& args, const fs::path& log, long long address_mib) {
+ChildResult run_child(const std::vector<std::string>& args, const fs::path& log, const Case& c) {
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -204,8 +207,12 @@ ChildResult run_child(const std::vector<std::string>& args, const fs::path& log,
     dup2(fileno(out), 2);
     rlimit cpu{60, 60};
     setrlimit(RLIMIT_CPU, &cpu);  // a hang becomes SIGXCPU
+    if (c.stack_kib > 0) {
+      rlimit stack{rlim_t(c.stack_kib) << 10, rlim_t(c.stack_kib) << 10};
+      setrlimit(RLIMIT_STACK, &stack);  // the main thread's stack
+    }
     if (!kAddressSanitizer) {
-      rlimit as{rlim_t(address_mib) << 20, rlim_t(address_mib) << 20};
+      rlimit as{rlim_t(c.address_mib) << 20, rlim_t(c.address_mib) << 20};
       setrlimit(RLIMIT_AS, &as);  // a runaway allocation fails fast instead of swapping
     }
     execv(argv[0], argv.data());
@@ -258,7 +265,7 @@ TEST_P(BadInput, Row) {
   std::map<std::string, std::string> kept;
   for (const std::string& o : outputs) kept[o] = read_file(dir / o), before.erase(o);
 
-  const ChildResult r = run_child(args, log, c.address_mib);
+  const ChildResult r = run_child(args, log, c);
   const std::string where = std::string("bad_inputs.table:") + std::to_string(c.line) + " (" + c.name + ")\n--- output:\n" + r.output;
   EXPECT_EQ(r.status, c.exit_status) << where;
   EXPECT_NE(r.output.find(substitute(c.message, vars)), std::string::npos) << "expected '" << c.message << "'\n" << where;
