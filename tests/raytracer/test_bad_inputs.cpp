@@ -8,6 +8,7 @@
 #include <png.h>
 #include <zlib.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -37,7 +38,7 @@ constexpr bool kAddressSanitizer = false;
 #endif
 
 struct GeneratedFile {
-  std::string kind, name;  // kind: text, png, png-header, sparse, dir
+  std::string kind, name;  // kind: text, png, png-header, sparse, dir, fifo
   std::string text;
   long long a = 0, b = 0;  // png: width, height; sparse: bytes
 };
@@ -107,8 +108,8 @@ std::vector<Case> read_table(const std::string& path) {
       c->stack_kib = std::stoll(w.at(1));
     } else if (w[0] == "address-space") {
       c->address_mib = std::stoll(w.at(1));
-    } else if (w[0] == "file" || w[0] == "dir") {
-      c->files.push_back({w[0] == "file" ? "text" : "dir", w.at(1), "", 0, 0});
+    } else if (w[0] == "file" || w[0] == "dir" || w[0] == "fifo") {
+      c->files.push_back({w[0] == "file" ? "text" : w[0], w.at(1), "", 0, 0});
     } else if (w[0] == "png" || w[0] == "png-header") {
       c->files.push_back({w[0], w.at(1), "", std::stoll(w.at(2)), std::stoll(w.at(3))});
     } else if (w[0] == "sparse") {
@@ -249,6 +250,7 @@ TEST_P(BadInput, Row) {
     const fs::path p = dir / f.name;
     if (f.kind == "text") std::ofstream(p, std::ios::binary) << substitute(f.text, vars);
     if (f.kind == "dir") fs::create_directories(p);
+    if (f.kind == "fifo") ASSERT_EQ(mkfifo(p.c_str(), 0600), 0);
     if (f.kind == "png-header") std::ofstream(p, std::ios::binary) << png_header_only(uint32_t(f.a), uint32_t(f.b));
     if (f.kind == "png") write_valid_png(p.string(), uint32_t(f.a), uint32_t(f.b));
     if (f.kind == "sparse") {
