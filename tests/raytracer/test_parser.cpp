@@ -141,3 +141,13 @@ TEST_F(Dir, BadObjFile) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Parser, AtMost255Objects) {
+  std::string text = kHead;
+  for (int i = 0; i < 256; ++i) text += "object o" + std::to_string(i) + "\n box 1 1 1\nend\n";
+  EXPECT_EQ(error_of(text), "t.scene:" + std::to_string(5 + 3 * 255) + ": more than 255 objects");
+}
+
+}  // namespace
