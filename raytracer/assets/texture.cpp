@@ -15,7 +15,11 @@ int wrap(long long i, int n) {
 }  // namespace
 
 Vec3d Texture::sample(double u, double v) const {
-  if (image.width <= 0 || image.height <= 0) return {0, 0, 0};
+  if (image.width <= 0 || image.height <= 0 || !std::isfinite(u) || !std::isfinite(v)) return {0, 0, 0};
+  // Far from 0 (an OBJ's uvs may be as large as a float), wrap first so that
+  // the pixel index fits its integer; near 0 the result is the same either way.
+  if (!(std::abs(u) < 1e9)) u -= std::floor(u);
+  if (!(std::abs(v) < 1e9)) v -= std::floor(v);
   // Continuous pixel coordinates with centres at integers; rows run top down.
   const double x = u * image.width - 0.5;
   const double y = (1 - v) * image.height - 0.5;

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <vector>
 
 #include "assets/error.hpp"
 #include "assets/image.hpp"
@@ -8,6 +11,14 @@
 
 namespace rt {
 namespace {
+
+// The names in a directory, hidden ones too, sorted.
+std::vector<std::string> entries(const std::string& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
 
 Image gradient_image(int w, int h) {
   Image image = make_image(w, h);
@@ -30,7 +41,7 @@ TEST(Png, RoundTripIsExactToOneLevel) {
   ASSERT_EQ(back.height, 23);
   ASSERT_EQ(back.rgb.size(), original.rgb.size());
   for (std::size_t k = 0; k < back.rgb.size(); ++k) ASSERT_NEAR(back.rgb[k], original.rgb[k], 1.0 / 255 + 1e-6);
-  EXPECT_FALSE(std::filesystem::exists(dir.file("round.png.tmp")));
+  EXPECT_EQ(entries(dir.file("")), std::vector<std::string>{"round.png"});  // no temporary left
 }
 
 TEST(Png, WritingClampsAndRounds) {
@@ -93,6 +104,33 @@ TEST(Png, WriteReplacesAnExistingFile) {
   const std::string path = dir.write("old.png", "old contents");
   write_png(path, gradient_image(3, 3));
   EXPECT_EQ(read_png(path).width, 3);
+}
+
+// The temporary name is unique: a file of the user's called OUT.tmp is not touched.
+TEST(Png, WriteLeavesTheUsersTmpFileAlone) {
+  test::ScratchDir dir;
+  const std::string path = dir.file("out.png");
+  dir.write("out.png.tmp", "mine");
+  write_png(path, gradient_image(3, 3));
+  EXPECT_EQ(read_png(path).width, 3);
+  EXPECT_EQ((entries(dir.file(""))), (std::vector<std::string>{"out.png", "out.png.tmp"}));
+  std::ifstream in(dir.file("out.png.tmp"));
+  std::string text;
+  in >> text;
+  EXPECT_EQ(text, "mine");
+}
+
+// Checked from the header: a huge claimed size is refused before any pixel is allocated.
+TEST(Png, SizeOverTheLimitIsRefused) {
+  test::ScratchDir dir;
+  write_png(dir.file("wide.png"), gradient_image(40, 30));
+  try {
+    read_png(dir.file("wide.png"), 1000);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("image of 40x30 pixels, over the limit of 1000 pixels"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

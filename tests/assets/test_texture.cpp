@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "assets/texture.hpp"
 
 namespace rt {
@@ -22,6 +25,15 @@ TEST(Texture, PixelCentresReturnPixels) {
   EXPECT_NEAR(t.sample(2.5 / 4, 0.75)[0], 2.0 / 3, 1e-6);  // float pixels
   EXPECT_NEAR(t.sample(2.5 / 4, 0.75)[1], 1.0, 1e-6);  // v near 1: top row
   EXPECT_NEAR(t.sample(2.5 / 4, 0.25)[1], 0.0, 1e-6);  // v near 0: bottom row
+}
+
+TEST(Texture, HugeAndNonFiniteCoordinates) {
+  const Texture t = stripes();
+  // 2^80 + 2.5/4 is 2^80 in double: the sample of u = 0 (wrapped, no integer overflow).
+  EXPECT_NEAR(t.sample(std::ldexp(1.0, 80), 0.75)[0], t.sample(0, 0.75)[0], 1e-6);
+  EXPECT_NEAR(t.sample(-3e38, 0.75)[0], t.sample(0, 0.75)[0], 1e-6);
+  EXPECT_EQ(t.sample(std::numeric_limits<double>::infinity(), 0.5), (Vec3d{0, 0, 0}));
+  EXPECT_EQ(t.sample(0.5, std::nan("")), (Vec3d{0, 0, 0}));
 }
 
 TEST(Texture, BilinearBetweenCentres) {
