@@ -91,7 +91,7 @@ TEST_F(Dir, MissingSceneFile) {
     rt::parse_scene_file(p);
     FAIL();
   } catch (const rt::InputError& e) {
-    EXPECT_EQ(std::string(e.what()), p + ": cannot read file");
+    EXPECT_EQ(std::string(e.what()), p + ": cannot read file: No such file or directory");
   }
 }
 
@@ -101,7 +101,8 @@ TEST_F(Dir, MissingMeshFile) {
     rt::parse_scene_file(scene);
     FAIL();
   } catch (const rt::InputError& e) {
-    EXPECT_EQ(std::string(e.what()), scene + ":6: cannot read file '" + (dir / "missing.obj").string() + "'");
+    EXPECT_EQ(std::string(e.what()),
+              scene + ":6: " + (dir / "missing.obj").string() + ": cannot read file: No such file or directory");
   }
 }
 
@@ -137,6 +138,16 @@ TEST_F(Dir, BadObjFile) {
   } catch (const rt::InputError& e) {
     EXPECT_EQ(std::string(e.what()).rfind(scene + ":5: object 'o': ", 0), 0u) << e.what();
   }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Parser, AtMost255Objects) {
+  std::string text = kHead;
+  for (int i = 0; i < 256; ++i) text += "object o" + std::to_string(i) + "\n box 1 1 1\nend\n";
+  EXPECT_EQ(error_of(text), "t.scene:" + std::to_string(5 + 3 * 255) + ": more than 255 objects");
 }
 
 }  // namespace
