@@ -12,14 +12,22 @@ foreach(name IN LISTS test_algebras)
   gaigen_algebra(${name} ${CMAKE_CURRENT_SOURCE_DIR}/specs/${name}.gaspec)
   target_compile_options(${name} PRIVATE -Wshadow -Werror)
 endforeach()
+# The 8D algebras, a random dense metric (rand8) and Cl(4,4) with off-diagonal
+# entries (cl44): their megabytes of generated code compile at -O0 (under a
+# minute rather than many at -O3); their checks need no speed.
+foreach(name rand8 cl44)
+  gaigen_algebra(${name} ${CMAKE_CURRENT_SOURCE_DIR}/specs/${name}.gaspec)
+  target_compile_options(${name} PRIVATE -Wshadow -Werror -O0)
+  set_source_files_properties(generated_${name}_test.cpp PROPERTIES COMPILE_OPTIONS -O0)
+endforeach()
 
 add_executable(gaigen_tests
   generated_e3ga_test.cpp generated_h3ga_test.cpp generated_c3ga_test.cpp generated_skew4_test.cpp
   generated_pga3_test.cpp generated_cga2_test.cpp generated_sta_test.cpp generated_cl22_test.cpp
   generated_grassmann3_test.cpp generated_complex1_test.cpp exactness_test.cpp
-  generated_dense6_test.cpp generated_cl33_test.cpp generated_degenerate5_test.cpp
+  generated_dense6_test.cpp generated_cl33_test.cpp generated_degenerate5_test.cpp generated_rand8_test.cpp generated_cl44_test.cpp
   identities_test.cpp bad_spec_test.cpp hostile_names_test.cpp output_test.cpp profile_test.cpp rational_test.cpp)
-target_link_libraries(gaigen_tests PRIVATE e3ga h3ga c3ga ${test_algebras} gaigen_reference gaigen_core GTest::gtest_main)
+target_link_libraries(gaigen_tests PRIVATE e3ga h3ga c3ga ${test_algebras} rand8 cl44 gaigen_reference gaigen_core GTest::gtest_main)
 target_compile_definitions(gaigen_tests PRIVATE
   GAIGEN_EXE="$<TARGET_FILE:gaigen>"
   CXX_COMPILER="${CMAKE_CXX_COMPILER}"

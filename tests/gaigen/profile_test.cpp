@@ -49,7 +49,8 @@ std::string read(const fs::path& p) {
 }
 
 struct ProfileTest : ::testing::Test {
-  fs::path dir = fs::path(TEST_TMP_DIR) / "profile";
+  // One directory per test: ctest runs them in parallel.
+  fs::path dir = fs::path(TEST_TMP_DIR) / "profile" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
   void SetUp() override {
     fs::remove_all(dir);
     fs::create_directories(dir);
