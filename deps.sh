@@ -8,6 +8,7 @@ packages=(
   libbenchmark-dev libgtest-dev libgmock-dev
   nlohmann-json3-dev libtinyobjloader-dev
   libembree-dev gnuplot-nox
+  clang-14 libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

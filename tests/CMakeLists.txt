@@ -5,3 +5,9 @@ add_subdirectory(models)
 add_subdirectory(embree)
 add_subdirectory(docs)
 add_subdirectory(accuracy)
+
+# The fuzz harnesses (tests/fuzz), only in a clang build for fuzzing.
+option(FIVE_MODELS_FUZZ "Build the libFuzzer harnesses (clang, see scripts/fuzz.sh)" OFF)
+if(FIVE_MODELS_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Fuzzes the four readers of outside input with libFuzzer, under AddressSanitizer
+# and UndefinedBehaviorSanitizer (clang 14, build-fuzz/):
+#   scripts/fuzz.sh [SECONDS]      each harness for SECONDS (default 30)
+# First every saved crash input (tests/fuzz/crashes/HARNESS/*) runs as a
+# regression; then each harness fuzzes from a seed corpus of the project's own
+# files, with its dictionary. A finding is saved to build-fuzz/findings/ and
+# fails the run. CI runs it for 30 seconds each (.ci/run).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-30}
+[[ "$seconds" =~ ^[0-9]+$ ]] || { echo "usage: scripts/fuzz.sh [SECONDS]" >&2; exit 2; }
+mkdir -p build-fuzz
+log=build-fuzz/build.log
+flags="-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fsanitize=fuzzer-no-link"
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=None -DFIVE_MODELS_FUZZ=ON \
+  -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_CXX_FLAGS="$flags" > "$log" 2>&1 || { cat "$log"; exit 1; }
+cmake --build build-fuzz --parallel "$(nproc)" --target fuzz_spec fuzz_scene fuzz_obj fuzz_png >> "$log" 2>&1 || { tail -50 "$log"; exit 1; }
+
+declare -A seeds=(
+  [spec]="algebras tests/gaigen/specs tests/gaigen/bad"
+  [scene]="scenes tests/raytracer/data"
+  [obj]="tests/fuzz/seeds/obj"
+  [png]="tests/raytracer/data docs/results"
+)
+declare -A patterns=([spec]="*.gaspec" [scene]="*.scene" [obj]="*.obj" [png]="*.png")
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
+status=0
+for h in spec scene obj png; do
+  exe=build-fuzz/bin/fuzz_$h
+  crashes=tests/fuzz/crashes/$h
+  if compgen -G "$crashes/*" > /dev/null; then
+    echo "== fuzz_$h: $(ls "$crashes" | wc -l) saved inputs"
+    "$exe" -runs=0 "$crashes"/* > "build-fuzz/$h-regressions.log" 2>&1 || { tail -30 "build-fuzz/$h-regressions.log"; status=1; }
+  fi
+  corpus=build-fuzz/corpus/$h
+  rm -rf "$corpus" && mkdir -p "$corpus" build-fuzz/findings/$h
+  for dir in ${seeds[$h]}; do find "$dir" -maxdepth 1 -name "${patterns[$h]}" -size -1M -exec cp {} "$corpus"/ \; ; done
+  log=build-fuzz/$h.log
+  if "$exe" -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
+       -dict=tests/fuzz/$h.dict -artifact_prefix=build-fuzz/findings/$h/ "$corpus" > "$log" 2>&1; then
+    echo "== fuzz_$h: $(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$') executions in ${seconds} s, no finding"
+  else
+    echo "== fuzz_$h: FINDING (saved in build-fuzz/findings/$h/; copy it to $crashes/ once fixed)"
+    tail -40 "$log"
+    status=1
+  fi
+done
+exit $status
