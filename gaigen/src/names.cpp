@@ -50,16 +50,24 @@ const std::unordered_set<std::string>& generated_names() {
   return names;
 }
 
-const std::unordered_set<std::string>& standard_header_names() {
+const std::unordered_set<std::string>& standard_header_macros() {
   static const std::unordered_set<std::string> names = {
-#include "reserved_names.inc"
+#include "reserved_macros.inc"
+  };
+  return names;
+}
+
+// Only the algebra's namespace lives at global scope, beside these.
+const std::unordered_set<std::string>& standard_header_globals() {
+  static const std::unordered_set<std::string> names = {
+#include "reserved_globals.inc"
   };
   return names;
 }
 
 }  // namespace
 
-std::string reserved_name_reason(const std::string& name) {
+std::string reserved_name_reason(const std::string& name, bool global_scope) {
   if (name.front() == '_' || name.back() == '_' || name.find("__") != std::string::npos)
     return "names that begin or end with '_' or contain '__' are reserved (for C++ and for the generated code's internals)";
   if (cpp_keywords().count(name)) return "'" + name + "' is a C++ keyword or a standard namespace";
@@ -67,8 +75,10 @@ std::string reserved_name_reason(const std::string& name) {
       "(grade[0-9]+|call_[0-9]+|(gp|op|lc|rc|sp|hip)_[0-9]+_[0-9]+|(gp|op|lc|rc|sp|hip)_table|synthetic_[0-9a-f]+|grades(_[0-9])+)");
   if (generated_names().count(name) || std::regex_match(name, numbered))
     return "'" + name + "' is a name the generated code declares";
-  if (standard_header_names().count(name))
-    return "'" + name + "' is a macro or global name of the standard headers the generated code includes";
+  if (standard_header_macros().count(name))
+    return "'" + name + "' is a macro of the standard headers the generated code includes";
+  if (global_scope && standard_header_globals().count(name))
+    return "'" + name + "' is a global name of the standard headers the generated code includes";
   return "";
 }
 

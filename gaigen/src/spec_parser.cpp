@@ -243,7 +243,7 @@ private:
 
   // A name the generated C++ can take (see names.hpp).
   void check_usable_name(const Token& t, const std::string& what) {
-    std::string reason = reserved_name_reason(t.text);
+    std::string reason = reserved_name_reason(t.text, what == "algebra");
     if (!reason.empty()) fail(t, what + " name '" + t.text + "' cannot be used: " + reason);
   }
 

@@ -37,8 +37,8 @@ const Rejected rejected[] = {
     {"basis", "blades", "2:7", "is a name the generated code declares"},
     {"basis", "int", "2:7", "is a C++ keyword"},
     {"basis", "class", "2:7", "is a C++ keyword"},
-    {"basis", "EOF", "2:7", "macro or global name"},
-    {"basis", "stdin", "2:7", "macro or global name"},
+    {"basis", "EOF", "2:7", "is a macro"},
+    {"basis", "stdin", "2:7", "is a macro"},
     {"basis", "x_", "2:7", "reserved"},
     {"basis", "p a b a_b", "2:13", "share the coordinate name 'a_b'"},
     {"basis", "p M PIf", "2:11", "coordinate name 'M_PIf'"},
@@ -55,12 +55,13 @@ const Rejected rejected[] = {
     {"type", "_x", "4:6", "reserved"},
     {"type", "x__y", "4:6", "reserved"},
     {"constant", "exp", "5:10", "is a name the generated code declares"},
-    {"constant", "assert", "5:10", "macro or global name"},
+    {"constant", "assert", "5:10", "is a macro"},
     {"algebra", "int", "1:9", "is a C++ keyword"},
     {"algebra", "std", "1:9", "standard namespace"},
-    {"algebra", "sqrt", "1:9", "macro or global name"},
-    {"algebra", "size_t", "1:9", "macro or global name"},
-    {"algebra", "printf", "1:9", "macro or global name"},
+    {"algebra", "sqrt", "1:9", "is a global name"},
+    {"algebra", "size_t", "1:9", "is a global name"},
+    {"algebra", "printf", "1:9", "is a global name"},
+    {"algebra", "EOF", "1:9", "is a macro"},
 };
 
 fs::path temporary(const std::string& name) {
@@ -89,8 +90,10 @@ TEST(HostileNames, ReservedNamesAreRejectedAtTheirLineAndColumn) {
 }
 
 // Names that equal the generated functions' parameters and locals, the
-// generic source's locals and the struct members' parameters: accepted, and
-// the code compiles with every warning an error.
+// generic source's locals, the struct members' parameters, and global
+// functions of the C library (sqrt, y1, printf: the types and constants live
+// in the algebra's namespace): accepted, and the code compiles with every
+// warning an error.
 const char* accepted_spec = R"(algebra x
 basis a b c s
 metric a.a = 1
@@ -120,11 +123,14 @@ type f      = a^b b^c
 type k      = scalar a b
 type acc    = a c
 type pseudoscalar = a^b^c^s
+type y1     = a^c
+type sqrt   = b c
 constant g    = a + 2 b
 constant h    = 1/3 a^b
 constant i    = 3
 constant j    = 1/7 c - b^c
 constant unit = 1
+constant printf = 2
 function gp m m
 function gp M m
 function gp full full
@@ -165,6 +171,7 @@ function gp k acc
 function add n2 args
 function gp size gu
 function op offset alpha
+function gp y1 sqrt
 function gp pseudoscalar m
 )";
 
