@@ -79,8 +79,8 @@ int main(int argc, char** argv) {
     if (!out_dir.empty()) {
       fs::create_directories(out_dir);
       gaigen::write_files({{fs::path(out_dir) / (spec.name + ".hpp"), code.header},
-                   {fs::path(out_dir) / (spec.name + ".cpp"), code.source},
-                   {fs::path(out_dir) / (spec.name + "_testing.hpp"), code.testing}});
+                           {fs::path(out_dir) / (spec.name + ".cpp"), code.source},
+                           {fs::path(out_dir) / (spec.name + "_testing.hpp"), code.testing}});
     }
     if (summary) std::cout << gaigen::summary(spec, algebra, expansion, code);
   } catch (const gaigen::SpecError& e) {

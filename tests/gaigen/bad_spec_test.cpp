@@ -13,8 +13,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-Outcome run(const std::string& command) { return run_command(command); }
-
 TEST(BadSpec, EveryClassGivesItsMessageAndNoOutput) {
   int specs = 0;
   for (const auto& entry : fs::directory_iterator(BAD_SPEC_DIR)) {
@@ -29,7 +27,7 @@ TEST(BadSpec, EveryClassGivesItsMessageAndNoOutput) {
     std::string expected = entry.path().string() + ":" + first.substr(prefix.size());
     fs::path out = fs::path(TEST_TMP_DIR) / entry.path().stem();
     fs::remove_all(out);
-    Outcome r = run(std::string(GAIGEN_EXE) + " " + entry.path().string() + " --out " + out.string());
+    Outcome r = run_command(std::string(GAIGEN_EXE) + " " + entry.path().string() + " --out " + out.string());
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.output.find(expected), std::string::npos) << "expected: " << expected << "\ngot: " << r.output;
     EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out)) << "output was written for a bad spec";
@@ -38,11 +36,11 @@ TEST(BadSpec, EveryClassGivesItsMessageAndNoOutput) {
 }
 
 TEST(BadSpec, MissingFileAndBadCommandLine) {
-  Outcome missing = run(std::string(GAIGEN_EXE) + " /nonexistent.gaspec --out " + TEST_TMP_DIR);
+  Outcome missing = run_command(std::string(GAIGEN_EXE) + " /nonexistent.gaspec --out " + TEST_TMP_DIR);
   EXPECT_EQ(missing.status, 1);
   EXPECT_NE(missing.output.find("/nonexistent.gaspec"), std::string::npos);
-  EXPECT_EQ(run(std::string(GAIGEN_EXE)).status, 2);
-  EXPECT_EQ(run(std::string(GAIGEN_EXE) + " x.gaspec --bogus").status, 2);
+  EXPECT_EQ(run_command(std::string(GAIGEN_EXE)).status, 2);
+  EXPECT_EQ(run_command(std::string(GAIGEN_EXE) + " x.gaspec --bogus").status, 2);
 }
 
 TEST(GoodSpec, WritesHeaderSourceAndTestingHeader) {
@@ -52,7 +50,7 @@ TEST(GoodSpec, WritesHeaderSourceAndTestingHeader) {
                          "type v = a b\nfunction gp v v\n";
   fs::path out = fs::path(TEST_TMP_DIR) / "tiny";
   fs::remove_all(out);
-  Outcome r = run(std::string(GAIGEN_EXE) + " " + spec.string() + " --out " + out.string() + " --summary");
+  Outcome r = run_command(std::string(GAIGEN_EXE) + " " + spec.string() + " --out " + out.string() + " --summary");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::exists(out / "tiny.hpp"));
   EXPECT_TRUE(fs::exists(out / "tiny.cpp"));
@@ -68,7 +66,7 @@ TEST(BadSpec, EmptyFileIsLocatedAtLineOne) {
   fs::path spec = fs::path(TEST_TMP_DIR) / "empty.gaspec";
   fs::create_directories(TEST_TMP_DIR);
   std::ofstream(spec).close();
-  Outcome r = run(std::string(GAIGEN_EXE) + " " + spec.string() + " --summary");
+  Outcome r = run_command(std::string(GAIGEN_EXE) + " " + spec.string() + " --summary");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find(spec.string() + ":1:1: the spec has no 'algebra NAME' statement"), std::string::npos) << r.output;
 }
@@ -77,7 +75,7 @@ TEST(GoodSpec, AByteOrderMarkIsAccepted) {
   fs::path spec = fs::path(TEST_TMP_DIR) / "bom.gaspec";
   fs::create_directories(TEST_TMP_DIR);
   std::ofstream(spec) << "\xEF\xBB\xBF" "algebra bom\nbasis e1\nmetric e1.e1 = 1\ntype v = e1\nfunction gp v v\n";
-  Outcome r = run(std::string(GAIGEN_EXE) + " " + spec.string() + " --summary");
+  Outcome r = run_command(std::string(GAIGEN_EXE) + " " + spec.string() + " --summary");
   EXPECT_EQ(r.status, 0) << r.output;
 }
 

@@ -59,15 +59,19 @@ struct ProfileTest : ::testing::Test {
   Outcome gaigen(const std::string& args) {
     return run_command(std::string(GAIGEN_EXE) + " " + (dir / "prof.gaspec").string() + " " + args);
   }
+  // Compiles the program against the generation in gen, into gen/main.
+  void build_program(const fs::path& gen) {
+    std::ofstream(gen / "main.cpp") << program;
+    Outcome c = run_command(std::string(CXX_COMPILER) + " -std=c++20 -O0 -Wall -Wextra -Wshadow -Werror -I" + gen.string() + " " +
+                            (gen / "main.cpp").string() + " " + (gen / "prof.cpp").string() + " -o " + (gen / "main").string());
+    EXPECT_EQ(c.status, 0) << c.output.substr(0, 3000);
+  }
   // Builds the program against an instrumented generation and runs it; returns the profile.
   fs::path profile(const std::string& name, bool with_lc) {
     fs::path gen = dir / ("gen_" + name);
     Outcome g = gaigen("--instrument --out " + gen.string());
     EXPECT_EQ(g.status, 0) << g.output;
-    std::ofstream(gen / "main.cpp") << program;
-    Outcome c = run_command(std::string(CXX_COMPILER) + " -std=c++20 -O0 -Wall -Wextra -Wshadow -Werror -I" + gen.string() + " " +
-                            (gen / "main.cpp").string() + " " + (gen / "prof.cpp").string() + " -o " + (gen / "main").string());
-    EXPECT_EQ(c.status, 0) << c.output.substr(0, 3000);
+    build_program(gen);
     fs::path out = dir / (name + ".profile");
     Outcome r = run_command("cd " + gen.string() + " && GAIGEN_PROFILE_OUT=" + (dir / (name + ".{algebra}")).string() +
                             " ./main" + (with_lc ? " x" : ""));
@@ -116,9 +120,7 @@ TEST_F(ProfileTest, RegenerationAddsFallbacksAndOnlyUsedKeepsWhatWasCalled) {
   // The regenerated code runs the program without any fallback left.
   fs::path gen = dir / "regenerated";
   ASSERT_EQ(gaigen("--instrument --profile " + one.string() + " --profile " + two.string() + " --out " + gen.string()).status, 0);
-  std::ofstream(gen / "main.cpp") << program;
-  ASSERT_EQ(run_command(std::string(CXX_COMPILER) + " -std=c++20 -O0 -I" + gen.string() + " " + (gen / "main.cpp").string() + " " +
-                        (gen / "prof.cpp").string() + " -o " + (gen / "main").string()).status, 0);
+  build_program(gen);
   ASSERT_EQ(run_command("cd " + gen.string() + " && GAIGEN_PROFILE_OUT=again.profile ./main x").status, 0);
   EXPECT_EQ(read(gen / "again.profile").find("fallback "), std::string::npos) << read(gen / "again.profile");
 }
