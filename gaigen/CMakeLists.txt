@@ -10,6 +10,9 @@ target_link_libraries(gaigen PRIVATE gaigen_core)
 # A profiling build: every generated algebra counts its calls and fallbacks
 # and writes a profile at exit (docs/profile-format.md).
 option(GAIGEN_PROFILE "Generate the algebras instrumented, to write profiles" OFF)
+# The generator that gaigen_algebra runs: this tree's (empty), or a built one,
+# so that trees of one source (scripts/pgo.sh's) need not build it again.
+set(GAIGEN_EXECUTABLE "" CACHE FILEPATH "A built gaigen to generate with (empty: this tree's)")
 
 # gaigen_algebra(NAME SPEC [PROFILE FILE...] [ONLY_USED]): runs gaigen at build
 # time (again whenever the spec, a profile or the generator changes) and
@@ -35,10 +38,14 @@ function(gaigen_algebra name spec)
   if(GAIGEN_PROFILE)
     list(APPEND options --instrument)
   endif()
+  set(generator gaigen)
+  if(GAIGEN_EXECUTABLE)
+    set(generator ${GAIGEN_EXECUTABLE})
+  endif()
   add_custom_command(
     OUTPUT ${out}/${name}.hpp ${out}/${name}.cpp ${out}/${name}_testing.hpp
-    COMMAND gaigen ${spec} --out ${out} ${options}
-    DEPENDS gaigen ${spec} ${G_PROFILE}
+    COMMAND ${generator} ${spec} --out ${out} ${options}
+    DEPENDS ${generator} ${spec} ${G_PROFILE}
     COMMENT "gaigen: generating ${name} from ${spec}"
     VERBATIM)
   add_library(${name} STATIC ${out}/${name}.cpp ${out}/${name}.hpp)

@@ -28,7 +28,7 @@ std::vector<Blade> grade_major_order(const Algebra& alg);     // the generic sto
 // The instrumentation of a profiling build (emit_profile.cpp).
 std::string function_spec_line(const ExpandedFunction& f);    // "gp vector vector", "grade rotor 2"
 std::string emit_profile_runtime(const Spec& spec);
-std::string emit_profile_record(const Algebra& alg, const Expansion& e);
+std::string emit_profile_record(const Algebra& alg, const Expansion& e, const std::string& float_type);
 std::string emit_profile_writer(const Algebra& alg, const Expansion& e, const std::string& float_type);
 std::string emit_profile_file_writer(const Spec& spec);
 

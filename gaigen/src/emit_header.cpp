@@ -103,36 +103,43 @@ void emit_function(std::ostringstream& o, const ExpandedFunction& f, size_t inde
 }
 
 // Each fallback counts itself with its float type; with 'profiled', it also
-// shows its generic result's blades to the profile.
+// shows its generic result's blades to the profile, and returns a traced_mv
+// that names its fallback record (emit_profile.cpp).
 void emit_fallbacks(std::ostringstream& o, int dimension, const std::string& ftype, bool profiled) {
-  const std::string site = "\", \"" + ftype + "\"); return ";
-  auto result = [&](const char* type, const std::string& call) {
-    return profiled && std::string(type) == "mv" ? "profile_::generic(" + call + ")" : call;
+  // The body: count, then compute; profiled, also trace the call and its result.
+  auto body = [&](const char* name, const char* result, const std::string& call, const std::string& args) {
+    std::string s = "count_fallback<FALLBACK_ID_>(\"" + std::string(name) + "\", \"" + ftype + "\"); ";
+    if (!profiled) return s + "return " + call + ";";
+    if (std::string(result) == "F") return s + "profile_::trace(\"" + name + "\", " + args + "); return " + call + ";";
+    return s + "return profile_::traced(profile_::generic(" + call + "), \"" + name + "\", " + args + ");";
   };
+  const std::string mv_result = profiled ? "traced_mv" : "mv";
   o << "// Fallbacks: any combination of types without a specialization converts to\n"
        "// the generic multivector, correctly, and is counted (see fallback_report).\n"
        "template <class T> concept algebra_type = is_algebra_type<T>::value;\n";
-  struct Family { const char* name; int arity; const char* result; };
-  const Family binary[] = {{"gp", 2, "mv"}, {"op", 2, "mv"}, {"lc", 2, "mv"}, {"rc", 2, "mv"}, {"sp", 2, "F"},
-                           {"hip", 2, "mv"}, {"add", 2, "mv"}, {"sub", 2, "mv"}, {"apply_versor", 2, "mv"},
-                           {"apply_unit_versor", 2, "mv"}};
-  const Family unary[] = {{"neg", 1, "mv"}, {"reverse", 1, "mv"}, {"involution", 1, "mv"}, {"conjugate", 1, "mv"},
-                          {"dual", 1, "mv"}, {"undual", 1, "mv"}, {"norm", 1, "F"}, {"norm2", 1, "F"},
-                          {"inverse", 1, "mv"}, {"versor_inverse", 1, "mv"}, {"exp", 1, "mv"}};
+  struct Family { const char* name; const char* result; };
+  const Family binary[] = {{"gp", "mv"}, {"op", "mv"}, {"lc", "mv"}, {"rc", "mv"}, {"sp", "F"},
+                           {"hip", "mv"}, {"add", "mv"}, {"sub", "mv"}, {"apply_versor", "mv"},
+                           {"apply_unit_versor", "mv"}};
+  const Family unary[] = {{"neg", "mv"}, {"reverse", "mv"}, {"involution", "mv"}, {"conjugate", "mv"},
+                          {"dual", "mv"}, {"undual", "mv"}, {"norm", "F"}, {"norm2", "F"},
+                          {"inverse", "mv"}, {"versor_inverse", "mv"}, {"exp", "mv"}};
   int id = 0;
+  auto emit_one = [&](const char* name, const char* result, bool binary, const std::string& params, const std::string& call) {
+    std::string b = body(name, result, call, binary ? "a_, b_" : "a_");
+    b.replace(b.find("FALLBACK_ID_"), 12, std::to_string(id++) + (binary ? ", A_, B_" : ", A_"));
+    o << (binary ? "template <algebra_type A_, algebra_type B_> " : "template <algebra_type A_> ")
+      << (std::string(result) == "F" ? "F" : mv_result) << " " << name << "(" << params << ") { " << b << " }\n";
+  };
   for (const Family& f : binary)
-    o << "template <algebra_type A_, algebra_type B_> " << f.result << " " << f.name << "(const A_& a_, const B_& b_) { count_fallback<"
-      << id++ << ", A_, B_>(\"" << f.name << site << result(f.result, std::string(f.name) + "(to_mv(a_), to_mv(b_))") << "; }\n";
-  for (const Family& f : unary)
-    o << "template <algebra_type A_> " << f.result << " " << f.name << "(const A_& a_) { count_fallback<" << id++ << ", A_>(\""
-      << f.name << site << result(f.result, std::string(f.name) + "(to_mv(a_))") << "; }\n";
-  o << "template <algebra_type A_> mv apply_om(const om& M_, const A_& a_) { count_fallback<" << id++ << ", A_>(\"apply_om"
-    << site << result("mv", "apply_om(M_, to_mv(a_))") << "; }\n";
-  o << "template <algebra_type A_> mv scale(const A_& a_, F s_) { count_fallback<" << id++ << ", A_>(\"scale" << site
-    << result("mv", "scale(to_mv(a_), s_)") << "; }\n";
-  for (int g = 0; g <= dimension; ++g)
-    o << "template <algebra_type A_> mv grade" << g << "(const A_& a_) { count_fallback<" << id++ << ", A_>(\"grade" << g << site
-      << result("mv", "grade(to_mv(a_), " + std::to_string(g) + ")") << "; }\n";
+    emit_one(f.name, f.result, true, "const A_& a_, const B_& b_", std::string(f.name) + "(to_mv(a_), to_mv(b_))");
+  for (const Family& f : unary) emit_one(f.name, f.result, false, "const A_& a_", std::string(f.name) + "(to_mv(a_))");
+  emit_one("apply_om", "mv", false, "const om& M_, const A_& a_", "apply_om(M_, to_mv(a_))");
+  emit_one("scale", "mv", false, "const A_& a_, F s_", "scale(to_mv(a_), s_)");
+  for (int g = 0; g <= dimension; ++g) {
+    const std::string name = "grade" + std::to_string(g);
+    emit_one(name.c_str(), "mv", false, "const A_& a_", "grade(to_mv(a_), " + std::to_string(g) + ")");
+  }
   o << "\n";
 }
 
@@ -149,7 +156,16 @@ std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Exp
        "// coordinates of the target's blades; constant coordinates are not checked) ----\n\n";
   o << "template <class T> T from_mv(const mv& m);\n\n";
   for (const auto& t : e.types) emit_conversions(o, t);
-  if (profiled) o << emit_profile_record(alg, e);
+  o << "template <class T_> requires requires { T_::blades; } mv::operator T_() const {\n"
+       "  const T_ r_ = from_mv<T_>(*this);\n"
+       "  const mv back_ = to_mv(r_);\n"
+       "  for (unsigned b_ = 0; b_ < " << alg.size() << "u; ++b_) {\n"
+       "    const F x_ = get(b_), y_ = back_.get(b_);\n"
+       "    if (x_ != y_ && (x_ == x_ || y_ == y_)) { count_fallback<-1, T_>(\"lossy\", \"" << ftype << "\"); break; }   // NaN == NaN here\n"
+       "  }\n"
+       "  return r_;\n"
+       "}\n\n";
+  if (profiled) o << emit_profile_record(alg, e, ftype);
   o << "// ---- specialized functions ----\n\n";
   for (size_t i = 0; i < e.functions.size(); ++i) emit_function(o, e.functions[i], i, profiled);
   for (const auto& note : e.not_specialized) o << "// Not specialized: " << note << "\n";

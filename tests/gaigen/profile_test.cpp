@@ -29,15 +29,17 @@ function dual bivector
 )";
 
 // Calls gp(vector, vector) in double, op(bivector, vector) in float (a
-// fallback), and, with an argument, lc(vector, bivector) in double too.
+// fallback) and the dual of its result (a fallback on a fallback's result),
+// and, with an argument, lc(vector, bivector) in double too.
 const char* program = R"(#include "prof.hpp"
 int main(int argc, char**) {
   prof::f64::vector v{1, 2, 3};
   auto s = gp(v, v);
   prof::f32::vector w{1, 0, 0};
   auto t = op(prof::f32::bivector{0, 1, 0}, w);
+  float d = float(dual(t));
   if (argc > 1) { auto u = lc(v, prof::f64::bivector{1, 0, 0}); (void)u; }
-  return s.scalar == 14 && t.get(prof::blade::e1_e2_e3) == 1 ? 0 : 1;
+  return s.scalar == 14 && t.get(prof::blade::e1_e2_e3) == 1 && d == 1 ? 0 : 1;
 }
 )";
 
@@ -90,10 +92,13 @@ TEST_F(ProfileTest, UninstrumentedCodeHasNoTraceOfProfiling) {
 
 TEST_F(ProfileTest, ProfileRecordsCallsFallbacksAndSuggestsSpecLines) {
   std::string p = read(profile("one", false));
-  EXPECT_EQ(p.rfind("gaigen-profile 1\nalgebra prof\n", 0), 0u) << p;
+  EXPECT_EQ(p.rfind("gaigen-profile 2\nalgebra prof\n", 0), 0u) << p;
   EXPECT_NE(p.find("called 1 double gp vector vector\n"), std::string::npos) << p;
   EXPECT_NE(p.find("uncalled double op vector vector\n"), std::string::npos) << p;
-  EXPECT_NE(p.find("fallback 1 float op bivector vector\n"), std::string::npos) << p;
+  // Each fallback has an id; a fallback on another's result names it.
+  EXPECT_NE(p.find("fallback 1 float @1 op bivector vector\n"), std::string::npos) << p;
+  EXPECT_NE(p.find("fallback 1 float @2 dual @1\n"), std::string::npos) << p;
+  EXPECT_EQ(p.find("suggest function dual"), std::string::npos) << p;
   EXPECT_NE(p.find("generic 1 float e1^e2^e3\n"), std::string::npos) << p;
   EXPECT_NE(p.find("suggest function op bivector vector\n"), std::string::npos) << p;
   EXPECT_NE(p.find("same 2 double vector e2 0x1p+1\n"), std::string::npos) << p;   // v = {1, 2, 3}, twice an argument
@@ -106,6 +111,7 @@ TEST_F(ProfileTest, RegenerationAddsFallbacksAndOnlyUsedKeepsWhatWasCalled) {
   ASSERT_EQ(added.status, 0) << added.output;
   EXPECT_NE(added.output.find("op(bivector, vector) ->"), std::string::npos) << added.output;
   EXPECT_NE(added.output.find("dual(bivector) ->"), std::string::npos);
+  EXPECT_NE(added.output.find("dual(grades_3) -> F"), std::string::npos) << added.output;   // @2, on @1's result type
   EXPECT_EQ(added.output.find("lc(vector, bivector)"), std::string::npos);
   // Two profiles merge: the union of their fallbacks.
   Outcome merged = gaigen("--profile " + one.string() + " --profile " + two.string() + " --summary");
@@ -114,7 +120,7 @@ TEST_F(ProfileTest, RegenerationAddsFallbacksAndOnlyUsedKeepsWhatWasCalled) {
   // Only what was called: gp, and the fallbacks; not op(vector, vector) nor dual.
   Outcome only = gaigen("--only-used " + one.string() + " " + two.string() + " --summary");
   ASSERT_EQ(only.status, 0) << only.output;
-  EXPECT_NE(only.output.find("specialized functions (3)"), std::string::npos) << only.output;
+  EXPECT_NE(only.output.find("specialized functions (4)"), std::string::npos) << only.output;
   EXPECT_NE(only.output.find("gp(vector, vector) ->"), std::string::npos);
   EXPECT_EQ(only.output.find("dual(bivector)"), std::string::npos);
   // The regenerated code runs the program without any fallback left.
@@ -125,22 +131,54 @@ TEST_F(ProfileTest, RegenerationAddsFallbacksAndOnlyUsedKeepsWhatWasCalled) {
   EXPECT_EQ(read(gen / "again.profile").find("fallback "), std::string::npos) << read(gen / "again.profile");
 }
 
+// A fallback's generic result converts to a specialized type implicitly; a
+// conversion that drops a coordinate that is not zero counts as 'lossy'.
+TEST_F(ProfileTest, LossyConversionsAreCounted) {
+  const fs::path gen = dir / "plain";
+  ASSERT_EQ(gaigen("--out " + gen.string()).status, 0);
+  std::ofstream(gen / "lossy.cpp") << R"(#include "prof.hpp"
+#include <cstdio>
+int main() {
+  using namespace prof::f64;
+  vector kept = gp(vector{1, 0, 0}, bivector{1, 0, 0});   // e1 (e1^e2) = e2: nothing dropped
+  vector lost = gp(vector{0, 0, 1}, bivector{1, 0, 0});   // e3 (e1^e2) = e1^e2^e3: dropped
+  unsigned long long lossy = 0;
+  for (const auto& r : prof::fallback_report())
+    if (r.function == std::string("lossy") && r.arguments == "vector") lossy += r.count;
+  std::printf("%g %g %llu\n", kept.e2, lost.e1 + lost.e2 + lost.e3, lossy);
+  return 0;
+}
+)";
+  Outcome c = run_command(std::string(CXX_COMPILER) + " -std=c++20 -O0 -Wall -Wextra -Werror -I" + gen.string() + " " +
+                          (gen / "lossy.cpp").string() + " " + (gen / "prof.cpp").string() + " -o " + (gen / "lossy").string());
+  ASSERT_EQ(c.status, 0) << c.output.substr(0, 3000);
+  Outcome r = run_command((gen / "lossy").string());
+  EXPECT_EQ(r.output, "1 0 1\n");
+}
+
 struct BadProfile { const char* name; const char* text; const char* line_column; const char* message; };
 
 const BadProfile bad_profiles[] = {
     {"empty", "", "1:1", "the profile is empty"},
     {"not a profile", "hello\n", "1:1", "not a gaigen profile"},
-    {"other algebra", "gaigen-profile 1\nalgebra c3ga\n", "2:9", "the profile is of algebra 'c3ga', the spec of 'prof'"},
-    {"other spec", "gaigen-profile 1\nalgebra prof\nspec-hash fnv1a64:0000000000000000\n", "3:11", "from another version of the spec"},
-    {"truncated", "gaigen-profile 1\nalgebra prof\nSPEC\ncalled 3 double gp vector vector\n", "4:1", "no 'end' line"},
-    {"malformed", "gaigen-profile 1\nalgebra prof\nSPEC\nfallbak 3 double gp vector vector\nend\n", "4:1", "unknown profile line 'fallbak'"},
-    {"unknown type", "gaigen-profile 1\nalgebra prof\nSPEC\nfallback 3 double gp vector rotor\nend\n", "4:29", "unknown type 'rotor'"},
-    {"unknown function", "gaigen-profile 1\nalgebra prof\nSPEC\nfallback 3 double wedge vector vector\nend\n", "4:19", "unknown function 'wedge'"},
-    {"bad count", "gaigen-profile 1\nalgebra prof\nSPEC\nfallback 3x double gp vector vector\nend\n", "4:10", "count '3x' is not a number"},
-    {"count overflow", "gaigen-profile 1\nalgebra prof\nSPEC\nfallback 18446744073709551616 double gp vector vector\nend\n", "4:10", "overflows 64 bits"},
-    {"bad float", "gaigen-profile 1\nalgebra prof\nSPEC\ncalled 1 half gp vector vector\nend\n", "4:10", "float type 'half'"},
-    {"missing type", "gaigen-profile 1\nalgebra prof\nSPEC\ncalled 1 double gp vector\nend\n", "4:26", "the line is incomplete"},
-    {"before header", "gaigen-profile 1\ncalled 1 double gp vector vector\nend\n", "2:1", "before the profile's 'algebra' and 'spec-hash' lines"},
+    {"old version", "gaigen-profile 1\nalgebra prof\n", "1:1", "the first line must be 'gaigen-profile 2'"},
+    {"other algebra", "gaigen-profile 2\nalgebra c3ga\n", "2:9", "the profile is of algebra 'c3ga', the spec of 'prof'"},
+    {"other spec", "gaigen-profile 2\nalgebra prof\nspec-hash fnv1a64:0000000000000000\n", "3:11", "from another version of the spec"},
+    {"truncated", "gaigen-profile 2\nalgebra prof\nSPEC\ncalled 3 double gp vector vector\n", "4:1", "no 'end' line"},
+    {"malformed", "gaigen-profile 2\nalgebra prof\nSPEC\nfallbak 3 double gp vector vector\nend\n", "4:1", "unknown profile line 'fallbak'"},
+    {"unknown type", "gaigen-profile 2\nalgebra prof\nSPEC\nfallback 3 double @1 gp vector rotor\nend\n", "4:32", "unknown type 'rotor'"},
+    {"unknown function", "gaigen-profile 2\nalgebra prof\nSPEC\nfallback 3 double @1 wedge vector vector\nend\n", "4:22", "unknown function 'wedge'"},
+    {"bad count", "gaigen-profile 2\nalgebra prof\nSPEC\nfallback 3x double @1 gp vector vector\nend\n", "4:10", "count '3x' is not a number"},
+    {"count overflow", "gaigen-profile 2\nalgebra prof\nSPEC\nfallback 18446744073709551616 double @1 gp vector vector\nend\n", "4:10", "overflows 64 bits"},
+    {"bad id", "gaigen-profile 2\nalgebra prof\nSPEC\nfallback 3 double 1 gp vector vector\nend\n", "4:19", "'1' is not a fallback id"},
+    {"id twice", "gaigen-profile 2\nalgebra prof\nSPEC\nfallback 3 double @1 gp vector vector\nfallback 3 double @1 op vector vector\nend\n", "5:19",
+     "fallback @1 is defined twice (first at line 4)"},
+    {"unknown reference", "gaigen-profile 2\nalgebra prof\nSPEC\nfallback 3 double @1 dual @9\nend\n", "4:27", "no fallback @9 in this profile"},
+    {"reference outside a fallback", "gaigen-profile 2\nalgebra prof\nSPEC\ncalled 3 double dual @1\nend\n", "4:22", "can only be an argument in a 'fallback' line"},
+    {"lossy of mv", "gaigen-profile 2\nalgebra prof\nSPEC\nlossy 3 double mv\nend\n", "4:16", "'mv' is not a specialized type"},
+    {"bad float", "gaigen-profile 2\nalgebra prof\nSPEC\ncalled 1 half gp vector vector\nend\n", "4:10", "float type 'half'"},
+    {"missing type", "gaigen-profile 2\nalgebra prof\nSPEC\ncalled 1 double gp vector\nend\n", "4:26", "the line is incomplete"},
+    {"before header", "gaigen-profile 2\ncalled 1 double gp vector vector\nend\n", "2:1", "before the profile's 'algebra' and 'spec-hash' lines"},
 };
 
 TEST_F(ProfileTest, BadProfilesAreLocatedErrorsAndLeaveTheOutputUntouched) {
