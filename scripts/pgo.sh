@@ -77,7 +77,7 @@ for round in 0 1 2 3; do
     for m in "${models[@]}"; do
       a=${algebra_of[$m]}
       (cd "$work" && "$work/profiled/bin/$(exe_of "$m")" --scene "$s" --out "$work/images/profiled.png" --quiet \
-        --profile-out "$work/profiles/$a.r$round.$(basename "$s" .scene).profile") ||
+        --profile-out "$work/profiles/$a.r$round.$(basename "$s" .scene).profile" >> "$work/renders.log" 2>&1) ||
         { echo "pgo.sh: the profiled render of $s with $m failed" >&2; exit 1; }
     done
   done

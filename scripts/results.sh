@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Regenerates docs/results/ on this machine from a Release build: the Figure 4
 # table, the microbenchmarks, error against run time, and the Embree
-# comparison; then docs/results/README.md, which holds them all with the
-# commands that made them. Takes about 20 minutes on 2 cores.
+# comparison, the profile-guided loop from the thin specs (scripts/pgo.sh); then
+# docs/results/README.md, which holds them all with the commands that made them.
+# Takes about 35 minutes on 2 cores.
 #   scripts/results.sh [--runs N]     (Figure 4 rounds, default 5)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -40,6 +41,9 @@ echo "== Embree" >&2
 echo "== generator scale" >&2
 bench/gaigen_scale/gaigen_scale.py --gaigen "$bin/gaigen" --append bench/gaigen_scale/before.md --markdown "$out/gaigen-scale.md" --work "$work/gaigen_scale" 2>/dev/null
 
+echo "== profile-guided regeneration from the thin specs" >&2
+scripts/pgo.sh --from-thin --runs "$runs" --markdown "$out/pgo.md" >/dev/null
+
 echo "== accuracy" >&2
 "$bin/accuracy" --scene scenes/paper.scene --markdown "$out/accuracy.md" --plot "$out/accuracy.png" >/dev/null
 
@@ -50,7 +54,7 @@ commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
   echo
   echo "Measured on $(date -u +%Y-%m-%d), $cpu, $(nproc) cores (shared, noisy: ratios within one"
   echo "run, alternating configurations, medians), commit $commit, Release build."
-  echo "Regenerate everything with \`scripts/results.sh\` (about 20 minutes)."
+  echo "Regenerate everything with \`scripts/results.sh\` (about 35 minutes)."
   echo
   echo "## The paper's Figure 4"
   echo
@@ -89,5 +93,12 @@ commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
   echo "[gaigen-scale.md](gaigen-scale.md), made by \`bench/gaigen_scale/gaigen_scale.py --append bench/gaigen_scale/before.md --markdown docs/results/gaigen-scale.md\`:"
   echo
   sed -n '/^| n |/,/^$/p' "$out/gaigen-scale.md"
+  echo
+  echo "## Profile-guided regeneration"
+  echo
+  echo "[pgo.md](pgo.md), made by \`scripts/pgo.sh --from-thin --runs $runs --markdown docs/results/pgo.md\`: from specs"
+  echo "with no functions, the loop of the paper's section 5.2 until no fallback is left."
+  echo
+  sed -n '/^| model | build |/,/^$/p' "$out/pgo.md"
 } >"$out/README.md"
 echo "wrote $out/README.md" >&2
