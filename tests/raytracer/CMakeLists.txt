@@ -42,6 +42,7 @@ target_compile_definitions(raytracer_bad_inputs PRIVATE
   RT_BAD_INPUT_TABLE="${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.table"
   RT_TEST_DATA_DIR="${rt_data}"
   RT_BIN_DIR="$<TARGET_FILE_DIR:raytrace>")
-add_dependencies(raytracer_bad_inputs raytrace rt-3dla-double rt_textures)
+# Every executable a row of the table runs.
+add_dependencies(raytracer_bad_inputs raytrace rt-3dla-double rt-5dga-specialized-double rt_textures)
 gtest_discover_tests(raytracer_bad_inputs TEST_PREFIX "raytrace_bad_input." DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS raytracer TIMEOUT 120)

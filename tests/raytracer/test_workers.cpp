@@ -45,8 +45,13 @@ std::size_t address_space_bytes() {
 }
 
 TEST(Workers, AThreadThatCannotStartIsAnError) {
+  // GCC defines __SANITIZE_ADDRESS__; clang (scripts/sanitize.sh) has only __has_feature.
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "AddressSanitizer needs an unlimited address space";
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  GTEST_SKIP() << "AddressSanitizer needs an unlimited address space";
+#endif
 #endif
   // Room for less than one more thread's stack. The workers wait for `stop`,
   // so that stacks glibc keeps from earlier threads are all taken and a
