@@ -7,27 +7,39 @@ add_subdirectory(reference)
 # Lorentzian, skewed split, zero and one-dimensional metrics, and dense
 # metrics whose products run in the orthogonal basis (dense6, cl33,
 # degenerate5). Their generated code must compile without any warning.
+# GAIGEN_TESTS_COMPILE_OPTIONS is added to them and to gaigen_tests
+# (scripts/sanitize.sh: -O0, a third of the compile time at -O1).
+set(GAIGEN_TESTS_COMPILE_OPTIONS "" CACHE STRING "Extra compile options of the test algebras and gaigen_tests")
 set(test_algebras skew4 pga3 cga2 sta cl22 grassmann3 complex1 exactness dense6 cl33 degenerate5)
 foreach(name IN LISTS test_algebras)
   gaigen_algebra(${name} ${CMAKE_CURRENT_SOURCE_DIR}/specs/${name}.gaspec)
-  target_compile_options(${name} PRIVATE -Wshadow -Werror)
+  target_compile_options(${name} PRIVATE -Wshadow -Werror ${GAIGEN_TESTS_COMPILE_OPTIONS})
 endforeach()
 # The 8D algebras, a random dense metric (rand8) and Cl(4,4) with off-diagonal
 # entries (cl44): their megabytes of generated code compile at -O0 (under a
 # minute rather than many at -O3); their checks need no speed.
-foreach(name rand8 cl44)
+# GAIGEN_TESTS_8D=OFF leaves them out (scripts/sanitize.sh, for time).
+option(GAIGEN_TESTS_8D "Test the 8D algebras rand8 and cl44 (minutes of compilation)" ON)
+set(algebras_8d)
+set(tests_8d)
+if(GAIGEN_TESTS_8D)
+  set(algebras_8d rand8 cl44)
+endif()
+foreach(name IN LISTS algebras_8d)
   gaigen_algebra(${name} ${CMAKE_CURRENT_SOURCE_DIR}/specs/${name}.gaspec)
   target_compile_options(${name} PRIVATE -Wshadow -Werror -O0)
   set_source_files_properties(generated_${name}_test.cpp PROPERTIES COMPILE_OPTIONS -O0)
+  list(APPEND tests_8d generated_${name}_test.cpp)
 endforeach()
 
 add_executable(gaigen_tests
   generated_e3ga_test.cpp generated_h3ga_test.cpp generated_c3ga_test.cpp generated_skew4_test.cpp
   generated_pga3_test.cpp generated_cga2_test.cpp generated_sta_test.cpp generated_cl22_test.cpp
   generated_grassmann3_test.cpp generated_complex1_test.cpp exactness_test.cpp
-  generated_dense6_test.cpp generated_cl33_test.cpp generated_degenerate5_test.cpp generated_rand8_test.cpp generated_cl44_test.cpp
+  generated_dense6_test.cpp generated_cl33_test.cpp generated_degenerate5_test.cpp ${tests_8d}
   identities_test.cpp bad_spec_test.cpp hostile_names_test.cpp output_test.cpp profile_test.cpp rational_test.cpp)
-target_link_libraries(gaigen_tests PRIVATE e3ga h3ga c3ga ${test_algebras} rand8 cl44 gaigen_reference gaigen_core GTest::gtest_main)
+target_link_libraries(gaigen_tests PRIVATE e3ga h3ga c3ga ${test_algebras} ${algebras_8d} gaigen_reference gaigen_core GTest::gtest_main)
+target_compile_options(gaigen_tests PRIVATE ${GAIGEN_TESTS_COMPILE_OPTIONS})
 target_compile_definitions(gaigen_tests PRIVATE
   GAIGEN_EXE="$<TARGET_FILE:gaigen>"
   CXX_COMPILER="${CMAKE_CXX_COMPILER}"

@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# The sanitizer build: the tests, and a small render of every configuration,
+# under AddressSanitizer and UndefinedBehaviorSanitizer with
+# -fno-sanitize-recover=all (clang 14, -O1, in build-sanitize/).
+#   scripts/sanitize.sh
+# Any sanitizer report aborts the program that made it (abort_on_error), which
+# fails its test or render, and the script exits 1. CI runs it after ./test.sh
+# (.ci/run). A fresh build-sanitize/ takes about 19 minutes of CPU (user+sys;
+# the build 85% of it), so about 10 minutes on 2 idle cores; an existing one
+# rebuilds only what changed.
+#
+# Targets: only what the tests run (TARGETS below), never bench_products,
+# bench_models or figure4. For time, the test algebras and gaigen_tests compile
+# at -O0 (GAIGEN_TESTS_COMPILE_OPTIONS; their straight-line code takes three
+# times as long at -O1, and runs in seconds either way), and these are left out:
+#  - the 8D algebras rand8 and cl44 (GAIGEN_TESTS_8D=OFF): 18 MB of generated
+#    code, minutes to compile even at -O0, whose checks run the same generated
+#    code paths (dense metrics, products in the orthogonal basis) as dense6
+#    and cl33, which stay;
+#  - accuracy_tests and embree_tests (bench/accuracy, bench/embree): they
+#    compile every configuration once more for a measuring tool, while the
+#    renders below and the model tests already run every configuration.
+# The renders: tests/raytracer/data/small.scene at its 64x48 with every model,
+# implementation and precision through build-sanitize/bin/raytrace, each
+# compared with 3dla double by imgdiff under the model tests' bound (no NaN or
+# black pixel where 3dla has colour, under 0.05% of pixels over 2/255, mean
+# under 0.1/255).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+[ $# -eq 0 ] || { echo "usage: scripts/sanitize.sh" >&2; exit 2; }
+dir=build-sanitize
+mkdir -p "$dir"
+log=$dir/build.log
+flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all"
+cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_COMPILER=clang++-14 \
+  -DCMAKE_CXX_FLAGS="$flags" -DGAIGEN_TESTS_8D=OFF -DGAIGEN_TESTS_COMPILE_OPTIONS=-O0 > "$log" 2>&1 || { cat "$log"; exit 1; }
+TARGETS=(
+  gaigen gaigen_tests gaigen_reference_selftest
+  raytrace rt-3dla-double rt-3dla-float rt-5dga-generic-float imgdiff rt_textures
+  raytracer_tests raytracer_bad_inputs assets_tests image_compare_tests
+  ga3d_tests la4d_tests ga4d_tests ga5d_tests
+)
+# The test executables not built: ctest lists each as NAME_NOT_BUILT. Any other
+# NOT_BUILT test (a new test target missing from TARGETS) fails the run.
+skipped="^(accuracy_tests|embree_tests)(_NOT_BUILT)?$"
+start=$SECONDS
+cmake --build "$dir" --parallel "$(nproc)" --target "${TARGETS[@]}" >> "$log" 2>&1 || { tail -50 "$log"; exit 1; }
+echo "== build: $((SECONDS - start)) s (log: $log)"
+
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:halt_on_error=1:check_initialization_order=1:strict_init_order=1
+export UBSAN_OPTIONS=print_stacktrace=1:abort_on_error=1:halt_on_error=1
+status=0
+start=$SECONDS
+ctest --test-dir "$dir" --output-on-failure --parallel "$(nproc)" -E "$skipped" > "$dir/ctest.log" 2>&1 || status=1
+grep -E "tests passed|tests failed" "$dir/ctest.log" | sed 's/^/== ctest: /'
+[ $status -eq 0 ] || sed -n '/The following tests FAILED/,$p' "$dir/ctest.log"
+echo "== tests: $((SECONDS - start)) s (log: $dir/ctest.log)"
+
+start=$SECONDS
+renders=$dir/renders
+rm -rf "$renders" && mkdir -p "$renders"
+configs=(3dla "3dga specialized" "3dga generic" 4dla "4dga specialized" "4dga generic" "5dga specialized" "5dga generic")
+for precision in double float; do
+  for c in "${configs[@]}"; do
+    read -r model impl <<<"$c"
+    name=$model${impl:+-$impl}-$precision
+    if ! "$dir/bin/raytrace" --scene tests/raytracer/data/small.scene --model "$model" ${impl:+--impl "$impl"} \
+         --precision "$precision" --out "$renders/$name.png" --quiet > "$renders/$name.log" 2>&1; then
+      echo "== render $name: FAILED"; tail -40 "$renders/$name.log"; status=1; continue
+    fi
+    [ "$name" = 3dla-double ] && continue
+    if ! "$dir/bin/imgdiff" "$renders/3dla-double.png" "$renders/$name.png" > "$renders/$name.diff" 2>&1; then
+      echo "== render $name: imgdiff FAILED"; cat "$renders/$name.diff"; status=1; continue
+    fi
+    awk -v name="$name" '
+      /^pixels / { n = $2 } /^nan_or_black_where_reference_is_not/ { bad = $2 }
+      /^pixels_over_2_of_255/ { over = $2 } /^mean_abs_diff/ { mean = $2 }
+      END {
+        ok = n > 0 && bad == 0 && over < 0.0005 * n && mean < 0.1
+        printf "== render %-24s against 3dla-double: %d of %d over 2/255, mean %s/255, NaN or black %d%s\n",
+               name, over, n, mean, bad, ok ? "" : "  FAILED"
+        exit !ok
+      }' "$renders/$name.diff" || status=1
+  done
+done
+echo "== renders: $((SECONDS - start)) s (in $renders/)"
+[ $status -eq 0 ] && echo "== sanitize: no finding" || echo "== sanitize: FAILED"
+exit $status
