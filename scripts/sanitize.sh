@@ -19,7 +19,9 @@
 #    and cl33, which stay;
 #  - accuracy_tests and embree_tests (bench/accuracy, bench/embree): they
 #    compile every configuration once more for a measuring tool, while the
-#    renders below and the model tests already run every configuration.
+#    renders below and the model tests already run every configuration;
+#  - pgo_tests (tests/pgo): they compile models at test time, unsanitized,
+#    against this tree's libraries, and check the generator, not memory.
 # The renders: tests/raytracer/data/small.scene at its 64x48 with every model,
 # implementation and precision through build-sanitize/bin/raytrace, each
 # compared with 3dla double by imgdiff under the model tests' bound (no NaN or
@@ -42,7 +44,7 @@ TARGETS=(
 )
 # The test executables not built: ctest lists each as NAME_NOT_BUILT. Any other
 # NOT_BUILT test (a new test target missing from TARGETS) fails the run.
-skipped="^(accuracy_tests|embree_tests)(_NOT_BUILT)?$"
+skipped="^(accuracy_tests|embree_tests|pgo_tests)(_NOT_BUILT)?$"
 start=$SECONDS
 cmake --build "$dir" --parallel "$(nproc)" --target "${TARGETS[@]}" >> "$log" 2>&1 || { tail -50 "$log"; exit 1; }
 echo "== build: $((SECONDS - start)) s (log: $log)"
