@@ -28,4 +28,7 @@ add_subdirectory(gaigen)
 add_subdirectory(algebras)
 add_subdirectory(raytracer)
 add_subdirectory(bench)
-add_subdirectory(tests)
+# The tests need every feature of the ray tracer; a per-scene build has fewer.
+if(RT_FEATURES STREQUAL "all")
+  add_subdirectory(tests)
+endif()

@@ -6,21 +6,59 @@ if(NOT DEFINED RT_TEXTURE_DIR)
   set(RT_TEXTURE_DIR ${CMAKE_BINARY_DIR}/scenes/textures)
 endif()
 
-# The model-neutral part of the core (scene format, loading) and the command line.
-add_library(rt_core STATIC core/scene.cpp core/workers.cpp app/options.cpp)
-target_include_directories(rt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rt_core PUBLIC rt_assets Threads::Threads nlohmann_json::nlohmann_json)
-target_compile_definitions(rt_core PRIVATE RT_TEXTURE_DIR="${RT_TEXTURE_DIR}" GAIGEN_PROFILED=$<BOOL:${GAIGEN_PROFILE}>)
-target_compile_features(rt_core PUBLIC cxx_std_20)
+# The features of the core (core/features.hpp): all, or what one scene needs,
+# as `raytrace --print-features SCENE` prints it (scripts/scene-build.sh).
+set(RT_ALL_FEATURES box sphere lathe teapot obj specular reflection refraction texture bump CACHE INTERNAL
+    "every feature of core/features.hpp, in its order")
+set(RT_FEATURES all CACHE STRING
+    "Ray tracer features: all, or a list of ${RT_ALL_FEATURES} (raytrace --print-features SCENE)")
+
+# rt_core_library(NAME FEATURES): the model-neutral part of the core (scene
+# format, loading) and the command line, built with FEATURES (all, none or a
+# list). Its compile definition is PUBLIC, so that the models linking it
+# instantiate the core with the same features.
+function(rt_core_library name features)
+  if(NOT features STREQUAL "all")
+    foreach(f IN LISTS features)
+      if(NOT f IN_LIST RT_ALL_FEATURES AND NOT f STREQUAL "none")
+        message(FATAL_ERROR "RT_FEATURES: unknown feature '${f}' (expected all, none, or a list of ${RT_ALL_FEATURES})")
+      endif()
+    endforeach()
+    if("refraction" IN_LIST features AND NOT "reflection" IN_LIST features)
+      message(FATAL_ERROR "RT_FEATURES: refraction needs reflection (total internal reflection)")
+    endif()
+  endif()
+  set(src ${RT_SOURCE_DIR})
+  get_target_property(texture_dir rt_assets RT_TEXTURE_DIR)
+  add_library(${name} STATIC ${src}/core/scene.cpp ${src}/core/features.cpp ${src}/core/workers.cpp ${src}/app/options.cpp)
+  target_include_directories(${name} PUBLIC ${src})
+  target_link_libraries(${name} PUBLIC rt_assets Threads::Threads nlohmann_json::nlohmann_json)
+  list(JOIN RT_ALL_FEATURES "," known)
+  target_compile_definitions(${name} PRIVATE RT_TEXTURE_DIR="${texture_dir}" GAIGEN_PROFILED=$<BOOL:${GAIGEN_PROFILE}>
+                                             RT_FEATURES_KNOWN="${known}")
+  if(NOT features STREQUAL "all")
+    list(JOIN features "," built)
+    target_compile_definitions(${name} PUBLIC RT_FEATURES_BUILT="${built}")
+  endif()
+  target_compile_features(${name} PUBLIC cxx_std_20)
+endfunction()
+rt_core_library(rt_core "${RT_FEATURES}")
+if(NOT RT_FEATURES STREQUAL "all")
+  message(STATUS "Ray tracer features: ${RT_FEATURES} (a per-scene build: tests/ is left out)")
+endif()
 
 # rt_add_model(MODEL <name> [IMPL <impl>] PRECISION double|float TYPE <C++ type>
-#              HEADER <header> [LIBRARIES <targets>...])
+#              HEADER <header> [LIBRARIES <targets>...]
+#              [CORE <core library> EXE <executable> UNLISTED])
 # Adds one configuration of the ray tracer: a static library rtm_<id> with the
 # instantiation run_model<TYPE>, the executable rt-<model>[-<impl>]-<precision>
 # that contains only it, and an entry in `raytrace`'s registry. IMPL is
 # "specialized" or "generic" for the GA models and omitted for 3dla and 4dla.
+# CORE (default rt_core, see rt_core_library), EXE and UNLISTED (in neither
+# raytrace nor bench/) make an extra executable, such as the tests' one with
+# fewer features.
 function(rt_add_model)
-  cmake_parse_arguments(A "" "MODEL;IMPL;PRECISION;TYPE;HEADER" "LIBRARIES" ${ARGN})
+  cmake_parse_arguments(A "UNLISTED" "MODEL;IMPL;PRECISION;TYPE;HEADER;CORE;EXE" "LIBRARIES" ${ARGN})
   foreach(req MODEL PRECISION TYPE HEADER)
     if(NOT A_${req})
       message(FATAL_ERROR "rt_add_model: ${req} is required")
@@ -33,6 +71,12 @@ function(rt_add_model)
     set(exe rt-${A_MODEL}-${A_PRECISION})
     set(RT_IMPL none)
   endif()
+  if(A_EXE)
+    set(exe ${A_EXE})
+  endif()
+  if(NOT A_CORE)
+    set(A_CORE rt_core)
+  endif()
   string(MAKE_C_IDENTIFIER "m${exe}" RT_ID)
   set(RT_MODEL ${A_MODEL})
   set(RT_PRECISION ${A_PRECISION})
@@ -42,10 +86,13 @@ function(rt_add_model)
   configure_file(${RT_SOURCE_DIR}/app/model_entry.cpp.in ${gen}/${RT_ID}_entry.cpp @ONLY)
   configure_file(${RT_SOURCE_DIR}/app/model_main.cpp.in ${gen}/${RT_ID}_main.cpp @ONLY)
   add_library(rtm_${RT_ID} STATIC ${gen}/${RT_ID}_entry.cpp)
-  target_link_libraries(rtm_${RT_ID} PUBLIC rt_core ${A_LIBRARIES})
+  target_link_libraries(rtm_${RT_ID} PUBLIC ${A_CORE} ${A_LIBRARIES})
   add_executable(${exe} ${gen}/${RT_ID}_main.cpp)
   target_link_libraries(${exe} PRIVATE rtm_${RT_ID})
   add_dependencies(${exe} rt_textures)
+  if(A_UNLISTED)
+    return()
+  endif()
   set_property(GLOBAL APPEND PROPERTY RT_MODEL_IDS ${RT_ID})
   # For the drivers in bench/ (read back with rt_model_configs below).
   set_property(GLOBAL APPEND PROPERTY RT_MODEL_CONFIGS "${exe}|${A_TYPE}|${A_HEADER}|${A_MODEL}|${RT_IMPL}|${A_PRECISION}")

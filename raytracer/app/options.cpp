@@ -9,6 +9,8 @@
 
 #include "assets/error.hpp"
 #include "assets/limits.hpp"
+#include "core/features.hpp"
+#include "core/scene.hpp"
 
 namespace rt::app {
 
@@ -20,7 +22,9 @@ std::string usage(std::string_view program, std::string_view fixed) {
                   " --out FILE.png\n"
                   "       [--size WxH] [--depth N] [--threads N] [--precision double|float]\n"
                   "       [--impl specialized|generic] [--prepass] [--stats-json FILE] [--quiet]\n"
-                  "       [--profile-out FILE]   (profiling builds: where the algebra's profile goes)\n";
+                  "       [--profile-out FILE]   (profiling builds: where the algebra's profile goes)\n"
+                  "   or: " + std::string(program) + " --print-features SCENE   (the RT_FEATURES a build for SCENE needs)\n"
+                  "this build's features: " + feature_list(kBuilt) + "\n";
   return s;
 }
 
@@ -39,6 +43,7 @@ int to_int(const std::string& flag, const std::string& v, int lo, int hi = std::
 Options parse_options(int argc, char** argv, std::string_view fixed_model) {
   Options o;
   bool have_size = false;
+  int print_words = 0;  // argv words of --print-features
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     std::string value;
@@ -56,6 +61,7 @@ Options parse_options(int argc, char** argv, std::string_view fixed_model) {
     else if (a == "--out") o.out = arg();
     else if (a == "--stats-json") o.stats_json = arg();
     else if (a == "--profile-out") o.profile_out = arg();
+    else if (a == "--print-features") o.print_features = arg(), print_words = has_inline ? 1 : 2;
     else if (a == "--impl") o.impl = arg();
     else if (a == "--precision") o.precision = arg();
     else if (a == "--depth") o.depth = to_int(a, arg(), 0, limits::kMaxDepth);
@@ -83,6 +89,10 @@ Options parse_options(int argc, char** argv, std::string_view fixed_model) {
     if (o.model.empty()) o.model = fixed_model;
     if (o.model != fixed_model)
       throw UsageError("--model: this executable contains only model " + std::string(fixed_model) + ", not '" + o.model + "'");
+  }
+  if (!o.print_features.empty()) {
+    if (argc - 1 != print_words) throw UsageError("--print-features SCENE takes no other option");
+    return o;
   }
   if (o.scene.empty()) throw UsageError("--scene FILE is required");
   if (o.model.empty()) throw UsageError("--model is required (3dla, 3dga, 4dla, 4dga, 5dga)");
@@ -128,6 +138,19 @@ const ModelEntry& select_model(const Options& o, std::span<const ModelEntry> bui
                    precision + " is not built");
 }
 
+namespace {
+// The scene's features as CMake's RT_FEATURES takes them (any build can say).
+int print_features(const std::string& scene) {
+  try {
+    std::cout << feature_list(scene_features(parse_scene_file(scene))) << "\n";
+    return 0;
+  } catch (const InputError& err) {
+    std::cerr << err.what() << "\n";
+    return 1;
+  }
+}
+}  // namespace
+
 int main_with(int argc, char** argv, std::span<const ModelEntry> built, std::string_view fixed_model) {
   std::string program = argc > 0 ? argv[0] : "raytrace";
   if (auto s = program.rfind('/'); s != std::string::npos) program = program.substr(s + 1);
@@ -135,6 +158,7 @@ int main_with(int argc, char** argv, std::span<const ModelEntry> built, std::str
   const ModelEntry* e = nullptr;
   try {
     o = parse_options(argc, argv, fixed_model);
+    if (!o.print_features.empty()) return print_features(o.print_features);
     e = &select_model(o, built);
     o.impl = e->impl;
     o.precision = e->precision;

@@ -11,6 +11,7 @@ namespace rt::app {
 struct Options {
   std::string scene, model, out, stats_json;
   std::string profile_out;       // a profiling build's profile (GAIGEN_PROFILE=ON); empty: NAME.profile
+  std::string print_features;    // --print-features SCENE: print the features it needs (RT_FEATURES), render nothing
   std::string impl;              // empty: the model's default
   std::string precision;         // empty: double, or the only precision built
   int width = 0, height = 0;     // 0: the scene's size
@@ -47,7 +48,7 @@ struct ModelEntry {
 // --impl for the model, or a configuration not built.
 const ModelEntry& select_model(const Options& o, std::span<const ModelEntry> built);
 
-// Runs the program: parse, select, run; prints errors as "program: error: ..."
+// Runs the program: parse, select, run (or --print-features); prints errors as "program: error: ..."
 // and returns the exit code (0 ok, 1 bad input/failure, 2 bad command line).
 int main_with(int argc, char** argv, std::span<const ModelEntry> built, std::string_view fixed_model = {});
 

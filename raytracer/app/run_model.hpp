@@ -17,6 +17,7 @@
 #include "app/output_paths.hpp"
 #include "assets/error.hpp"
 #include "assets/image.hpp"
+#include "core/features.hpp"
 #include "core/render.hpp"
 #include "core/scene.hpp"
 
@@ -69,6 +70,7 @@ int run_model(const Options& o, ModelInfo info) {
   }
   auto t_start = clock::now();
   SceneDesc desc = parse_scene_file(o.scene);
+  check_features(desc);  // a per-scene build refuses a scene that needs more, before any output exists
   check_not_an_input("--out", o.out, desc);
   if (!o.stats_json.empty()) check_not_an_input("--stats-json", o.stats_json, desc);
   // Nothing is replaced until everything has succeeded.

@@ -24,6 +24,7 @@
 
 #include "assets/image.hpp"
 #include "assets/limits.hpp"
+#include "core/features.hpp"
 #include "core/model.hpp"
 #include "core/ray_record.hpp"
 #include "core/scene.hpp"
@@ -250,8 +251,10 @@ class Renderer {
     const auto& md = world_.meshes[face_mesh(face)];
     uint32_t f = face_index(face);
     const MaterialDesc& mat = scene_.desc.materials[md.material];
-    const Texture* tex = scene_.textures[md.material].get();
-    const Texture* bump = scene_.bumps[md.material].get();
+    // Features a build leaves out (core/features.hpp) are constant false here:
+    // their branches, and the model functions only they call, are not compiled.
+    const Texture* tex = built(Feature::Texture) ? scene_.textures[md.material].get() : nullptr;
+    const Texture* bump = built(Feature::Bump) ? scene_.bumps[md.material].get() : nullptr;
 
     // Which side the ray comes from, by the face's own plane.
     const Plane& pg = M::plane_of(md.tris[f]);
@@ -265,21 +268,24 @@ class Renderer {
     double u = b0 * uv[0][0] + b1 * uv[1][0] + b2 * uv[2][0];
     double v = b0 * uv[0][1] + b1 * uv[1][1] + b2 * uv[2][1];
     Color surface(1, 1, 1);
-    if (tex) surface = Color(tex->sample(u * mat.texture_scale[0], v * mat.texture_scale[1]));
-    if (bump) {
-      Vec2d g = bump->gradient(u * mat.texture_scale[0], v * mat.texture_scale[1]);
-      F hu = F(g[0] * mat.texture_scale[0] * mat.bump_strength), hv = F(g[1] * mat.texture_scale[1] * mat.bump_strength);
-      n = M::blend(n, md.grad_u[f], md.grad_v[f], F(1), -hu, -hv);
-    }
+    if constexpr (built(Feature::Texture))
+      if (tex) surface = Color(tex->sample(u * mat.texture_scale[0], v * mat.texture_scale[1]));
+    if constexpr (built(Feature::Bump))
+      if (bump) {
+        Vec2d g = bump->gradient(u * mat.texture_scale[0], v * mat.texture_scale[1]);
+        F hu = F(g[0] * mat.texture_scale[0] * mat.bump_strength), hv = F(g[1] * mat.texture_scale[1] * mat.bump_strength);
+        n = M::blend(n, md.grad_u[f], md.grad_v[f], F(1), -hu, -hv);
+      }
     Plane ps = M::plane(hit.point, n);
     float side = front ? 1.f : -1.f;
 
     Color kd(mat.diffuse), ks(mat.specular);
     Color result = ambient_ * Color(mat.ambient) * surface;
-    bool need_reflection = mat.reflectivity > 0 || mat.transparency > 0;
-    bool specular = mat.specular[0] > 0 || mat.specular[1] > 0 || mat.specular[2] > 0;
+    bool need_reflection = built(Feature::Reflection) && (mat.reflectivity > 0 || mat.transparency > 0);
+    bool specular = built(Feature::Specular) && (mat.specular[0] > 0 || mat.specular[1] > 0 || mat.specular[2] > 0);
     Line reflected{};
-    if (need_reflection || specular) reflected = M::reflect(ray, ps, hit.point);
+    if constexpr (built(Feature::Reflection) || built(Feature::Specular))
+      if (need_reflection || specular) reflected = M::reflect(ray, ps, hit.point);
     for (std::size_t i = 0; i < world_.lights.size(); ++i) {
       const Point& lp = world_.lights[i];
       // Only lights on the side the ray came from can light this side.
@@ -290,30 +296,33 @@ class Renderer {
       if (shadowed<P>(shadow, dist - eps_, face, ctx, depth)) continue;
       float cd = float(M::cos_angle(shadow, ps)) * side;
       if (cd > 0) result += (cd * light_colors_[i]) * kd * surface;
-      if (specular) {
-        float cs = float(M::cos_angle(reflected, shadow));
-        if (cs > 0) result += std::pow(cs, float(mat.shininess)) * light_colors_[i] * ks;
-      }
+      if constexpr (built(Feature::Specular))
+        if (specular) {
+          float cs = float(M::cos_angle(reflected, shadow));
+          if (cs > 0) result += std::pow(cs, float(mat.shininess)) * light_colors_[i] * ks;
+        }
     }
-    if (depth < s_.max_depth) {
-      float kr = float(mat.reflectivity), kt = float(mat.transparency);
-      if (kt > 0) {
-        F eta = front ? F(1 / mat.ior) : F(mat.ior);
-        Line refracted;
-        if (M::refract(ray, ps, hit.point, eta, refracted)) {
-          if (weight * kt >= kMinWeight) {
-            ++ctx.counts.refracted;
-            result += kt * trace<P>(refracted, depth + 1, weight * kt, face, ctx, RayKind::Refracted);
+    if constexpr (built(Feature::Reflection))
+      if (depth < s_.max_depth) {
+        float kr = float(mat.reflectivity), kt = float(mat.transparency);
+        if constexpr (built(Feature::Refraction))
+          if (kt > 0) {
+            F eta = front ? F(1 / mat.ior) : F(mat.ior);
+            Line refracted;
+            if (M::refract(ray, ps, hit.point, eta, refracted)) {
+              if (weight * kt >= kMinWeight) {
+                ++ctx.counts.refracted;
+                result += kt * trace<P>(refracted, depth + 1, weight * kt, face, ctx, RayKind::Refracted);
+              }
+            } else {
+              kr += kt;  // total internal reflection: the transmitted part is reflected
+            }
           }
-        } else {
-          kr += kt;  // total internal reflection: the transmitted part is reflected
+        if (kr > 0 && weight * kr >= kMinWeight) {
+          ++ctx.counts.reflected;
+          result += kr * trace<P>(reflected, depth + 1, weight * kr, face, ctx, RayKind::Reflected);
         }
       }
-      if (kr > 0 && weight * kr >= kMinWeight) {
-        ++ctx.counts.reflected;
-        result += kr * trace<P>(reflected, depth + 1, weight * kr, face, ctx, RayKind::Reflected);
-      }
-    }
     return result;
   }
 

@@ -13,6 +13,7 @@
 #include "assets/limits.hpp"
 #include "assets/obj_loader.hpp"
 #include "assets/primitives.hpp"
+#include "core/features.hpp"
 
 #ifndef RT_TEXTURE_DIR
 #define RT_TEXTURE_DIR ""
@@ -130,6 +131,7 @@ class Parser {
         expect(l, 2);
         MaterialDesc m;
         m.name = l.words[1];
+        m.where = where(l);
         if (material_index.count(m.name)) fail(l, "material '" + m.name + "' is defined twice");
         block(l, [&](const Line& b) {
           const std::string& w = b.words[0];
@@ -379,18 +381,30 @@ std::size_t LoadedScene::dropped_total() const {
 }
 
 LoadedScene load_scene(SceneDesc desc) {
+  check_features(desc);  // before anything is loaded: a per-scene build refuses what it left out
   LoadedScene out;
   std::uint64_t triangles = 0;
   std::int64_t texture_pixels = 0;  // all textures together, against limits::kMaxTexturePixels
   for (const ObjectDesc& o : desc.objects) {
     Mesh m;
     try {
+      // A mesh source left out is never called (check_features), so not linked.
       switch (o.mesh.kind) {
-        case MeshDesc::Kind::Teapot: m = make_teapot(o.mesh.file, o.mesh.subdivisions); break;
-        case MeshDesc::Kind::Sphere: m = make_sphere(o.mesh.radius, o.mesh.rings, o.mesh.segments); break;
-        case MeshDesc::Kind::Box: m = make_box(o.mesh.half_extents); break;
-        case MeshDesc::Kind::Lathe: m = make_lathe(o.mesh.profile, o.mesh.segments, o.mesh.closed_profile); break;
-        case MeshDesc::Kind::Obj: m = load_obj(o.mesh.file); break;
+        case MeshDesc::Kind::Teapot:
+          if constexpr (built(Feature::Teapot)) m = make_teapot(o.mesh.file, o.mesh.subdivisions);
+          break;
+        case MeshDesc::Kind::Sphere:
+          if constexpr (built(Feature::Sphere)) m = make_sphere(o.mesh.radius, o.mesh.rings, o.mesh.segments);
+          break;
+        case MeshDesc::Kind::Box:
+          if constexpr (built(Feature::Box)) m = make_box(o.mesh.half_extents);
+          break;
+        case MeshDesc::Kind::Lathe:
+          if constexpr (built(Feature::Lathe)) m = make_lathe(o.mesh.profile, o.mesh.segments, o.mesh.closed_profile);
+          break;
+        case MeshDesc::Kind::Obj:
+          if constexpr (built(Feature::Obj)) m = load_obj(o.mesh.file);
+          break;
       }
     } catch (const InputError& e) {
       throw InputError(o.where + ": object '" + o.name + "': " + e.what());
@@ -433,8 +447,8 @@ LoadedScene load_scene(SceneDesc desc) {
     return t;
   };
   for (const MaterialDesc& m : desc.materials) {
-    out.textures.push_back(texture(m.texture, m.texture_where));
-    out.bumps.push_back(texture(m.bump, m.bump_where));
+    out.textures.push_back(built(Feature::Texture) ? texture(m.texture, m.texture_where) : nullptr);
+    out.bumps.push_back(built(Feature::Bump) ? texture(m.bump, m.bump_where) : nullptr);
   }
   out.desc = std::move(desc);
   return out;

@@ -12,6 +12,7 @@
 
 #include "assets/error.hpp"
 #include "core/bsp.hpp"
+#include "core/features.hpp"
 #include "core/model.hpp"
 #include "core/scene.hpp"
 
@@ -57,7 +58,7 @@ struct World {
       if (mesh.triangles.size() >= (1u << 24)) throw InputError(obj.where + ": more than 2^24 triangles");
       MeshData& md = meshes[k];
       md.material = obj.material;
-      bool bump = scene.bumps[obj.material] != nullptr;
+      bool bump = built(Feature::Bump) && scene.bumps[obj.material] != nullptr;
       typename M::Transform T = M::transform(obj.motion);
       // The first of the paper's computations: vertices moved by the model.
       std::vector<Point> world(mesh.positions.size());

@@ -34,6 +34,27 @@ rt_cli_test(ok_single_model 0 "model +3dla +impl none +precision float" rt-3dla-
 rt_cli_test(single_model_defaults 0 "model +5dga +impl generic +precision float" rt-5dga-generic-float ${small})
 rt_cli_test(ok_ga_model_generic 0 "model +5dga +impl generic +precision double" raytrace ${small} --model 5dga --impl generic)
 
+# A per-scene build in miniature (docs/raytracer.md, "Per-scene builds"): the
+# core with the features of scenes/spheres.scene and one model on it, built in
+# this tree (a second core library and one 3dla configuration, no second tree).
+set(rt_spheres_features sphere specular reflection)
+rt_core_library(rt_core_spheres "${rt_spheres_features}")
+rt_add_model(MODEL 3dla PRECISION double TYPE rt::LA3D<double> HEADER models/la3d.hpp
+             CORE rt_core_spheres EXE rt-3dla-double-spheres UNLISTED)
+# The features derived from a scene, and the reduced build's image against the full one's.
+function(rt_features_test name)
+  add_test(NAME raytrace_features.${name}
+           COMMAND ${CMAKE_COMMAND} ${ARGN} -DOUT=${rt_out}/features_${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/features_check.cmake)
+  set_tests_properties(raytrace_features.${name} PROPERTIES LABELS raytracer)
+endfunction()
+list(JOIN rt_spheres_features "," rt_spheres_expected)  # "," for ";" (features_check.cmake)
+rt_features_test(print_spheres -DEXE=$<TARGET_FILE:raytrace> -DSCENE=${PROJECT_SOURCE_DIR}/scenes/spheres.scene
+                 -DEXPECTED=${rt_spheres_expected})
+rt_features_test(print_paper -DEXE=$<TARGET_FILE:rt-3dla-double-spheres> -DSCENE=${PROJECT_SOURCE_DIR}/scenes/paper.scene
+                 -DEXPECTED=box,sphere,lathe,teapot,specular,reflection,refraction,texture,bump)
+rt_features_test(reduced_same_image -DEXE=$<TARGET_FILE:rt-3dla-double-spheres> -DFULL=$<TARGET_FILE:rt-3dla-double>
+                 -DIMGDIFF=$<TARGET_FILE:imgdiff> -DSCENE=${PROJECT_SOURCE_DIR}/scenes/spheres.scene)
+
 # Every bad input, one row each: bad_inputs.table, run by test_bad_inputs.cpp.
 add_executable(raytracer_bad_inputs test_bad_inputs.cpp)
 target_link_libraries(raytracer_bad_inputs PRIVATE GTest::gtest_main PNG::PNG)
@@ -42,6 +63,6 @@ target_compile_definitions(raytracer_bad_inputs PRIVATE
   RT_BAD_INPUT_TABLE="${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.table"
   RT_TEST_DATA_DIR="${rt_data}"
   RT_BIN_DIR="$<TARGET_FILE_DIR:raytrace>")
-add_dependencies(raytracer_bad_inputs raytrace rt-3dla-double rt_textures)
+add_dependencies(raytracer_bad_inputs raytrace rt-3dla-double rt-3dla-double-spheres rt_textures)
 gtest_discover_tests(raytracer_bad_inputs TEST_PREFIX "raytrace_bad_input." DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS raytracer TIMEOUT 120)
