@@ -14,35 +14,44 @@ static_assert(parse_features(RT_FEATURES_KNOWN, ',') == kAllFeatures, "RT_ALL_FE
 
 namespace {
 
-// Where the scene first needs a feature, and why ("object 'glass'").
+// A place the scene needs a feature: "file:line: <kind> '<name>' [of material
+// '<material>'] <what>". Pointers into the SceneDesc: the strings are made
+// only for a refusal.
 struct Use {
   Feature feature;
-  std::string where, why;
+  const std::string* where;
+  const char* kind;
+  const std::string* name;
+  const char* what;
+  const std::string* material = nullptr;  // an object's, for its shading
 };
 
-// Every use, materials first, then objects, each in file order.
+// Every use, in file order: the textures and bump maps of every material
+// (load_scene reads them all), then each object's mesh and the shading of
+// its material, located at the object (SceneDesc keeps no material lines:
+// a larger SceneDesc or MaterialDesc changes GCC's code for Renderer::trace).
 std::vector<Use> uses(const SceneDesc& d) {
   std::vector<Use> out;
   for (const MaterialDesc& m : d.materials) {
-    const std::string mat = "material '" + m.name + "'";
-    if (m.specular[0] > 0 || m.specular[1] > 0 || m.specular[2] > 0)
-      out.push_back({Feature::Specular, m.where, mat + " has a specular highlight"});
-    // Transparency needs reflection too: total internal reflection reflects it.
-    if (m.reflectivity > 0 || m.transparency > 0)
-      out.push_back({Feature::Reflection, m.where, mat + (m.reflectivity > 0 ? " is reflective" : " is transparent")});
-    if (m.transparency > 0) out.push_back({Feature::Refraction, m.where, mat + " is transparent"});
-    if (!m.texture.empty()) out.push_back({Feature::Texture, m.texture_where, mat + " has a texture"});
-    if (!m.bump.empty()) out.push_back({Feature::Bump, m.bump_where, mat + " has a bump map"});
+    if (!m.texture.empty()) out.push_back({Feature::Texture, &m.texture_where, "material", &m.name, "has a texture"});
+    if (!m.bump.empty()) out.push_back({Feature::Bump, &m.bump_where, "material", &m.name, "has a bump map"});
   }
   for (const ObjectDesc& o : d.objects) {
-    const std::string obj = "object '" + o.name + "'";
+    auto use = [&](Feature f, const char* what) { out.push_back({f, &o.where, "object", &o.name, what}); };
     switch (o.mesh.kind) {
-      case MeshDesc::Kind::Box: out.push_back({Feature::Box, o.where, obj + " is a box"}); break;
-      case MeshDesc::Kind::Sphere: out.push_back({Feature::Sphere, o.where, obj + " is a sphere"}); break;
-      case MeshDesc::Kind::Lathe: out.push_back({Feature::Lathe, o.where, obj + " is a lathe"}); break;
-      case MeshDesc::Kind::Teapot: out.push_back({Feature::Teapot, o.where, obj + " is a teapot"}); break;
-      case MeshDesc::Kind::Obj: out.push_back({Feature::Obj, o.where, obj + " is an OBJ file"}); break;
+      case MeshDesc::Kind::Box: use(Feature::Box, "is a box"); break;
+      case MeshDesc::Kind::Sphere: use(Feature::Sphere, "is a sphere"); break;
+      case MeshDesc::Kind::Lathe: use(Feature::Lathe, "is a lathe"); break;
+      case MeshDesc::Kind::Teapot: use(Feature::Teapot, "is a teapot"); break;
+      case MeshDesc::Kind::Obj: use(Feature::Obj, "is an OBJ file"); break;
     }
+    if (o.material < 0 || o.material >= int(d.materials.size())) continue;
+    const MaterialDesc& m = d.materials[o.material];
+    auto shade = [&](Feature f, const char* what) { out.push_back({f, &o.where, "object", &o.name, what, &m.name}); };
+    if (m.specular[0] > 0 || m.specular[1] > 0 || m.specular[2] > 0) shade(Feature::Specular, "has a specular highlight");
+    // Transparency needs reflection too: total internal reflection reflects it.
+    if (m.reflectivity > 0 || m.transparency > 0) shade(Feature::Reflection, m.reflectivity > 0 ? "is reflective" : "is transparent");
+    if (m.transparency > 0) shade(Feature::Refraction, "is transparent");
   }
   return out;
 }
@@ -83,14 +92,15 @@ void check_features(const SceneDesc& scene, unsigned built) {
         if (!first) first = &u;
         else {
           if (!others.empty()) others += ", ";
-          others += std::string(f.name) + " (" + u.where + ")";
+          others += std::string(f.name) + " (" + *u.where + ")";
         }
         break;
       }
   }
   if (!first) return;
   // The lists as cmake takes them (quoted for the shell: ';').
-  throw InputError(first->where + ": " + first->why + ": it needs '" + std::string(name_of(first->feature)) +
+  const std::string of = first->material ? " of material '" + *first->material + "'" : "";
+  throw InputError(*first->where + ": " + first->kind + " '" + *first->name + "'" + of + " " + first->what + ": it needs '" + std::string(name_of(first->feature)) +
                    "', which this build of the ray tracer leaves out (-DRT_FEATURES=\"" + feature_list(built) + "\")" +
                    (others.empty() ? "" : "; also missing: " + others) +
                    "\n  rebuild with -DRT_FEATURES=all (the default), or for this scene with -DRT_FEATURES=\"" +

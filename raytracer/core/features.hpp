@@ -69,9 +69,9 @@ constexpr bool built(Feature f) { return (kBuilt & unsigned(f)) != 0; }
 // every feature, "none" for none.
 std::string feature_list(unsigned bits);
 
-// What the scene needs: a material's specular, reflectivity, transparency,
-// texture or bump (every material, used or not, as load_scene loads them
-// all), an object's mesh source.
+// What the scene needs: an object's mesh source, the specular colour,
+// reflectivity and transparency of its material, and every material's
+// texture and bump map (load_scene reads them all, used or not).
 unsigned scene_features(const SceneDesc& scene);
 
 // Throws InputError when the scene needs a feature `built` leaves out:

@@ -131,7 +131,6 @@ class Parser {
         expect(l, 2);
         MaterialDesc m;
         m.name = l.words[1];
-        m.where = where(l);
         if (material_index.count(m.name)) fail(l, "material '" + m.name + "' is defined twice");
         block(l, [&](const Line& b) {
           const std::string& w = b.words[0];

@@ -32,7 +32,6 @@ struct MaterialDesc {
   Vec2d texture_scale{1, 1};  // (u, v) multipliers applied before look-up
   double bump_strength = 1;
   std::string texture_where, bump_where;  // "file:line" of those lines, for messages
-  std::string where;                      // "file:line" of the material, for messages
 };
 
 struct MeshDesc {

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# The stripped size of each model's specialized double executable in a
+# per-scene build (scripts/scene-build.sh) of each SCENE, against the full
+# build in build/; prints a Markdown table. One build directory, DIR (default
+# build-scene), is reconfigured for each scene in turn, so gaigen and the
+# algebras are built once.
+# Usage: scripts/scene-sizes.sh [--dir DIR] SCENE ...   (after ./build.sh)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+dir=build-scene
+if [ "${1:-}" = "--dir" ]; then dir=$2; shift 2; fi
+[ $# -gt 0 ] || { echo "usage: $0 [--dir DIR] SCENE ..." >&2; exit 2; }
+models=(3dla-double 3dga-specialized-double 4dla-double 4dga-specialized-double 5dga-specialized-double)
+targets=("${models[@]/#/rt-}")
+for m in "${models[@]}"; do
+  [ -x "build/bin/rt-$m" ] || { echo "$0: build/bin/rt-$m is missing; run ./build.sh first" >&2; exit 1; }
+done
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+size() { strip -o "$tmp/x" "$1" && stat -c %s "$tmp/x"; }
+declare -A bytes
+header="| executable | full build |" rule="|---|---|" features=""
+for scene in "$@"; do
+  name=$(basename "$scene" .scene)
+  scripts/scene-build.sh "$scene" "$dir" "${targets[@]}" >&2
+  for m in "${models[@]}"; do bytes[$name,$m]=$(size "$dir/bin/rt-$m"); done
+  header+=" $name |" rule+="---|"
+  features+="- \`$scene\`: \`-DRT_FEATURES=$(build/bin/raytrace --print-features "$scene")\`"$'\n'
+done
+echo "Stripped bytes (\`strip -o\`), and the per-scene build's share of the full build's."
+echo
+echo "$header"
+echo "$rule"
+for m in "${models[@]}"; do
+  full=$(size "build/bin/rt-$m")
+  row="| rt-$m | $full |"
+  for scene in "$@"; do
+    b=${bytes[$(basename "$scene" .scene),$m]}
+    row+=" $b ($(awk -v b="$b" -v f="$full" 'BEGIN { printf "%.0f%%", 100 * b / f }')) |"
+  done
+  echo "$row"
+done
+echo
+echo "Features of each per-scene build:"
+echo
+printf '%s' "$features"
