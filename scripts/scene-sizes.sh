@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The stripped size of each model's specialized double executable in a
 # per-scene build (scripts/scene-build.sh) of each SCENE, against the full
-# build in build/; prints a Markdown table. One build directory, DIR (default
-# build-scene), is reconfigured for each scene in turn, so gaigen and the
-# algebras are built once.
+# build in build/, and the pixels over 2/255 between the two builds' renders
+# of the scene (imgdiff); prints a Markdown table. One build directory, DIR
+# (default build-scene), is reconfigured for each scene in turn, so gaigen and
+# the algebras are built once.
 # Usage: scripts/scene-sizes.sh [--dir DIR] SCENE ...   (after ./build.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,16 +19,22 @@ done
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 size() { strip -o "$tmp/x" "$1" && stat -c %s "$tmp/x"; }
-declare -A bytes
+declare -A bytes over
 header="| executable | full build |" rule="|---|---|" features=""
 for scene in "$@"; do
   name=$(basename "$scene" .scene)
   scripts/scene-build.sh "$scene" "$dir" "${targets[@]}" >&2
-  for m in "${models[@]}"; do bytes[$name,$m]=$(size "$dir/bin/rt-$m"); done
+  for m in "${models[@]}"; do
+    bytes[$name,$m]=$(size "$dir/bin/rt-$m")
+    "build/bin/rt-$m" --scene "$scene" --out "$tmp/full.png" --quiet >/dev/null
+    "$dir/bin/rt-$m" --scene "$scene" --out "$tmp/scene.png" --quiet >/dev/null
+    over[$name,$m]=$(build/bin/imgdiff "$tmp/full.png" "$tmp/scene.png" | awk '/pixels_over_2_of_255/ { print $2 }')
+  done
   header+=" $name |" rule+="---|"
   features+="- \`$scene\`: \`-DRT_FEATURES=$(build/bin/raytrace --print-features "$scene")\`"$'\n'
 done
-echo "Stripped bytes (\`strip -o\`), and the per-scene build's share of the full build's."
+echo "Stripped bytes (\`strip -o\`), the per-scene build's share of the full build's, and the"
+echo "pixels over 2/255 between the two builds' renders of the scene."
 echo
 echo "$header"
 echo "$rule"
@@ -36,7 +43,7 @@ for m in "${models[@]}"; do
   row="| rt-$m | $full |"
   for scene in "$@"; do
     b=${bytes[$(basename "$scene" .scene),$m]}
-    row+=" $b ($(awk -v b="$b" -v f="$full" 'BEGIN { printf "%.0f%%", 100 * b / f }')) |"
+    row+=" $b ($(awk -v b="$b" -v f="$full" 'BEGIN { printf "%.1f%%", 100 * b / f }'), ${over[$(basename "$scene" .scene),$m]} px) |"
   done
   echo "$row"
 done

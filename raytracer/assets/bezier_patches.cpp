@@ -8,6 +8,7 @@
 #include "assets/error.hpp"
 #include "assets/input_file.hpp"
 #include "assets/limits.hpp"
+#include "assets/primitives.hpp"
 
 namespace rt {
 
@@ -195,6 +196,18 @@ Mesh tessellate_bezier_patches(const std::vector<BezierPatch>& patches, int subd
       }
   }
   return mesh;
+}
+
+// make_teapot (primitives.hpp) lives here, with the patch code it needs: a
+// build without teapots (core/features.hpp) then links neither.
+Mesh make_teapot(const std::string& patch_file, int subdivisions) {
+  if (subdivisions < 1) throw std::invalid_argument("make_teapot: subdivisions >= 1");
+  std::vector<BezierPatch> patches = read_bezier_patches(patch_file);
+  // Newell's z-up to y-up by a proper rotation about x, (x, y, z) -> (x, z, -y);
+  // Bezier patches are affine invariant, so rotating control points is exact.
+  for (BezierPatch& patch : patches)
+    for (Vec3d& p : patch) p = {p[0], p[2], -p[1]};
+  return tessellate_bezier_patches(patches, subdivisions);
 }
 
 }  // namespace rt

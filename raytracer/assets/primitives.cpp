@@ -5,7 +5,6 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "assets/bezier_patches.hpp"
 #include "assets/detail/revolve.hpp"
 #include "assets/detail/vec_ops.hpp"
 #include "assets/limits.hpp"
@@ -158,16 +157,6 @@ Mesh make_lathe(const std::vector<Vec2d>& profile_in, int segments, bool closed_
   Mesh mesh;
   detail::revolve_rings(rings, segments, mesh);
   return mesh;
-}
-
-Mesh make_teapot(const std::string& patch_file, int subdivisions) {
-  if (subdivisions < 1) throw std::invalid_argument("make_teapot: subdivisions >= 1");
-  std::vector<BezierPatch> patches = read_bezier_patches(patch_file);
-  // Newell's z-up to y-up by a proper rotation about x, (x, y, z) -> (x, z, -y);
-  // Bezier patches are affine invariant, so rotating control points is exact.
-  for (BezierPatch& patch : patches)
-    for (Vec3d& p : patch) p = {p[0], p[2], -p[1]};
-  return tessellate_bezier_patches(patches, subdivisions);
 }
 
 }  // namespace rt
