@@ -6,6 +6,7 @@
 // fallback left, to the same images, which match 3dla's. For 3dga also: the
 // regenerated build unprofiled (no trace of the instrumentation, the same
 // images), and --only-used on the full spec (fewer functions, the same image).
+// The builds are at -O0: they take seconds, and the renders are tiny.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -58,7 +59,7 @@ class ThinLoop : public ::testing::TestWithParam<Model> {
   fs::path build(const std::string& gen) {
     const std::string id = std::string("mrt_") + GetParam().name + "_specialized_double";
     const fs::path exe = dir / gen / "rt";
-    Outcome c = run_command(std::string(CXX_COMPILER) + " -std=c++20 -O1 -DNDEBUG -I" RT_SOURCE_DIR " -I" + (dir / gen).string() + " " +
+    Outcome c = run_command(std::string(CXX_COMPILER) + " -std=c++20 -O0 -DNDEBUG -I" RT_SOURCE_DIR " -I" + (dir / gen).string() + " " +
                             RT_ENTRY_DIR "/" + id + "_entry.cpp " RT_ENTRY_DIR "/" + id + "_main.cpp " +
                             (dir / gen / GetParam().algebra).string() + ".cpp @" RT_LINK_FILE " -o " + exe.string());
     EXPECT_EQ(c.status, 0) << c.output.substr(0, 4000);
