@@ -101,7 +101,8 @@ for round in 0 1 2 3; do
     code_bytes[$m.$round]=$(cat "$gen/$a.hpp" "$gen/$a.cpp" | wc -c)
   done
   last=$round
-  [ $left = 0 ] && break
+  # With --only-used, at least one regeneration: it drops what nothing called.
+  [ $left = 0 ] && { [ $only_used = 0 ] || [ $round -gt 0 ]; } && break
 done
 [ $left = 0 ] || log "fallbacks are left after round $last (see $work/profiles)"
 

@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # The stripped size of each model's specialized double executable in a
 # per-scene build (scripts/scene-build.sh) of each SCENE, against the full
-# build in build/, and the pixels over 2/255 between the two builds' renders
-# of the scene (imgdiff); prints a Markdown table. One build directory, DIR
-# (default build-scene), is reconfigured for each scene in turn, so gaigen and
-# the algebras are built once.
+# build in build/, the generated code of its algebra, and the pixels over
+# 2/255 between the two builds' renders of the scene (imgdiff); prints
+# Markdown tables. A per-scene build has the core features its scene needs and
+# the algebras generated with gaigen --only-used from the scene's profiles,
+# which a profiled build of the full specs (DIR-profiled) writes first. One
+# build directory, DIR (default build-scene), is reconfigured for each scene in
+# turn.
 # Usage: scripts/scene-sizes.sh [--dir DIR] SCENE ...   (after ./build.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,13 +22,32 @@ done
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 size() { strip -o "$tmp/x" "$1" && stat -c %s "$tmp/x"; }
-declare -A bytes over
+declare -A algebra_of=([3dga-specialized-double]=e3ga [4dga-specialized-double]=h3ga [5dga-specialized-double]=c3ga)
+code() { cat "$1/generated/$2/$2.hpp" "$1/generated/$2/$2.cpp" | wc -c; }
+# The profiles: each GA model renders each scene in a profiled build of the full specs.
+cmake -S . -B "$dir-profiled" -G Ninja -DCMAKE_BUILD_TYPE=Release -DGAIGEN_PROFILE=ON \
+  -DGAIGEN_EXECUTABLE="$PWD/build/bin/gaigen" > "$tmp/configure.log" 2>&1 || { cat "$tmp/configure.log" >&2; exit 1; }
+cmake --build "$dir-profiled" --parallel "$(nproc)" --target rt-3dga-specialized-double rt-4dga-specialized-double \
+  rt-5dga-specialized-double >&2
+profiles=$PWD/$dir-profiles
+rm -rf "$profiles"
+for scene in "$@"; do
+  name=$(basename "$scene" .scene)
+  mkdir -p "$profiles/$name"
+  for m in "${!algebra_of[@]}"; do
+    "$dir-profiled/bin/rt-$m" --scene "$scene" --out "$tmp/profiled.png" --quiet \
+      --profile-out "$profiles/$name/${algebra_of[$m]}.profile" >/dev/null
+  done
+done
+declare -A bytes over generated
 header="| executable | full build |" rule="|---|---|" features=""
 for scene in "$@"; do
   name=$(basename "$scene" .scene)
-  scripts/scene-build.sh "$scene" "$dir" "${targets[@]}" >&2
+  scripts/scene-build.sh "$scene" "$dir" "${targets[@]}" -- -DGAIGEN_PROFILE_DIR="$profiles/$name" -DGAIGEN_ONLY_USED=ON \
+    -DGAIGEN_EXECUTABLE="$PWD/build/bin/gaigen" >&2
   for m in "${models[@]}"; do
     bytes[$name,$m]=$(size "$dir/bin/rt-$m")
+    [ -z "${algebra_of[$m]:-}" ] || generated[$name,$m]=$(code "$dir" "${algebra_of[$m]}")
     "build/bin/rt-$m" --scene "$scene" --out "$tmp/full.png" --quiet >/dev/null
     "$dir/bin/rt-$m" --scene "$scene" --out "$tmp/scene.png" --quiet >/dev/null
     over[$name,$m]=$(build/bin/imgdiff "$tmp/full.png" "$tmp/scene.png" | awk '/pixels_over_2_of_255/ { print $2 }')
@@ -44,6 +66,22 @@ for m in "${models[@]}"; do
   for scene in "$@"; do
     b=${bytes[$(basename "$scene" .scene),$m]}
     row+=" $b ($(awk -v b="$b" -v f="$full" 'BEGIN { printf "%.1f%%", 100 * b / f }'), ${over[$(basename "$scene" .scene),$m]} px) |"
+  done
+  echo "$row"
+done
+echo
+echo "Generated code of the GA models' algebras (NAME.hpp and NAME.cpp, bytes), full specs"
+echo "against gaigen --only-used from the scene's profiles:"
+echo
+echo "$header"
+echo "$rule"
+for m in "${models[@]}"; do
+  [ -n "${algebra_of[$m]:-}" ] || continue
+  full=$(code build "${algebra_of[$m]}")
+  row="| ${algebra_of[$m]} (rt-$m) | $full |"
+  for scene in "$@"; do
+    b=${generated[$(basename "$scene" .scene),$m]}
+    row+=" $b ($(awk -v b="$b" -v f="$full" 'BEGIN { printf "%.1f%%", 100 * b / f }')) |"
   done
   echo "$row"
 done
