@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 #include <string>
 
@@ -26,6 +27,7 @@ struct Model {
   const char* name;     // 3dga
   const char* algebra;  // e3ga
 };
+void PrintTo(const Model& m, std::ostream* os) { *os << m.name; }
 
 std::string read(const fs::path& p) {
   std::ifstream in(p);
