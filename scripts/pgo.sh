@@ -122,6 +122,8 @@ for s in "${scenes[@]}"; do
       e=$(exe_of "$m")
       times[$m.full.$sn]+="$(render_seconds "build/bin/$e" "$s" "$work/images/$m.full.$sn.png") "
       for ((k = 0; k <= last; ++k)); do
+        # A round that still falls back is many times slower: one run tells.
+        [ "${fallbacks[$m.$k]}" = 0 ] || [ $r = 0 ] || continue
         times[$m.$k.$sn]+="$(render_seconds "$work/exes/r$k/$e" "$s" "$work/images/$m.$k.$sn.png") "
       done
     done
@@ -158,8 +160,8 @@ table=$work/pgo.md
     echo
   done
   echo "Fallbacks are the calls that the round's profiled renders made without a"
-  echo "specialization (all scenes); functions are the specialized functions per"
-  echo "float type. Took $((SECONDS - start)) s."
+  echo "specialization (all scenes); a round with fallbacks is timed once. Functions"
+  echo "are the specialized functions per float type. Took $((SECONDS - start)) s."
 } > "$table"
 cat "$table"
 [ -z "$markdown" ] || cp "$table" "$markdown"
