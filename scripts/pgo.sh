@@ -8,16 +8,17 @@
 # regenerates from all the profiles so far (gaigen --profile, and --only-used
 # with --only-used), rebuilds and renders again, until no fallback is left
 # (at most 3 rounds). Then every round's unprofiled executables, the full
-# specs' (build/bin, from ./build.sh) and 3dla are timed in alternation, and
+# specs' (build/bin, from ./build.sh) and 3dla are timed in alternation (in an
+# order that rotates each run), and
 # the table is printed (and written to FILE with --markdown): per model and
 # round, fallbacks, generated functions, the full-render ratio to 3dla (render
-# phase, medians of N runs, one thread), generated code, the stripped
+# phase, medians of N runs, one thread, at 640x480 unless --size says), generated code, the stripped
 # executable and the image difference against 3dla.
 # Work goes to build-pgo/: profiled/ and plain/ trees, profiles/, exes/rK/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-scenes=() models=() from_thin=0 only_used=0 runs=5 size=320x240 markdown=""
+scenes=() models=() from_thin=0 only_used=0 runs=5 size=640x480 markdown=""
 usage() { sed -n '2,4p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 need() { [ $# -ge 2 ] || { echo "pgo.sh: $1 needs a value" >&2; usage; }; }
 while [ $# -gt 0 ]; do
@@ -116,16 +117,19 @@ declare -A times
 for s in "${scenes[@]}"; do
   sn=$(basename "$s" .scene)
   log "timing on $sn: $runs runs"
+  # key|executable, in an order that rotates by one each run, so that no
+  # configuration always runs right after the same one.
+  configs=("3dla|build/bin/rt-3dla-double")
+  for m in "${models[@]}"; do
+    configs+=("$m.full|build/bin/$(exe_of "$m")")
+    for ((k = 0; k <= last; ++k)); do configs+=("$m.$k|$work/exes/r$k/$(exe_of "$m")"); done
+  done
   for ((r = 0; r < runs; ++r)); do
-    times[3dla.$sn]+="$(render_seconds build/bin/rt-3dla-double "$s" "$work/images/3dla.$sn.png") "
-    for m in "${models[@]}"; do
-      e=$(exe_of "$m")
-      times[$m.full.$sn]+="$(render_seconds "build/bin/$e" "$s" "$work/images/$m.full.$sn.png") "
-      for ((k = 0; k <= last; ++k)); do
-        # A round that still falls back is many times slower: one run tells.
-        [ "${fallbacks[$m.$k]}" = 0 ] || [ $r = 0 ] || continue
-        times[$m.$k.$sn]+="$(render_seconds "$work/exes/r$k/$e" "$s" "$work/images/$m.$k.$sn.png") "
-      done
+    for ((i = 0; i < ${#configs[@]}; ++i)); do
+      c=${configs[$(((i + r) % ${#configs[@]}))]} key=${c%%|*} exe=${c#*|}
+      # A round that still falls back is many times slower: one run tells.
+      [ "${fallbacks[$key]:-0}" = 0 ] || [ $r = 0 ] || continue
+      times[$key.$sn]+="$(render_seconds "$exe" "$s" "$work/images/$key.$sn.png") "
     done
   done
 done
@@ -135,6 +139,8 @@ over() { build/bin/imgdiff "$work/images/3dla.$2.png" "$1" | awk '$1 == "pixels_
 
 table=$work/pgo.md
 {
+  echo "# Profile-guided regeneration (scripts/pgo.sh)"
+  echo
   echo "From $( [ $from_thin = 1 ] && echo 'the thin specs (algebras/thin)' || echo 'the full specs (algebras)')$( [ $only_used = 1 ] && echo ', --only-used'),"
   echo "on $(for s in "${scenes[@]}"; do printf '%s ' "$(realpath --relative-to=. "$s")"; done)at $size, one thread, medians of $runs"
   echo "alternating runs (render phase). 'full spec' is build/bin's executable, built"

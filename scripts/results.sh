@@ -100,5 +100,10 @@ commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
   echo "with no functions, the loop of the paper's section 5.2 until no fallback is left."
   echo
   sed -n '/^| model | build |/,/^$/p' "$out/pgo.md"
+  echo
+  echo "## Per-scene builds"
+  echo
+  echo "[per-scene.md](per-scene.md), made by \`scripts/scene-sizes.sh scenes/paper.scene scenes/spheres.scene scenes/meshes.scene\`"
+  echo "(about 20 minutes; not rerun here): each scene's build against the full build."
 } >"$out/README.md"
 echo "wrote $out/README.md" >&2
