@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -47,6 +48,12 @@ class ProfileReader {
 
   void read(std::vector<Trace>& fallbacks, std::set<FunctionKey>& called) {
     std::map<std::uint64_t, Location> ids, references;   // where each id is defined, and first used
+    // A regular file within the spec's size limit, so that memory stays bounded
+    // (/dev/zero is one endless line).
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(at_.file, error)) throw SpecError(at_, "the profile is not a regular file");
+    if (std::filesystem::file_size(at_.file, error) > max_spec_bytes)
+      throw SpecError(at_, "the profile is larger than " + std::to_string(max_spec_bytes >> 20) + " MiB");
     std::ifstream in(at_.file, std::ios::binary);
     if (!in) throw SpecError(at_, "cannot open the profile");
     std::string line;

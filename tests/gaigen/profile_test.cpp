@@ -205,6 +205,11 @@ TEST_F(ProfileTest, BadProfilesAreLocatedErrorsAndLeaveTheOutputUntouched) {
     EXPECT_NE(r.output.find(b.message), std::string::npos) << r.output;
     EXPECT_EQ(read(dir / "out" / "prof.hpp"), before);
   }
+  // Not a regular file: refused before reading (/dev/zero is one endless line).
+  Outcome r = gaigen("--profile /dev/zero --out " + (dir / "out").string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("/dev/zero: the profile is not a regular file"), std::string::npos) << r.output;
+  EXPECT_EQ(read(dir / "out" / "prof.hpp"), before);
 }
 
 }  // namespace
