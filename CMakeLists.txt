@@ -20,6 +20,7 @@ find_package(benchmark REQUIRED)
 find_package(GTest REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(CLI11 REQUIRED CONFIG)
 
 enable_testing()
 include(GoogleTest)

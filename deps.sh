@@ -7,7 +7,7 @@ packages=(
   libpng-dev zlib1g-dev libfltk1.3-dev fluid
   libbenchmark-dev libgtest-dev libgmock-dev
   nlohmann-json3-dev libtinyobjloader-dev
-  libembree-dev gnuplot-nox
+  libembree-dev gnuplot-nox libcli11-dev
   clang-14 libclang-rt-14-dev
 )
 missing=()

@@ -15,7 +15,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 bin=build/bin
-for exe in gaigen figure4 bench_models bench_products record_rays embree_compare accuracy; do
+for exe in gaigen figure4 bench_models bench_products record_rays embree_compare accuracy stability; do
   [ -x "$bin/$exe" ] || { echo "results.sh: $bin/$exe is missing; run ./build.sh first" >&2; exit 1; }
 done
 out=docs/results
@@ -46,6 +46,15 @@ scripts/pgo.sh --from-thin --runs "$runs" --markdown "$out/pgo.md" >/dev/null
 
 echo "== accuracy" >&2
 "$bin/accuracy" --scene scenes/paper.scene --markdown "$out/accuracy.md" --plot "$out/accuracy.png" >/dev/null
+
+# Stability: the break-points with World's local frame, beside those of the
+# commit before it (stability-before.json: the same tool built on commit
+# b2b6caf, where each model computed in the scene's own coordinates; this
+# commit's --world-frame measures that too, less the old radius floor).
+echo "== stability" >&2
+"$bin/stability" --scene scenes/paper.scene --scene scenes/meshes.scene --before "$out/stability-before.json" \
+  --before-label "commit b2b6caf, before the local frame (each model in the scene's own coordinates)" \
+  --json "$out/stability.json" --markdown "$out/stability.md" --plot "$out/stability.png" >/dev/null
 
 cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
@@ -79,6 +88,13 @@ commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
   echo "[accuracy.md](accuracy.md), made by \`build/bin/accuracy --scene scenes/paper.scene --markdown docs/results/accuracy.md --plot docs/results/accuracy.png\`:"
   echo
   sed '1{/^# /d}' "$out/accuracy.md"
+  echo
+  echo "## Numerical stability"
+  echo
+  echo "[stability.md](stability.md), made by \`build/bin/stability\` as \`scripts/results.sh\` runs it: where each"
+  echo "configuration breaks when the scene is moved or scaled, before and after the local frame, and the stiff cases."
+  echo
+  sed -n '/^## Break-points: scenes.paper.scene/,/^!\[/p' "$out/stability.md" | sed '1d;$d'
   echo
   echo "## The outside reference: Embree 3"
   echo

@@ -17,7 +17,8 @@
 #    code, minutes to compile even at -O0, whose checks run the same generated
 #    code paths (dense metrics, products in the orthogonal basis) as dense6
 #    and cl33, which stay;
-#  - accuracy_tests and embree_tests (bench/accuracy, bench/embree): they
+#  - accuracy_tests, stability_tests and embree_tests (bench/accuracy,
+#    bench/stability, bench/embree): they
 #    compile every configuration once more for a measuring tool, while the
 #    renders below and the model tests already run every configuration;
 #  - pgo_tests (tests/pgo): they compile models at test time, unsanitized,
@@ -44,7 +45,7 @@ TARGETS=(
 )
 # The test executables not built: ctest lists each as NAME_NOT_BUILT. Any other
 # NOT_BUILT test (a new test target missing from TARGETS) fails the run.
-skipped="^(accuracy_tests|embree_tests|pgo_tests)(_NOT_BUILT)?$"
+skipped="^(accuracy_tests|embree_tests|pgo_tests|stability_tests)(_NOT_BUILT)?$"
 start=$SECONDS
 cmake --build "$dir" --parallel "$(nproc)" --target "${TARGETS[@]}" >> "$log" 2>&1 || { tail -50 "$log"; exit 1; }
 echo "== build: $((SECONDS - start)) s (log: $log)"

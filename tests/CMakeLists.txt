@@ -12,3 +12,4 @@ option(FIVE_MODELS_FUZZ "Build the libFuzzer harnesses (clang, see scripts/fuzz.
 if(FIVE_MODELS_FUZZ)
   add_subdirectory(fuzz)
 endif()
+add_subdirectory(stability)

@@ -22,15 +22,22 @@ auto rank(const ConfigInfo& c) {
   return std::make_tuple(precision, model, c.impl == "generic" ? 1 : 0);
 }
 
-std::vector<std::unique_ptr<Config>> sorted_configs() {
-  auto all = make_all_configs();
-  std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return rank(a->info()) < rank(b->info()); });
-  return all;
-}
-
 double median(std::vector<double> v) { return summarize(std::move(v)).median; }
 
 }  // namespace
+
+std::vector<std::unique_ptr<Config>> sorted_configs(const std::vector<std::string>& only) {
+  auto all = make_all_configs();
+  std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return rank(a->info()) < rank(b->info()); });
+  if (only.empty()) return all;
+  for (const std::string& id : only)
+    if (std::none_of(all.begin(), all.end(), [&](const auto& c) { return c->info().id() == id; }))
+      throw std::invalid_argument("unknown configuration '" + id + "'");
+  std::vector<std::unique_ptr<Config>> kept;
+  for (auto& c : all)
+    if (std::find(only.begin(), only.end(), c->info().id()) != only.end()) kept.push_back(std::move(c));
+  return kept;
+}
 
 std::vector<std::string> configuration_ids() {
   std::vector<std::string> ids;
@@ -56,14 +63,7 @@ Results run_accuracy(const Options& o) {
   auto progress = [&](const std::string& s) {
     if (o.progress) o.progress(s);
   };
-  std::vector<std::unique_ptr<Config>> configs;
-  for (auto& c : sorted_configs())
-    if (o.only.empty() || std::find(o.only.begin(), o.only.end(), c->info().id()) != o.only.end())
-      configs.push_back(std::move(c));
-  for (const std::string& id : o.only) {
-    auto ids = configuration_ids();
-    if (std::find(ids.begin(), ids.end(), id) == ids.end()) throw std::invalid_argument("unknown configuration '" + id + "'");
-  }
+  std::vector<std::unique_ptr<Config>> configs = sorted_configs(o.only);
   if (o.with_reference) configs.insert(configs.begin(), make_reference());
   std::map<std::string, double> figure4;
   if (!o.times_json.empty()) {

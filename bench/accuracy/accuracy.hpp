@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,11 @@ struct Results {
 // Throws rt::InputError for scene problems, std::runtime_error otherwise,
 // std::invalid_argument for an unknown configuration id in `only`.
 Results run_accuracy(const Options& o);
+
+// The registered configurations in the table's order (double before float,
+// models in the paper's order, specialized before generic); only those in
+// `only` unless it is empty. Throws std::invalid_argument for an unknown id.
+std::vector<std::unique_ptr<Config>> sorted_configs(const std::vector<std::string>& only = {});
 
 // The ids of every registered configuration, in the table's order.
 std::vector<std::string> configuration_ids();

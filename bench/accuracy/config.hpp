@@ -39,6 +39,13 @@ struct RayAnswer {
   Vec3L refracted{};        // direction of the refracted line (when refracts)
 };
 
+// What a configuration's sphere test (M::intersect(line, sphere)) reported
+// for one line, read back to plain numbers.
+struct SphereAnswer {
+  bool hit = false;
+  double t0 = 0, t1 = 0;  // when hit
+};
+
 struct ConfigInfo {
   std::string model, impl, precision;  // impl "none" for 3dla, 4dla; precision "long double" for the reference
   std::string label() const { return impl == "none" ? model + " " + precision : model + " " + impl + " " + precision; }
@@ -59,7 +66,14 @@ class Config {
   // One full render on the calling thread (World/BSP build excluded, as in
   // figure4's "full render"); returns its seconds.
   virtual double render(Image& image) const = 0;
+  // Rays and answers are in the world's local frame (core/scene.hpp), as
+  // the reference records them; frame() converts from the scene's own
+  // coordinates (after build).
   virtual void trace(const std::vector<RayInput>& rays, std::vector<RayAnswer>& out) const = 0;
+  virtual const LocalFrame& frame() const = 0;
+  // The model's own sphere test of the line from ray.a towards ray.b against
+  // the sphere (centre, radius); needs no world.
+  virtual SphereAnswer sphere(const RayInput& ray, const std::array<double, 3>& centre, double radius) const = 0;
   virtual void release() = 0;  // frees the world
 };
 

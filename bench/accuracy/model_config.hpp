@@ -78,6 +78,17 @@ class ModelConfig final : public Config {
     }
   }
 
+  const LocalFrame& frame() const override { return renderer_->world().frame; }
+
+  SphereAnswer sphere(const RayInput& r, const std::array<double, 3>& c, double radius) const override {
+    auto line = M::line(M::point(F(r.a[0]), F(r.a[1]), F(r.a[2])), M::point(F(r.b[0]), F(r.b[1]), F(r.b[2])));
+    F t0{}, t1{};
+    SphereAnswer a;
+    a.hit = M::intersect(line, M::sphere(M::point(F(c[0]), F(c[1]), F(c[2])), F(radius)), t0, t1);
+    if (a.hit) a.t0 = double(t0), a.t1 = double(t1);
+    return a;
+  }
+
  private:
   // M::coordinates gives doubles, which would round the long double
   // reference's points to double precision; the reference is LA3D, whose

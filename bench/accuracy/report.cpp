@@ -185,15 +185,24 @@ void write_plot(const Results& r, const std::string& png, const std::string& gnu
            << "     '' using 2:3:($2*0.05):($4-$3) with vectors nohead lc rgb '#a0a0a0' notitle, \\\n"
            << "     '' using ($2*1.06):4:1 with labels left font ',8' notitle\n";
   }
+  try {
+    run_gnuplot((dir / "plot.gp").string(), gnuplot);
+  } catch (...) {
+    fs::remove_all(dir);
+    throw;
+  }
+  fs::remove_all(dir);
+}
+
+void run_gnuplot(const std::string& script, const std::string& gnuplot) {
   pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("plot: cannot start " + gnuplot);
   if (pid == 0) {
-    std::string script = (dir / "plot.gp").string();
     execl(gnuplot.c_str(), gnuplot.c_str(), script.c_str(), (char*)nullptr);
     _exit(127);
   }
   int status = 0;
   waitpid(pid, &status, 0);
-  fs::remove_all(dir);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw std::runtime_error("plot: " + gnuplot + " failed (status " + std::to_string(status) + ")");
 }

@@ -28,4 +28,7 @@ std::string markdown_document(const Results& r, const Machine& m, const std::str
 // Throws std::runtime_error if gnuplot fails.
 void write_plot(const Results& r, const std::string& png, const std::string& gnuplot);
 
+// Runs gnuplot on a script file. Throws std::runtime_error if it fails.
+void run_gnuplot(const std::string& script, const std::string& gnuplot);
+
 }  // namespace rt::accuracy

@@ -24,7 +24,7 @@ class ModelReplay {
   virtual void trace(const std::vector<RayRecord>& rays, std::vector<Answer>& out) const = 0;
   // The world's triangles after the model's placement transforms, in plain
   // numbers (M::coordinates of M::apply(M::transform(motion), M::point(p)),
-  // as World<M> computes its vertices).
+  // as World<M> computes its vertices, in its local frame as the rays are).
   virtual const std::vector<MeshVertices>& vertices() const = 0;
   virtual double scene_radius() const = 0;
   virtual bool single_precision() const = 0;
@@ -37,10 +37,14 @@ class ModelReplayT final : public ModelReplay {
   explicit ModelReplayT(const LoadedScene& scene) : world_(scene) {
     for (std::size_t k = 0; k < scene.meshes.size(); ++k) {
       const Mesh& mesh = scene.meshes[k];
-      typename M::Transform T = M::transform(scene.desc.objects[k].motion);
+      const LocalFrame& frame = world_.frame;
+      typename M::Transform T = M::transform(frame.motion(scene.desc.objects[k].motion));
       MeshVertices mv;
       mv.positions.reserve(mesh.positions.size());
-      for (const Vec3d& p : mesh.positions) mv.positions.push_back(M::coordinates(M::apply(T, M::point(F(p[0]), F(p[1]), F(p[2])))));
+      for (const Vec3d& p : mesh.positions) {
+        Vec3d q{p[0] / frame.unit, p[1] / frame.unit, p[2] / frame.unit};
+        mv.positions.push_back(M::coordinates(M::apply(T, M::point(F(q[0]), F(q[1]), F(q[2])))));
+      }
       mv.triangles = mesh.triangles;
       vertices_.push_back(std::move(mv));
     }

@@ -61,6 +61,7 @@ struct RenderSettings {
   int width = 320, height = 240;
   int max_depth = 5;
   int tile_size = 16;
+  bool local_frame = true;  // World's local frame (core/scene.hpp); false only to measure a model's own digits
 };
 
 template <Model M>
@@ -73,7 +74,7 @@ class Renderer {
 
   // `scene` must outlive the renderer (materials and textures are used from it).
   // Throws std::invalid_argument for sizes or a depth over limits.hpp's.
-  Renderer(const LoadedScene& scene, RenderSettings s) : scene_(scene), world_(scene), s_(s) {
+  Renderer(const LoadedScene& scene, RenderSettings s) : scene_(scene), world_(scene, s.local_frame), s_(s) {
     if (std::string problem = limits::image_size_problem(s.width, s.height); !problem.empty())
       throw std::invalid_argument(problem);
     if (s.max_depth < 0 || s.max_depth > limits::kMaxDepth || s.tile_size < 1)
@@ -273,7 +274,8 @@ class Renderer {
     if constexpr (built(Feature::Bump))
       if (bump) {
         Vec2d g = bump->gradient(u * mat.texture_scale[0], v * mat.texture_scale[1]);
-        F hu = F(g[0] * mat.texture_scale[0] * mat.bump_strength), hv = F(g[1] * mat.texture_scale[1] * mat.bump_strength);
+        double height = world_.frame.length(mat.bump_strength);  // in the model's frame
+        F hu = F(g[0] * mat.texture_scale[0] * height), hv = F(g[1] * mat.texture_scale[1] * height);
         n = M::blend(n, md.grad_u[f], md.grad_v[f], F(1), -hu, -hv);
       }
     Plane ps = M::plane(hit.point, n);

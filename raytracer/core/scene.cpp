@@ -350,6 +350,23 @@ SceneDesc parse_scene(const std::string& text, const std::string& file) { return
 
 SceneDesc parse_scene_file(const std::string& path) { return parse_scene(read_input_file(path), path); }
 
+LocalFrame local_frame(const LoadedScene& scene) {
+  Vec3d lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (std::size_t k = 0; k < scene.meshes.size() && k < scene.desc.objects.size(); ++k) {
+    const Motion& m = scene.desc.objects[k].motion;
+    for (const Vec3d& p : scene.meshes[k].positions) {
+      Vec3d r = m.rotate(p);
+      for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], r[i] + m.t[i]), hi[i] = std::max(hi[i], r[i] + m.t[i]);
+    }
+  }
+  LocalFrame f;
+  if (!(lo[0] <= hi[0])) return f;
+  f.origin = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
+  double radius = norm({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}) / 2;
+  if (radius > 0 && std::isfinite(radius)) f.unit = std::exp2(std::round(std::log2(radius)));
+  return f;
+}
+
 CameraFrame camera_frame(const CameraDesc& c) {
   const Vec3d view{c.position[0] - c.look_at[0], c.position[1] - c.look_at[1], c.position[2] - c.look_at[2]};
   CameraFrame f;

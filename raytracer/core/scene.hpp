@@ -98,4 +98,31 @@ struct LoadedScene {
 // Generates/loads every mesh and texture. Throws InputError.
 LoadedScene load_scene(SceneDesc desc);
 
+// The frame every model computes in (docs/raytracer.md, "The local frame"):
+// a point x of the scene is given to the model as (x - origin) / unit, with
+// the origin at the centre of the objects' bounding box and the unit the
+// power of two nearest to its half diagonal, so that the model's numbers are
+// about 1 wherever the scene is and whatever its size. Translating by the
+// origin costs a rounding in double, before any model; scaling by a power of
+// two is exact. So a scene far from the origin keeps float's digits, and a
+// tiny or huge one neither underflows nor overflows the models' squares.
+struct LocalFrame {
+  Vec3d origin{0, 0, 0};
+  double unit = 1;
+  Vec3d point(const Vec3d& x) const {
+    return {(x[0] - origin[0]) / unit, (x[1] - origin[1]) / unit, (x[2] - origin[2]) / unit};
+  }
+  double length(double l) const { return l / unit; }
+  // An object's motion in the frame; it applies to object coordinates
+  // divided by `unit` (the rotation is kept, the translation moved).
+  Motion motion(const Motion& m) const {
+    Motion out = m;
+    out.t = point(m.t);
+    return out;
+  }
+};
+// The frame of a loaded scene (plain doubles: each vertex placed by its
+// object's Motion). The identity for a scene without vertices.
+LocalFrame local_frame(const LoadedScene& scene);
+
 }  // namespace rt

@@ -3,7 +3,8 @@
 // gradients moved to world space by the model's own transformation, one BSP
 // tree and one bounding sphere per mesh, the lights as model points, and the
 // camera as a model transformation. Nearest-hit and shadow queries over all
-// meshes (bounding sphere first, then the mesh's tree).
+// meshes (bounding sphere first, then the mesh's tree). All of it in the
+// scene's local frame (core/scene.hpp, LocalFrame), unless built without.
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -44,10 +45,15 @@ struct World {
   std::vector<MeshData> meshes;
   std::vector<Point> lights;
   typename M::Transform camera;
-  double radius = 1;  // of the whole scene, for epsilons
+  LocalFrame frame;  // the model's coordinates are frame.point(world coordinates)
+  double radius = 1;  // of the whole scene, in the frame, for epsilons
   std::size_t triangles = 0;
 
-  explicit World(const LoadedScene& scene) {
+  // `local_frame` false: the model computes in the scene's own coordinates
+  // (stability --world-frame measures each model's own digits so).
+  explicit World(const LoadedScene& scene, bool local_frame = true) {
+    if (local_frame) frame = rt::local_frame(scene);
+    const double unit = frame.unit;
     const SceneDesc& d = scene.desc;
     if (scene.meshes.size() > 255) throw InputError(d.file + ": more than 255 objects");
     Box3 all;
@@ -59,12 +65,12 @@ struct World {
       MeshData& md = meshes[k];
       md.material = obj.material;
       bool bump = built(Feature::Bump) && scene.bumps[obj.material] != nullptr;
-      typename M::Transform T = M::transform(obj.motion);
+      typename M::Transform T = M::transform(frame.motion(obj.motion));
       // The first of the paper's computations: vertices moved by the model.
       std::vector<Point> world(mesh.positions.size());
       for (std::size_t i = 0; i < world.size(); ++i) {
         const Vec3d& p = mesh.positions[i];
-        world[i] = M::apply(T, M::point(F(p[0]), F(p[1]), F(p[2])));
+        world[i] = M::apply(T, M::point(F(p[0] / unit), F(p[1] / unit), F(p[2] / unit)));
       }
       std::vector<Direction> vnormals(mesh.normals.size());
       for (std::size_t i = 0; i < vnormals.size(); ++i) {
@@ -99,8 +105,9 @@ struct World {
         if (bump) {
           // Gradients of u and v over the face (object space, then rotated by
           // the model): grad f = (f1 - f0) m1 + (f2 - f0) m2 with
-          // m1 = (e2 x N) / |N|^2 and m2 = (N x e1) / |N|^2.
-          double N2 = N[0] * N[0] + N[1] * N[1] + N[2] * N[2];
+          // m1 = (e2 x N) / |N|^2 and m2 = (N x e1) / |N|^2, times the
+          // frame's unit (a gradient is per length).
+          double N2 = (N[0] * N[0] + N[1] * N[1] + N[2] * N[2]) / unit;
           Vec3d m1{0, 0, 0}, m2{0, 0, 0};
           if (N2 > 0) {
             m1 = {(e2[1] * N[2] - e2[2] * N[1]) / N2, (e2[2] * N[0] - e2[0] * N[2]) / N2, (e2[0] * N[1] - e2[1] * N[0]) / N2};
@@ -125,19 +132,26 @@ struct World {
         for (const auto& p : c)
           r2 = std::max(r2, (p[0] - centre[0]) * (p[0] - centre[0]) + (p[1] - centre[1]) * (p[1] - centre[1]) +
                                 (p[2] - centre[2]) * (p[2] - centre[2]));
+      // Room for the model's rounding of the centre and radius, relative to both.
       double r = std::sqrt(r2);
-      r = r * (1 + 1e-5) + 1e-6 * (std::abs(centre[0]) + std::abs(centre[1]) + std::abs(centre[2]) + 1);
+      r = r * (1 + 1e-5) + 1e-6 * (std::abs(centre[0]) + std::abs(centre[1]) + std::abs(centre[2]));
       md.bound = M::sphere(M::point(F(centre[0]), F(centre[1]), F(centre[2])), F(r));
       md.bsp.build(corners);
       triangles += nt;
     }
-    for (const LightDesc& l : d.lights) lights.push_back(M::point(F(l.position[0]), F(l.position[1]), F(l.position[2])));
+    for (const LightDesc& l : d.lights) {
+      Vec3d p = frame.point(l.position);
+      lights.push_back(M::point(F(p[0]), F(p[1]), F(p[2])));
+    }
     // Camera: a right-handed frame (right, up, back) at the eye, as a model transformation.
     const auto [right, up, back] = camera_frame(d.camera);
     std::array<std::array<double, 3>, 3> R{{{right[0], up[0], back[0]}, {right[1], up[1], back[1]}, {right[2], up[2], back[2]}}};
-    camera = M::transform(Motion::from_matrix(R, d.camera.position));
+    camera = M::transform(Motion::from_matrix(R, frame.point(d.camera.position)));
+    // Relative to the scene only: an absolute floor would stop tolerances
+    // from scaling with a tiny scene. A scene of one point gets 1.
     double dx = all.hi[0] - all.lo[0], dy = all.hi[1] - all.lo[1], dz = all.hi[2] - all.lo[2];
-    radius = std::max(1e-3, 0.5 * std::sqrt(dx * dx + dy * dy + dz * dz));
+    radius = 0.5 * std::sqrt(dx * dx + dy * dy + dz * dz);
+    if (!(radius > 0 && std::isfinite(radius))) radius = 1;
   }
 
   // Nearest hit over all meshes with tmin < t; `skip` is a packed face to ignore.

@@ -1,0 +1,11 @@
+# stability: where each model breaks under translation and scale, and its
+# stiff cases (docs/results/stability.md). On the accuracy tool's
+# configurations and long double reference.
+add_library(rt_stability STATIC scene_transform.cpp sweep.cpp cases.cpp stability_report.cpp)
+target_include_directories(rt_stability PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rt_stability PUBLIC rt_accuracy)
+
+add_executable(stability main.cpp)
+target_link_libraries(stability PRIVATE rt_stability CLI11::CLI11)
+target_compile_definitions(stability PRIVATE RT_GNUPLOT="${GNUPLOT_EXECUTABLE}" RT_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+add_dependencies(stability rt_textures)

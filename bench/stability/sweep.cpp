@@ -1,0 +1,186 @@
+#include "sweep.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <memory>
+#include <thread>
+
+#include "accuracy.hpp"
+#include "assets/error.hpp"
+#include "reference.hpp"
+#include "scene_transform.hpp"
+
+namespace rt::stability {
+
+using accuracy::Config;
+using accuracy::RayAnswer;
+
+std::vector<double> grid_1_2_5(int max_exponent) {
+  std::vector<double> g;
+  for (int e = 0; e <= max_exponent; ++e)
+    for (double m : {1.0, 2.0, 5.0})
+      if (e < max_exponent || m == 1.0) g.push_back(m * std::pow(10.0, e));
+  return g;
+}
+
+bool is_decade(double v) {
+  double e = std::round(std::log10(v));
+  return std::abs(v / std::pow(10.0, e) - 1) < 1e-9;
+}
+
+namespace {
+
+std::size_t count_nan(const Image &im) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < im.rgb.size(); i += 3)
+    if (!std::isfinite(im.rgb[i]) || !std::isfinite(im.rgb[i + 1]) || !std::isfinite(im.rgb[i + 2])) ++n;
+  return n;
+}
+
+bool black(const float *p) { return p[0] * 255 < 0.5f && p[1] * 255 < 0.5f && p[2] * 255 < 0.5f; }
+
+std::size_t count_new_black(const Image &truth, const Image &im) {
+  std::size_t n = 0;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x)
+      if (black(im.at(x, y)) && !black(truth.at(x, y))) ++n;
+  return n;
+}
+
+// One point of a sweep: every configuration still running renders; at the
+// decades (`geometry`) the reference also records the moved scene's rays,
+// and the configurations replay them, for the per-computation errors.
+void run_point(const LoadedScene &scene, const RenderSettings &rs, const Image &truth, std::size_t rays,
+               std::vector<std::unique_ptr<Config>> &configs, const std::vector<bool> &run, std::vector<Cell> &out,
+               int threads, bool geometry) {
+  accuracy::Recording rec;
+  std::vector<RayAnswer> expected;
+  if (geometry) {
+    rec = accuracy::record_reference(scene, rs, rays);
+    auto ref = accuracy::make_reference();
+    ref->build(scene, rs);
+    ref->trace(rec.rays, expected);
+    // The reference row: its own render of the moved scene against the truth.
+    out[0].measured = true;
+    out[0].bad_fraction =
+        double(accuracy::compare_image(truth, rec.image).pixels_over_2) / double(truth.width * truth.height);
+    out[0].nan_pixels = count_nan(rec.image);
+    out[0].black_pixels = count_new_black(truth, rec.image);
+  }
+  auto measure = [&](Config &c, Cell &cell) {
+    c.build(scene, rs);
+    if (geometry) {
+      std::vector<RayAnswer> got;
+      c.trace(rec.rays, got);
+      cell.geometry = accuracy::compare_rays(expected, got, rec.scene_radius);
+    }
+    Image image;
+    c.render(image);
+    c.release();
+    cell.measured = true;
+    cell.bad_fraction =
+        double(accuracy::compare_image(truth, image).pixels_over_2) / double(truth.width * truth.height);
+    cell.nan_pixels = count_nan(image);
+    cell.black_pixels = count_new_black(truth, image);
+  };
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t k; (k = next.fetch_add(1)) < configs.size();)
+      if (run[k]) measure(*configs[k], out[k + 1]);
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
+  worker();
+  for (auto &t : pool) t.join();
+}
+
+Sweep sweep_axis(const std::string &file, const LoadedScene &scene, const RenderSettings &rs, const Image &truth,
+                 Axis axis, const SweepOptions &o, std::vector<std::unique_ptr<Config>> &configs) {
+  Sweep s;
+  s.scene = file;
+  s.axis = axis;
+  std::vector<double> g = grid_1_2_5(o.max_exponent);
+  if (axis == Axis::Translate) {
+    s.points = g;
+  } else {  // 1, then down to 10^-max, then up to 10^max
+    s.points.push_back(1);
+    for (std::size_t i = 1; i < g.size(); ++i) s.points.push_back(1 / g[i]);
+    for (std::size_t i = 1; i < g.size(); ++i) s.points.push_back(g[i]);
+  }
+  s.rows.push_back({accuracy::make_reference()->info(), {}});
+  for (const auto &c : configs) s.rows.push_back({c->info(), {}});
+  for (auto &r : s.rows) r.cells.resize(s.points.size());
+  // A configuration broken at two points in a row of one direction is not
+  // run further in that direction: past its break-point the sweep only
+  // confirms it (and the tail of a broken float model is the slowest part).
+  std::vector<int> broken_run(configs.size(), 0);
+  for (std::size_t p = 0; p < s.points.size(); ++p) {
+    double v = s.points[p];
+    if (axis == Axis::Scale && p > 0 && s.points[p - 1] < 1 && v > 1)
+      std::fill(broken_run.begin(), broken_run.end(), 0);
+    std::vector<bool> run(configs.size());
+    for (std::size_t k = 0; k < configs.size(); ++k)
+      run[k] =
+          broken_run[k] < 2 && (!o.generic_every_decade_only || configs[k]->info().impl != "generic" || is_decade(v));
+    if (o.progress)
+      o.progress(file + ": " + (axis == Axis::Translate ? "translate " : "scale ") + std::to_string(p + 1) + "/" +
+                 std::to_string(s.points.size()));
+    LoadedScene moved_scene = axis == Axis::Translate ? moved(scene, 1, {v, v, v}) : moved(scene, v, {0, 0, 0});
+    std::vector<Cell> cells(configs.size() + 1);
+    run_point(moved_scene, rs, truth, o.rays, configs, run, cells, o.threads, is_decade(v));
+    for (std::size_t k = 0; k < cells.size(); ++k) s.rows[k].cells[p] = cells[k];
+    for (std::size_t k = 0; k < configs.size(); ++k)
+      if (cells[k + 1].measured) broken_run[k] = cells[k + 1].bad_fraction > kBrokenFraction ? broken_run[k] + 1 : 0;
+  }
+  return s;
+}
+
+BreakPoints breaks(const Sweep &s, const Row &r, bool (*in)(double)) {
+  BreakPoints b;
+  // The points of one direction, nearest to 1 first.
+  std::vector<std::size_t> order;
+  for (std::size_t p = 0; p < s.points.size(); ++p)
+    if (in(s.points[p])) order.push_back(p);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t c) {
+    return std::abs(std::log10(s.points[a])) < std::abs(std::log10(s.points[c]));
+  });
+  for (std::size_t p : order) {
+    const Cell &c = r.cells[p];
+    if (!c.measured) continue;
+    if (b.onset == 0 && c.bad_fraction > kOnsetFraction) b.onset = s.points[p];
+    if (b.broken == 0 && c.bad_fraction > kBrokenFraction) b.broken = s.points[p];
+  }
+  return b;
+}
+
+}  // namespace
+
+BreakPoints translate_breaks(const Sweep &s, const Row &r) {
+  return breaks(s, r, [](double v) { return v >= 1; });
+}
+BreakPoints scale_breaks(const Sweep &s, const Row &r, bool down) {
+  return down ? breaks(s, r, [](double v) { return v < 1; }) : breaks(s, r, [](double v) { return v > 1; });
+}
+
+std::vector<Sweep> run_sweeps(const SweepOptions &o) {
+  std::vector<std::unique_ptr<Config>> configs = accuracy::sorted_configs(o.only);
+  std::vector<Sweep> out;
+  for (const std::string &file : o.scenes) {
+    SceneDesc desc = parse_scene_file(file);
+    desc.width = o.width, desc.height = o.height;
+    LoadedScene scene = load_scene(std::move(desc));
+    RenderSettings rs;
+    rs.width = o.width;
+    rs.height = o.height;
+    rs.max_depth = scene.desc.max_depth;
+    if (o.progress) o.progress(file + ": the truth (3dla long double, where the scene is)");
+    Image truth = accuracy::record_reference(scene, rs, 0).image;
+    rs.local_frame = o.local_frame;
+    out.push_back(sweep_axis(file, scene, rs, truth, Axis::Translate, o, configs));
+    out.push_back(sweep_axis(file, scene, rs, truth, Axis::Scale, o, configs));
+  }
+  return out;
+}
+
+}  // namespace rt::stability
