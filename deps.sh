@@ -9,6 +9,7 @@ packages=(
   nlohmann-json3-dev libtinyobjloader-dev
   libembree-dev gnuplot-nox
   clang-14 libclang-rt-14-dev
+  xvfb xauth x11-apps   # the viewer tests' X server, and xwd for their screenshots (tests/viewer)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -2,15 +2,9 @@
 // reads an algebra spec (and profiles), writes DIR/NAME.hpp, DIR/NAME.cpp and
 // DIR/NAME_testing.hpp. Output files appear only when everything is valid.
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 
-#include "emit.hpp"
-#include "output.hpp"
-#include "profile.hpp"
-#include "summary.hpp"
-
-namespace fs = std::filesystem;
+#include "generate.hpp"
 
 static int usage(const char* message) {
   if (message) std::cerr << "gaigen: " << message << "\n";
@@ -65,24 +59,9 @@ int main(int argc, char** argv) {
   if (out_dir.empty() && !summary) return usage("nothing to do: give --out DIR and/or --summary");
   if (only_used && profiles.empty()) return usage("--only-used needs at least one profile");
   try {
-    gaigen::Spec spec = gaigen::parse_spec_file(spec_path);
-    gaigen::apply_profiles(spec, profiles, only_used);
-    gaigen::Algebra algebra = gaigen::make_algebra(spec);
-    gaigen::Expansion expansion = gaigen::expand(spec, algebra);
-    gaigen::GeneratedCode code;
-    try {
-      code = gaigen::emit(spec, algebra, expansion, {instrument});
-    } catch (const std::overflow_error&) {   // the generic kernels hold every product of basis blades
-      throw gaigen::SpecError(spec.metric_where, "the products of basis blades in this metric overflow gaigen's 64-bit rationals "
-                                                 "(numerators and denominators within 2^63; see docs/spec-format.md, Limits)");
-    }
-    if (!out_dir.empty()) {
-      fs::create_directories(out_dir);
-      gaigen::write_files({{fs::path(out_dir) / (spec.name + ".hpp"), code.header},
-                           {fs::path(out_dir) / (spec.name + ".cpp"), code.source},
-                           {fs::path(out_dir) / (spec.name + "_testing.hpp"), code.testing}});
-    }
-    if (summary) std::cout << gaigen::summary(spec, algebra, expansion, code);
+    gaigen::Generated g = gaigen::generate(gaigen::parse_spec_file(spec_path), {profiles, only_used, instrument});
+    if (!out_dir.empty()) gaigen::write_generated(g, out_dir);
+    if (summary) std::cout << g.summary;
   } catch (const gaigen::SpecError& e) {
     std::cerr << e.what() << "\n";
     return 1;

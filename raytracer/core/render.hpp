@@ -154,6 +154,14 @@ class Renderer {
     return counts;
   }
 
+  // Traces pixel (x, y) alone, as render() does without a prepass, and
+  // reports its rays to `observer` in spawn order (a viewer's ray path).
+  Color observe_pixel(int x, int y, RayObserver<M>& observer) const {
+    RayCounts counts;
+    Ctx ctx{counts, nullptr, nullptr, 0, &observer};
+    return trace<Pass::Direct>(primary_ray(x, y), 0, 1.f, kNoFace, ctx, RayKind::Primary);
+  }
+
   // The primary ray through pixel (x, y): made in camera space and moved by
   // the camera's transformation, both in the model.
   Line primary_ray(int x, int y) const {

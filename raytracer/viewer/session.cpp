@@ -1,0 +1,223 @@
+#include "viewer/session.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+#include "core/features.hpp"
+#include "core/workers.hpp"
+
+namespace rt::viewer {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
+}  // namespace
+
+bool is_ga(const std::string& model) { return model == "3dga" || model == "4dga" || model == "5dga"; }
+
+const EngineEntry* find_engine(const std::string& model, const std::string& impl, const std::string& precision) {
+  for (const EngineEntry& e : engines())
+    if (model == e.model && precision == e.precision && (!is_ga(model) || impl == e.impl)) return &e;
+  return nullptr;
+}
+
+std::string config_name(const std::string& model, const std::string& impl, const std::string& precision) {
+  return is_ga(model) ? model + " " + impl + " " + precision : model + " " + precision;
+}
+
+std::string state_name(RenderState s) {
+  switch (s) {
+    case RenderState::Idle:
+      return "idle";
+    case RenderState::Loading:
+      return "loading";
+    case RenderState::Rendering:
+      return "rendering";
+    case RenderState::Done:
+      return "done";
+    case RenderState::Cancelled:
+      return "cancelled";
+    case RenderState::Failed:
+      return "failed";
+  }
+  return "?";
+}
+
+std::uint64_t RenderSession::start(const RenderRequest& request) {
+  cancel();
+  std::lock_guard<std::mutex> lock(m_);
+  cancel_ = false;
+  request_ = request;
+  std::uint64_t generation = status_.generation + 1;
+  status_ = RenderStatus{};
+  status_.generation = generation;
+  status_.state = RenderState::Loading;
+  status_.config = config_name(request.model, request.impl, request.precision);
+  busy_ = true;
+  thread_ = std::thread(&RenderSession::run, this, request, generation);
+  return generation;
+}
+
+void RenderSession::cancel() {
+  cancel_ = true;
+  wait();
+}
+
+void RenderSession::wait() {
+  if (thread_.joinable()) thread_.join();
+}
+
+RenderStatus RenderSession::status() const {
+  std::lock_guard<std::mutex> lock(m_);
+  return status_;
+}
+
+bool RenderSession::frame(Image& out, std::uint64_t& version) const {
+  std::lock_guard<std::mutex> lock(m_);
+  if (version == version_) return false;
+  out = shown_;
+  version = version_;
+  return true;
+}
+
+Image RenderSession::image() const {
+  std::lock_guard<std::mutex> lock(m_);
+  return shown_;
+}
+
+void RenderSession::fail(const std::string& message) {
+  std::lock_guard<std::mutex> lock(m_);
+  status_.state = RenderState::Failed;
+  status_.error = message;
+}
+
+std::shared_ptr<const LoadedScene> RenderSession::scene_for(const RenderRequest& r) {
+  {
+    std::lock_guard<std::mutex> lock(m_);
+    if (scene_ && scene_path_ == r.scene && !r.reload) return scene_;
+  }
+  SceneDesc desc = parse_scene_file(r.scene);
+  check_features(desc);
+  auto loaded = std::make_shared<const LoadedScene>(load_scene(std::move(desc)));
+  std::lock_guard<std::mutex> lock(m_);
+  scene_ = loaded;
+  scene_path_ = r.scene;
+  path_renders_.clear();
+  return loaded;
+}
+
+void RenderSession::run(RenderRequest r, std::uint64_t generation) {
+  auto t0 = Clock::now();
+  try {
+    if (r.scene.empty()) throw std::runtime_error("no scene: open one with File > Open");
+    const EngineEntry* engine = find_engine(r.model, r.impl, r.precision);
+    if (!engine) throw std::runtime_error("model " + config_name(r.model, r.impl, r.precision) + " is not built");
+    std::shared_ptr<const LoadedScene> scene = scene_for(r);
+    RenderSettings s;
+    s.width = r.width > 0 ? r.width : scene->desc.width;
+    s.height = r.height > 0 ? r.height : scene->desc.height;
+    s.max_depth = r.depth >= 0 ? r.depth : scene->desc.max_depth;
+    auto tb = Clock::now();
+    std::unique_ptr<ModelRender> render = engine->make(scene, s);
+    double bsp = seconds_since(tb);
+    const std::vector<Tile>& tiles = render->tiles();
+    int threads = worker_count(r.threads, int(tiles.size()));
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      if (settings_.width != s.width || settings_.height != s.height || settings_.max_depth != s.max_depth)
+        path_renders_.clear();
+      settings_ = s;
+      shown_ = make_image(s.width, s.height);
+      ++version_;
+      status_.state = RenderState::Rendering;
+      status_.width = s.width, status_.height = s.height, status_.depth = s.max_depth, status_.threads = threads;
+      status_.tiles_total = int(tiles.size());
+      status_.seconds_bsp_build = bsp;
+    }
+    Image work = make_image(s.width, s.height);
+    std::atomic<int> next{0};
+    std::vector<RayCounts> counts(threads), replay_counts(threads);
+    std::vector<double> trace_s(threads, 0), replay_s(threads, 0);
+    run_workers(threads, cancel_, [&](int w) {
+      for (int i; !cancel_ && (i = next.fetch_add(1)) < int(tiles.size());) {
+        const Tile& t = tiles[i];
+        auto a = Clock::now();
+        if (!render->trace_tile(t, &cancel_, counts[w])) return;
+        auto b = Clock::now();
+        if (!render->replay_tile(t, work, &cancel_, replay_counts[w])) return;
+        trace_s[w] += std::chrono::duration<double>(b - a).count();
+        replay_s[w] += seconds_since(b);
+        std::lock_guard<std::mutex> lock(m_);
+        for (int y = t.y0; y < t.y1; ++y) std::copy_n(work.at(t.x0, y), 3 * (t.x1 - t.x0), shown_.at(t.x0, y));
+        ++version_;
+        ++status_.tiles_done;
+      }
+    });
+    std::lock_guard<std::mutex> lock(m_);
+    status_.seconds_wall = seconds_since(t0);
+    if (cancel_) {
+      status_.state = RenderState::Cancelled;
+    } else {
+      for (int w = 0; w < threads; ++w) {
+        status_.rays += counts[w];
+        status_.seconds_trace += trace_s[w];
+        status_.seconds_replay += replay_s[w];
+      }
+      SettingsKey key{r.scene, r.precision, s.width, s.height, s.max_depth, threads};
+      if (r.model == "3dla") last_3dla_[key] = {status_.seconds_trace, shown_};
+      if (auto it = last_3dla_.find(key); it != last_3dla_.end() && it->second.first > 0)
+        status_.ratio_to_3dla = status_.seconds_trace / it->second.first;
+      status_.state = RenderState::Done;
+    }
+  } catch (const std::exception& e) {
+    fail(e.what());
+  }
+  (void)generation;
+  busy_ = false;
+}
+
+std::optional<Comparison> RenderSession::comparison() const {
+  std::lock_guard<std::mutex> lock(m_);
+  if (status_.state != RenderState::Done) return std::nullopt;
+  SettingsKey key{request_.scene, request_.precision, status_.width, status_.height, status_.depth, status_.threads};
+  auto it = last_3dla_.find(key);
+  if (it == last_3dla_.end()) return std::nullopt;
+  Comparison c;
+  c.current = shown_;
+  c.reference = it->second.second;
+  c.reference_config = config_name("3dla", "none", request_.precision);
+  c.difference = difference_image(c.reference, c.current, 16);
+  c.pixels_over_2 = compare_images(c.reference, c.current).pixels_over_2_of_255;
+  return c;
+}
+
+std::vector<RayPath> RenderSession::ray_paths(int x, int y) {
+  std::shared_ptr<const LoadedScene> scene;
+  RenderSettings s;
+  RenderRequest r;
+  {
+    std::lock_guard<std::mutex> lock(m_);
+    if (!scene_ || settings_.width == 0) throw std::runtime_error("no scene rendered yet");
+    scene = scene_;
+    s = settings_;
+    r = request_;
+  }
+  if (x < 0 || y < 0 || x >= s.width || y >= s.height)
+    throw std::out_of_range("pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
+                            std::to_string(s.width) + "x" + std::to_string(s.height) + " image");
+  std::vector<RayPath> out;
+  for (const char* model : {"3dla", "3dga", "4dla", "4dga", "5dga"}) {
+    const EngineEntry* e = find_engine(model, r.impl, r.precision);
+    if (!e) continue;
+    std::string name = config_name(model, r.impl, r.precision);
+    std::unique_ptr<ModelRender>& slot = path_renders_[name];
+    if (!slot) slot = e->make(scene, s);
+    RayPath p = slot->ray_path(x, y);
+    p.config = name;
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+}  // namespace rt::viewer

@@ -1,0 +1,120 @@
+#pragma once
+// The viewer's logic, without a widget: a render session renders a scene with
+// one model configuration off the calling thread, tile by tile, publishes the
+// finished tiles, can be cancelled at any time, and remembers the last 3dla
+// render of each setting for the ratio and the compare view. The window
+// (window.hpp) polls it; the tests drive it directly.
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <tuple>
+#include <vector>
+
+#include "assets/image.hpp"
+#include "core/render.hpp"
+#include "core/scene.hpp"
+#include "tools/image_compare.hpp"
+#include "viewer/model_render.hpp"
+
+namespace rt::viewer {
+
+struct RenderRequest {
+  std::string scene;  // path of the scene file
+  std::string model = "3dla", impl = "specialized", precision = "double";
+  int width = 0, height = 0;  // 0: the scene's size
+  int depth = -1;             // -1: the scene's depth
+  int threads = 0;            // 0: all cores
+  bool reload = false;        // read the scene file again even if it is the one loaded
+};
+
+enum class RenderState { Idle, Loading, Rendering, Done, Cancelled, Failed };
+
+struct RenderStatus {
+  RenderState state = RenderState::Idle;
+  std::uint64_t generation = 0;  // one per start()
+  std::string config;            // "5dga specialized double"
+  int width = 0, height = 0, depth = 0, threads = 0;
+  int tiles_done = 0, tiles_total = 0;
+  RayCounts rays;                       // of the full trace
+  double seconds_bsp_build = 0;         // the model's world (meshes moved, trees built)
+  double seconds_trace = 0;             // the full trace: BSP traversal, every ray (thread-seconds)
+  double seconds_replay = 0;            // the render without BSP, replaying the trace (thread-seconds)
+  double seconds_wall = 0;              // from start to the last tile
+  std::optional<double> ratio_to_3dla;  // seconds_trace / the last 3dla's at the same settings
+  std::string error;                    // Failed: "file:line: what is wrong"
+};
+
+// The three images of the compare view: the current render, 3dla's at the
+// same settings, their difference x16, and the count of pixels over 2/255.
+struct Comparison {
+  Image current, reference, difference;
+  std::size_t pixels_over_2 = 0;
+  std::string reference_config;
+};
+
+class RenderSession {
+ public:
+  RenderSession() = default;
+  RenderSession(const RenderSession&) = delete;
+  RenderSession& operator=(const RenderSession&) = delete;
+  ~RenderSession() { cancel(); }
+
+  // Starts a render; a render under way is cancelled first (and waited for:
+  // its tiles stop at the next row). An unknown configuration is a Failed
+  // status, not an exception. Returns the new generation.
+  std::uint64_t start(const RenderRequest& request);
+  // Stops the render under way and waits for all its threads to end.
+  void cancel();
+  // Waits until the render is over (Done, Cancelled or Failed).
+  void wait();
+  bool busy() const { return busy_.load(); }
+
+  RenderStatus status() const;
+  // The image so far (finished tiles; the rest black). `version` changes
+  // whenever a tile is added; returns false if it has not changed since.
+  bool frame(Image& out, std::uint64_t& version) const;
+  Image image() const;
+
+  // Compare view of the current image (after Done) with the last 3dla render
+  // at the same settings; nothing when there is none yet.
+  std::optional<Comparison> comparison() const;
+
+  // The rays of pixel (x, y) of the last render's settings in each of the five
+  // models (the request's impl and precision for the GA models), side by
+  // side. Builds each model's world the first time (cached until the scene or
+  // settings change). Throws std::runtime_error when no scene is loaded.
+  std::vector<RayPath> ray_paths(int x, int y);
+
+  const RenderRequest& request() const { return request_; }
+
+ private:
+  using SettingsKey =
+      std::tuple<std::string, std::string, int, int, int, int>;  // scene, precision, w, h, depth, threads
+  void run(RenderRequest request, std::uint64_t generation);
+  void fail(const std::string& message);
+  std::shared_ptr<const LoadedScene> scene_for(const RenderRequest& r);
+
+  mutable std::mutex m_;
+  std::thread thread_;
+  std::atomic<bool> cancel_{false}, busy_{false};
+  RenderRequest request_;
+  RenderStatus status_;
+  Image shown_;
+  std::uint64_t version_ = 0;
+  // The scene as loaded (shared by every model), and the file it came from.
+  std::shared_ptr<const LoadedScene> scene_;
+  std::string scene_path_;
+  RenderSettings settings_;
+  std::map<SettingsKey, std::pair<double, Image>> last_3dla_;         // trace seconds and image per setting
+  std::map<std::string, std::unique_ptr<ModelRender>> path_renders_;  // config -> renderer, for ray paths
+};
+
+std::string config_name(const std::string& model, const std::string& impl, const std::string& precision);
+std::string state_name(RenderState s);
+
+}  // namespace rt::viewer
