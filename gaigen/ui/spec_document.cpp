@@ -69,7 +69,11 @@ std::string function_words(const FunctionSpec& f) {
 SpecDocument::SpecDocument(std::string file) : file_(std::move(file)), text_(kNewSpec) { reparse(); }
 
 SpecDocument SpecDocument::load(const std::string& path) {
-  parse_spec_file(path);  // the command's checks on the file itself (exists, readable, size)
+  try {
+    parse_spec_file(path);  // the command's checks on the file itself (exists, readable, size)
+  } catch (const SpecError& e) {
+    if (locate(e.what(), path).line == 0) throw;  // an error in the text is loaded with the text
+  }
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();

@@ -192,7 +192,7 @@ void GaigenWindow::show_document(bool replace_text) {
   editor_->redraw();
   if (err) {
     error_label_ = err->message;
-    if (err->line > 0) {
+    if (err->line > 0 && replace_text) {  // not while the user types
       editor_->insert_position(std::min(text_->length(), text_->skip_lines(0, err->line - 1) + err->column - 1));
       editor_->show_insert_position();
     }

@@ -103,7 +103,6 @@ std::shared_ptr<const LoadedScene> RenderSession::scene_for(const RenderRequest&
   std::lock_guard<std::mutex> lock(m_);
   scene_ = loaded;
   scene_path_ = r.scene;
-  path_renders_.clear();
   return loaded;
 }
 
@@ -125,8 +124,6 @@ void RenderSession::run(RenderRequest r, std::uint64_t generation) {
     int threads = worker_count(r.threads, int(tiles.size()));
     {
       std::lock_guard<std::mutex> lock(m_);
-      if (settings_.width != s.width || settings_.height != s.height || settings_.max_depth != s.max_depth)
-        path_renders_.clear();
       settings_ = s;
       shown_ = make_image(s.width, s.height);
       ++version_;
@@ -206,6 +203,11 @@ std::vector<RayPath> RenderSession::ray_paths(int x, int y) {
   if (x < 0 || y < 0 || x >= s.width || y >= s.height)
     throw std::out_of_range("pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
                             std::to_string(s.width) + "x" + std::to_string(s.height) + " image");
+  // The renderers of the ray paths are the calling thread's alone, kept while
+  // the scene and the settings stay.
+  PathKey key{scene.get(), r.impl, r.precision, s.width, s.height, s.max_depth};
+  if (key != path_key_) path_renders_.clear();
+  path_key_ = key;
   std::vector<RayPath> out;
   for (const char* model : {"3dla", "3dga", "4dla", "4dga", "5dga"}) {
     const EngineEntry* e = find_engine(model, r.impl, r.precision);

@@ -110,8 +110,11 @@ class RenderSession {
   std::shared_ptr<const LoadedScene> scene_;
   std::string scene_path_;
   RenderSettings settings_;
-  std::map<SettingsKey, std::pair<double, Image>> last_3dla_;         // trace seconds and image per setting
-  std::map<std::string, std::unique_ptr<ModelRender>> path_renders_;  // config -> renderer, for ray paths
+  std::map<SettingsKey, std::pair<double, Image>> last_3dla_;  // trace seconds and image per setting
+  // For ray_paths(), on the thread that calls it: config -> renderer, and what they were built for.
+  using PathKey = std::tuple<const LoadedScene*, std::string, std::string, int, int, int>;
+  std::map<std::string, std::unique_ptr<ModelRender>> path_renders_;
+  PathKey path_key_;
 };
 
 std::string config_name(const std::string& model, const std::string& impl, const std::string& precision);

@@ -134,6 +134,7 @@ ViewerWindow::ViewerWindow(int w, int h) : Fl_Double_Window(w, h, "rtview") {
   view_->on_click = [this](int px, int py) { inspect(px, py); };
   reference_ = new ImageView(5, 62, 10, 420);
   difference_ = new ImageView(5, 62, 10, 420);
+  current_label_ = new Fl_Box(5, 484, 10, 18);
   reference_label_ = new Fl_Box(5, 484, 10, 18);
   difference_label_ = new Fl_Box(5, 484, 10, 18);
   progress_ = new Fl_Progress(5, 504, w - 10, 16);
@@ -175,12 +176,15 @@ void ViewerWindow::layout_views() {
     view_->resize(5, 62, third, 420);
     reference_->resize(10 + third, 62, third, 420);
     difference_->resize(15 + 2 * third, 62, third, 420);
+    current_label_->resize(5, 484, third, 18);
     reference_label_->resize(10 + third, 484, third, 18);
     difference_label_->resize(15 + 2 * third, 484, third, 18);
     reference_->show(), difference_->show(), reference_label_->show(), difference_label_->show();
+    current_label_->show();
   } else {
     view_->resize(5, 62, W, 420);
     reference_->hide(), difference_->hide(), reference_label_->hide(), difference_label_->hide();
+    current_label_->hide();
   }
   redraw();
 }
@@ -193,11 +197,9 @@ void ViewerWindow::set_compare(bool on) {
 
 void ViewerWindow::open(const std::string& scene) {
   scene_ = scene;
-  RenderRequest r;
-  label(("rtview: " + scene).c_str());
+  reload_ = true;  // read the file again, even if it is the one loaded
   copy_label(("rtview: " + scene).c_str());
   rerender();
-  (void)r;
 }
 
 void ViewerWindow::rerender() {
@@ -214,7 +216,8 @@ void ViewerWindow::rerender() {
   }
   r.depth = int(depth_->value());
   r.threads = int(threads_->value());
-  r.reload = r.scene != session_.request().scene || session_.status().state == RenderState::Failed;
+  r.reload = reload_ || session_.status().state == RenderState::Failed;
+  reload_ = false;
   if (is_ga(r.model))
     impl_->activate();
   else
@@ -293,6 +296,8 @@ void ViewerWindow::poll() {
   if (st.state == RenderState::Done && st.generation != compared_generation_) {
     compared_generation_ = st.generation;
     if (compare_->value()) {
+      current_line_ = st.config;
+      current_label_->copy_label(current_line_.c_str());
       if (auto c = session_.comparison()) {
         reference_->set(c->reference);
         difference_->set(c->difference);

@@ -90,14 +90,15 @@ class ViewerWindow : public Fl_Double_Window {
   Fl_Menu_Bar* menu_;
   Fl_Button *render_, *cancel_;
   ImageView *view_, *reference_, *difference_;
-  Fl_Box *reference_label_, *difference_label_;
+  Fl_Box *current_label_, *reference_label_, *difference_label_;
   Fl_Progress* progress_;
   Fl_Box* status_;
   Fl_Text_Buffer* path_buffer_;
   Fl_Text_Display* path_;
   Fl_Window* error_;
   Fl_Box* error_box_;
-  std::string scene_, error_message_, status_line_, compare_line_;
+  std::string scene_, error_message_, status_line_, compare_line_, current_line_;
+  bool reload_ = false;
   std::uint64_t frame_version_ = 0, reported_generation_ = 0, compared_generation_ = 0;
 };
 

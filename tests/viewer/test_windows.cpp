@@ -55,12 +55,15 @@ class RtviewWindow : public WindowTest<rt::viewer::ViewerWindow> {
     if (HasFatalFailure()) return;
     win->threads_->value(2);
   }
+  // Pumps events until the render is over, then lets the window's timer
+  // callback take the last tiles and the status (as the next tick would).
   bool render_done() {
-    return pump_until([&] {
-             auto s = win->session().status().state;
-             return s == rt::viewer::RenderState::Done || s == rt::viewer::RenderState::Failed;
-           }) &&
-           win->session().status().state == rt::viewer::RenderState::Done;
+    bool over = pump_until([&] {
+      auto s = win->session().status().state;
+      return s == rt::viewer::RenderState::Done || s == rt::viewer::RenderState::Failed;
+    });
+    win->poll();
+    return over && win->session().status().state == rt::viewer::RenderState::Done;
   }
 };
 
@@ -202,6 +205,18 @@ TEST_F(GaigenUiWindow, ABadSpecHighlightsItsLine) {
   text.erase(at, std::string("type broken = e1 e7\n").size());
   win->set_editor_text(text);
   EXPECT_EQ(win->highlighted_line(), 0);
+}
+
+TEST_F(GaigenUiWindow, ABadSpecFileOpensWithTheCommandsErrorLineHighlighted) {
+  const std::string bad = std::string(PROJECT_DIR) + "/tests/gaigen/bad/duplicate_type.gaspec";
+  Outcome r = run_command(std::string(GAIGEN_EXE) + " " + bad + " --summary");
+  ASSERT_EQ(r.status, 1) << r.output;
+  gaigen::ui::ErrorAt cli = gaigen::ui::locate(r.output.substr(0, r.output.find('\n')), bad);
+  ASSERT_GT(cli.line, 1) << r.output;
+  ASSERT_TRUE(win->open(bad));
+  EXPECT_EQ(win->highlighted_line(), cli.line);
+  EXPECT_EQ(std::string(win->error_->label()), r.output.substr(0, r.output.find('\n')));
+  EXPECT_EQ(win->editor_text(), read_file(bad));
 }
 
 TEST_F(GaigenUiWindow, EditingThroughTheListsKeepsTheTextInSync) {

@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
     std::string d{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
     std::uint32_t header = be32(d, 0), version = be32(d, 4), format = be32(d, 8), width = be32(d, 16),
                   height = be32(d, 20), byte_order = be32(d, 28), bpp = be32(d, 44), line = be32(d, 48),
-                  red = be32(d, 60), green = be32(d, 64), blue = be32(d, 68), ncolors = be32(d, 76);
+                  red = be32(d, 56), green = be32(d, 60), blue = be32(d, 64), ncolors = be32(d, 76);
     if (version != 7 || format != 2) throw std::runtime_error("not an XWD version 7 ZPixmap dump");
     if (bpp != 32 && bpp != 24) throw std::runtime_error("only 24 and 32 bits per pixel are read");
     if (width == 0 || height == 0 || width > 16384 || height > 16384) throw std::runtime_error("bad size");
