@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "viewer/display.hpp"
 #include "window.hpp"
 
 namespace {
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
       spec = a;
     }
   }
+  rt::viewer::open_display_or_exit("gaigen-ui");
   auto* win = new gaigen::ui::GaigenWindow(1100, 780);
   win->out_dir_->value(out.c_str());
   win->show();

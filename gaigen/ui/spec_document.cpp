@@ -1,6 +1,7 @@
 #include "spec_document.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -8,6 +9,7 @@
 #include <sstream>
 
 #include "expand.hpp"
+#include "output.hpp"
 #include "profile.hpp"
 
 namespace gaigen::ui {
@@ -83,10 +85,12 @@ SpecDocument SpecDocument::load(const std::string& path) {
 }
 
 void SpecDocument::save(const std::string& path) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text_;
-  out.close();
-  if (!out) throw SpecError({path, 0, 0}, "cannot write the spec file");
+  // All or nothing, as gaigen writes its output: a temporary beside it, renamed.
+  try {
+    write_files({{std::filesystem::path(path), text_}});
+  } catch (const std::exception& e) {
+    throw SpecError({path, 0, 0}, std::string("cannot write the spec file: ") + e.what());
+  }
   file_ = path;
   reparse();
 }

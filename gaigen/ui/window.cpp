@@ -30,6 +30,10 @@ void modified_cb(int, int inserted, int deleted, int, const char*, void* w) {
 void open_cb(Fl_Widget*, void* w) {
   if (const char* f = fl_file_chooser("Open a spec", "*.gaspec", nullptr)) static_cast<GaigenWindow*>(w)->open(f);
 }
+void save_as_cb(Fl_Widget*, void* w) {
+  auto* win = static_cast<GaigenWindow*>(w);
+  if (const char* f = fl_file_chooser("Save the spec as", "*.gaspec", win->document().file().c_str())) win->save_as(f);
+}
 void new_cb(Fl_Widget*, void* w) { static_cast<GaigenWindow*>(w)->new_spec(); }
 void quit_cb(Fl_Widget*, void* w) { static_cast<GaigenWindow*>(w)->hide(); }
 void choose_dir_cb(Fl_Widget*, void* w) {
@@ -50,6 +54,7 @@ GaigenWindow::GaigenWindow(int w, int h) : Fl_Double_Window(w, h, "gaigen-ui") {
   menu_->add("&File/&New spec", FL_CTRL + 'n', new_cb, this);
   menu_->add("&File/&Open spec...", FL_CTRL + 'o', open_cb, this);
   menu_->add("&File/&Save spec", FL_CTRL + 's', call<&GaigenWindow::save>, this);
+  menu_->add("&File/Save spec &as...", FL_CTRL + FL_SHIFT + 's', save_as_cb, this);
   menu_->add("&File/&Quit", FL_CTRL + 'q', quit_cb, this);
 
   // The spec's text, and its error.
@@ -159,10 +164,13 @@ std::string GaigenWindow::editor_text() const {
 
 void GaigenWindow::set_editor_text(const std::string& text) { text_->text(text.c_str()); }
 
-void GaigenWindow::save() {
+void GaigenWindow::save() { save_as(doc_.file()); }
+
+void GaigenWindow::save_as(const std::string& path) {
   try {
-    doc_.save(doc_.file());
-    log("Saved " + doc_.file() + ".");
+    doc_.save(path);
+    copy_label(("gaigen-ui: " + path).c_str());
+    log("Saved " + path + ".");
   } catch (const std::exception& e) {
     log(e.what());
   }

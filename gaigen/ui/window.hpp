@@ -57,7 +57,8 @@ class GaigenWindow : public Fl_Double_Window {
   void remove_selected_function();
   void set_metric_entry();
   void text_changed();
-  void save();  // File > Save: the text to the document's file
+  void save();                            // File > Save: the text to the document's file
+  void save_as(const std::string& path);  // File > Save as
 
  private:
   void show_document(bool replace_text);

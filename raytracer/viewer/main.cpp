@@ -5,8 +5,11 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <initializer_list>
 #include <string>
+#include <utility>
 
+#include "viewer/display.hpp"
 #include "viewer/window.hpp"
 
 namespace {
@@ -28,6 +31,11 @@ bool to_int(const std::string& s, int lo, int hi, int& out) {
   if (s.empty() || *end != '\0' || v < lo || v > hi) return false;
   out = int(v);
   return true;
+}
+// "AsepB" with both in lo..65536.
+bool to_pair(const std::string& s, char sep, int lo, int& a, int& b) {
+  auto at = s.find(sep);
+  return at != std::string::npos && to_int(s.substr(0, at), lo, 1 << 16, a) && to_int(s.substr(at + 1), lo, 1 << 16, b);
 }
 int pick(Fl_Choice* c, const std::string& value) { return c->find_index(value.c_str()); }
 }  // namespace
@@ -66,40 +74,32 @@ int main(int argc, char** argv) {
       return usage("more than one scene given");
     }
   }
+  // Every argument is checked before the window exists.
+  auto one_of = [](const std::string& v, std::initializer_list<const char*> names) {
+    for (const char* n : names)
+      if (v == n) return true;
+    return v.empty();
+  };
+  if (!one_of(model, {"3dla", "3dga", "4dla", "4dga", "5dga"}))
+    return usage("--model: '" + model + "' is not one of 3dla 3dga 4dla 4dga 5dga");
+  if (!one_of(impl, {"specialized", "generic"})) return usage("--impl: '" + impl + "' is not specialized or generic");
+  if (!one_of(precision, {"double", "float"})) return usage("--precision: '" + precision + "' is not double or float");
+  int w = 0, h = 0, x = 0, y = 0;
+  if (!size.empty() && !to_pair(size, 'x', 1, w, h)) return usage("--size: '" + size + "' is not WxH");
+  if (!inspect.empty() && !to_pair(inspect, ',', 0, x, y)) return usage("--inspect: '" + inspect + "' is not X,Y");
+  rt::viewer::open_display_or_exit("rtview");
+
   auto* win = new rt::viewer::ViewerWindow(1100, 780);
-  struct {
-    Fl_Choice* choice;
-    const std::string& value;
-    const char* what;
-  } choices[] = {{win->model_, model, "--model: not one of 3dla 3dga 4dla 4dga 5dga"},
-                 {win->impl_, impl, "--impl: not specialized or generic"},
-                 {win->precision_, precision, "--precision: not double or float"}};
-  for (const auto& c : choices) {
-    if (c.value.empty()) continue;
-    int k = pick(c.choice, c.value);
-    if (k < 0) return usage(std::string(c.what) + ": '" + c.value + "'");
-    c.choice->value(k);
-  }
+  for (auto [choice, value] : {std::pair{win->model_, model}, {win->impl_, impl}, {win->precision_, precision}})
+    if (!value.empty()) choice->value(pick(choice, value));
   if (!size.empty()) {
-    auto x = size.find('x');
-    int w = 0, h = 0;
-    if (x == std::string::npos || !to_int(size.substr(0, x), 1, 1 << 16, w) ||
-        !to_int(size.substr(x + 1), 1, 1 << 16, h))
-      return usage("--size: '" + size + "' is not WxH");
     win->width_->value(std::to_string(w).c_str());
     win->height_->value(std::to_string(h).c_str());
   }
   win->depth_->value(depth);
   win->threads_->value(threads);
   win->save_when_done = save;
-  if (!inspect.empty()) {
-    auto comma = inspect.find(',');
-    int x = 0, y = 0;
-    if (comma == std::string::npos || !to_int(inspect.substr(0, comma), 0, 1 << 16, x) ||
-        !to_int(inspect.substr(comma + 1), 0, 1 << 16, y))
-      return usage("--inspect: '" + inspect + "' is not X,Y");
-    win->inspect_when_done = {x, y};
-  }
+  if (!inspect.empty()) win->inspect_when_done = {x, y};
   if (compare) {
     win->set_compare(true);
     // The compare view needs 3dla at the same settings: render it first.

@@ -269,8 +269,9 @@ void ViewerWindow::poll() {
   progress_->value(float(st.tiles_done));
   char buf[512];
   if (st.state == RenderState::Done) {
-    std::string ratio = st.ratio_to_3dla ? std::to_string(*st.ratio_to_3dla).substr(0, 5) + "x 3dla"
-                                         : "no 3dla render at these settings yet";
+    char ratio_text[64];
+    std::snprintf(ratio_text, sizeof ratio_text, "%.2fx 3dla", st.ratio_to_3dla.value_or(0));
+    std::string ratio = st.ratio_to_3dla ? ratio_text : "no 3dla render at these settings yet";
     std::snprintf(buf, sizeof buf,
                   "%s  %dx%d depth %d, %d threads: %llu rays; full %.3f s, without BSP %.3f s (thread-seconds), "
                   "BSP build %.3f s; %s",

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 #include "assets/image.hpp"
@@ -197,8 +198,11 @@ TEST(RayPaths, ThePixelsRaysInEveryModel) {
   for (int k = 0; k < 3; ++k) EXPECT_EQ(to_byte(paths[0].color[k]), to_byte(image.at(32, 30)[k]));
   std::vector<PathRow> rows = align_paths(paths);
   ASSERT_FALSE(rows.empty());
-  EXPECT_GT(rows[0].max_distance, 0.0);   // five models do not round alike
-  EXPECT_LT(rows[0].max_distance, 1e-6);  // but they agree to double precision on a 10-unit scene
+  EXPECT_FALSE(rows[0].differs);          // the same face in every model
+  EXPECT_LT(rows[0].max_distance, 1e-6);  // and the same point, to double precision, on a 10-unit scene
+  double far = 0;
+  for (const RayPath& p : paths) far = std::max(far, std::abs(p.steps[0].point[2]) + std::abs(p.steps[0].point[0]));
+  EXPECT_GT(far, 0.01);  // a real point, not the origin
   std::string text = format_paths(paths, 32, 30);
   EXPECT_NE(text.find("pixel (32, 30)"), std::string::npos);
   EXPECT_NE(text.find("ray 0: primary, depth 0"), std::string::npos) << text;

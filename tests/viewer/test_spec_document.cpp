@@ -99,6 +99,18 @@ TEST(SpecDocument, GeneratesWhatTheCommandWrites) {
   EXPECT_NE(g.summary.find("generated code:"), std::string::npos);
 }
 
+TEST(SpecDocument, SavesAllOrNothing) {
+  SpecDocument d;
+  d.add_type("pair", "e1 e2");
+  auto path = fresh_dir("doc_save") / "mine.gaspec";
+  d.save(path.string());
+  EXPECT_EQ(d.file(), path.string());
+  EXPECT_EQ(read_file(path), d.text());
+  EXPECT_EQ(SpecDocument::load(path.string()).text(), d.text());
+  EXPECT_THROW(d.save("/nonexistent/dir/x.gaspec"), gaigen::SpecError);
+  EXPECT_EQ(d.file(), path.string());
+}
+
 TEST(SpecDocument, LoadRefusesAMissingFile) {
   EXPECT_THROW(SpecDocument::load("/nonexistent.gaspec"), gaigen::SpecError);
 }

@@ -87,7 +87,7 @@ TEST_F(RtviewWindow, FramebufferEqualsTheCommandLineRender) {
   EXPECT_EQ(rt::read_png(saved).rgb, ref.rgb);
   EXPECT_NE(win->status_text().find("3dla double"), std::string::npos) << win->status_text();
   EXPECT_NE(win->status_text().find("without BSP"), std::string::npos);
-  EXPECT_NE(win->status_text().find("1.000x 3dla"), std::string::npos) << win->status_text();
+  EXPECT_NE(win->status_text().find("1.00x 3dla"), std::string::npos) << win->status_text();
 }
 
 TEST_F(RtviewWindow, ControlsRerenderAndTheCompareViewCounts) {
