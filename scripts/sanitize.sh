@@ -22,7 +22,7 @@
 #    renders below and the model tests already run every configuration;
 #  - pgo_tests (tests/pgo): they compile models at test time, unsanitized,
 #    against this tree's libraries, and check the generator, not memory;
-#  - the viewer's tests (tests/viewer, every test named viewer_*): rtview
+#  - the viewer's tests (tests/viewer, every test named viewer_* or viewer.*): rtview
 #    compiles every configuration once more (raytracer/viewer's engines, about
 #    2 minutes of the 2 cores even unsanitized), and its X tests wait on an
 #    Xvfb and on renders at -O1 under ASan; the renders below and the model
@@ -49,7 +49,7 @@ TARGETS=(
 )
 # The test executables not built: ctest lists each as NAME_NOT_BUILT. Any other
 # NOT_BUILT test (a new test target missing from TARGETS) fails the run.
-skipped="^((accuracy_tests|embree_tests|pgo_tests)(_NOT_BUILT)?|viewer_.*)$"
+skipped="^((accuracy_tests|embree_tests|pgo_tests)(_NOT_BUILT)?|viewer[._].*)$"
 start=$SECONDS
 cmake --build "$dir" --parallel "$(nproc)" --target "${TARGETS[@]}" >> "$log" 2>&1 || { tail -50 "$log"; exit 1; }
 echo "== build: $((SECONDS - start)) s (log: $log)"

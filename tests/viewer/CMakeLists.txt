@@ -14,7 +14,7 @@ add_executable(viewer_logic_tests test_session.cpp test_spec_document.cpp)
 target_link_libraries(viewer_logic_tests PRIVATE rtview_session gaigen_ui_doc GTest::gtest_main)
 target_compile_definitions(viewer_logic_tests PRIVATE ${viewer_defs})
 add_dependencies(viewer_logic_tests raytrace gaigen rt_textures)
-gtest_discover_tests(viewer_logic_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS viewer)
+gtest_discover_tests(viewer_logic_tests TEST_PREFIX viewer. DISCOVERY_TIMEOUT 30 PROPERTIES LABELS viewer)
 
 add_executable(viewer_window_tests test_windows.cpp)
 target_link_libraries(viewer_window_tests PRIVATE rtview_window gaigen_ui_window GTest::gtest_main)
