@@ -59,6 +59,32 @@ std::uint64_t RenderSession::start(const RenderRequest& request) {
   return generation;
 }
 
+RenderSession::~RenderSession() {
+  cancel();
+  if (path_thread_.joinable()) path_thread_.join();
+}
+
+void RenderSession::request_ray_paths(int x, int y) {
+  if (path_thread_.joinable()) path_thread_.join();
+  path_thread_ = std::thread([this, x, y] {
+    PathResult r{x, y, {}, {}};
+    try {
+      r.paths = ray_paths(x, y);
+    } catch (const std::exception& e) {
+      r.error = e.what();
+    }
+    std::lock_guard<std::mutex> lock(m_);
+    path_result_ = std::move(r);
+  });
+}
+
+std::optional<RenderSession::PathResult> RenderSession::take_ray_paths() {
+  std::lock_guard<std::mutex> lock(m_);
+  std::optional<PathResult> r = std::move(path_result_);
+  path_result_.reset();
+  return r;
+}
+
 void RenderSession::cancel() {
   cancel_ = true;
   wait();

@@ -62,7 +62,7 @@ class RenderSession {
   RenderSession() = default;
   RenderSession(const RenderSession&) = delete;
   RenderSession& operator=(const RenderSession&) = delete;
-  ~RenderSession() { cancel(); }
+  ~RenderSession();
 
   // Starts a render; a render under way is cancelled first (and waited for:
   // its tiles stop at the next row). An unknown configuration is a Failed
@@ -89,6 +89,16 @@ class RenderSession {
   // side. Builds each model's world the first time (cached until the scene or
   // settings change). Throws std::runtime_error when no scene is loaded.
   std::vector<RayPath> ray_paths(int x, int y);
+  // The same on a thread of its own (a request under way is waited for
+  // first), for the window: take_ray_paths() hands over the result once.
+  // Do not call ray_paths() while a request is under way.
+  struct PathResult {
+    int x = 0, y = 0;
+    std::vector<RayPath> paths;
+    std::string error;  // ray_paths()'s exception, if any
+  };
+  void request_ray_paths(int x, int y);
+  std::optional<PathResult> take_ray_paths();
 
   const RenderRequest& request() const { return request_; }
 
@@ -115,6 +125,8 @@ class RenderSession {
   using PathKey = std::tuple<const LoadedScene*, std::string, std::string, int, int, int>;
   std::map<std::string, std::unique_ptr<ModelRender>> path_renders_;
   PathKey path_key_;
+  std::thread path_thread_;
+  std::optional<PathResult> path_result_;  // under m_
 };
 
 std::string config_name(const std::string& model, const std::string& impl, const std::string& precision);

@@ -238,11 +238,11 @@ bool ViewerWindow::save(const std::string& path) {
 }
 
 void ViewerWindow::inspect(int x, int y) {
-  try {
-    path_buffer_->text(format_paths(session_.ray_paths(x, y), x, y).c_str());
-  } catch (const std::exception& e) {
-    path_buffer_->text(e.what());
-  }
+  // Off the UI thread: the first click after a change builds every model's world.
+  path_buffer_->text(
+      ("tracing pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") in every model...").c_str());
+  path_pending_ = true;
+  session_.request_ray_paths(x, y);
 }
 
 std::string ViewerWindow::path_text() const {
@@ -262,6 +262,11 @@ void ViewerWindow::show_error(const std::string& message) {
 }
 
 void ViewerWindow::poll() {
+  if (auto paths = session_.take_ray_paths()) {
+    path_pending_ = false;
+    path_buffer_->text(paths->error.empty() ? format_paths(paths->paths, paths->x, paths->y).c_str()
+                                            : paths->error.c_str());
+  }
   RenderStatus st = session_.status();  // before the frame: a Done status means every tile is published
   Image frame;
   if (session_.frame(frame, frame_version_)) view_->set(frame);
@@ -322,13 +327,14 @@ void ViewerWindow::poll() {
       inspect(inspect_when_done->first, inspect_when_done->second);
       inspect_when_done.reset();
     }
-    if (!save_when_done.empty()) {
-      std::string path = save_when_done;
-      save_when_done.clear();
-      if (save(path))
-        std::printf("rtview: saved %s\nrtview: window 0x%lx\n", path.c_str(), (unsigned long)fl_xid(this));
-      std::fflush(stdout);
-    }
+  }
+  // The hooks' last step, once the render, the models after it and the ray path are shown.
+  if (st.state == RenderState::Done && !save_when_done.empty() && then_models.empty() && !inspect_when_done &&
+      !path_pending_) {
+    std::string path = save_when_done;
+    save_when_done.clear();
+    if (save(path)) std::printf("rtview: saved %s\nrtview: window 0x%lx\n", path.c_str(), (unsigned long)fl_xid(this));
+    std::fflush(stdout);
   }
 }
 

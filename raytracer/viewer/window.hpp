@@ -59,7 +59,8 @@ class ViewerWindow : public Fl_Double_Window {
   void rerender();
   // Writes the current image as PNG (File > Save); false and a dialog on failure.
   bool save(const std::string& path);
-  // The ray path of pixel (x, y), in every model (a click on the image does this).
+  // The ray path of pixel (x, y), in every model (a click on the image does
+  // this), traced off the UI thread; poll() shows it when it is ready.
   void inspect(int x, int y);
   // Called by the timer: takes the session's new tiles, status and errors.
   void poll();
@@ -98,7 +99,7 @@ class ViewerWindow : public Fl_Double_Window {
   Fl_Window* error_;
   Fl_Box* error_box_;
   std::string scene_, error_message_, status_line_, compare_line_, current_line_;
-  bool reload_ = false;
+  bool reload_ = false, path_pending_ = false;
   std::uint64_t frame_version_ = 0, reported_generation_ = 0, compared_generation_ = 0;
 };
 

@@ -209,6 +209,29 @@ TEST(RayPaths, ThePixelsRaysInEveryModel) {
   EXPECT_NE(text.find("5dga specialized double"), std::string::npos);
 }
 
+TEST(RayPaths, RequestedOffTheCallingThread) {
+  RenderSession s;
+  s.start(small("3dla"));
+  s.wait();
+  EXPECT_FALSE(s.take_ray_paths());
+  s.request_ray_paths(32, 30);
+  std::optional<RenderSession::PathResult> r;
+  for (int i = 0; i < 6000 && !r; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    r = s.take_ray_paths();
+  }
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->x, 32);
+  EXPECT_TRUE(r->error.empty()) << r->error;
+  EXPECT_EQ(r->paths.size(), 5u);
+  EXPECT_FALSE(s.take_ray_paths());  // handed over once
+  s.request_ray_paths(99, 0);
+  for (int i = 0; i < 6000 && !(r = s.take_ray_paths()); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(r);
+  EXPECT_NE(r->error.find("outside the 64x48 image"), std::string::npos) << r->error;
+}
+
 TEST(RayPaths, AlignmentFlagsWhereModelsDiffer) {
   RayStep a;
   a.hit = true, a.face = 5, a.point = {0, 0, 0};

@@ -121,6 +121,8 @@ TEST_F(RtviewWindow, ClickingAPixelShowsItsRaysInEveryModel) {
   Fl::e_x = v->x() + 2 + 32 * zoom + zoom / 2;
   Fl::e_y = v->y() + 2 + 30 * zoom + zoom / 2;
   v->handle(FL_PUSH);
+  EXPECT_NE(win->path_text().find("tracing pixel (32, 30)"), std::string::npos) << win->path_text();
+  ASSERT_TRUE(pump_until([&] { return win->path_text().find("ray 0:") != std::string::npos; })) << win->path_text();
   std::string t = win->path_text();
   EXPECT_NE(t.find("pixel (32, 30)"), std::string::npos) << t;
   for (const char* m :
