@@ -144,7 +144,13 @@ TEST(World, NearestMatchesBruteForceOverAllMeshes) {
   std::uniform_real_distribution<double> u(-6, 6), y(-1, 5);
   int hits = 0;
   for (int i = 0; i < 20000; ++i) {
-    auto line = M::line(M::point(u(g), y(g), u(g)), M::point(u(g), y(g), u(g)));
+    // Random lines over the scene, given to the world in its local frame.
+    auto point = [&](double a, double b, double c) {
+      rt::Vec3d p = w.frame.point({a, b, c});
+      return M::point(p[0], p[1], p[2]);
+    };
+    double x0 = u(g), y0 = y(g), z0 = u(g), x1 = u(g), y1 = y(g), z1 = u(g);
+    auto line = M::line(point(x0, y0, z0), point(x1, y1, z1));
     rt::TriangleHit<M> best, h, brute;
     uint32_t face = rt::kNoFace, brute_face = rt::kNoFace;
     bool found = w.nearest(line, 1e-7, rt::kNoFace, best, face);
