@@ -31,7 +31,7 @@ struct RayStep {
   uint32_t face = kNoFace;        // packed (mesh << 24 | face); for a shadow ray, the occluder found (kNoFace: lit)
   bool hit = false;               // a primary/reflected/refracted ray that hit a face
   double t = 0;                   // parameter of the hit (the distance along the ray)
-  std::array<double, 3> point{};  // the hit point, by M::coordinates
+  std::array<double, 3> point{};  // the hit point, by M::coordinates, in the scene's coordinates
 };
 
 // The path of one pixel's rays in one configuration, and its colour.

@@ -45,8 +45,11 @@ class ModelRenderOf final : public ModelRender {
         TriangleHit<M> hit;
         const auto& tri = world.meshes[face_mesh(face)].tris[face_index(face)];
         s.hit = M::intersect(line, tri, tmin, std::numeric_limits<F>::infinity(), hit);
-        s.t = double(t);
-        if (s.hit) s.point = M::coordinates(hit.point);
+        s.t = double(t) * world.frame.unit;  // the world computes in its local frame (core/scene.hpp)
+        if (s.hit) {
+          auto p = M::coordinates(hit.point);
+          for (int i = 0; i < 3; ++i) s.point[i] = world.frame.origin[i] + world.frame.unit * p[i];
+        }
       }
       steps.push_back(s);
     }
