@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(five_models LANGUAGES CXX)
+project(five_models VERSION 1.0.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -20,6 +20,13 @@ find_package(benchmark REQUIRED)
 find_package(GTest REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(CLI11 2 REQUIRED CONFIG)
+
+# Every program's command line: CLI11 and one convention (cli/cli.hpp).
+add_library(five_models_cli INTERFACE)
+target_include_directories(five_models_cli INTERFACE cli)
+target_link_libraries(five_models_cli INTERFACE CLI11::CLI11)
+target_compile_definitions(five_models_cli INTERFACE FIVE_MODELS_VERSION="${PROJECT_VERSION}")
 
 enable_testing()
 include(GoogleTest)
@@ -32,3 +39,5 @@ add_subdirectory(bench)
 if(RT_FEATURES STREQUAL "all")
   add_subdirectory(tests)
 endif()
+# Installs gaigen as a CMake package; cpack -G DEB makes its Debian package.
+include(cmake/package.cmake)

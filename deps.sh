@@ -3,10 +3,10 @@
 # Sourced by run.sh and test.sh; one list, so the two cannot drift apart.
 set -euo pipefail
 packages=(
-  build-essential cmake ninja-build pkg-config python3
+  build-essential cmake ninja-build pkg-config python3 dpkg-dev
   libpng-dev zlib1g-dev libfltk1.3-dev fluid
   libbenchmark-dev libgtest-dev libgmock-dev
-  nlohmann-json3-dev libtinyobjloader-dev
+  nlohmann-json3-dev libtinyobjloader-dev libcli11-dev
   libembree-dev gnuplot-nox
   clang-14 libclang-rt-14-dev
 )

@@ -29,6 +29,8 @@
 #include <vector>
 
 #include "assets/image.hpp"
+#include "checks.hpp"
+#include "cli.hpp"
 #include "tools/image_compare.hpp"
 
 namespace fs = std::filesystem;
@@ -52,40 +54,32 @@ struct Options {
 };
 
 [[noreturn]] void usage(const std::string& message) {
-  std::cerr << "figure4: " << message << "\n"
-            << "usage: figure4 [--scene FILE] [--size WxH] [--runs N] [--threads N] [--json FILE] [--markdown FILE] [--bin DIR]\n";
-  std::exit(2);
-}
-
-int positive(const std::string& flag, const std::string& value) {
-  try {
-    size_t used = 0;
-    int v = std::stoi(value, &used);
-    if (used == value.size() && v > 0) return v;
-  } catch (const std::exception&) {
-  }
-  usage(flag + ": expected a positive integer, got '" + value + "'");
+  std::cerr << "figure4: error: " << message << "\nRun 'figure4 --help' for the options.\n";
+  std::exit(five_models::cli::usage_status);
 }
 
 Options parse(int argc, char** argv) {
   Options o;
   o.bin = fs::canonical("/proc/self/exe").parent_path();
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--scene") o.scene = value();
-    else if (a == "--size") o.size = value();
-    else if (a == "--runs") o.runs = positive(a, value());
-    else if (a == "--threads") o.threads = positive(a, value());
-    else if (a == "--json") o.json = value();
-    else if (a == "--markdown") o.markdown = value();
-    else if (a == "--bin") o.bin = value();
-    else if (a == "--help" || a == "-h") usage("the paper's Figure 4 table");
-    else usage("unknown option '" + a + "'");
-  }
+  CLI::App app("The paper's Figure 4 table on this machine: every rt-* executable in rounds, medians as markdown.",
+               "figure4");
+  five_models::cli::configure(app);
+  app.add_option("--scene", o.scene, "the scene to render")->capture_default_str()->type_name("FILE");
+  app.add_option("--size", o.size, "the image size")->capture_default_str()->type_name("WxH");
+  app.add_option("--runs", o.runs, "rounds over every configuration (N >= 1)")
+      ->capture_default_str()
+      ->type_name("N")
+      ->check(five_models::cli::at_least(1));
+  app.add_option("--threads", o.threads, "render threads (N >= 1)")
+      ->capture_default_str()
+      ->type_name("N")
+      ->check(five_models::cli::at_least(1));
+  app.add_option("--json", o.json, "also write the results as JSON")->type_name("FILE");
+  app.add_option("--markdown", o.markdown, "also write the table as markdown")->type_name("FILE");
+  app.add_option("--bin", o.bin, "where the rt-* executables are")
+      ->type_name("DIR")
+      ->default_str("figure4's directory");
+  if (int status = five_models::cli::parse(app, argc, argv); status >= 0) std::exit(status);
   if (!fs::exists(o.scene)) usage("--scene: " + o.scene + ": no such file");
   return o;
 }

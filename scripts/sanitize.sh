@@ -21,7 +21,12 @@
 #    compile every configuration once more for a measuring tool, while the
 #    renders below and the model tests already run every configuration;
 #  - pgo_tests (tests/pgo): they compile models at test time, unsanitized,
-#    against this tree's libraries, and check the generator, not memory.
+#    against this tree's libraries, and check the generator, not memory;
+#  - the package.* tests (tests/package): they install gaigen and build the
+#    consumer example with the system compiler, unsanitized; they check the
+#    packaging, not memory (gaigen itself runs sanitized in gaigen_tests);
+#  - the cli.* checks of figure4, accuracy, record_rays and embree_compare,
+#    which are not built here (the cli.* checks of the programs built here run).
 # The renders: tests/raytracer/data/small.scene at its 64x48 with every model,
 # implementation and precision through build-sanitize/bin/raytrace, each
 # compared with 3dla double by imgdiff under the model tests' bound (no NaN or
@@ -44,7 +49,7 @@ TARGETS=(
 )
 # The test executables not built: ctest lists each as NAME_NOT_BUILT. Any other
 # NOT_BUILT test (a new test target missing from TARGETS) fails the run.
-skipped="^(accuracy_tests|embree_tests|pgo_tests)(_NOT_BUILT)?$"
+skipped="^((accuracy_tests|embree_tests|pgo_tests)(_NOT_BUILT)?|package\..*|cli\.(figure4|accuracy|record_rays|embree_compare)\..*)$"
 start=$SECONDS
 cmake --build "$dir" --parallel "$(nproc)" --target "${TARGETS[@]}" >> "$log" 2>&1 || { tail -50 "$log"; exit 1; }
 echo "== build: $((SECONDS - start)) s (log: $log)"

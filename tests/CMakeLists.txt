@@ -6,6 +6,8 @@ add_subdirectory(embree)
 add_subdirectory(docs)
 add_subdirectory(accuracy)
 add_subdirectory(pgo)
+add_subdirectory(package)
+add_subdirectory(cli)
 
 # The fuzz harnesses (tests/fuzz), only in a clang build for fuzzing.
 option(FIVE_MODELS_FUZZ "Build the libFuzzer harnesses (clang, see scripts/fuzz.sh)" OFF)

@@ -1,9 +1,11 @@
 // accuracy: every configuration's numerical error against the long double
 // reference, beside its full-render time (docs/results/accuracy.md).
 //
-//   accuracy [--scene FILE] [--size WxH] [--rays N] [--runs N] [--configs ID,...]
-//            [--with-reference] [--times-json FILE] [--markdown FILE] [--plot FILE.png]
-//            [--list] [--quiet]
+//   accuracy [--scene FILE] [--size WxH] [--rays N] [--runs N] [--configs
+//   ID,...]
+//            [--with-reference] [--times-json FILE] [--markdown FILE] [--plot
+//            FILE.png]
+//            [--list] [--quiet] [--help] [--version]
 //
 // Prints the table on stdout. Exit status 0 ok, 1 bad input or failure,
 // 2 bad command line.
@@ -19,17 +21,13 @@
 
 #include "accuracy.hpp"
 #include "assets/error.hpp"
+#include "cli.hpp"
 #include "report.hpp"
 
 namespace fs = std::filesystem;
 using namespace rt::accuracy;
 
 namespace {
-
-const char* kUsage =
-    "usage: accuracy [--scene FILE] [--size WxH] [--rays N] [--runs N] [--configs ID,...]\n"
-    "                [--with-reference] [--times-json FIGURE4.json] [--markdown FILE] [--plot FILE.png]\n"
-    "                [--list] [--quiet]\n";
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -59,52 +57,44 @@ struct Cli {
   std::string command;  // as stated in the document
 };
 
-Cli parse(int argc, char** argv) {
-  Cli c;
-  c.command = "build/bin/accuracy";
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    c.command += " " + a;
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError(a + " needs a value");
-      c.command += std::string(" ") + argv[i + 1];
-      return argv[++i];
-    };
-    if (a == "--scene") {
-      c.o.scene = value();
-    } else if (a == "--size") {
-      std::string v = value();
-      std::size_t x = v.find('x');
-      if (x == std::string::npos) throw UsageError("--size: expected WxH, got '" + v + "'");
-      c.o.width = int(positive("--size", v.substr(0, x)));
-      c.o.height = int(positive("--size", v.substr(x + 1)));
-    } else if (a == "--rays") {
-      c.o.max_rays = std::size_t(positive(a, value()));
-    } else if (a == "--runs") {
-      c.o.runs = int(positive(a, value()));
-    } else if (a == "--configs") {
-      std::stringstream s(value());
-      for (std::string id; std::getline(s, id, ',');)
-        if (!id.empty()) c.o.only.push_back(id);
-      if (c.o.only.empty()) throw UsageError("--configs: expected a comma-separated list of ids (see --list)");
-    } else if (a == "--with-reference") {
-      c.o.with_reference = true;
-    } else if (a == "--times-json") {
-      c.o.times_json = value();
-    } else if (a == "--markdown") {
-      c.markdown = value();
-    } else if (a == "--plot") {
-      c.plot = value();
-    } else if (a == "--list") {
-      c.list = true;
-    } else if (a == "--quiet") {
-      c.quiet = true;
-    } else if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
-      std::exit(0);
-    } else {
-      throw UsageError("unknown option '" + a + "'");
-    }
+void add_options(CLI::App& app, Cli& c, std::string& size, std::string& rays, std::string& runs, std::string& configs) {
+  app.add_option("--scene", c.o.scene, "the scene")->capture_default_str()->type_name("FILE");
+  app.add_option("--size", size, "the image size")->type_name("WxH")->default_str("the scene's");
+  app.add_option("--rays", rays, "at most this many rays per configuration (N >= 1)")
+      ->type_name("N")
+      ->default_str(std::to_string(c.o.max_rays));
+  app.add_option("--runs", runs, "timed renders per configuration, in alternating rounds (N >= 1)")
+      ->type_name("N")
+      ->default_str(std::to_string(c.o.runs));
+  app.add_option("--configs", configs, "only these configurations (see --list)")
+      ->type_name("ID,...")
+      ->default_str("all");
+  app.add_flag("--with-reference", c.o.with_reference,
+               "also measure a second reference against the first (a self-check)");
+  app.add_option("--times-json", c.o.times_json, "take the full-render times from figure4 --json")
+      ->type_name("FIGURE4.json");
+  app.add_option("--markdown", c.markdown, "write the document")->type_name("FILE");
+  app.add_option("--plot", c.plot, "plot error against time (gnuplot)")->type_name("FILE.png");
+  app.add_flag("--list", c.list, "list the configuration ids and exit");
+  app.add_flag("--quiet", c.quiet, "no progress on stderr");
+}
+
+// The options' checks and conversions after parsing; throws UsageError.
+void check(Cli& c, const std::string& size, const std::string& rays, const std::string& runs,
+           const std::string& configs, const CLI::App& app) {
+  if (!size.empty()) {
+    std::size_t x = size.find('x');
+    if (x == std::string::npos) throw UsageError("--size: expected WxH, got '" + size + "'");
+    c.o.width = int(positive("--size", size.substr(0, x)));
+    c.o.height = int(positive("--size", size.substr(x + 1)));
+  }
+  if (!rays.empty()) c.o.max_rays = std::size_t(positive("--rays", rays));
+  if (!runs.empty()) c.o.runs = int(positive("--runs", runs));
+  if (app.get_option("--configs")->count() > 0) {
+    std::stringstream s(configs);
+    for (std::string id; std::getline(s, id, ',');)
+      if (!id.empty()) c.o.only.push_back(id);
+    if (c.o.only.empty()) throw UsageError("--configs: expected a comma-separated list of ids (see --list)");
   }
   // Everything that can be checked before the work starts.
   if (!c.list && !fs::is_regular_file(c.o.scene)) throw UsageError("--scene: " + c.o.scene + ": no such file");
@@ -121,18 +111,27 @@ Cli parse(int argc, char** argv) {
       if (std::find(ids.begin(), ids.end(), id) == ids.end())
         throw UsageError("--configs: unknown configuration '" + id + "' (see --list)");
   }
-  return c;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   Cli c;
+  c.command = "build/bin/accuracy";  // as stated in the document
+  for (int i = 1; i < argc; ++i) c.command += std::string(" ") + argv[i];
+  std::string size, rays, runs, configs;
+  CLI::App app(
+      "Every configuration's numerical error against the long double reference, beside its\n"
+      "full-render time (docs/results/accuracy.md). Exit status 0 ok, 1 bad input or failure,\n"
+      "2 bad command line.",
+      "accuracy");
+  five_models::cli::configure(app);
+  add_options(app, c, size, rays, runs, configs);
+  if (int status = five_models::cli::parse(app, argc, argv); status >= 0) return status;
   try {
-    c = parse(argc, argv);
+    check(c, size, rays, runs, configs, app);
   } catch (const UsageError& e) {
-    std::cerr << "accuracy: error: " << e.what() << "\n" << kUsage;
-    return 2;
+    return five_models::cli::usage_error(app, e.what());
   }
   if (c.list) {
     for (const std::string& id : configuration_ids()) std::cout << id << "\n";

@@ -21,6 +21,8 @@
 #include <vector>
 
 #include "assets/error.hpp"
+#include "checks.hpp"
+#include "cli.hpp"
 #include "compare.hpp"
 #include "core/scene.hpp"
 #include "embree_scene.hpp"
@@ -37,20 +39,6 @@ namespace {
 
 using namespace rt::embree_bench;
 using clock_type = std::chrono::steady_clock;
-
-constexpr const char* kUsage =
-    "usage: embree_compare --rays RAYS --scene FILE [--passes N] [--models A,B,...] [--markdown FILE]\n"
-    "                      [--robust] [--wall] [--by-kind] [--no-stats] [--examples N]\n"
-    "  --models: comma-separated substrings of configuration names (e.g. 3dla,5dga-specialized-double)\n"
-    "  --robust: build the Embree scene with RTC_SCENE_FLAG_ROBUST\n"
-    "  --wall: time passes by the wall clock (default: the thread's CPU time)\n"
-    "  --by-kind: also time each ray kind (primary, shadow, reflected, refracted) on its own\n"
-    "  --no-stats: skip the count of traversal steps per ray (3dla double)\n";
-
-int usage(const std::string& msg) {
-  std::fprintf(stderr, "embree_compare: error: %s\n%s", msg.c_str(), kUsage);
-  return 2;
-}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -117,39 +105,36 @@ int main(int argc, char** argv) {
   int passes = 3, max_examples = 5;
   bool robust = false, by_kind_timing = false, stats = true;
   std::vector<std::string> filters;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-      return argv[++i];
-    };
-    try {
-      if (a == "--rays") rays_file = value();
-      else if (a == "--scene") scene_file = value();
-      else if (a == "--markdown") markdown = value();
-      else if (a == "--passes") passes = std::stoi(value());
-      else if (a == "--examples") max_examples = std::stoi(value());
-      else if (a == "--robust") robust = true;
-      else if (a == "--wall") g_wall = true;
-      else if (a == "--by-kind") by_kind_timing = true;
-      else if (a == "--no-stats") stats = false;
-      else if (a == "--models") {
-        std::stringstream ss(value());
-        for (std::string s; std::getline(ss, s, ',');)
-          if (!s.empty()) filters.push_back(s);
-      } else if (a == "--help" || a == "-h") {
-        std::printf("%s", kUsage);
-        return 0;
-      } else {
-        return usage("unknown option '" + a + "'");
-      }
-    } catch (const std::exception& e) {
-      return usage(a + ": " + e.what());
-    }
-  }
-  if (rays_file.empty()) return usage("--rays RAYS is required");
-  if (scene_file.empty()) return usage("--scene FILE is required");
-  if (passes < 1) return usage("--passes: expected N >= 1");
+  CLI::App app(
+      "Replays a ray file through every configuration's BSP and through Embree 3, and compares\n"
+      "their answers and times.",
+      "embree_compare");
+  five_models::cli::configure(app);
+  app.add_option("--rays", rays_file, "the ray file (record_rays)")->type_name("RAYS")->required();
+  app.add_option("--scene", scene_file, "the scene the rays were recorded in")->type_name("FILE")->required();
+  app.add_option("--passes", passes, "timed passes per engine (N >= 1)")
+      ->capture_default_str()
+      ->type_name("N")
+      ->check(five_models::cli::at_least(1));
+  app.add_option("--models", filters,
+                 "comma-separated substrings of configuration names (e.g. 3dla,5dga-specialized-double)")
+      ->type_name("A,B,...")
+      ->delimiter(',')
+      ->default_str("all");
+  app.add_option("--markdown", markdown, "also write the table as markdown")->type_name("FILE");
+  app.add_flag("--robust", robust, "build the Embree scene with RTC_SCENE_FLAG_ROBUST");
+  app.add_flag("--wall", g_wall, "time passes by the wall clock (default: the thread's CPU time)");
+  app.add_flag("--by-kind", by_kind_timing,
+               "also time each ray kind (primary, shadow, reflected, refracted) on its own");
+  bool no_stats = false;
+  app.add_flag("--no-stats", no_stats, "skip the count of traversal steps per ray (3dla double)");
+  app.add_option("--examples", max_examples, "disagreements shown per configuration (N >= 0)")
+      ->capture_default_str()
+      ->type_name("N")
+      ->check(five_models::cli::at_least(0));
+  if (int status = five_models::cli::parse(app, argc, argv); status >= 0) return status;
+  std::erase(filters, std::string());
+  stats = !no_stats;
 
   try {
     RayFile rf = read_rays(rays_file);

@@ -2,7 +2,7 @@
 // reflected, refracted), with its first hit, from the 3dla model in double,
 // written to a ray file (ray_file.hpp).
 //
-//   record_rays --scene FILE --out RAYS [--size WxH] [--depth N]
+//   record_rays --scene FILE --out RAYS [--size WxH] [--depth N] [--help] [--version]
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -10,49 +10,31 @@
 #include <string>
 
 #include "assets/error.hpp"
+#include "checks.hpp"
+#include "cli.hpp"
 #include "models/la3d.hpp"
 #include "record.hpp"
 
-namespace {
-
-int usage(const char* msg) {
-  std::fprintf(stderr, "record_rays: error: %s\nusage: record_rays --scene FILE --out RAYS [--size WxH] [--depth N]\n", msg);
-  return 2;
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
   using namespace rt::embree_bench;
-  std::string scene_file, out;
+  std::string scene_file, out, size;
   int width = 0, height = 0, depth = -1;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
-    if (a == "--scene") {
-      const char* v = value();
-      if (!v) return usage("--scene needs a file");
-      scene_file = v;
-    } else if (a == "--out") {
-      const char* v = value();
-      if (!v) return usage("--out needs a file");
-      out = v;
-    } else if (a == "--size") {
-      const char* v = value();
-      if (!v || std::sscanf(v, "%dx%d", &width, &height) != 2 || width <= 0 || height <= 0)
-        return usage("--size: expected WxH");
-    } else if (a == "--depth") {
-      const char* v = value();
-      if (!v || std::sscanf(v, "%d", &depth) != 1 || depth < 0) return usage("--depth: expected N >= 0");
-    } else if (a == "--help" || a == "-h") {
-      std::printf("usage: record_rays --scene FILE --out RAYS [--size WxH] [--depth N]\n");
-      return 0;
-    } else {
-      return usage(("unknown option '" + a + "'").c_str());
-    }
-  }
-  if (scene_file.empty()) return usage("--scene FILE is required");
-  if (out.empty()) return usage("--out RAYS is required");
+  CLI::App app(
+      "Every ray the render of a scene traces, with its first hit, from the 3dla model in double,\n"
+      "written to a ray file.",
+      "record_rays");
+  five_models::cli::configure(app);
+  app.add_option("--scene", scene_file, "the scene")->type_name("FILE")->required();
+  app.add_option("--out", out, "the ray file to write")->type_name("RAYS")->required();
+  app.add_option("--size", size, "the image size")->type_name("WxH")->default_str("the scene's");
+  app.add_option("--depth", depth, "the recursion depth (N >= 0)")
+      ->type_name("N")
+      ->default_str("the scene's")
+      ->check(five_models::cli::at_least(0));
+  if (int status = five_models::cli::parse(app, argc, argv); status >= 0) return status;
+  char rest = 0;
+  if (!size.empty() && (std::sscanf(size.c_str(), "%dx%d%c", &width, &height, &rest) != 2 || width <= 0 || height <= 0))
+    return five_models::cli::usage_error(app, "--size: expected WxH, got '" + size + "'");
   try {
     rt::SceneDesc desc = rt::parse_scene_file(scene_file);
     if (width > 0) desc.width = width, desc.height = height;

@@ -1,10 +1,12 @@
-// gaigen SPEC --out DIR [--summary] [--instrument] [--profile FILE]... [--only-used]:
+// gaigen SPEC --out DIR [--summary] [--instrument] [--profile FILE]... [--only-used [FILE]...]
+//        [--float TYPE]... [--version] [--help]:
 // reads an algebra spec (and profiles), writes DIR/NAME.hpp, DIR/NAME.cpp and
 // DIR/NAME_testing.hpp. Output files appear only when everything is valid.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
+#include "cli.hpp"
 #include "emit.hpp"
 #include "output.hpp"
 #include "profile.hpp"
@@ -12,69 +14,59 @@
 
 namespace fs = std::filesystem;
 
-static int usage(const char* message) {
-  if (message) std::cerr << "gaigen: " << message << "\n";
-  std::cerr << "usage: gaigen SPEC --out DIR [--summary] [--instrument] [--profile FILE]... [--only-used [FILE]...]\n"
-               "       gaigen SPEC --summary\n"
-               "Reads an algebra spec (docs/spec-format.md) and writes DIR/NAME.hpp and\n"
-               "DIR/NAME.cpp: the generic and specialized implementations for each float type.\n"
-               "--summary      prints the algebra's types, functions and generated code size.\n"
-               "--instrument   a profiling build: the code counts calls and fallbacks and writes\n"
-               "               a profile at exit (docs/profile-format.md).\n"
-               "--profile F    reads a profile back: adds a specialization for every fallback it\n"
-               "               records. Give several to merge them.\n"
-               "--only-used    keeps only the spec's functions that the profiles saw called;\n"
-               "               the files after it are profiles, as with --profile.\n";
-  return 2;
-}
-
 int main(int argc, char** argv) {
   std::string spec_path, out_dir;
-  std::vector<std::string> profiles;
-  bool summary = false, instrument = false, only_used = false, after_only_used = false;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    bool option = !a.empty() && a[0] == '-';
-    if (option) after_only_used = false;
-    if (a == "--out") {
-      if (++i == argc) return usage("--out needs a directory");
-      out_dir = argv[i];
-    } else if (a == "--summary") {
-      summary = true;
-    } else if (a == "--instrument") {
-      instrument = true;
-    } else if (a == "--profile") {
-      if (++i == argc) return usage("--profile needs a file");
-      profiles.push_back(argv[i]);
-    } else if (a == "--only-used") {
-      only_used = after_only_used = true;
-    } else if (a == "--help" || a == "-h") {
-      usage(nullptr);
-      return 0;
-    } else if (option) {
-      return usage(("unknown option '" + a + "'").c_str());
-    } else if (spec_path.empty()) {
-      spec_path = a;
-    } else if (after_only_used) {
-      profiles.push_back(a);
-    } else {
-      return usage("more than one spec given");
-    }
-  }
-  if (spec_path.empty()) return usage("no spec given");
-  if (out_dir.empty() && !summary) return usage("nothing to do: give --out DIR and/or --summary");
-  if (only_used && profiles.empty()) return usage("--only-used needs at least one profile");
+  std::vector<std::string> profiles, only_used_profiles, floats;
+  bool summary = false, instrument = false;
+  CLI::App app(
+      "Reads an algebra spec (docs/spec-format.md) and writes DIR/NAME.hpp, DIR/NAME.cpp and\n"
+      "DIR/NAME_testing.hpp: the generic and specialized implementations for each float type.\n"
+      "A bad spec: file:line:column: what is wrong, exit status 1; a bad command line: status 2.",
+      "gaigen");
+  five_models::cli::configure(app);
+  app.add_option("SPEC", spec_path, "the algebra spec")->required();
+  app.add_option("--out", out_dir, "write the generated files into this directory")->type_name("DIR");
+  app.add_flag("--summary", summary, "print the algebra's types, functions and generated code size");
+  app.add_flag(
+      "--instrument", instrument,
+      "a profiling build: the code counts calls and fallbacks and writes a profile at exit (docs/profile-format.md)");
+  app.add_option("--profile", profiles,
+                 "read a profile back: a specialization for every fallback it records; give several to merge them")
+      ->type_name("FILE")
+      ->allow_extra_args(false);
+  CLI::Option* only_used = app.add_option("--only-used", only_used_profiles,
+                                          "keep only the spec's functions that the profiles saw called; the files "
+                                          "after it are profiles, as with --profile")
+                               ->type_name("[FILE...]")
+                               ->expected(0, -1);
+  app.add_option("--float", floats, "emit this float type, replacing the spec's 'float' statement (repeatable)")
+      ->type_name("TYPE")
+      ->check(CLI::IsMember({"double", "float"}))
+      ->allow_extra_args(false);
+  if (int status = five_models::cli::parse(app, argc, argv); status >= 0) return status;
+  std::erase(only_used_profiles, std::string());  // CLI11's value of a bare --only-used
+  profiles.insert(profiles.end(), only_used_profiles.begin(), only_used_profiles.end());
+  if (out_dir.empty() && !summary)
+    return five_models::cli::usage_error(app, "nothing to do: give --out DIR and/or --summary");
+  if (only_used->count() > 0 && profiles.empty())
+    return five_models::cli::usage_error(app, "--only-used needs at least one profile");
+  for (std::size_t i = 0; i < floats.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (floats[i] == floats[j]) return five_models::cli::usage_error(app, "--float " + floats[i] + " is given twice");
+  const bool only_used_set = only_used->count() > 0;
   try {
     gaigen::Spec spec = gaigen::parse_spec_file(spec_path);
-    gaigen::apply_profiles(spec, profiles, only_used);
+    if (!floats.empty()) spec.float_types = floats;
+    gaigen::apply_profiles(spec, profiles, only_used_set);
     gaigen::Algebra algebra = gaigen::make_algebra(spec);
     gaigen::Expansion expansion = gaigen::expand(spec, algebra);
     gaigen::GeneratedCode code;
     try {
       code = gaigen::emit(spec, algebra, expansion, {instrument});
     } catch (const std::overflow_error&) {   // the generic kernels hold every product of basis blades
-      throw gaigen::SpecError(spec.metric_where, "the products of basis blades in this metric overflow gaigen's 64-bit rationals "
-                                                 "(numerators and denominators within 2^63; see docs/spec-format.md, Limits)");
+      throw gaigen::SpecError(spec.metric_where,
+                              "the products of basis blades in this metric overflow gaigen's 64-bit rationals "
+                              "(numerators and denominators within 2^63; see docs/spec-format.md, Limits)");
     }
     if (!out_dir.empty()) {
       fs::create_directories(out_dir);

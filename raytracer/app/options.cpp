@@ -9,24 +9,13 @@
 
 #include "assets/error.hpp"
 #include "assets/limits.hpp"
+#include "cli.hpp"
 #include "core/features.hpp"
 #include "core/scene.hpp"
 
 namespace rt::app {
 
 bool is_ga_model(std::string_view m) { return m == "3dga" || m == "4dga" || m == "5dga"; }
-
-std::string usage(std::string_view program, std::string_view fixed) {
-  std::string s = "usage: " + std::string(program) + " --scene FILE" +
-                  (fixed.empty() ? " --model 3dla|3dga|4dla|4dga|5dga" : "") +
-                  " --out FILE.png\n"
-                  "       [--size WxH] [--depth N] [--threads N] [--precision double|float]\n"
-                  "       [--impl specialized|generic] [--prepass] [--stats-json FILE] [--quiet]\n"
-                  "       [--profile-out FILE]   (profiling builds: where the algebra's profile goes)\n"
-                  "   or: " + std::string(program) + " --print-features SCENE   (the RT_FEATURES a build for SCENE needs)\n"
-                  "this build's features: " + feature_list(kBuilt) + "\n";
-  return s;
-}
 
 namespace {
 int to_int(const std::string& flag, const std::string& v, int lo, int hi = std::numeric_limits<int>::max()) {
@@ -38,69 +27,74 @@ int to_int(const std::string& flag, const std::string& v, int lo, int hi = std::
     throw UsageError(flag + ": must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + v);
   return x;
 }
-}  // namespace
 
-Options parse_options(int argc, char** argv, std::string_view fixed_model) {
-  Options o;
-  bool have_size = false;
-  int print_words = 0;  // argv words of --print-features
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    std::string value;
-    bool has_inline = false;
-    if (a.rfind("--", 0) == 0) {
-      if (auto eq = a.find('='); eq != std::string::npos) value = a.substr(eq + 1), a.resize(eq), has_inline = true;
-    }
-    auto arg = [&]() -> std::string {
-      if (has_inline) return value;
-      if (i + 1 >= argc) throw UsageError(a + ": missing value");
-      return argv[++i];
-    };
-    if (a == "--scene") o.scene = arg();
-    else if (a == "--model") o.model = arg();
-    else if (a == "--out") o.out = arg();
-    else if (a == "--stats-json") o.stats_json = arg();
-    else if (a == "--profile-out") o.profile_out = arg();
-    else if (a == "--print-features") o.print_features = arg(), print_words = has_inline ? 1 : 2;
-    else if (a == "--impl") o.impl = arg();
-    else if (a == "--precision") o.precision = arg();
-    else if (a == "--depth") o.depth = to_int(a, arg(), 0, limits::kMaxDepth);
-    else if (a == "--threads") o.threads = to_int(a, arg(), 0);
-    else if (a == "--prepass" && !has_inline) o.prepass = true;
-    else if (a == "--quiet" && !has_inline) o.quiet = true;
-    else if (a == "--size") {
-      std::string v = arg();
-      auto x = v.find('x');
-      if (x == std::string::npos) throw UsageError("--size: expected WxH, got '" + v + "'");
-      std::string w = v.substr(0, x), h = v.substr(x + 1);
-      int W = to_int("--size", w, 0), H = to_int("--size", h, 0);
-      if (W == 0 || H == 0) throw UsageError("--size: zero-size image " + v);
-      if (std::string problem = limits::image_size_problem(W, H); !problem.empty()) throw UsageError("--size: " + problem);
-      o.width = W, o.height = H;
-      have_size = true;
-    } else if (a == "--help" || a == "-h") {
-      throw UsageError("help");
-    } else {
-      throw UsageError("unknown option '" + std::string(argv[i]) + "'");
-    }
+// The raw words of numeric options; check_options converts them.
+struct Words {
+  std::string size, depth, threads;
+};
+
+// The command line's options on CLI11 (cli/cli.hpp): the allowed values in
+// each option's type name, the defaults in its help.
+void add_options(CLI::App& app, Options& o, Words& w, std::string_view fixed) {
+  app.add_option("--scene", o.scene, "the scene to render (docs/scene-format.md)")->type_name("FILE");
+  auto* model = app.add_option("--model", o.model, "the model of 3D geometry")->type_name("3dla|3dga|4dla|4dga|5dga");
+  if (!fixed.empty()) model->default_str(std::string(fixed) + " (this executable's only model)");
+  app.add_option("--out", o.out, "the image to write")->type_name("FILE.png");
+  app.add_option("--size", w.size, "the image size")->type_name("WxH")->default_str("the scene's");
+  app.add_option("--depth", w.depth, "the recursion depth of reflection and refraction")
+      ->type_name("0.." + std::to_string(limits::kMaxDepth))
+      ->default_str("the scene's");
+  app.add_option("--threads", w.threads, "render threads (0: every core)")->type_name("N")->default_str("0");
+  app.add_option("--precision", o.precision, "the float type")
+      ->type_name("double|float")
+      ->default_str("double, or the only one built");
+  app.add_option("--impl", o.impl, "the GA models' implementation (3dga, 4dga, 5dga)")
+      ->type_name("specialized|generic")
+      ->default_str("specialized, or the only one built");
+  app.add_flag("--prepass", o.prepass, "trace the primary rays once before timing the render");
+  app.add_option("--stats-json", o.stats_json, "write the run's statistics as JSON")->type_name("FILE");
+  app.add_flag("--quiet", o.quiet, "no progress bar");
+  app.add_option("--profile-out", o.profile_out, "profiling builds: where the algebra's profile goes")
+      ->type_name("FILE")
+      ->default_str("NAME.profile");
+  app.add_option("--print-features", o.print_features,
+                 "print the RT_FEATURES a build for SCENE needs, and render nothing (no other option)")
+      ->type_name("SCENE");
+  app.footer("this build's features: " + feature_list(kBuilt));
+}
+
+// The checks and conversions after parsing; throws UsageError.
+void check_options(const CLI::App& app, Options& o, const Words& w, std::string_view fixed_model) {
+  if (!w.depth.empty()) o.depth = to_int("--depth", w.depth, 0, limits::kMaxDepth);
+  if (!w.threads.empty()) o.threads = to_int("--threads", w.threads, 0);
+  if (!w.size.empty()) {
+    const std::string& v = w.size;
+    auto x = v.find('x');
+    if (x == std::string::npos) throw UsageError("--size: expected WxH, got '" + v + "'");
+    int W = to_int("--size", v.substr(0, x), 0), H = to_int("--size", v.substr(x + 1), 0);
+    if (W == 0 || H == 0) throw UsageError("--size: zero-size image " + v);
+    if (std::string problem = limits::image_size_problem(W, H); !problem.empty())
+      throw UsageError("--size: " + problem);
+    o.width = W, o.height = H;
   }
-  (void)have_size;
   if (!fixed_model.empty()) {
     if (o.model.empty()) o.model = fixed_model;
     if (o.model != fixed_model)
       throw UsageError("--model: this executable contains only model " + std::string(fixed_model) + ", not '" + o.model + "'");
   }
   if (!o.print_features.empty()) {
-    if (argc - 1 != print_words) throw UsageError("--print-features SCENE takes no other option");
-    return o;
+    for (const CLI::Option* opt : app.get_options())
+      if (opt->count() > 0 && opt->get_name() != "--print-features")
+        throw UsageError("--print-features SCENE takes no other option");
+    return;
   }
   if (o.scene.empty()) throw UsageError("--scene FILE is required");
   if (o.model.empty()) throw UsageError("--model is required (3dla, 3dga, 4dla, 4dga, 5dga)");
   if (o.out.empty()) throw UsageError("--out FILE.png is required");
   if (!o.precision.empty() && o.precision != "double" && o.precision != "float")
     throw UsageError("--precision: expected double or float, got '" + o.precision + "'");
-  return o;
 }
+}  // namespace
 
 const ModelEntry& select_model(const Options& o, std::span<const ModelEntry> built) {
   if (std::find(std::begin(kModelNames), std::end(kModelNames), o.model) == std::end(kModelNames))
@@ -155,9 +149,16 @@ int main_with(int argc, char** argv, std::span<const ModelEntry> built, std::str
   std::string program = argc > 0 ? argv[0] : "raytrace";
   if (auto s = program.rfind('/'); s != std::string::npos) program = program.substr(s + 1);
   Options o;
+  Words w;
+  CLI::App app(fixed_model.empty() ? "Renders a scene with one of the five models of 3D geometry."
+                                   : "Renders a scene with model " + std::string(fixed_model) + ".",
+               program);
+  five_models::cli::configure(app);
+  add_options(app, o, w, fixed_model);
+  if (int status = five_models::cli::parse(app, argc, argv); status >= 0) return status;
   const ModelEntry* e = nullptr;
   try {
-    o = parse_options(argc, argv, fixed_model);
+    check_options(app, o, w, fixed_model);
     if (!o.print_features.empty()) return print_features(o.print_features);
     e = &select_model(o, built);
     o.impl = e->impl;
@@ -169,12 +170,7 @@ int main_with(int argc, char** argv, std::span<const ModelEntry> built, std::str
       setenv("GAIGEN_PROFILE_OUT", o.profile_out.c_str(), 1);
     }
   } catch (const UsageError& err) {
-    if (std::string_view(err.what()) == "help") {
-      std::cout << usage(program, fixed_model);
-      return 0;
-    }
-    std::cerr << program << ": error: " << err.what() << "\n" << usage(program, fixed_model);
-    return 2;
+    return five_models::cli::usage_error(app, err.what());
   }
   try {
     return e->run(o);
@@ -182,8 +178,7 @@ int main_with(int argc, char** argv, std::span<const ModelEntry> built, std::str
     std::cerr << err.what() << "\n";
     return 1;
   } catch (const UsageError& err) {
-    std::cerr << program << ": error: " << err.what() << "\n";
-    return 2;
+    return five_models::cli::usage_error(app, err.what());
   } catch (const std::exception& err) {
     std::cerr << program << ": error: " << err.what() << "\n";
     return 1;

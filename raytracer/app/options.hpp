@@ -31,11 +31,6 @@ inline constexpr std::string_view kModelNames[] = {"3dla", "3dga", "4dla", "4dga
 // GA models take --impl specialized|generic; LA models have no implementations.
 bool is_ga_model(std::string_view model);
 
-// Parses argv. `fixed_model` (non-empty for single-model executables) makes
-// --model optional and, when given, required to be that model.
-Options parse_options(int argc, char** argv, std::string_view fixed_model = {});
-std::string usage(std::string_view program, std::string_view fixed_model = {});
-
 struct ModelEntry {
   const char* model;      // "3dla"
   const char* impl;       // "none" for LA models, else "specialized" / "generic"
@@ -48,8 +43,11 @@ struct ModelEntry {
 // --impl for the model, or a configuration not built.
 const ModelEntry& select_model(const Options& o, std::span<const ModelEntry> built);
 
-// Runs the program: parse, select, run (or --print-features); prints errors as "program: error: ..."
-// and returns the exit code (0 ok, 1 bad input/failure, 2 bad command line).
+// Runs the program: parse (CLI11, cli/cli.hpp: --help, --version), select,
+// run (or --print-features); prints errors as "program: error: ..." and
+// returns the exit code (0 ok, 1 bad input/failure, 2 bad command line).
+// `fixed_model` (non-empty for single-model executables) makes --model
+// optional and, when given, required to be that model.
 int main_with(int argc, char** argv, std::span<const ModelEntry> built, std::string_view fixed_model = {});
 
 }  // namespace rt::app

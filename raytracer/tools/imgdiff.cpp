@@ -1,4 +1,4 @@
-// imgdiff A.png B.png [--diff OUT.png [--gain K]]
+// imgdiff A.png B.png [--diff OUT.png [--gain K]] [--help] [--version]
 // Compares image B with the reference A (see tools/image_compare.hpp) and
 // prints the counts; --diff writes the per-channel |B - A| times K (default
 // 16), with magenta where B is NaN or black and A is not.
@@ -8,48 +8,32 @@
 #include <cstdlib>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include "assets/error.hpp"
 #include "assets/image.hpp"
+#include "checks.hpp"
+#include "cli.hpp"
 #include "tools/image_compare.hpp"
 
-namespace {
-
-int usage(const char* why) {
-  std::fprintf(stderr, "imgdiff: %s\nusage: imgdiff A.png B.png [--diff OUT.png [--gain K]]\n", why);
-  return 2;
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
-  std::string files[2], diff_out;
-  int nfiles = 0;
+  std::vector<std::string> files;
+  std::string diff_out;
   double gain = 16;
-  bool have_gain = false;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--diff" || a == "--gain") {
-      if (i + 1 >= argc) return usage((a + ": missing value").c_str());
-      std::string v = argv[++i];
-      if (a == "--diff") {
-        diff_out = v;
-      } else {
-        char* end = nullptr;
-        gain = std::strtod(v.c_str(), &end);
-        if (v.empty() || *end != '\0' || !(gain > 0)) return usage(("--gain: expected a positive number, got '" + v + "'").c_str());
-        have_gain = true;
-      }
-    } else if (a.size() > 1 && a[0] == '-') {
-      return usage(("unknown option '" + a + "'").c_str());
-    } else if (nfiles < 2) {
-      files[nfiles++] = a;
-    } else {
-      return usage("more than two images");
-    }
-  }
-  if (nfiles != 2) return usage("expected two images");
-  if (have_gain && diff_out.empty()) return usage("--gain needs --diff");
+  CLI::App app(
+      "Compares image B with the reference A and prints the counts; --diff writes the per-channel\n"
+      "|B - A| times the gain, magenta where B is NaN or black and A is not. Exit status 0 when it\n"
+      "ran (whatever the difference), 1 when an image is unreadable or the sizes differ, 2 on bad usage.",
+      "imgdiff");
+  five_models::cli::configure(app);
+  app.add_option("A.png B.png", files, "the reference and the image")->expected(2)->required();
+  CLI::Option* diff = app.add_option("--diff", diff_out, "write the difference image")->type_name("OUT.png");
+  app.add_option("--gain", gain, "the difference image's gain, K > 0 (needs --diff)")
+      ->capture_default_str()
+      ->type_name("K")
+      ->check(five_models::cli::positive_number())
+      ->needs(diff);
+  if (int status = five_models::cli::parse(app, argc, argv); status >= 0) return status;
 
   rt::Image img[2];
   for (int k = 0; k < 2; ++k) {

@@ -1,0 +1,47 @@
+# Every program's command line follows one convention (cli/cli.hpp, on
+# CLI11): --version, --help with each option's default and allowed values,
+# --opt=value as well as --opt value, and a usage error that names the
+# option and the value, with exit status 2. One check per row: PROGRAM, the
+# expected exit status, a regex on the output, the arguments.
+set(cli_data ${PROJECT_SOURCE_DIR}/tests/raytracer/data)
+set(cli_out ${CMAKE_CURRENT_BINARY_DIR}/out)
+file(MAKE_DIRECTORY ${cli_out})
+function(cli_test program name rc match)
+  list(JOIN ARGN "|" args)
+  add_test(NAME cli.${program}.${name}
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${program}> "-DARGS=${args}" -DRC=${rc} "-DMATCH=${match}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.cmake)
+  set_tests_properties(cli.${program}.${name} PROPERTIES LABELS cli)
+endfunction()
+# --version and --help for every program.
+foreach(program gaigen raytrace rt-3dla-double imgdiff figure4 accuracy record_rays embree_compare)
+  cli_test(${program} version 0 "^${program} ${PROJECT_VERSION}\n$" --version)
+  cli_test(${program} help 0 "Usage: ${program} .*--version" --help)
+  cli_test(${program} unknown_option 2 "^${program}: error: unknown option '--colour'\nRun '${program} --help'" --colour)
+endforeach()
+
+set(spec ${PROJECT_SOURCE_DIR}/algebras/e3ga.gaspec)
+cli_test(gaigen help_values 0 "--float TYPE:{double,float}" --help)
+cli_test(gaigen float_equals 0 "float types: float\n" ${spec} --float=float --summary)
+cli_test(gaigen float_bad 2 "gaigen: error: --float: half not in {double,float}" ${spec} --float half --summary)
+cli_test(gaigen out_missing_value 2 "gaigen: error: --out: missing value" ${spec} --out)
+cli_test(gaigen only_used_bare 2 "--only-used needs at least one profile" ${spec} --only-used --summary)
+
+cli_test(raytrace help_values 0 "--precision double\\|float=double, or the only one built.*this build's features" --help)
+cli_test(raytrace equals_form 0 "model +3dla" --scene=${cli_data}/small.scene --model=3dla --size=16x12
+         --out=${cli_out}/equals.png --quiet)
+cli_test(raytrace depth_malformed 2 "raytrace: error: --depth: malformed number 'x'" --scene=${cli_data}/small.scene
+         --model 3dla --out ${cli_out}/x.png --depth=x)
+cli_test(rt-3dla-double help_values 0 "--model 3dla\\|3dga\\|4dla\\|4dga\\|5dga=3dla \\(this executable's only model\\)" --help)
+cli_test(imgdiff help_values 0 "--gain K=16 .*K > 0" --help)
+cli_test(imgdiff one_image 2 "imgdiff: error: A.png B.png: " a.png)
+cli_test(imgdiff gain_bad 2 "imgdiff: error: --gain: must be a number > 0, got '-1'" a.png b.png --diff d.png --gain=-1)
+cli_test(figure4 help_values 0 "--runs N=5 .*N >= 1" --help)
+cli_test(figure4 runs_zero 2 "figure4: error: --runs: must be an integer >= 1, got '0'" --runs=0)
+cli_test(accuracy runs_zero 2 "accuracy: error: --runs: expected a positive integer, got '0'" --runs=0)
+cli_test(record_rays scene_required 2 "record_rays: error: --scene is required" --out x.rays)
+cli_test(record_rays depth_bad 2 "record_rays: error: --depth: must be an integer >= 0, got 'x'" --scene s --out x.rays --depth x)
+cli_test(record_rays size_bad 2 "record_rays: error: --size: expected WxH, got '3'" --scene s --out x.rays --size=3)
+cli_test(embree_compare passes_zero 2 "embree_compare: error: --passes: must be an integer >= 1, got '0'" --rays r --scene s --passes 0)
+cli_test(embree_compare models_equals 2 "embree_compare: error: --examples: must be an integer >= 0, got '-1'" --rays=r --scene=s
+         --models=3dla,4dla --examples=-1)
