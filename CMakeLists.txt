@@ -27,6 +27,10 @@ add_library(five_models_cli INTERFACE)
 target_include_directories(five_models_cli INTERFACE cli)
 target_link_libraries(five_models_cli INTERFACE CLI11::CLI11)
 target_compile_definitions(five_models_cli INTERFACE FIVE_MODELS_VERSION="${PROJECT_VERSION}")
+# The same behind cli/command.hpp, CLI11 compiled once for the other programs.
+add_library(five_models_command STATIC cli/command.cpp)
+target_include_directories(five_models_command PUBLIC cli)
+target_link_libraries(five_models_command PRIVATE five_models_cli)
 
 enable_testing()
 include(GoogleTest)

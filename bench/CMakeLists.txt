@@ -4,7 +4,7 @@ target_link_libraries(bench_products PRIVATE c3ga benchmark::benchmark)
 
 # figure4: the paper's Figure 4 table, from the per-configuration executables.
 add_executable(figure4 figure4.cpp)
-target_link_libraries(figure4 PRIVATE rt_image_compare nlohmann_json::nlohmann_json five_models_cli)
+target_link_libraries(figure4 PRIVATE rt_image_compare nlohmann_json::nlohmann_json five_models_command)
 
 # bench_models: the paper's computations for every model configuration that
 # rt_add_model registered (raytracer/CMakeLists.txt), in one process.

@@ -29,8 +29,7 @@
 #include <vector>
 
 #include "assets/image.hpp"
-#include "checks.hpp"
-#include "cli.hpp"
+#include "command.hpp"
 #include "tools/image_compare.hpp"
 
 namespace fs = std::filesystem;
@@ -55,31 +54,24 @@ struct Options {
 
 [[noreturn]] void usage(const std::string& message) {
   std::cerr << "figure4: error: " << message << "\nRun 'figure4 --help' for the options.\n";
-  std::exit(five_models::cli::usage_status);
+  std::exit(2);  // a usage error (cli/cli.hpp)
 }
 
 Options parse(int argc, char** argv) {
   Options o;
   o.bin = fs::canonical("/proc/self/exe").parent_path();
-  CLI::App app("The paper's Figure 4 table on this machine: every rt-* executable in rounds, medians as markdown.",
-               "figure4");
-  five_models::cli::configure(app);
-  app.add_option("--scene", o.scene, "the scene to render")->capture_default_str()->type_name("FILE");
-  app.add_option("--size", o.size, "the image size")->capture_default_str()->type_name("WxH");
-  app.add_option("--runs", o.runs, "rounds over every configuration (N >= 1)")
-      ->capture_default_str()
-      ->type_name("N")
-      ->check(five_models::cli::at_least(1));
-  app.add_option("--threads", o.threads, "render threads (N >= 1)")
-      ->capture_default_str()
-      ->type_name("N")
-      ->check(five_models::cli::at_least(1));
-  app.add_option("--json", o.json, "also write the results as JSON")->type_name("FILE");
-  app.add_option("--markdown", o.markdown, "also write the table as markdown")->type_name("FILE");
-  app.add_option("--bin", o.bin, "where the rt-* executables are")
-      ->type_name("DIR")
-      ->default_str("figure4's directory");
-  if (int status = five_models::cli::parse(app, argc, argv); status >= 0) std::exit(status);
+  five_models::cli::Command cmd(
+      "figure4", "The paper's Figure 4 table on this machine: every rt-* executable in rounds, medians as markdown.");
+  cmd.option("--scene", o.scene, "the scene to render").capture_default().type_name("FILE");
+  cmd.option("--size", o.size, "the image size").capture_default().type_name("WxH");
+  cmd.option("--runs", o.runs, "rounds over every configuration (N >= 1)").capture_default().type_name("N").at_least(1);
+  cmd.option("--threads", o.threads, "render threads (N >= 1)").capture_default().type_name("N").at_least(1);
+  cmd.option("--json", o.json, "also write the results as JSON").type_name("FILE");
+  cmd.option("--markdown", o.markdown, "also write the table as markdown").type_name("FILE");
+  std::string bin;
+  cmd.option("--bin", bin, "where the rt-* executables are").type_name("DIR").default_str("figure4's directory");
+  if (int status = cmd.parse(argc, argv); status >= 0) std::exit(status);
+  if (!bin.empty()) o.bin = bin;
   if (!fs::exists(o.scene)) usage("--scene: " + o.scene + ": no such file");
   return o;
 }

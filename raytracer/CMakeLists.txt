@@ -32,7 +32,7 @@ function(rt_core_library name features)
   get_target_property(texture_dir rt_assets RT_TEXTURE_DIR)
   add_library(${name} STATIC ${src}/core/scene.cpp ${src}/core/features.cpp ${src}/core/workers.cpp ${src}/app/options.cpp)
   target_include_directories(${name} PUBLIC ${src})
-  target_link_libraries(${name} PUBLIC rt_assets Threads::Threads nlohmann_json::nlohmann_json PRIVATE five_models_cli)
+  target_link_libraries(${name} PUBLIC rt_assets Threads::Threads nlohmann_json::nlohmann_json PRIVATE five_models_command)
   list(JOIN RT_ALL_FEATURES "," known)
   target_compile_definitions(${name} PRIVATE RT_TEXTURE_DIR="${texture_dir}" GAIGEN_PROFILED=$<BOOL:${GAIGEN_PROFILE}>
                                              RT_FEATURES_KNOWN="${known}")

@@ -48,6 +48,6 @@ target_include_directories(rt_accuracy PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rt_accuracy PUBLIC rt_core rt_image_compare nlohmann_json::nlohmann_json ${rt_libraries})
 
 add_executable(accuracy main.cpp)
-target_link_libraries(accuracy PRIVATE rt_accuracy five_models_cli)
+target_link_libraries(accuracy PRIVATE rt_accuracy five_models_command)
 target_compile_definitions(accuracy PRIVATE RT_GNUPLOT="${GNUPLOT_EXECUTABLE}" RT_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 add_dependencies(accuracy rt_textures)

@@ -21,7 +21,7 @@
 
 #include "accuracy.hpp"
 #include "assets/error.hpp"
-#include "cli.hpp"
+#include "command.hpp"
 #include "report.hpp"
 
 namespace fs = std::filesystem;
@@ -57,31 +57,29 @@ struct Cli {
   std::string command;  // as stated in the document
 };
 
-void add_options(CLI::App& app, Cli& c, std::string& size, std::string& rays, std::string& runs, std::string& configs) {
-  app.add_option("--scene", c.o.scene, "the scene")->capture_default_str()->type_name("FILE");
-  app.add_option("--size", size, "the image size")->type_name("WxH")->default_str("the scene's");
-  app.add_option("--rays", rays, "at most this many rays per configuration (N >= 1)")
-      ->type_name("N")
-      ->default_str(std::to_string(c.o.max_rays));
-  app.add_option("--runs", runs, "timed renders per configuration, in alternating rounds (N >= 1)")
-      ->type_name("N")
-      ->default_str(std::to_string(c.o.runs));
-  app.add_option("--configs", configs, "only these configurations (see --list)")
-      ->type_name("ID,...")
-      ->default_str("all");
-  app.add_flag("--with-reference", c.o.with_reference,
-               "also measure a second reference against the first (a self-check)");
-  app.add_option("--times-json", c.o.times_json, "take the full-render times from figure4 --json")
-      ->type_name("FIGURE4.json");
-  app.add_option("--markdown", c.markdown, "write the document")->type_name("FILE");
-  app.add_option("--plot", c.plot, "plot error against time (gnuplot)")->type_name("FILE.png");
-  app.add_flag("--list", c.list, "list the configuration ids and exit");
-  app.add_flag("--quiet", c.quiet, "no progress on stderr");
+void add_options(five_models::cli::Command& cmd, Cli& c, std::string& size, std::string& rays, std::string& runs,
+                 std::string& configs) {
+  cmd.option("--scene", c.o.scene, "the scene").capture_default().type_name("FILE");
+  cmd.option("--size", size, "the image size").type_name("WxH").default_str("the scene's");
+  cmd.option("--rays", rays, "at most this many rays per configuration (N >= 1)")
+      .type_name("N")
+      .default_str(std::to_string(c.o.max_rays));
+  cmd.option("--runs", runs, "timed renders per configuration, in alternating rounds (N >= 1)")
+      .type_name("N")
+      .default_str(std::to_string(c.o.runs));
+  cmd.option("--configs", configs, "only these configurations (see --list)").type_name("ID,...").default_str("all");
+  cmd.flag("--with-reference", c.o.with_reference, "also measure a second reference against the first (a self-check)");
+  cmd.option("--times-json", c.o.times_json, "take the full-render times from figure4 --json")
+      .type_name("FIGURE4.json");
+  cmd.option("--markdown", c.markdown, "write the document").type_name("FILE");
+  cmd.option("--plot", c.plot, "plot error against time (gnuplot)").type_name("FILE.png");
+  cmd.flag("--list", c.list, "list the configuration ids and exit");
+  cmd.flag("--quiet", c.quiet, "no progress on stderr");
 }
 
 // The options' checks and conversions after parsing; throws UsageError.
 void check(Cli& c, const std::string& size, const std::string& rays, const std::string& runs,
-           const std::string& configs, const CLI::App& app) {
+           const std::string& configs, const five_models::cli::Command& cmd) {
   if (!size.empty()) {
     std::size_t x = size.find('x');
     if (x == std::string::npos) throw UsageError("--size: expected WxH, got '" + size + "'");
@@ -90,7 +88,8 @@ void check(Cli& c, const std::string& size, const std::string& rays, const std::
   }
   if (!rays.empty()) c.o.max_rays = std::size_t(positive("--rays", rays));
   if (!runs.empty()) c.o.runs = int(positive("--runs", runs));
-  if (app.get_option("--configs")->count() > 0) {
+  auto given = cmd.given();
+  if (std::find(given.begin(), given.end(), "--configs") != given.end()) {
     std::stringstream s(configs);
     for (std::string id; std::getline(s, id, ',');)
       if (!id.empty()) c.o.only.push_back(id);
@@ -120,18 +119,17 @@ int main(int argc, char** argv) {
   c.command = "build/bin/accuracy";  // as stated in the document
   for (int i = 1; i < argc; ++i) c.command += std::string(" ") + argv[i];
   std::string size, rays, runs, configs;
-  CLI::App app(
+  five_models::cli::Command cmd(
+      "accuracy",
       "Every configuration's numerical error against the long double reference, beside its\n"
       "full-render time (docs/results/accuracy.md). Exit status 0 ok, 1 bad input or failure,\n"
-      "2 bad command line.",
-      "accuracy");
-  five_models::cli::configure(app);
-  add_options(app, c, size, rays, runs, configs);
-  if (int status = five_models::cli::parse(app, argc, argv); status >= 0) return status;
+      "2 bad command line.");
+  add_options(cmd, c, size, rays, runs, configs);
+  if (int status = cmd.parse(argc, argv); status >= 0) return status;
   try {
-    check(c, size, rays, runs, configs, app);
+    check(c, size, rays, runs, configs, cmd);
   } catch (const UsageError& e) {
-    return five_models::cli::usage_error(app, e.what());
+    return cmd.usage_error(e.what());
   }
   if (c.list) {
     for (const std::string& id : configuration_ids()) std::cout << id << "\n";

@@ -10,7 +10,7 @@ target_link_libraries(rt_embree PUBLIC rt_core embree)
 
 # record_rays: the rays of a render, from 3dla double.
 add_executable(record_rays record_rays.cpp)
-target_link_libraries(record_rays PRIVATE rt_embree five_models_cli)
+target_link_libraries(record_rays PRIVATE rt_embree five_models_command)
 add_dependencies(record_rays rt_textures)
 
 # embree_compare: one small generated source per configuration rt_add_model
@@ -50,5 +50,5 @@ extern const std::size_t kConfigCount = sizeof(kConfigs) / sizeof(kConfigs[0]);
 }  // namespace rt::embree_bench
 " @ONLY)
 add_executable(embree_compare embree_compare.cpp ${gen}/configs.cpp ${sources})
-target_link_libraries(embree_compare PRIVATE rt_embree ${rt_libraries} five_models_cli)
+target_link_libraries(embree_compare PRIVATE rt_embree ${rt_libraries} five_models_command)
 add_dependencies(embree_compare rt_textures)

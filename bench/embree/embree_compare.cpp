@@ -10,10 +10,10 @@
 //                  [--examples N]
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <exception>
 #include <fstream>
 #include <sstream>
@@ -21,8 +21,7 @@
 #include <vector>
 
 #include "assets/error.hpp"
-#include "checks.hpp"
-#include "cli.hpp"
+#include "command.hpp"
 #include "compare.hpp"
 #include "core/scene.hpp"
 #include "embree_scene.hpp"
@@ -105,34 +104,29 @@ int main(int argc, char** argv) {
   int passes = 3, max_examples = 5;
   bool robust = false, by_kind_timing = false, stats = true;
   std::vector<std::string> filters;
-  CLI::App app(
+  five_models::cli::Command cmd(
+      "embree_compare",
       "Replays a ray file through every configuration's BSP and through Embree 3, and compares\n"
-      "their answers and times.",
-      "embree_compare");
-  five_models::cli::configure(app);
-  app.add_option("--rays", rays_file, "the ray file (record_rays)")->type_name("RAYS")->required();
-  app.add_option("--scene", scene_file, "the scene the rays were recorded in")->type_name("FILE")->required();
-  app.add_option("--passes", passes, "timed passes per engine (N >= 1)")
-      ->capture_default_str()
-      ->type_name("N")
-      ->check(five_models::cli::at_least(1));
-  app.add_option("--models", filters,
-                 "comma-separated substrings of configuration names (e.g. 3dla,5dga-specialized-double)")
-      ->type_name("A,B,...")
-      ->delimiter(',')
-      ->default_str("all");
-  app.add_option("--markdown", markdown, "also write the table as markdown")->type_name("FILE");
-  app.add_flag("--robust", robust, "build the Embree scene with RTC_SCENE_FLAG_ROBUST");
-  app.add_flag("--wall", g_wall, "time passes by the wall clock (default: the thread's CPU time)");
-  app.add_flag("--by-kind", by_kind_timing,
-               "also time each ray kind (primary, shadow, reflected, refracted) on its own");
+      "their answers and times.");
+  cmd.option("--rays", rays_file, "the ray file (record_rays)").type_name("RAYS").required();
+  cmd.option("--scene", scene_file, "the scene the rays were recorded in").type_name("FILE").required();
+  cmd.option("--passes", passes, "timed passes per engine (N >= 1)").capture_default().type_name("N").at_least(1);
+  cmd.option("--models", filters,
+             "comma-separated substrings of configuration names (e.g. 3dla,5dga-specialized-double)")
+      .type_name("A,B,...")
+      .delimiter(',')
+      .default_str("all");
+  cmd.option("--markdown", markdown, "also write the table as markdown").type_name("FILE");
+  cmd.flag("--robust", robust, "build the Embree scene with RTC_SCENE_FLAG_ROBUST");
+  cmd.flag("--wall", g_wall, "time passes by the wall clock (default: the thread's CPU time)");
+  cmd.flag("--by-kind", by_kind_timing, "also time each ray kind (primary, shadow, reflected, refracted) on its own");
   bool no_stats = false;
-  app.add_flag("--no-stats", no_stats, "skip the count of traversal steps per ray (3dla double)");
-  app.add_option("--examples", max_examples, "disagreements shown per configuration (N >= 0)")
-      ->capture_default_str()
-      ->type_name("N")
-      ->check(five_models::cli::at_least(0));
-  if (int status = five_models::cli::parse(app, argc, argv); status >= 0) return status;
+  cmd.flag("--no-stats", no_stats, "skip the count of traversal steps per ray (3dla double)");
+  cmd.option("--examples", max_examples, "disagreements shown per configuration (N >= 0)")
+      .capture_default()
+      .type_name("N")
+      .at_least(0);
+  if (int status = cmd.parse(argc, argv); status >= 0) return status;
   std::erase(filters, std::string());
   stats = !no_stats;
 

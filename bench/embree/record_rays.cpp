@@ -10,8 +10,7 @@
 #include <string>
 
 #include "assets/error.hpp"
-#include "checks.hpp"
-#include "cli.hpp"
+#include "command.hpp"
 #include "models/la3d.hpp"
 #include "record.hpp"
 
@@ -19,22 +18,18 @@ int main(int argc, char** argv) {
   using namespace rt::embree_bench;
   std::string scene_file, out, size;
   int width = 0, height = 0, depth = -1;
-  CLI::App app(
+  five_models::cli::Command cmd(
+      "record_rays",
       "Every ray the render of a scene traces, with its first hit, from the 3dla model in double,\n"
-      "written to a ray file.",
-      "record_rays");
-  five_models::cli::configure(app);
-  app.add_option("--scene", scene_file, "the scene")->type_name("FILE")->required();
-  app.add_option("--out", out, "the ray file to write")->type_name("RAYS")->required();
-  app.add_option("--size", size, "the image size")->type_name("WxH")->default_str("the scene's");
-  app.add_option("--depth", depth, "the recursion depth (N >= 0)")
-      ->type_name("N")
-      ->default_str("the scene's")
-      ->check(five_models::cli::at_least(0));
-  if (int status = five_models::cli::parse(app, argc, argv); status >= 0) return status;
+      "written to a ray file.");
+  cmd.option("--scene", scene_file, "the scene").type_name("FILE").required();
+  cmd.option("--out", out, "the ray file to write").type_name("RAYS").required();
+  cmd.option("--size", size, "the image size").type_name("WxH").default_str("the scene's");
+  cmd.option("--depth", depth, "the recursion depth (N >= 0)").type_name("N").default_str("the scene's").at_least(0);
+  if (int status = cmd.parse(argc, argv); status >= 0) return status;
   char rest = 0;
   if (!size.empty() && (std::sscanf(size.c_str(), "%dx%d%c", &width, &height, &rest) != 2 || width <= 0 || height <= 0))
-    return five_models::cli::usage_error(app, "--size: expected WxH, got '" + size + "'");
+    return cmd.usage_error("--size: expected WxH, got '" + size + "'");
   try {
     rt::SceneDesc desc = rt::parse_scene_file(scene_file);
     if (width > 0) desc.width = width, desc.height = height;

@@ -9,7 +9,7 @@
 
 #include "assets/error.hpp"
 #include "assets/limits.hpp"
-#include "cli.hpp"
+#include "command.hpp"
 #include "core/features.hpp"
 #include "core/scene.hpp"
 
@@ -33,38 +33,38 @@ struct Words {
   std::string size, depth, threads;
 };
 
-// The command line's options on CLI11 (cli/cli.hpp): the allowed values in
+// The command line's options (cli/command.hpp, on CLI11): the allowed values in
 // each option's type name, the defaults in its help.
-void add_options(CLI::App& app, Options& o, Words& w, std::string_view fixed) {
-  app.add_option("--scene", o.scene, "the scene to render (docs/scene-format.md)")->type_name("FILE");
-  auto* model = app.add_option("--model", o.model, "the model of 3D geometry")->type_name("3dla|3dga|4dla|4dga|5dga");
-  if (!fixed.empty()) model->default_str(std::string(fixed) + " (this executable's only model)");
-  app.add_option("--out", o.out, "the image to write")->type_name("FILE.png");
-  app.add_option("--size", w.size, "the image size")->type_name("WxH")->default_str("the scene's");
-  app.add_option("--depth", w.depth, "the recursion depth of reflection and refraction")
-      ->type_name("0.." + std::to_string(limits::kMaxDepth))
-      ->default_str("the scene's");
-  app.add_option("--threads", w.threads, "render threads (0: every core)")->type_name("N")->default_str("0");
-  app.add_option("--precision", o.precision, "the float type")
-      ->type_name("double|float")
-      ->default_str("double, or the only one built");
-  app.add_option("--impl", o.impl, "the GA models' implementation (3dga, 4dga, 5dga)")
-      ->type_name("specialized|generic")
-      ->default_str("specialized, or the only one built");
-  app.add_flag("--prepass", o.prepass, "trace the primary rays once before timing the render");
-  app.add_option("--stats-json", o.stats_json, "write the run's statistics as JSON")->type_name("FILE");
-  app.add_flag("--quiet", o.quiet, "no progress bar");
-  app.add_option("--profile-out", o.profile_out, "profiling builds: where the algebra's profile goes")
-      ->type_name("FILE")
-      ->default_str("NAME.profile");
-  app.add_option("--print-features", o.print_features,
-                 "print the RT_FEATURES a build for SCENE needs, and render nothing (no other option)")
-      ->type_name("SCENE");
-  app.footer("this build's features: " + feature_list(kBuilt));
+void add_options(five_models::cli::Command& cmd, Options& o, Words& w, std::string_view fixed) {
+  cmd.option("--scene", o.scene, "the scene to render (docs/scene-format.md)").type_name("FILE");
+  auto model = cmd.option("--model", o.model, "the model of 3D geometry").type_name("3dla|3dga|4dla|4dga|5dga");
+  if (!fixed.empty()) model.default_str(std::string(fixed) + " (this executable's only model)");
+  cmd.option("--out", o.out, "the image to write").type_name("FILE.png");
+  cmd.option("--size", w.size, "the image size").type_name("WxH").default_str("the scene's");
+  cmd.option("--depth", w.depth, "the recursion depth of reflection and refraction")
+      .type_name("0.." + std::to_string(limits::kMaxDepth))
+      .default_str("the scene's");
+  cmd.option("--threads", w.threads, "render threads (0: every core)").type_name("N").default_str("0");
+  cmd.option("--precision", o.precision, "the float type")
+      .type_name("double|float")
+      .default_str("double, or the only one built");
+  cmd.option("--impl", o.impl, "the GA models' implementation (3dga, 4dga, 5dga)")
+      .type_name("specialized|generic")
+      .default_str("specialized, or the only one built");
+  cmd.flag("--prepass", o.prepass, "trace the primary rays once before timing the render");
+  cmd.option("--stats-json", o.stats_json, "write the run's statistics as JSON").type_name("FILE");
+  cmd.flag("--quiet", o.quiet, "no progress bar");
+  cmd.option("--profile-out", o.profile_out, "profiling builds: where the algebra's profile goes")
+      .type_name("FILE")
+      .default_str("NAME.profile");
+  cmd.option("--print-features", o.print_features,
+             "print the RT_FEATURES a build for SCENE needs, and render nothing (no other option)")
+      .type_name("SCENE");
+  cmd.footer("this build's features: " + feature_list(kBuilt));
 }
 
 // The checks and conversions after parsing; throws UsageError.
-void check_options(const CLI::App& app, Options& o, const Words& w, std::string_view fixed_model) {
+void check_options(const five_models::cli::Command& cmd, Options& o, const Words& w, std::string_view fixed_model) {
   if (!w.depth.empty()) o.depth = to_int("--depth", w.depth, 0, limits::kMaxDepth);
   if (!w.threads.empty()) o.threads = to_int("--threads", w.threads, 0);
   if (!w.size.empty()) {
@@ -83,9 +83,8 @@ void check_options(const CLI::App& app, Options& o, const Words& w, std::string_
       throw UsageError("--model: this executable contains only model " + std::string(fixed_model) + ", not '" + o.model + "'");
   }
   if (!o.print_features.empty()) {
-    for (const CLI::Option* opt : app.get_options())
-      if (opt->count() > 0 && opt->get_name() != "--print-features")
-        throw UsageError("--print-features SCENE takes no other option");
+    for (const std::string& name : cmd.given())
+      if (name != "--print-features") throw UsageError("--print-features SCENE takes no other option");
     return;
   }
   if (o.scene.empty()) throw UsageError("--scene FILE is required");
@@ -150,15 +149,14 @@ int main_with(int argc, char** argv, std::span<const ModelEntry> built, std::str
   if (auto s = program.rfind('/'); s != std::string::npos) program = program.substr(s + 1);
   Options o;
   Words w;
-  CLI::App app(fixed_model.empty() ? "Renders a scene with one of the five models of 3D geometry."
-                                   : "Renders a scene with model " + std::string(fixed_model) + ".",
-               program);
-  five_models::cli::configure(app);
-  add_options(app, o, w, fixed_model);
-  if (int status = five_models::cli::parse(app, argc, argv); status >= 0) return status;
+  five_models::cli::Command cmd(program, fixed_model.empty()
+                                             ? "Renders a scene with one of the five models of 3D geometry."
+                                             : "Renders a scene with model " + std::string(fixed_model) + ".");
+  add_options(cmd, o, w, fixed_model);
+  if (int status = cmd.parse(argc, argv); status >= 0) return status;
   const ModelEntry* e = nullptr;
   try {
-    check_options(app, o, w, fixed_model);
+    check_options(cmd, o, w, fixed_model);
     if (!o.print_features.empty()) return print_features(o.print_features);
     e = &select_model(o, built);
     o.impl = e->impl;
@@ -170,7 +168,7 @@ int main_with(int argc, char** argv, std::span<const ModelEntry> built, std::str
       setenv("GAIGEN_PROFILE_OUT", o.profile_out.c_str(), 1);
     }
   } catch (const UsageError& err) {
-    return five_models::cli::usage_error(app, err.what());
+    return cmd.usage_error(err.what());
   }
   try {
     return e->run(o);
@@ -178,7 +176,7 @@ int main_with(int argc, char** argv, std::span<const ModelEntry> built, std::str
     std::cerr << err.what() << "\n";
     return 1;
   } catch (const UsageError& err) {
-    return five_models::cli::usage_error(app, err.what());
+    return cmd.usage_error(err.what());
   } catch (const std::exception& err) {
     std::cerr << program << ": error: " << err.what() << "\n";
     return 1;

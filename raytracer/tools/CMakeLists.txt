@@ -6,4 +6,4 @@ target_link_libraries(rt_image_compare PUBLIC rt_assets)
 target_compile_features(rt_image_compare PUBLIC cxx_std_20)
 
 add_executable(imgdiff imgdiff.cpp)
-target_link_libraries(imgdiff PRIVATE rt_image_compare five_models_cli)
+target_link_libraries(imgdiff PRIVATE rt_image_compare five_models_command)

@@ -12,28 +12,26 @@
 
 #include "assets/error.hpp"
 #include "assets/image.hpp"
-#include "checks.hpp"
-#include "cli.hpp"
+#include "command.hpp"
 #include "tools/image_compare.hpp"
 
 int main(int argc, char** argv) {
   std::vector<std::string> files;
   std::string diff_out;
   double gain = 16;
-  CLI::App app(
+  five_models::cli::Command cmd(
+      "imgdiff",
       "Compares image B with the reference A and prints the counts; --diff writes the per-channel\n"
       "|B - A| times the gain, magenta where B is NaN or black and A is not. Exit status 0 when it\n"
-      "ran (whatever the difference), 1 when an image is unreadable or the sizes differ, 2 on bad usage.",
-      "imgdiff");
-  five_models::cli::configure(app);
-  app.add_option("A.png B.png", files, "the reference and the image")->expected(2)->required();
-  CLI::Option* diff = app.add_option("--diff", diff_out, "write the difference image")->type_name("OUT.png");
-  app.add_option("--gain", gain, "the difference image's gain, K > 0 (needs --diff)")
-      ->capture_default_str()
-      ->type_name("K")
-      ->check(five_models::cli::positive_number())
-      ->needs(diff);
-  if (int status = five_models::cli::parse(app, argc, argv); status >= 0) return status;
+      "ran (whatever the difference), 1 when an image is unreadable or the sizes differ, 2 on bad usage.");
+  cmd.option("A.png B.png", files, "the reference and the image").expected(2, 2).required();
+  five_models::cli::Option diff = cmd.option("--diff", diff_out, "write the difference image").type_name("OUT.png");
+  cmd.option("--gain", gain, "the difference image's gain, K > 0 (needs --diff)")
+      .capture_default()
+      .type_name("K")
+      .positive_number()
+      .needs(diff);
+  if (int status = cmd.parse(argc, argv); status >= 0) return status;
 
   rt::Image img[2];
   for (int k = 0; k < 2; ++k) {
