@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "assets/image.hpp"
+#include "command.hpp"
 #include "tools/image_compare.hpp"
 
 namespace fs = std::filesystem;
@@ -52,40 +53,25 @@ struct Options {
 };
 
 [[noreturn]] void usage(const std::string& message) {
-  std::cerr << "figure4: " << message << "\n"
-            << "usage: figure4 [--scene FILE] [--size WxH] [--runs N] [--threads N] [--json FILE] [--markdown FILE] [--bin DIR]\n";
-  std::exit(2);
-}
-
-int positive(const std::string& flag, const std::string& value) {
-  try {
-    size_t used = 0;
-    int v = std::stoi(value, &used);
-    if (used == value.size() && v > 0) return v;
-  } catch (const std::exception&) {
-  }
-  usage(flag + ": expected a positive integer, got '" + value + "'");
+  std::cerr << "figure4: error: " << message << "\nRun 'figure4 --help' for the options.\n";
+  std::exit(2);  // a usage error (cli/cli.hpp)
 }
 
 Options parse(int argc, char** argv) {
   Options o;
   o.bin = fs::canonical("/proc/self/exe").parent_path();
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--scene") o.scene = value();
-    else if (a == "--size") o.size = value();
-    else if (a == "--runs") o.runs = positive(a, value());
-    else if (a == "--threads") o.threads = positive(a, value());
-    else if (a == "--json") o.json = value();
-    else if (a == "--markdown") o.markdown = value();
-    else if (a == "--bin") o.bin = value();
-    else if (a == "--help" || a == "-h") usage("the paper's Figure 4 table");
-    else usage("unknown option '" + a + "'");
-  }
+  five_models::cli::Command cmd(
+      "figure4", "The paper's Figure 4 table on this machine: every rt-* executable in rounds, medians as markdown.");
+  cmd.option("--scene", o.scene, "the scene to render").capture_default().type_name("FILE");
+  cmd.option("--size", o.size, "the image size").capture_default().type_name("WxH");
+  cmd.option("--runs", o.runs, "rounds over every configuration (N >= 1)").capture_default().type_name("N").at_least(1);
+  cmd.option("--threads", o.threads, "render threads (N >= 1)").capture_default().type_name("N").at_least(1);
+  cmd.option("--json", o.json, "also write the results as JSON").type_name("FILE");
+  cmd.option("--markdown", o.markdown, "also write the table as markdown").type_name("FILE");
+  std::string bin;
+  cmd.option("--bin", bin, "where the rt-* executables are").type_name("DIR").default_str("figure4's directory");
+  if (int status = cmd.parse(argc, argv); status >= 0) std::exit(status);
+  if (!bin.empty()) o.bin = bin;
   if (!fs::exists(o.scene)) usage("--scene: " + o.scene + ": no such file");
   return o;
 }
