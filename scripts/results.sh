@@ -91,7 +91,7 @@ commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
   echo
   echo "## Numerical stability"
   echo
-  echo "[stability.md](stability.md), made by \`build/bin/stability\` as \`scripts/results.sh\` runs it: where each"
+  echo "[stability.md](stability.md), made by \`build/bin/stability\` (its command is in its header): where each"
   echo "configuration breaks when the scene is moved or scaled, before and after the local frame, and the stiff cases."
   echo
   sed -n '/^## Break-points: scenes.paper.scene/,/^!\[/p' "$out/stability.md" | sed '1d;$d'

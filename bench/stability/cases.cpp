@@ -21,16 +21,16 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-bool is_double(const Config &c) { return c.info().precision != "float"; }
+bool is_double(const Config& c) { return c.info().precision != "float"; }
 
-Vec3d add(const Vec3d &a, const Vec3d &b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec3d sub(const Vec3d &a, const Vec3d &b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3d mul(double s, const Vec3d &a) { return {s * a[0], s * a[1], s * a[2]}; }
-double norm(const Vec3d &a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
-Vec3d unit(const Vec3d &a) { return mul(1 / norm(a), a); }
+Vec3d add(const Vec3d& a, const Vec3d& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+Vec3d sub(const Vec3d& a, const Vec3d& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3d mul(double s, const Vec3d& a) { return {s * a[0], s * a[1], s * a[2]}; }
+double norm(const Vec3d& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
+Vec3d unit(const Vec3d& a) { return mul(1 / norm(a), a); }
 
 // The line from a along d, as RayInput (b one length unit of d away).
-RayInput ray(const Vec3d &a, const Vec3d &d) {
+RayInput ray(const Vec3d& a, const Vec3d& d) {
   RayInput r;
   r.a = {a[0], a[1], a[2]};
   Vec3d b = add(a, d);
@@ -39,7 +39,7 @@ RayInput ray(const Vec3d &a, const Vec3d &d) {
   return r;
 }
 
-MaterialDesc material(const std::string &name, double transparency = 0, double ior = 1, double reflectivity = 0) {
+MaterialDesc material(const std::string& name, double transparency = 0, double ior = 1, double reflectivity = 0) {
   MaterialDesc m;
   m.name = name;
   m.transparency = transparency;
@@ -52,7 +52,7 @@ MaterialDesc material(const std::string &name, double transparency = 0, double i
 // A scene of the given meshes (object space = world space), each with its
 // material, one light above, the default camera.
 LoadedScene scene_of(std::vector<Mesh> meshes, std::vector<MaterialDesc> materials,
-                     const std::vector<int> &material_of) {
+                     const std::vector<int>& material_of) {
   LoadedScene s;
   s.desc.file = "stability";
   s.desc.materials = std::move(materials);
@@ -85,38 +85,38 @@ Mesh grid(int n, double h) {
   return m;
 }
 
-bool finite(const accuracy::Vec3L &v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
-bool finite(const RayAnswer &a) {
+bool finite(const accuracy::Vec3L& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+bool finite(const RayAnswer& a) {
   if (a.face == kNoFace) return true;
   return finite(a.point) && finite(a.reflected) && (!a.refracts || finite(a.refracted));
 }
-double distance(const accuracy::Vec3L &a, const Vec3d &b) {
+double distance(const accuracy::Vec3L& a, const Vec3d& b) {
   Real dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
   return double(std::sqrt(dx * dx + dy * dy + dz * dz));
 }
 
-CaseRow row_of(const Config &c) { return CaseRow{c.info(), {}, {}}; }
+CaseRow row_of(const Config& c) { return CaseRow{c.info(), {}, {}}; }
 
 // The cases' rays are in the scene's coordinates; a configuration traces in
 // its world's local frame, and its hit points come back from it.
-std::vector<RayInput> in_frame(const Config &c, std::vector<RayInput> rays) {
-  const LocalFrame &f = c.frame();
-  for (RayInput &r : rays) {
+std::vector<RayInput> in_frame(const Config& c, std::vector<RayInput> rays) {
+  const LocalFrame& f = c.frame();
+  for (RayInput& r : rays) {
     Vec3d a = f.point({r.a[0], r.a[1], r.a[2]}), b = f.point({r.b[0], r.b[1], r.b[2]});
     r.a = {a[0], a[1], a[2]}, r.b = {b[0], b[1], b[2]};
   }
   return rays;
 }
-std::vector<RayAnswer> trace(const Config &c, const std::vector<RayInput> &scene_rays) {
+std::vector<RayAnswer> trace(const Config& c, const std::vector<RayInput>& scene_rays) {
   std::vector<RayAnswer> out;
   c.trace(in_frame(c, scene_rays), out);
-  const LocalFrame &f = c.frame();
-  for (RayAnswer &a : out)
+  const LocalFrame& f = c.frame();
+  for (RayAnswer& a : out)
     for (int i = 0; i < 3; ++i) a.point[i] = Real(f.origin[i]) + Real(f.unit) * a.point[i];
   return out;
 }
 
-void violate(CaseRow &row, std::size_t count, const std::string &what) {
+void violate(CaseRow& row, std::size_t count, const std::string& what) {
   if (count) row.violations.push_back(std::to_string(count) + " " + what);
 }
 
@@ -131,7 +131,7 @@ RenderSettings trace_settings() {
 // Case 2: rays grazing a plane of triangles, parallel to it, in it, with a
 // -0.0 component, and starting exactly on the kd-tree's split planes (the
 // grid lines, where its candidate planes are).
-CaseResult grazing_rays(Configs &configs) {
+CaseResult grazing_rays(Configs& configs) {
   CaseResult res{"grazing and parallel rays",
                  "A 10x10 grid of squares (200 triangles) over [-5, 5]^2 in "
                  "the plane y = 0. Rays through a point "
@@ -175,9 +175,9 @@ CaseResult grazing_rays(Configs &configs) {
     rays.push_back({ray({1, 3, z}, {-0.0, -1, -0.0}), Expect::Hit, {1, 0, z}});
     rays.push_back({ray({z, 3, -2}, {0, -1, 0}), Expect::Hit, {z, 0, -2}});
   }
-  for (auto &c : configs) {
+  for (auto& c : configs) {
     std::vector<RayInput> in;
-    for (const auto &e : rays) in.push_back(e.r);
+    for (const auto& e : rays) in.push_back(e.r);
     c->build(scene, trace_settings());
     std::vector<RayAnswer> out = trace(*c, in);
     c->release();
@@ -185,7 +185,7 @@ CaseResult grazing_rays(Configs &configs) {
     std::size_t nan = 0, missed = 0, false_hits = 0;
     double worst = 0;
     for (std::size_t i = 0; i < rays.size(); ++i) {
-      const Expect &e = rays[i];
+      const Expect& e = rays[i];
       bool asserted = is_double(*c) || e.float_asserted;
       if (!finite(out[i])) ++nan;
       if (e.what == Expect::Hit) {
@@ -213,11 +213,10 @@ CaseResult grazing_rays(Configs &configs) {
 // Case 3: closed meshes hit through their shared edges and vertices, by
 // rays aimed at each vertex and edge midpoint from outside, jittered by a
 // few ulps. Every ray enters the closed surface, so a miss is a leak.
-CaseResult shared_edges(Configs &configs) {
+CaseResult shared_edges(Configs& configs) {
   CaseResult res{"shared edges and vertices",
-                 "A sphere mesh (radius 1, 16 rings, 24 segments), a box (half "
-                 "extents 1, 0.5, 2) and a 10x10 grid "
-                 "folded into a closed cube are the closed meshes. For each "
+                 "A sphere mesh (radius 1, 16 rings, 24 segments) and a box (half extents 1, 0.5, 2) are the "
+                 "closed meshes. For each "
                  "vertex and edge midpoint Q, rays from "
                  "3 Q + (0.1, 0.2, 0.3) towards Q, with Q jittered by up to 4 "
                  "ulps per coordinate (seed 3), enter "
@@ -230,37 +229,37 @@ CaseResult shared_edges(Configs &configs) {
                   "model's own edge test."},
                  {}};
   std::vector<Mesh> meshes{make_sphere(1, 16, 24), make_box({1, 0.5, 2})};
-  for (auto &p : meshes[1].positions) p = add(p, {3, 0, 0});
-  for (auto &p : meshes[0].positions) p = add(p, {-3, 0, 0});
+  for (auto& p : meshes[1].positions) p = add(p, {3, 0, 0});
+  for (auto& p : meshes[0].positions) p = add(p, {-3, 0, 0});
   std::vector<RayInput> rays;
   std::mt19937_64 rng(3);
   std::uniform_int_distribution<int> ulps(-4, 4);
   auto jitter = [&](Vec3d q) {
-    for (double &c : q) c = c == 0 ? ulps(rng) * 4.9e-324 : c * (1 + ulps(rng) * 0x1p-53);
+    for (double& c : q) c = c == 0 ? ulps(rng) * 4.9e-324 : c * (1 + ulps(rng) * 0x1p-53);
     return q;
   };
   for (std::size_t m = 0; m < meshes.size(); ++m) {
-    const Mesh &mesh = meshes[m];
+    const Mesh& mesh = meshes[m];
     Vec3d centre = m == 0 ? Vec3d{-3, 0, 0} : Vec3d{3, 0, 0};
     std::set<std::pair<uint32_t, uint32_t>> edges;
-    for (const auto &t : mesh.triangles)
+    for (const auto& t : mesh.triangles)
       for (int j = 0; j < 3; ++j) edges.insert(std::minmax(t[j], t[(j + 1) % 3]));
     std::vector<Vec3d> targets(mesh.positions.begin(), mesh.positions.end());
-    for (const auto &[a, b] : edges) targets.push_back(mul(0.5, add(mesh.positions[a], mesh.positions[b])));
-    for (const Vec3d &q : targets) {
+    for (const auto& [a, b] : edges) targets.push_back(mul(0.5, add(mesh.positions[a], mesh.positions[b])));
+    for (const Vec3d& q : targets) {
       Vec3d Q = jitter(q);
       Vec3d from = add(centre, add(mul(3, sub(q, centre)), {0.1, 0.2, 0.3}));
       rays.push_back(ray(from, sub(Q, from)));
     }
   }
   LoadedScene scene = scene_of(std::move(meshes), {material("solid")}, {0, 0});
-  for (auto &c : configs) {
+  for (auto& c : configs) {
     c->build(scene, trace_settings());
     std::vector<RayAnswer> out = trace(*c, rays);
     c->release();
     CaseRow row = row_of(*c);
     std::size_t leaks = 0, nan = 0;
-    for (const auto &a : out) {
+    for (const auto& a : out) {
       if (a.face == kNoFace) ++leaks;
       if (!finite(a)) ++nan;
     }
@@ -274,7 +273,7 @@ CaseResult shared_edges(Configs &configs) {
 
 // Case 4: zero-area triangles must never be hit; needles and tiny
 // triangles are hit where the reference hits them.
-CaseResult degenerate_triangles(Configs &configs) {
+CaseResult degenerate_triangles(Configs& configs) {
   CaseResult res{"degenerate triangles",
                  "Zero-area triangles (three collinear corners, exactly: corners on a "
                  "2^-10 grid and their midpoint; "
@@ -342,7 +341,7 @@ CaseResult degenerate_triangles(Configs &configs) {
   // the centre of their grid-aligned box, so they stay exactly flat in it.
   LoadedScene flat = scene_of({degenerate}, {material("m")}, {0});
   LoadedScene thin = scene_of({needles, tiny}, {material("m")}, {0, 0});
-  for (auto &c : configs) {
+  for (auto& c : configs) {
     std::vector<RayInput> flat_rays, thin_rays;
     for (std::size_t i = 0; i < rays.size(); ++i) (kind[i] == 0 ? flat_rays : thin_rays).push_back(rays[i]);
     c->build(flat, trace_settings());
@@ -362,7 +361,7 @@ CaseResult degenerate_triangles(Configs &configs) {
     CaseRow row = row_of(*c);
     std::size_t hits = 0, needle = 0, small = 0, nan = 0;
     for (std::size_t i = 0; i < rays.size(); ++i) {
-      const RayAnswer &a = out[i];
+      const RayAnswer& a = out[i];
       if (!finite(a)) ++nan;
       if (kinds[i] == 0 && a.face != kNoFace) ++hits;
       if (kinds[i] == 1 && (a.face == kNoFace || face_mesh(a.face) != 1)) ++needle;
@@ -383,7 +382,7 @@ CaseResult degenerate_triangles(Configs &configs) {
 // Case 5: the model's own sphere test (M::intersect(line, sphere), the
 // bounding spheres of the core): tangent lines, origins on the surface and
 // inside. In 5dga a tangent line is the point pair of radius^2 ~ 0.
-CaseResult spheres(Configs &configs) {
+CaseResult spheres(Configs& configs) {
   CaseResult res{"spheres",
                  "A sphere of radius 1.7 at (0.3, -0.2, 0.1) (seed 5): lines "
                  "tangent to it moved inwards or "
@@ -423,14 +422,14 @@ CaseResult spheres(Configs &configs) {
     lines.push_back({ray(add(C, mul(r, n)), t), 4});
     lines.push_back({ray(add(C, mul(0.5 * r, n)), t), 5});
   }
-  for (auto &cfg : configs) {
+  for (auto& cfg : configs) {
     CaseRow row = row_of(*cfg);
     std::size_t nan = 0, inner = 0, inside = 0, outer = 0;
     bool dbl = is_double(*cfg);
     // Near tangency a sphere test's square root leaves half the digits: 4
     // sqrt(eps).
     const double surface_tol = 4 * std::sqrt(dbl ? 0x1p-53 : 0x1p-24);
-    for (const Line &l : lines) {
+    for (const Line& l : lines) {
       accuracy::SphereAnswer a = cfg->sphere(l.in, c, r);
       if (a.hit && (std::isnan(a.t0) || std::isnan(a.t1))) ++nan;
       if (l.kind == 0 && dbl && !a.hit) ++inner;
@@ -450,7 +449,7 @@ CaseResult spheres(Configs &configs) {
 
 // Case 6: refraction at and around the critical angle, at normal incidence,
 // with eta = 1, at grazing entry, and through a flat slab.
-CaseResult refraction(Configs &configs) {
+CaseResult refraction(Configs& configs) {
   const double ior = 1.5, critical = std::asin(1 / ior);
   CaseResult res{"refraction",
                  "A glass slab (ior 1.5, 1 unit thick, |x|, |z| < 5) and one "
@@ -474,7 +473,7 @@ CaseResult refraction(Configs &configs) {
                   "1e-12."},
                  {}};
   Mesh slab = make_box({5, 0.5, 5}), thin = make_box({5, 0.5, 5});
-  for (auto &p : thin.positions) p = add(p, {0, -10, 0});
+  for (auto& p : thin.positions) p = add(p, {0, -10, 0});
   LoadedScene scene = scene_of({slab, thin}, {material("glass", 1, ior), material("air", 1, 1)}, {0, 1});
   struct Ray {
     RayInput in;
@@ -516,17 +515,17 @@ CaseResult refraction(Configs &configs) {
       double b = std::asin(std::sin(a) / ior);
       exits.push_back({hit[0] + std::tan(b) * std::cos(phi), -0.5, hit[2] + std::tan(b) * std::sin(phi)});
     }
-  for (auto &c : configs) {
+  for (auto& c : configs) {
     bool dbl = is_double(*c);
     double tol = dbl ? 1e-12 : 1e-5;
     std::vector<RayInput> in;
-    for (const auto &r : rays) in.push_back(r.in);
+    for (const auto& r : rays) in.push_back(r.in);
     c->build(scene, trace_settings());
     std::vector<RayAnswer> out = trace(*c, in);
     std::size_t nan = 0, tir = 0, missed = 0;
     double worst = 0;
     for (std::size_t i = 0; i < rays.size(); ++i) {
-      const RayAnswer &a = out[i];
+      const RayAnswer& a = out[i];
       if (!finite(a)) ++nan;
       if (a.face == kNoFace) {
         ++missed;  // every one of these rays meets a slab
@@ -546,7 +545,7 @@ CaseResult refraction(Configs &configs) {
     std::vector<RayAnswer> first, second;
     c->trace(in_frame(*c, entries), first);
     std::vector<RayInput> inner;
-    for (const auto &a : first) {
+    for (const auto& a : first) {
       RayInput r;
       r.a = {double(a.point[0]), double(a.point[1]), double(a.point[2])};
       r.b = {double(a.point[0] + a.refracted[0]), double(a.point[1] + a.refracted[1]),
@@ -556,8 +555,8 @@ CaseResult refraction(Configs &configs) {
       inner.push_back(r);
     }
     c->trace(inner, second);
-    const LocalFrame &f = c->frame();
-    for (RayAnswer &a : second)
+    const LocalFrame& f = c->frame();
+    for (RayAnswer& a : second)
       for (int i = 0; i < 3; ++i) a.point[i] = Real(f.origin[i]) + Real(f.unit) * a.point[i];
     c->release();
     double parallel = 0, offset = 0;
@@ -587,7 +586,7 @@ CaseResult refraction(Configs &configs) {
 }
 
 // Case 8: recursion: two facing mirrors, glass inside glass.
-CaseResult deep_recursion(Configs &configs) {
+CaseResult deep_recursion(Configs& configs) {
   CaseResult res{
       "deep recursion",
       "Two facing mirrors (reflectivity 1, so no ray falls under "
@@ -604,8 +603,8 @@ CaseResult deep_recursion(Configs &configs) {
        "refusal are asserted."},
       {}};
   Mesh a = make_box({3, 3, 0.1}), b = make_box({3, 3, 0.1});
-  for (auto &p : a.positions) p = add(p, {0, 0, -2});
-  for (auto &p : b.positions) p = add(p, {0, 0, 2});
+  for (auto& p : a.positions) p = add(p, {0, 0, -2});
+  for (auto& p : b.positions) p = add(p, {0, 0, 2});
   LoadedScene mirrors = scene_of({a, b}, {material("mirror", 0, 1, 1)}, {0, 0});
   mirrors.desc.camera.position = {0.3, 0.2, 1.5};
   mirrors.desc.camera.look_at = {0.5, 0.3, -2};
@@ -614,10 +613,10 @@ CaseResult deep_recursion(Configs &configs) {
   LoadedScene nested = scene_of(
       {make_sphere(1, 24, 32), make_sphere(0.7, 24, 32), make_sphere(0.4, 24, 32), grid(4, 6)},
       {material("glass", 0.9, 1.5, 0.05), material("water", 0.9, 1.33, 0.05), material("floor")}, {0, 1, 0, 2});
-  for (auto &p : nested.meshes[3].positions) p = add(p, {0, -1.2, 0});
+  for (auto& p : nested.meshes[3].positions) p = add(p, {0, -1.2, 0});
   nested.desc.camera.position = {0.5, 1.5, 4};
   nested.desc.camera.look_at = {0, 0, 0};
-  auto render = [](Config &c, const LoadedScene &s, int depth) {
+  auto render = [](Config& c, const LoadedScene& s, int depth) {
     RenderSettings rs;
     rs.width = 40, rs.height = 30, rs.max_depth = depth;
     c.build(s, rs);
@@ -626,19 +625,19 @@ CaseResult deep_recursion(Configs &configs) {
     c.release();
     return im;
   };
-  auto nan_pixels = [](const Image &im) {
+  auto nan_pixels = [](const Image& im) {
     std::size_t n = 0;
     for (float v : im.rgb) n += !std::isfinite(v);
     return n;
   };
-  Config &ref = *configs[0];
+  Config& ref = *configs[0];
   Image r10 = render(ref, mirrors, 10), r60 = render(ref, mirrors, 60), rn = render(ref, nested, 20);
-  for (auto &c : configs) {
+  for (auto& c : configs) {
     Image i10 = render(*c, mirrors, 10), i60 = render(*c, mirrors, 60), in = render(*c, nested, 20);
     bool refused = false;
     try {
       render(*c, mirrors, 1000);
-    } catch (const std::invalid_argument &) {
+    } catch (const std::invalid_argument&) {
       refused = true;
     }
     std::size_t nan = nan_pixels(i10) + nan_pixels(i60) + nan_pixels(in);
@@ -656,7 +655,7 @@ CaseResult deep_recursion(Configs &configs) {
   return res;
 }
 
-std::vector<CaseResult> run_cases(Configs &configs) {
+std::vector<CaseResult> run_cases(Configs& configs) {
   return {grazing_rays(configs), shared_edges(configs), degenerate_triangles(configs),
           spheres(configs),      refraction(configs),   deep_recursion(configs)};
 }

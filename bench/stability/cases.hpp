@@ -31,15 +31,15 @@ struct CaseResult {
 
 using Configs = std::vector<std::unique_ptr<accuracy::Config>>;
 
-CaseResult grazing_rays(Configs &configs);          // case 2
-CaseResult shared_edges(Configs &configs);          // case 3
-CaseResult degenerate_triangles(Configs &configs);  // case 4
-CaseResult spheres(Configs &configs);               // case 5
-CaseResult refraction(Configs &configs);            // case 6
-CaseResult deep_recursion(Configs &configs);        // case 8
+CaseResult grazing_rays(Configs& configs);          // case 2
+CaseResult shared_edges(Configs& configs);          // case 3
+CaseResult degenerate_triangles(Configs& configs);  // case 4
+CaseResult spheres(Configs& configs);               // case 5
+CaseResult refraction(Configs& configs);            // case 6
+CaseResult deep_recursion(Configs& configs);        // case 8
 
 // All of them, in order; `configs` is the reference followed by the
 // configurations.
-std::vector<CaseResult> run_cases(Configs &configs);
+std::vector<CaseResult> run_cases(Configs& configs);
 
 }  // namespace rt::stability

@@ -20,7 +20,7 @@
 namespace fs = std::filesystem;
 using namespace rt::stability;
 
-int main(int argc, char **argv) {
+int main(int argc, char** argv) {
   CLI::App app{
       "stability: break-points of every model under translation and "
       "scale, and its stiff cases"};
@@ -64,7 +64,7 @@ int main(int argc, char **argv) {
     for (std::string id; std::getline(s, id, ',');)
       if (!id.empty()) o.only.push_back(id);
     auto ids = rt::accuracy::configuration_ids();
-    for (const std::string &id : o.only)
+    for (const std::string& id : o.only)
       if (std::find(ids.begin(), ids.end(), id) == ids.end())
         throw CLI::ValidationError("--configs", "unknown configuration '" + id + "' (see --list)");
     if (before_labels.size() != before.size())
@@ -72,20 +72,20 @@ int main(int argc, char **argv) {
                                                        " files, " + std::to_string(before_labels.size()) + " labels)");
     if (!plot.empty() && access(RT_GNUPLOT, X_OK) != 0)
       throw CLI::ValidationError("--plot", "gnuplot not found (Debian package gnuplot-nox)");
-  } catch (const CLI::ParseError &e) {
+  } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
   o.local_frame = !world_frame;
   if (list) {
-    for (const std::string &id : rt::accuracy::configuration_ids()) std::cout << id << "\n";
+    for (const std::string& id : rt::accuracy::configuration_ids()) std::cout << id << "\n";
     return 0;
   }
   std::string command = "build/bin/stability";
   for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
   bool tty = isatty(2);
   if (!quiet)
-    o.progress = [tty](const std::string &s) {
+    o.progress = [tty](const std::string& s) {
       if (tty)
         std::cerr << "\r\033[Kstability: " << s << std::flush;
       else
@@ -100,7 +100,7 @@ int main(int argc, char **argv) {
       if (o.progress) o.progress("cases 2-6 and 8");
       Configs all;
       all.push_back(rt::accuracy::make_reference());
-      for (auto &c : rt::accuracy::sorted_configs(o.only)) all.push_back(std::move(c));
+      for (auto& c : rt::accuracy::sorted_configs(o.only)) all.push_back(std::move(c));
       cases = run_cases(all);
     }
     if (!quiet && tty) std::cerr << "\r\033[K";
@@ -131,7 +131,7 @@ int main(int argc, char **argv) {
       out << breakpoints_json(sweeps);
       if (!out) throw std::runtime_error(json + ": cannot write");
     }
-  } catch (const std::exception &e) {
+  } catch (const std::exception& e) {
     if (tty) std::cerr << "\n";
     std::cerr << "stability: error: " << e.what() << "\n";
     return 1;

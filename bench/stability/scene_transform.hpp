@@ -13,6 +13,6 @@ namespace rt::stability {
 // scale * t + offset (its rotation is kept), and the bump strength, a height,
 // is scaled too, so that the ideal image is the same at every scale and
 // offset. Throws std::invalid_argument unless scale > 0 and all is finite.
-LoadedScene moved(const LoadedScene &scene, double scale, const Vec3d &offset);
+LoadedScene moved(const LoadedScene& scene, double scale, const Vec3d& offset);
 
 }  // namespace rt::stability

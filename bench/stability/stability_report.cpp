@@ -15,7 +15,7 @@ namespace rt::stability {
 
 namespace {
 
-std::string fmt(const char *f, double v) {
+std::string fmt(const char* f, double v) {
   char b[64];
   std::snprintf(b, sizeof b, f, v);
   return b;
@@ -30,11 +30,11 @@ struct Breaks {
 };
 
 // scene -> label -> break-points, from this run's sweeps.
-std::map<std::string, std::map<std::string, Breaks>> collect(const std::vector<Sweep> &sweeps) {
+std::map<std::string, std::map<std::string, Breaks>> collect(const std::vector<Sweep>& sweeps) {
   std::map<std::string, std::map<std::string, Breaks>> out;
-  for (const Sweep &s : sweeps)
-    for (const Row &r : s.rows) {
-      Breaks &b = out[s.scene][r.info.label()];
+  for (const Sweep& s : sweeps)
+    for (const Row& r : s.rows) {
+      Breaks& b = out[s.scene][r.info.label()];
       if (s.axis == Axis::Translate)
         b.translate = translate_breaks(s, r);
       else
@@ -43,23 +43,23 @@ std::map<std::string, std::map<std::string, Breaks>> collect(const std::vector<S
   return out;
 }
 
-std::string pair(const BreakPoints &b) { return mag(b.onset) + " / " + mag(b.broken); }
+std::string pair(const BreakPoints& b) { return mag(b.onset) + " / " + mag(b.broken); }
 
 }  // namespace
 
-std::string breakpoints_json(const std::vector<Sweep> &sweeps) {
+std::string breakpoints_json(const std::vector<Sweep>& sweeps) {
   nlohmann::json j = nlohmann::json::object();
-  for (const auto &[scene, rows] : collect(sweeps))
-    for (const auto &[label, b] : rows) {
-      auto bp = [](const BreakPoints &p) { return nlohmann::json{{"onset", p.onset}, {"broken", p.broken}}; };
+  for (const auto& [scene, rows] : collect(sweeps))
+    for (const auto& [label, b] : rows) {
+      auto bp = [](const BreakPoints& p) { return nlohmann::json{{"onset", p.onset}, {"broken", p.broken}}; };
       j[scene][label] = {{"translate", bp(b.translate)}, {"scale_down", bp(b.down)}, {"scale_up", bp(b.up)}};
     }
   return j.dump(2) + "\n";
 }
 
-std::string markdown_document(const std::vector<Sweep> &sweeps, const std::vector<CaseResult> &cases,
-                              const accuracy::Machine &m, const std::string &command,
-                              const std::vector<Earlier> &earlier, const std::string &plot_link) {
+std::string markdown_document(const std::vector<Sweep>& sweeps, const std::vector<CaseResult>& cases,
+                              const accuracy::Machine& m, const std::string& command,
+                              const std::vector<Earlier>& earlier, const std::string& plot_link) {
   std::ostringstream o;
   o << "# Numerical stability: where each model breaks (issue 12)\n\n"
     << "Made by `" << command << "` (`scripts/results.sh`), " << m.date << ", commit " << m.commit << ", " << m.cpu
@@ -84,14 +84,14 @@ std::string markdown_document(const std::vector<Sweep> &sweeps, const std::vecto
        "direction.\n\n";
   auto now = collect(sweeps);
   std::vector<nlohmann::json> prev;
-  for (const Earlier &e : earlier) {
+  for (const Earlier& e : earlier) {
     try {
       prev.push_back(nlohmann::json::parse(e.json));
-    } catch (const nlohmann::json::exception &x) {
+    } catch (const nlohmann::json::exception& x) {
       throw std::runtime_error(e.label + ": not stability --json output (" + x.what() + ")");
     }
   }
-  for (const auto &[scene, rows] : now) {
+  for (const auto& [scene, rows] : now) {
     o << "## Break-points: " << scene << "\n\n";
     o << "onset / broken: translation d, scale s below 1 (down) and above "
          "(up). **This run**: the local frame.";
@@ -102,16 +102,16 @@ std::string markdown_document(const std::vector<Sweep> &sweeps, const std::vecto
     o << "\n|---|---|---|---|";
     for (std::size_t i = 0; i < earlier.size(); ++i) o << "---|---|---|";
     o << "\n";
-    for (const Sweep &s : sweeps) {
+    for (const Sweep& s : sweeps) {
       if (s.scene != scene || s.axis != Axis::Translate) continue;
-      for (const Row &r : s.rows) {
-        const Breaks &b = rows.at(r.info.label());
+      for (const Row& r : s.rows) {
+        const Breaks& b = rows.at(r.info.label());
         o << "| " << r.info.label() << " | " << pair(b.translate) << " | " << pair(b.down) << " | " << pair(b.up)
           << " |";
-        for (const nlohmann::json &p : prev) {
-          auto get = [&](const char *axis) {
+        for (const nlohmann::json& p : prev) {
+          auto get = [&](const char* axis) {
             if (!p.contains(scene) || !p[scene].contains(r.info.label())) return std::string("n/a");
-            const auto &x = p[scene][r.info.label()][axis];
+            const auto& x = p[scene][r.info.label()][axis];
             return mag(x["onset"].get<double>()) + " / " + mag(x["broken"].get<double>());
           };
           o << " " << get("translate") << " | " << get("scale_down") << " | " << get("scale_up") << " |";
@@ -122,7 +122,7 @@ std::string markdown_document(const std::vector<Sweep> &sweeps, const std::vecto
     o << "\n";
   }
   if (!plot_link.empty()) o << "![image error along the sweeps](" << plot_link << ")\n\n";
-  for (const Sweep &s : sweeps) {
+  for (const Sweep& s : sweeps) {
     o << "## " << s.scene << ", " << axis_name(s.axis) << ": pixels over 2/255 (%)\n\n";
     std::vector<std::size_t> cols;
     for (std::size_t p = 0; p < s.points.size(); ++p)
@@ -132,10 +132,10 @@ std::string markdown_document(const std::vector<Sweep> &sweeps, const std::vecto
     o << "\n|---|";
     for (std::size_t i = 0; i < cols.size(); ++i) o << "---:|";
     o << "\n";
-    for (const Row &r : s.rows) {
+    for (const Row& r : s.rows) {
       o << "| " << r.info.label() << " |";
       for (std::size_t p : cols) {
-        const Cell &c = r.cells[p];
+        const Cell& c = r.cells[p];
         o << " " << (c.measured ? percent(c.bad_fraction) : "") << (c.nan_pixels ? " NaN" : "")
           << (c.black_pixels ? " ■" + std::to_string(c.black_pixels) : "") << " |";
       }
@@ -153,10 +153,10 @@ std::string markdown_document(const std::vector<Sweep> &sweeps, const std::vecto
     for (std::size_t i = 0; i < cols.size(); ++i) o << "---:|";
     o << "\n";
     for (std::size_t k = 1; k < s.rows.size(); ++k) {
-      const Row &r = s.rows[k];
+      const Row& r = s.rows[k];
       o << "| " << r.info.label() << " |";
       for (std::size_t p : cols) {
-        const Cell &c = r.cells[p];
+        const Cell& c = r.cells[p];
         o << " " << (c.measured ? percent(c.geometry.face_differs_fraction()) + " / " + sci(c.geometry.point.max) : "")
           << " |";
       }
@@ -164,19 +164,19 @@ std::string markdown_document(const std::vector<Sweep> &sweeps, const std::vecto
     }
     o << "\n";
   }
-  for (const CaseResult &c : cases) {
+  for (const CaseResult& c : cases) {
     o << "## " << c.name << "\n\n" << c.description << "\n\n";
-    for (const std::string &l : c.limits) o << "- Limit: " << l << "\n";
+    for (const std::string& l : c.limits) o << "- Limit: " << l << "\n";
     o << "\n| configuration |";
-    for (const std::string &col : c.columns) o << " " << col << " |";
+    for (const std::string& col : c.columns) o << " " << col << " |";
     o << " invariants |\n|---|";
     for (std::size_t i = 0; i < c.columns.size(); ++i) o << "---:|";
     o << "---|\n";
-    for (const CaseRow &r : c.rows) {
+    for (const CaseRow& r : c.rows) {
       o << "| " << r.info.label() << " |";
       for (double v : r.values) o << " " << (v == std::floor(v) && std::abs(v) < 1e9 ? fmt("%.0f", v) : sci(v)) << " |";
       std::string broken;
-      for (const std::string &v : r.violations) broken += (broken.empty() ? "" : "; ") + v;
+      for (const std::string& v : r.violations) broken += (broken.empty() ? "" : "; ") + v;
       o << " " << (broken.empty() ? "hold" : "**" + broken + "**") << " |\n";
     }
     o << "\n";
@@ -184,7 +184,7 @@ std::string markdown_document(const std::vector<Sweep> &sweeps, const std::vecto
   return o.str();
 }
 
-void write_plot(const std::vector<Sweep> &sweeps, const std::string &png, const std::string &gnuplot) {
+void write_plot(const std::vector<Sweep>& sweeps, const std::string& png, const std::string& gnuplot) {
   namespace fs = std::filesystem;
   fs::path dir = fs::temp_directory_path() / ("stability-plot-" + std::to_string(getpid()));
   fs::create_directories(dir);
@@ -197,8 +197,8 @@ void write_plot(const std::vector<Sweep> &sweeps, const std::string &png, const 
             "font ',7' maxrows 6\n";
   const std::string scene = sweeps.empty() ? "" : sweeps[0].scene;
   for (Axis axis : {Axis::Translate, Axis::Scale}) {
-    const Sweep *s = nullptr;
-    for (const Sweep &w : sweeps)
+    const Sweep* s = nullptr;
+    for (const Sweep& w : sweeps)
       if (w.scene == scene && w.axis == axis) s = &w;
     if (!s) continue;
     script << "set title '" << scene << ": " << (axis == Axis::Translate ? "translated by d (1,1,1)" : "scaled by s")
@@ -206,7 +206,7 @@ void write_plot(const std::vector<Sweep> &sweeps, const std::string &png, const 
            << "set xlabel '" << (axis == Axis::Translate ? "d" : "s") << "'\n";
     script << "plot ";
     for (std::size_t k = 0; k < s->rows.size(); ++k) {
-      const Row &r = s->rows[k];
+      const Row& r = s->rows[k];
       fs::path data = dir / (std::to_string(int(axis)) + "_" + std::to_string(k) + ".dat");
       std::ofstream d(data);
       std::vector<std::pair<double, double>> pts;

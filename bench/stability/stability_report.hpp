@@ -12,7 +12,7 @@
 namespace rt::stability {
 
 // The break-points of every row of every sweep, as JSON text.
-std::string breakpoints_json(const std::vector<Sweep> &sweeps);
+std::string breakpoints_json(const std::vector<Sweep>& sweeps);
 
 // Another run's break-points, shown beside this run's: what it was, and its
 // breakpoints_json text.
@@ -21,12 +21,12 @@ struct Earlier {
 };
 
 // `plot_link`: the plot relative to the document (empty: none).
-std::string markdown_document(const std::vector<Sweep> &sweeps, const std::vector<CaseResult> &cases,
-                              const accuracy::Machine &m, const std::string &command,
-                              const std::vector<Earlier> &earlier, const std::string &plot_link);
+std::string markdown_document(const std::vector<Sweep>& sweeps, const std::vector<CaseResult>& cases,
+                              const accuracy::Machine& m, const std::string& command,
+                              const std::vector<Earlier>& earlier, const std::string& plot_link);
 
 // Two panels, translation and scale: pixels over 2/255 (percent, log scale)
 // against the magnitude, one line per configuration, the paper scene's sweeps.
-void write_plot(const std::vector<Sweep> &sweeps, const std::string &png, const std::string &gnuplot);
+void write_plot(const std::vector<Sweep>& sweeps, const std::string& png, const std::string& gnuplot);
 
 }  // namespace rt::stability

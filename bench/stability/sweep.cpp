@@ -31,16 +31,16 @@ bool is_decade(double v) {
 
 namespace {
 
-std::size_t count_nan(const Image &im) {
+std::size_t count_nan(const Image& im) {
   std::size_t n = 0;
   for (std::size_t i = 0; i < im.rgb.size(); i += 3)
     if (!std::isfinite(im.rgb[i]) || !std::isfinite(im.rgb[i + 1]) || !std::isfinite(im.rgb[i + 2])) ++n;
   return n;
 }
 
-bool black(const float *p) { return p[0] * 255 < 0.5f && p[1] * 255 < 0.5f && p[2] * 255 < 0.5f; }
+bool black(const float* p) { return p[0] * 255 < 0.5f && p[1] * 255 < 0.5f && p[2] * 255 < 0.5f; }
 
-std::size_t count_new_black(const Image &truth, const Image &im) {
+std::size_t count_new_black(const Image& truth, const Image& im) {
   std::size_t n = 0;
   for (int y = 0; y < im.height; ++y)
     for (int x = 0; x < im.width; ++x)
@@ -51,8 +51,8 @@ std::size_t count_new_black(const Image &truth, const Image &im) {
 // One point of a sweep: every configuration still running renders; at the
 // decades (`geometry`) the reference also records the moved scene's rays,
 // and the configurations replay them, for the per-computation errors.
-void run_point(const LoadedScene &scene, const RenderSettings &rs, const Image &truth, std::size_t rays,
-               std::vector<std::unique_ptr<Config>> &configs, const std::vector<bool> &run, std::vector<Cell> &out,
+void run_point(const LoadedScene& scene, const RenderSettings& rs, const Image& truth, std::size_t rays,
+               std::vector<std::unique_ptr<Config>>& configs, const std::vector<bool>& run, std::vector<Cell>& out,
                int threads, bool geometry) {
   accuracy::Recording rec;
   std::vector<RayAnswer> expected;
@@ -68,7 +68,7 @@ void run_point(const LoadedScene &scene, const RenderSettings &rs, const Image &
     out[0].nan_pixels = count_nan(rec.image);
     out[0].black_pixels = count_new_black(truth, rec.image);
   }
-  auto measure = [&](Config &c, Cell &cell) {
+  auto measure = [&](Config& c, Cell& cell) {
     c.build(scene, rs);
     if (geometry) {
       std::vector<RayAnswer> got;
@@ -92,11 +92,11 @@ void run_point(const LoadedScene &scene, const RenderSettings &rs, const Image &
   std::vector<std::thread> pool;
   for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
   worker();
-  for (auto &t : pool) t.join();
+  for (auto& t : pool) t.join();
 }
 
-Sweep sweep_axis(const std::string &file, const LoadedScene &scene, const RenderSettings &rs, const Image &truth,
-                 Axis axis, const SweepOptions &o, std::vector<std::unique_ptr<Config>> &configs) {
+Sweep sweep_axis(const std::string& file, const LoadedScene& scene, const RenderSettings& rs, const Image& truth,
+                 Axis axis, const SweepOptions& o, std::vector<std::unique_ptr<Config>>& configs) {
   Sweep s;
   s.scene = file;
   s.axis = axis;
@@ -109,8 +109,8 @@ Sweep sweep_axis(const std::string &file, const LoadedScene &scene, const Render
     for (std::size_t i = 1; i < g.size(); ++i) s.points.push_back(g[i]);
   }
   s.rows.push_back({accuracy::make_reference()->info(), {}});
-  for (const auto &c : configs) s.rows.push_back({c->info(), {}});
-  for (auto &r : s.rows) r.cells.resize(s.points.size());
+  for (const auto& c : configs) s.rows.push_back({c->info(), {}});
+  for (auto& r : s.rows) r.cells.resize(s.points.size());
   // A configuration broken at two points in a row of one direction is not
   // run further in that direction: past its break-point the sweep only
   // confirms it (and the tail of a broken float model is the slowest part).
@@ -136,7 +136,7 @@ Sweep sweep_axis(const std::string &file, const LoadedScene &scene, const Render
   return s;
 }
 
-BreakPoints breaks(const Sweep &s, const Row &r, bool (*in)(double)) {
+BreakPoints breaks(const Sweep& s, const Row& r, bool (*in)(double)) {
   BreakPoints b;
   // The points of one direction, nearest to 1 first.
   std::vector<std::size_t> order;
@@ -146,7 +146,7 @@ BreakPoints breaks(const Sweep &s, const Row &r, bool (*in)(double)) {
     return std::abs(std::log10(s.points[a])) < std::abs(std::log10(s.points[c]));
   });
   for (std::size_t p : order) {
-    const Cell &c = r.cells[p];
+    const Cell& c = r.cells[p];
     if (!c.measured) continue;
     if (b.onset == 0 && c.bad_fraction > kOnsetFraction) b.onset = s.points[p];
     if (b.broken == 0 && c.bad_fraction > kBrokenFraction) b.broken = s.points[p];
@@ -156,17 +156,17 @@ BreakPoints breaks(const Sweep &s, const Row &r, bool (*in)(double)) {
 
 }  // namespace
 
-BreakPoints translate_breaks(const Sweep &s, const Row &r) {
+BreakPoints translate_breaks(const Sweep& s, const Row& r) {
   return breaks(s, r, [](double v) { return v >= 1; });
 }
-BreakPoints scale_breaks(const Sweep &s, const Row &r, bool down) {
+BreakPoints scale_breaks(const Sweep& s, const Row& r, bool down) {
   return down ? breaks(s, r, [](double v) { return v < 1; }) : breaks(s, r, [](double v) { return v > 1; });
 }
 
-std::vector<Sweep> run_sweeps(const SweepOptions &o) {
+std::vector<Sweep> run_sweeps(const SweepOptions& o) {
   std::vector<std::unique_ptr<Config>> configs = accuracy::sorted_configs(o.only);
   std::vector<Sweep> out;
-  for (const std::string &file : o.scenes) {
+  for (const std::string& file : o.scenes) {
     SceneDesc desc = parse_scene_file(file);
     desc.width = o.width, desc.height = o.height;
     LoadedScene scene = load_scene(std::move(desc));

@@ -31,7 +31,7 @@ struct SweepOptions {
   int max_exponent = 12;                  // translations up to 10^max, scales 10^-max .. 10^max
   std::vector<std::string> only;          // configuration ids (empty: all)
   bool local_frame = true;                // false: every model in the scene's own coordinates (World)
-  std::function<void(const std::string &)> progress;
+  std::function<void(const std::string&)> progress;
 };
 
 struct Cell {
@@ -65,12 +65,12 @@ std::vector<double> grid_1_2_5(int max_exponent);
 bool is_decade(double v);
 
 // Runs both axes on every scene. Throws InputError for scene problems.
-std::vector<Sweep> run_sweeps(const SweepOptions &o);
+std::vector<Sweep> run_sweeps(const SweepOptions& o);
 
 // Over a row's measured cells: for Translate, the smallest d with the
 // fraction past each threshold; for Scale, the largest s < 1 (`down`) or
 // smallest s > 1 (up).
-BreakPoints translate_breaks(const Sweep &s, const Row &r);
-BreakPoints scale_breaks(const Sweep &s, const Row &r, bool down);
+BreakPoints translate_breaks(const Sweep& s, const Row& r);
+BreakPoints scale_breaks(const Sweep& s, const Row& r, bool down);
 
 }  // namespace rt::stability

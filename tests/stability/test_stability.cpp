@@ -20,20 +20,20 @@ namespace {
 using namespace rt;
 using namespace rt::stability;
 
-Configs &configs() {
+Configs& configs() {
   static Configs all = [] {
     Configs c;
     c.push_back(accuracy::make_reference());
-    for (auto &k : accuracy::sorted_configs()) c.push_back(std::move(k));
+    for (auto& k : accuracy::sorted_configs()) c.push_back(std::move(k));
     return c;
   }();
   return all;
 }
 
-void expect_invariants(const CaseResult &r) {
+void expect_invariants(const CaseResult& r) {
   ASSERT_EQ(r.rows.size(), configs().size());
-  for (const CaseRow &row : r.rows)
-    for (const std::string &v : row.violations) ADD_FAILURE() << r.name << ", " << row.info.label() << ": " << v;
+  for (const CaseRow& row : r.rows)
+    for (const std::string& v : row.violations) ADD_FAILURE() << r.name << ", " << row.info.label() << ": " << v;
 }
 
 TEST(Stability, GrazingAndParallelRays) { expect_invariants(grazing_rays(configs())); }
@@ -61,7 +61,7 @@ LoadedScene small_scene() {
   return load_scene(std::move(d));
 }
 
-Image render(accuracy::Config &c, const LoadedScene &s) {
+Image render(accuracy::Config& c, const LoadedScene& s) {
   RenderSettings rs;
   rs.width = s.desc.width, rs.height = s.desc.height, rs.max_depth = s.desc.max_depth;
   c.build(s, rs);
@@ -75,7 +75,7 @@ TEST(Stability, NoNanOrInfFarAwayOrAtExtremeScales) {
   LoadedScene base = small_scene();
   for (auto [scale, offset] : {std::pair{1.0, 1e12}, {1e-12, 0.0}, {1e12, 0.0}, {1e-9, 1e-3}}) {
     LoadedScene s = moved(base, scale, {offset, -offset, offset});
-    for (auto &c : configs()) {
+    for (auto& c : configs()) {
       Image im = render(*c, s);
       std::size_t bad = 0;
       for (float v : im.rgb) bad += !std::isfinite(v);
@@ -86,7 +86,7 @@ TEST(Stability, NoNanOrInfFarAwayOrAtExtremeScales) {
 
 TEST(Stability, OneImageAtScalesOneMillionthOneAndOneMillion) {
   LoadedScene base = small_scene();
-  for (auto &c : configs()) {
+  for (auto& c : configs()) {
     if (c->info().precision == "float") continue;
     Image one = render(*c, base);
     for (double scale : {1e-6, 1e6}) {
