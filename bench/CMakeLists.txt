@@ -2,9 +2,13 @@
 add_executable(bench_products products_bench.cpp)
 target_link_libraries(bench_products PRIVATE c3ga benchmark::benchmark)
 
+# gnuplot draws the plots at run time (Debian package gnuplot-nox, in deps.sh; bench/gnuplot.hpp).
+find_program(GNUPLOT_EXECUTABLE gnuplot)
+
 # figure4: the paper's Figure 4 table, from the per-configuration executables.
 add_executable(figure4 figure4.cpp)
 target_link_libraries(figure4 PRIVATE rt_image_compare nlohmann_json::nlohmann_json five_models_command)
+target_compile_definitions(figure4 PRIVATE RT_GNUPLOT="${GNUPLOT_EXECUTABLE}")
 
 # bench_models: the paper's computations for every model configuration that
 # rt_add_model registered (raytracer/CMakeLists.txt), in one process.

@@ -32,7 +32,8 @@
 #    consumer example with the system compiler, unsanitized; they check the
 #    packaging, not memory (gaigen itself runs sanitized in gaigen_tests);
 #  - the cli.* checks of figure4, accuracy, record_rays and embree_compare,
-#    which are not built here (the cli.* checks of the programs built here run).
+#    which are not built here (the cli.* checks of the programs built here run),
+#    and figure4.quick (tests/bench), a benchmark's output, not memory;
 # The renders: tests/raytracer/data/small.scene at its 64x48 with every model,
 # implementation and precision through build-sanitize/bin/raytrace, each
 # compared with 3dla double by imgdiff under the model tests' bound (no NaN or
@@ -55,7 +56,7 @@ TARGETS=(
 )
 # The test executables not built: ctest lists each as NAME_NOT_BUILT. Any other
 # NOT_BUILT test (a new test target missing from TARGETS) fails the run.
-skipped="^((accuracy_tests|embree_tests|pgo_tests|stability_tests)(_NOT_BUILT)?|viewer[._].*|package\..*|cli\.(figure4|accuracy|record_rays|embree_compare)\..*)$"
+skipped="^((accuracy_tests|embree_tests|pgo_tests|stability_tests)(_NOT_BUILT)?|viewer[._].*|package\..*|cli\.(figure4|accuracy|record_rays|embree_compare)\..*|figure4\..*)$"
 start=$SECONDS
 cmake --build "$dir" --parallel "$(nproc)" --target "${TARGETS[@]}" >> "$log" 2>&1 || { tail -50 "$log"; exit 1; }
 echo "== build: $((SECONDS - start)) s (log: $log)"

@@ -39,9 +39,6 @@ ${calls}  return all;
 }  // namespace rt::accuracy
 " @ONLY)
 
-# gnuplot draws the plot at run time (Debian package gnuplot-nox, in deps.sh).
-find_program(GNUPLOT_EXECUTABLE gnuplot)
-
 # The measurement as a library (the tool and tests/accuracy link it).
 add_library(rt_accuracy STATIC accuracy.cpp errors.cpp reference.cpp report.cpp ${gen}/all_configs.cpp ${sources})
 target_include_directories(rt_accuracy PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -194,17 +194,4 @@ void write_plot(const Results& r, const std::string& png, const std::string& gnu
   fs::remove_all(dir);
 }
 
-void run_gnuplot(const std::string& script, const std::string& gnuplot) {
-  pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("plot: cannot start " + gnuplot);
-  if (pid == 0) {
-    execl(gnuplot.c_str(), gnuplot.c_str(), script.c_str(), (char*)nullptr);
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error("plot: " + gnuplot + " failed (status " + std::to_string(status) + ")");
-}
-
 }  // namespace rt::accuracy

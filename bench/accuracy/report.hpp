@@ -3,6 +3,7 @@
 // machine) and as a gnuplot PNG of error against full-render time.
 #include <string>
 
+#include "../gnuplot.hpp"
 #include "accuracy.hpp"
 
 namespace rt::accuracy {
@@ -28,7 +29,6 @@ std::string markdown_document(const Results& r, const Machine& m, const std::str
 // Throws std::runtime_error if gnuplot fails.
 void write_plot(const Results& r, const std::string& png, const std::string& gnuplot);
 
-// Runs gnuplot on a script file. Throws std::runtime_error if it fails.
-void run_gnuplot(const std::string& script, const std::string& gnuplot);
+using rt::run_gnuplot;  // bench/gnuplot.hpp
 
 }  // namespace rt::accuracy

@@ -52,6 +52,11 @@ void add_options(five_models::cli::Command& cmd, Options& o, Words& w, std::stri
       .type_name("specialized|generic")
       .default_str("specialized, or the only one built");
   cmd.flag("--prepass", o.prepass, "trace the primary rays once before timing the render");
+  cmd.option("--min-seconds", o.min_seconds,
+             "repeat the render phase (over one prepass record) until the rendering threads' CPU time reaches S; "
+             "the statistics are then per render")
+      .type_name("S")
+      .default_str("0: render once");
   cmd.option("--stats-json", o.stats_json, "write the run's statistics as JSON").type_name("FILE");
   cmd.flag("--quiet", o.quiet, "no progress bar");
   cmd.option("--profile-out", o.profile_out, "profiling builds: where the algebra's profile goes")
@@ -67,6 +72,8 @@ void add_options(five_models::cli::Command& cmd, Options& o, Words& w, std::stri
 void check_options(const five_models::cli::Command& cmd, Options& o, const Words& w, std::string_view fixed_model) {
   if (!w.depth.empty()) o.depth = to_int("--depth", w.depth, 0, limits::kMaxDepth);
   if (!w.threads.empty()) o.threads = to_int("--threads", w.threads, 0);
+  if (!(o.min_seconds >= 0 && o.min_seconds <= 3600))  // also refuses nan
+    throw UsageError("--min-seconds: must be a number of seconds in 0..3600");
   if (!w.size.empty()) {
     const std::string& v = w.size;
     auto x = v.find('x');

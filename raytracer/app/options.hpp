@@ -17,6 +17,7 @@ struct Options {
   int width = 0, height = 0;     // 0: the scene's size
   int depth = -1;                // -1: the scene's depth
   int threads = 0;               // 0: all cores
+  double min_seconds = 0;        // repeat the render phase until its CPU time reaches this (0: render once)
   bool prepass = false;
   bool quiet = false;            // no progress bar
 };

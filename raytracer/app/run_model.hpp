@@ -98,15 +98,27 @@ int run_model(const Options& o, ModelInfo info) {
     pre_counts = renderer.prepass(threads, std::ref(bar));
     s_prepass = seconds(a, clock::now());
   }
+  // The render phase, repeated over the same prepass record until the
+  // rendering threads have spent --min-seconds of CPU time: one render
+  // without BSP lasts tens of milliseconds, at the machine's noise floor.
   Image image;
   Progress bar("render", ntiles, !o.quiet);
+  RayCounts counts;
+  int renders = 0;
+  double cpu_render = 0;
   auto t_r0 = clock::now();
-  RayCounts counts = renderer.render(image, threads, std::ref(bar));
+  do {
+    double cpu = 0;
+    counts = renderer.render(image, threads, std::ref(bar), &cpu);
+    cpu_render += cpu;
+    ++renders;
+  } while (cpu_render < o.min_seconds);
   auto t_r1 = clock::now();
   write_png(png_file->stream(), o.out, image);
   auto t_end = clock::now();
 
-  double s_load = seconds(t_start, t_loaded), s_build = seconds(t_loaded, t_built), s_render = seconds(t_r0, t_r1);
+  double s_load = seconds(t_start, t_loaded), s_build = seconds(t_loaded, t_built);
+  double s_render = seconds(t_r0, t_r1) / renders, s_render_cpu = cpu_render / renders;  // per render
   double s_total = seconds(t_start, t_end);
   long long rss = peak_rss_bytes();
   std::printf("model       %s  impl %s  precision %s  threads %d\n", info.model, info.impl, info.precision, threads);
@@ -116,12 +128,18 @@ int run_model(const Options& o, ModelInfo info) {
   std::printf("rays        %llu  primary %llu  shadow %llu  reflected %llu  refracted %llu\n",
               (unsigned long long)counts.total(), (unsigned long long)counts.primary, (unsigned long long)counts.shadow,
               (unsigned long long)counts.reflected, (unsigned long long)counts.refracted);
-  std::printf("seconds     load %.4f  bsp_build %.4f  prepass %.4f  render %.4f  total %.4f\n", s_load, s_build,
-              s_prepass, s_render, s_total);
+  std::printf(
+      "seconds     load %.4f  bsp_build %.4f  prepass %.4f  render %.4f (cpu %.4f, per render of %d)  total %.4f\n",
+      s_load, s_build, s_prepass, s_render, s_render_cpu, renders, s_total);
   double busy = o.prepass ? s_prepass : s_render;
   std::printf("rays/s      %.0f (%s, %d threads)\n", counts.total() / busy, o.prepass ? "prepass" : "render", threads);
-  std::printf("memory      peak rss %.1f MiB  bsp %.1f KiB%s\n", rss / 1048576.0, renderer.world().bsp_bytes() / 1024.0,
-              o.prepass ? ("  prepass record " + std::to_string(renderer.prepass_bytes() / 1024) + " KiB").c_str() : "");
+  const auto bytes = renderer.world().scene_bytes();
+  std::printf(
+      "memory      peak rss %.1f MiB  scene %.1f KiB (triangles %.1f, normals %.1f, spheres %.1f, lights %.1f, "
+      "bsp %.1f)%s\n",
+      rss / 1048576.0, bytes.total() / 1024.0, bytes.triangles / 1024.0, bytes.normals / 1024.0, bytes.spheres / 1024.0,
+      bytes.lights / 1024.0, bytes.tree / 1024.0,
+      o.prepass ? ("  prepass record " + std::to_string(renderer.prepass_bytes() / 1024) + " KiB").c_str() : "");
   if (!o.stats_json.empty()) {
     nlohmann::json j;
     j["model"] = info.model;
@@ -139,8 +157,16 @@ int run_model(const Options& o, ModelInfo info) {
     j["seconds_bsp_build"] = s_build;
     j["seconds_prepass"] = s_prepass;
     j["seconds_render"] = s_render;
+    j["seconds_render_cpu"] = s_render_cpu;
+    j["renders"] = renders;
     j["seconds_total"] = s_total;
     j["peak_rss_bytes"] = rss;
+    j["scene_bytes"] = bytes.total();
+    j["scene_bytes_by_part"] = {{"triangles", bytes.triangles},
+                                {"normals", bytes.normals},
+                                {"spheres", bytes.spheres},
+                                {"lights", bytes.lights},
+                                {"tree", bytes.tree}};
     const std::string text = j.dump(2) + "\n";
     if (std::fwrite(text.data(), 1, text.size(), json_file->stream()) != text.size())
       throw std::runtime_error(o.stats_json + ": write error");

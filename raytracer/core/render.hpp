@@ -16,6 +16,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <ctime>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -130,16 +131,22 @@ class Renderer {
 
   // All tiles on worker_count(threads, tiles) threads (0 = all cores).
   // on_tile is called after each tile (from worker threads) with the number
-  // of tiles done. Throws std::runtime_error if a thread cannot start.
+  // of tiles done. `cpu_seconds`, if not null, gets the CPU time of the
+  // rendering threads, summed (CLOCK_THREAD_CPUTIME_ID: what another process
+  // takes of the machine is not counted). Throws std::runtime_error if a
+  // thread cannot start.
   RayCounts prepass(int threads, const std::function<void(int)>& on_tile = {}) {
     replay_ = false;
-    RayCounts c = for_tiles(threads, on_tile, [&](const Tile& t, RayCounts& c) { prepass_tile(t, nullptr, c); });
+    RayCounts c =
+        for_tiles(threads, on_tile, nullptr, [&](const Tile& t, RayCounts& c) { prepass_tile(t, nullptr, c); });
     replay_ = true;
     return c;
   }
-  RayCounts render(Image& image, int threads, const std::function<void(int)>& on_tile = {}) const {
+  RayCounts render(Image& image, int threads, const std::function<void(int)>& on_tile = {},
+                   double* cpu_seconds = nullptr) const {
     image = make_image(s_.width, s_.height);
-    return for_tiles(threads, on_tile, [&](const Tile& t, RayCounts& c) { render_tile(t, image, nullptr, c); });
+    return for_tiles(threads, on_tile, cpu_seconds,
+                     [&](const Tile& t, RayCounts& c) { render_tile(t, image, nullptr, c); });
   }
 
   // Traces every tile in order on the calling thread, as render() does
@@ -182,21 +189,34 @@ class Renderer {
     RayObserver<M>* observer;  // observe() only: every ray is reported to it
   };
 
+  static double thread_cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+  }
+
   template <class Fn>
-  RayCounts for_tiles(int threads, const std::function<void(int)>& on_tile, Fn&& fn) const {
+  RayCounts for_tiles(int threads, const std::function<void(int)>& on_tile, double* cpu_seconds, Fn&& fn) const {
     threads = worker_count(threads, int(tiles_.size()));
     std::atomic<int> next{0}, done{0};
     std::atomic<bool> stop{false};
     std::vector<RayCounts> counts(threads);
+    std::vector<double> cpu(threads, 0.0);
     run_workers(threads, stop, [&](int w) {
+      const double start = thread_cpu_seconds();
       for (int i; !stop && (i = next.fetch_add(1)) < int(tiles_.size());) {
         fn(tiles_[i], counts[w]);
         int d = done.fetch_add(1) + 1;
         if (on_tile) on_tile(d);
       }
+      cpu[w] = thread_cpu_seconds() - start;
     });
     RayCounts total;
     for (const auto& c : counts) total += c;
+    if (cpu_seconds) {
+      *cpu_seconds = 0;
+      for (double c : cpu) *cpu_seconds += c;
+    }
     return total;
   }
 

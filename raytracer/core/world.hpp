@@ -199,6 +199,29 @@ struct World {
     for (const auto& m : meshes) n += m.bsp.memory_bytes();
     return n;
   }
+
+  // The scene in the model's representation, from the sizes of its types:
+  // what differs between models (the paper's memory column). The texture
+  // coordinates and the scene description, the same in every model, are left out.
+  struct Bytes {
+    std::size_t triangles = 0;  // M::Triangle: whatever the model keeps per face (planes, edges, ...)
+    std::size_t normals = 0;    // shading normals and bump gradients, M::Direction
+    std::size_t spheres = 0;    // the bounding spheres, M::Sphere
+    std::size_t lights = 0;     // M::Point per light, and the camera's M::Transform
+    std::size_t tree = 0;       // the BSP trees
+    std::size_t total() const { return triangles + normals + spheres + lights + tree; }
+  };
+  Bytes scene_bytes() const {
+    Bytes b;
+    for (const auto& m : meshes) {
+      b.triangles += m.tris.size() * sizeof(typename M::Triangle);
+      b.normals += (m.normals.size() + m.grad_u.size() + m.grad_v.size()) * sizeof(Direction);
+      b.spheres += sizeof(typename M::Sphere);
+      b.tree += m.bsp.memory_bytes();
+    }
+    b.lights = lights.size() * sizeof(Point) + sizeof(typename M::Transform);
+    return b;
+  }
 };
 
 }  // namespace rt

@@ -1,0 +1,6 @@
+# figure4 --quick on the small scene, over every rt-* executable built: every
+# JSON key of every row, with sane values (bench/figure4.cpp), and the plot.
+add_test(NAME figure4.quick
+  COMMAND ${CMAKE_COMMAND} -DFIGURE4=$<TARGET_FILE:figure4> -DSCENE=${PROJECT_SOURCE_DIR}/tests/raytracer/data/small.scene
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/figure4 -P ${CMAKE_CURRENT_SOURCE_DIR}/figure4_check.cmake)
+set_tests_properties(figure4.quick PROPERTIES TIMEOUT 120)
