@@ -1,12 +1,17 @@
 // Generic (2003 Gaigen, runtime grade dispatch) against specialized (typed
 // straight-line code) for a few c3ga products, in the same process, on
-// pre-generated seeded inputs: the products of issue 2 and the flat point and
-// point pair of the 5D GA model. Run: build/bin/bench_products
+// pre-generated seeded inputs: the products of issue 2, the flat point and
+// point pair of the 5D GA model, and ga-benchmark's products of random
+// 1- and 2-blades (gp, op, lc for every pair of grades 1 and 2; a 2-blade is
+// the outer product of two random vectors, in a pointPair).
+// Run: build/bin/bench_products
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -24,6 +29,8 @@ struct Inputs {
   std::vector<line> lines;
   std::vector<dualPlane> planes;
   std::vector<dualSphere> spheres;
+  std::vector<vector> blades1;     // ga-benchmark's random 1-blades
+  std::vector<pointPair> blades2;  // and 2-blades
   Inputs() {
     std::mt19937 rng(2003);
     std::uniform_real_distribution<double> u(-1, 1);
@@ -40,6 +47,12 @@ struct Inputs {
       dualSphere s{u(rng), u(rng), u(rng), 0};                      // s* = c + 1/2 (c^2 - rho^2) ni
       s.ni = 0.5 * (s.e1 * s.e1 + s.e2 * s.e2 + s.e3 * s.e3 - 0.25);
       spheres.push_back(s);
+    }
+    std::mt19937 blade_rng(2013);
+    auto random_vector = [&] { return vector{u(blade_rng), u(blade_rng), u(blade_rng), u(blade_rng), u(blade_rng)}; };
+    for (int i = 0; i < count; ++i) {
+      blades1.push_back(random_vector());
+      blades2.push_back(op(random_vector(), random_vector()));
     }
   }
 };
@@ -67,6 +80,7 @@ template <class T> std::vector<T> shifted(std::vector<T> v) {
 }
 
 const auto gp_op = [](const auto& a, const auto& b) { return gp(a, b); };
+const auto op_op = [](const auto& a, const auto& b) { return op(a, b); };
 const auto lc_op = [](const auto& a, const auto& b) { return lc(a, b); };
 const auto apply_op = [](const auto& v, const auto& x) { return apply_versor(v, x); };
 
@@ -82,6 +96,26 @@ void FlatPoint_Specialized(benchmark::State& s) { run(s, inputs().planes, inputs
 void FlatPoint_Generic(benchmark::State& s) { run(s, generic(inputs().planes), generic(inputs().lines), lc_op); }
 void PointPair_Specialized(benchmark::State& s) { run(s, inputs().spheres, inputs().lines, lc_op); }
 void PointPair_Generic(benchmark::State& s) { run(s, generic(inputs().spheres), generic(inputs().lines), lc_op); }
+
+// ga-benchmark's rows: a product of a random A-blade and a random B-blade.
+const std::vector<vector>& blades(std::integral_constant<int, 1>) { return inputs().blades1; }
+const std::vector<pointPair>& blades(std::integral_constant<int, 2>) { return inputs().blades2; }
+template <int A, int B, class Op>
+void register_blades(const char* product, Op op) {
+  const std::string name = "c3ga_blade" + std::to_string(A) + "_" + product + "_blade" + std::to_string(B);
+  auto a = [] { return blades(std::integral_constant<int, A>{}); };
+  auto b = [] { return shifted(blades(std::integral_constant<int, B>{})); };
+  benchmark::RegisterBenchmark((name + "/specialized").c_str(), [=](benchmark::State& s) { run(s, a(), b(), op); });
+  benchmark::RegisterBenchmark((name + "/generic").c_str(),
+                               [=](benchmark::State& s) { run(s, generic(a()), generic(b()), op); });
+}
+template <class Op>
+void register_blades(const char* product, Op op) {
+  register_blades<1, 1>(product, op);
+  register_blades<1, 2>(product, op);
+  register_blades<2, 1>(product, op);
+  register_blades<2, 2>(product, op);
+}
 
 }  // namespace
 
@@ -100,6 +134,9 @@ int main(int argc, char** argv) {
       {"c3ga_point_pair/generic", PointPair_Generic},
   };
   for (const auto& [name, fn] : benches) benchmark::RegisterBenchmark(name, fn);
+  register_blades("gp", gp_op);
+  register_blades("op", op_op);
+  register_blades("lc", lc_op);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -2,7 +2,7 @@
 add_library(gaigen_core STATIC
   src/rational.cpp src/algebra.cpp src/congruence.cpp src/spec_parser.cpp src/names.cpp src/symbolic.cpp
   src/expand.cpp src/orthogonal_product.cpp src/emit_generic.cpp src/emit_header.cpp src/emit_profile.cpp
-  src/summary.cpp src/output.cpp src/profile.cpp src/generate.cpp)
+  src/summary.cpp src/output.cpp src/profile.cpp src/generate.cpp src/term_order.cpp)
 target_include_directories(gaigen_core PUBLIC src)
 target_compile_definitions(gaigen_core PUBLIC GAIGEN_VERSION="${PROJECT_VERSION}")
 add_executable(gaigen src/main.cpp)

@@ -23,7 +23,7 @@ work=build/results
 mkdir -p "$out" "$work"
 
 echo "== Figure 4 ($runs rounds)" >&2
-"$bin/figure4" --runs "$runs" --markdown "$work/figure4.md" --json "$out/figure4.json" >/dev/null
+"$bin/figure4" --runs "$runs" --markdown "$work/figure4.md" --json "$out/figure4.json" --plot "$out/figure4.png" >/dev/null
 
 echo "== microbenchmarks" >&2
 "$bin/bench_models" --benchmark_format=json --benchmark_repetitions=5 --benchmark_min_time=0.05 \
@@ -67,9 +67,15 @@ commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
   echo
   echo "## The paper's Figure 4"
   echo
-  echo "\`build/bin/figure4 --runs $runs\` (JSON: [figure4.json](figure4.json))"
+  echo "\`build/bin/figure4 --runs $runs --plot docs/results/figure4.png\` (JSON: [figure4.json](figure4.json)):"
+  echo "each render phase repeated to at least 1 s of the rendering thread's CPU time, the time per render;"
+  echo "the spread is max/min over the rounds. The scene column is the bytes of the scene in each model's"
+  echo "representation (its triangles, normals, bounding spheres, lights and BSP trees, from the sizes of the"
+  echo "model's types), the one that grows with the representation, as the paper's memory column did."
   echo
   cat "$work/figure4.md"
+  echo
+  echo "![Figure 4: ratios to 3dla beside the paper's](figure4.png)"
   echo
   echo "## Microbenchmarks: the paper's computations, ns per operation"
   echo

@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "orthogonal_product.hpp"
+#include "term_order.hpp"
 
 namespace gaigen {
 
@@ -126,8 +127,18 @@ private:
     f.argument_types = fs.argument_types;
     std::vector<SymMV> args;
     const char* prefixes[] = {"a_", "b_"};   // the generated code's own names end in '_'; no user name does
-    for (size_t i = 0; i < fs.argument_types.size(); ++i)
-      args.push_back(symbolic_argument(type(fs.argument_types[i]), prefixes[i], vars_));
+    std::map<std::string, Coordinate> locations;  // argument coordinates by name, for order_terms
+    for (size_t i = 0; i < fs.argument_types.size(); ++i) {
+      const TypeSpec& t = type(fs.argument_types[i]);
+      args.push_back(symbolic_argument(t, prefixes[i], vars_));
+      int member = 0;
+      for (const Slot& s : t.slots)
+        if (!s.constant) locations[prefixes[i] + std::string(".") + s.identifier] = Coordinate{int(i), member++};
+    }
+    auto where = [&](int id) {
+      auto it = locations.find(vars_.name(id));
+      return it == locations.end() ? Coordinate{} : it->second;
+    };
     const SymMV& a = args[0];
     SymMV r;
     std::optional<Poly> scalar;   // for functions whose value is a number
@@ -255,13 +266,15 @@ private:
         f.result_fields = {to_cpp(r.count(0) ? r[0] : Poly{}, vars_)};
         if (r.count(0)) f.multiplications += count_multiplications(r[0]);
       } else {
+        std::vector<Poly> fields;
         for (const Slot& s : type(f.result_type).slots) {
           if (s.constant) continue;
           Poly p;
           if (r.count(s.blade)) add_to(p, r[s.blade], Rational(s.sign));
           f.multiplications += count_multiplications(p);
-          f.result_fields.push_back(to_cpp(p, vars_));
+          fields.push_back(std::move(p));
         }
+        for (const auto& terms : order_terms(fields, where)) f.result_fields.push_back(to_cpp(terms, vars_));
       }
     }
     drop_unused_statements(f);
@@ -284,14 +297,17 @@ private:
   }
 
   // The tightest declared type that holds the value's blades (its constant
-  // coordinates matching exactly), else a synthetic type. A function whose
-  // value is a scalar returns a plain number, "F".
+  // coordinates matching exactly), else the synthetic type of exactly those
+  // blades: a synthetic type made for another function is reused only if it
+  // has the same blades, never as a looser fit with fields always zero. A
+  // function whose value is a scalar returns a plain number, "F".
   std::string fit_type(const SymMV& value, bool scalar_is_number) {
     bool scalar_only = true;
     for (const auto& [blade, p] : value) scalar_only &= blade == 0;
     if (scalar_only && scalar_is_number) return "F";
     const TypeSpec* best = nullptr;
     for (const TypeSpec& t : out_.types) {
+      if (t.synthetic && t.slots.size() != value.size()) continue;
       bool fits = true;
       for (const auto& [blade, p] : value) {
         const Blade b = blade;   // a structured binding, which clang before 16 cannot capture

@@ -51,9 +51,13 @@ static std::string monomial_cpp(const Monomial& m, const Variables& v) {
 }
 
 std::string to_cpp(const Poly& p, const Variables& v) {
-  if (p.empty()) return "F(0)";
+  return to_cpp(std::vector<std::pair<Monomial, Rational>>(p.begin(), p.end()), v);
+}
+
+std::string to_cpp(const std::vector<std::pair<Monomial, Rational>>& terms, const Variables& v) {
+  if (terms.empty()) return "F(0)";
   std::string s;
-  for (const auto& [m, c] : p) {
+  for (const auto& [m, c] : terms) {
     bool negative = c < Rational(0);
     Rational magnitude = negative ? -c : c;
     std::string term;

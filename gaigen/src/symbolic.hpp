@@ -29,7 +29,8 @@ Poly operator*(const Poly& a, const Poly& b);
 void add_to(Poly& sum, const Poly& term, Rational factor = Rational(1));
 bool is_constant(const Poly& p);          // zero or a constant term only
 Rational constant_value(const Poly& p);   // the constant term
-std::string to_cpp(const Poly& p, const Variables& v);
+std::string to_cpp(const Poly& p, const Variables& v);  // its terms in monomial order
+std::string to_cpp(const std::vector<std::pair<Monomial, Rational>>& terms, const Variables& v);  // in this order
 
 SymMV product(const Algebra& alg, Product kind, const SymMV& a, const SymMV& b);
 SymMV linear_combination(const SymMV& a, Rational fa, const SymMV& b, Rational fb);

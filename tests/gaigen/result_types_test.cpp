@@ -1,0 +1,64 @@
+// A synthetic result type is exactly the result's blades: with no trivector
+// type declared, op(vector, bivector) gets the 10 blades of grade 3, not a
+// synthetic grades_1_3 made for gp(vector, bivector) whose grade-1 fields
+// would always be zero (issue 11).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "expand.hpp"
+#include "spec.hpp"
+
+namespace {
+
+const char* kSpec = R"(algebra c3ga
+basis no e1 e2 e3 ni
+metric no.ni = -1
+metric e1.e1 = 1
+metric e2.e2 = 1
+metric e3.e3 = 1
+float double
+type vector    = no e1 e2 e3 ni
+type pointPair = no^e1 no^e2 no^e3 e1^e2 e2^e3 e3^e1 e1^ni e2^ni e3^ni no^ni
+type line      = e1^no^ni e2^no^ni e3^no^ni e2^e3^ni e3^e1^ni e1^e2^ni
+function gp vector pointPair
+function op vector pointPair
+function op pointPair vector
+function gp pointPair pointPair
+function op pointPair pointPair
+function lc pointPair vector
+)";
+
+const gaigen::ExpandedFunction& find(const gaigen::Expansion& e, const std::string& name, const std::string& a,
+                                     const std::string& b) {
+  auto it = std::find_if(e.functions.begin(), e.functions.end(), [&](const gaigen::ExpandedFunction& f) {
+    return f.name == name && f.argument_types == std::vector<std::string>{a, b};
+  });
+  if (it == e.functions.end()) throw std::logic_error(name + "(" + a + ", " + b + ") not expanded");
+  return *it;
+}
+
+TEST(ResultTypes, SyntheticTypesAreExactlyTheResultsBlades) {
+  gaigen::Spec spec = gaigen::parse_spec(kSpec, "result_types.gaspec");
+  gaigen::Algebra alg = gaigen::make_algebra(spec);
+  gaigen::Expansion e = gaigen::expand(spec, alg);
+  // The grades of each product of a general vector and bivector, from the grade rules alone.
+  EXPECT_EQ(find(e, "gp", "vector", "pointPair").result_type, "grades_1_3");
+  EXPECT_EQ(find(e, "op", "vector", "pointPair").result_type, "grades_3");
+  EXPECT_EQ(find(e, "op", "pointPair", "vector").result_type, "grades_3");
+  EXPECT_EQ(find(e, "gp", "pointPair", "pointPair").result_type, "grades_0_2_4");
+  EXPECT_EQ(find(e, "op", "pointPair", "pointPair").result_type, "grades_4");
+  EXPECT_EQ(find(e, "lc", "pointPair", "vector").result_type, "vector");
+  // No function writes a field of a synthetic type that is identically zero.
+  for (const gaigen::ExpandedFunction& f : e.functions) {
+    auto t = std::find_if(e.types.begin(), e.types.end(),
+                          [&](const gaigen::TypeSpec& t) { return t.name == f.result_type; });
+    if (t == e.types.end() || !t->synthetic) continue;
+    for (const std::string& field : f.result_fields)
+      EXPECT_NE(field, "F(0)") << f.name << "(" << f.argument_types[0] << ", " << f.argument_types[1] << ") -> "
+                               << f.result_type;
+  }
+}
+
+}  // namespace
