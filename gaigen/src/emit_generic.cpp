@@ -43,31 +43,43 @@ std::vector<BladeTerm> blade_terms(const Algebra& alg, const OrthogonalBasis* o,
   return out;
 }
 
-// acc[i] += Σ c a[p] b[q] for the grade-r part a and grade-s part b, with acc
-// indexed in grade-major order.
-// In the orthogonal basis o (when given) each pair of blades gives one term.
-std::string kernel(const Algebra& alg, const OrthogonalBasis* o, Product p, int r, int s, unsigned& result_grades) {
+// The grade-major index of the first blade of grade g.
+int grade_start_of(const Algebra& alg, int g) {
+  int s = 0;
+  for (int h = 0; h < g; ++h) s += int(alg.blades_of_grade(h).size());
+  return s;
+}
+
+// The terms of the product of the grade-r part of A and the grade-s part of
+// B, in the user basis or (given o) the orthogonal one: per result coordinate
+// (its grade-major index) the sum "c*A[i]*B[j] + ...", with A and B indexed
+// in grade-major order too.
+struct PairTerms {
+  std::map<int, std::string> terms;
+  unsigned grades = 0;   // the result grades that have a term
+  size_t count = 0;      // the number of terms
+};
+PairTerms pair_terms(const Algebra& alg, const OrthogonalBasis* o, Product p, int r, int s, const std::string& A,
+                     const std::string& B) {
   std::vector<Blade> order = grade_major_order(alg);
   std::vector<int> index(alg.size());
   for (size_t i = 0; i < order.size(); ++i) index[order[i]] = int(i);
-  std::vector<Blade> ra = alg.blades_of_grade(r), sb = alg.blades_of_grade(s);
-  std::map<int, std::string> terms;
-  for (size_t i = 0; i < ra.size(); ++i)
-    for (size_t j = 0; j < sb.size(); ++j)
-      for (const BladeTerm& bt : blade_terms(alg, o, p, ra[i], sb[j])) {
-        std::string& t = terms[index[bt.blade]];
+  PairTerms out;
+  for (Blade x : alg.blades_of_grade(r))
+    for (Blade y : alg.blades_of_grade(s))
+      for (const BladeTerm& bt : blade_terms(alg, o, p, x, y)) {
+        std::string& t = out.terms[index[bt.blade]];
         const Rational& c = bt.factors[0];
         bool negative = c < Rational(0);
         Rational m = negative ? -c : c;
         std::string factor = m == Rational(1) ? "" : (m.den() == 1 ? m.to_cpp() : m.to_cpp_float()) + "*";
         for (size_t k = 1; k < bt.factors.size(); ++k) factor += bt.factors[k].to_cpp_float() + "*";
-        std::string term = factor + "a[" + std::to_string(i) + "]*b[" + std::to_string(j) + "]";
+        std::string term = factor + A + "[" + std::to_string(index[x]) + "]*" + B + "[" + std::to_string(index[y]) + "]";
         t += t.empty() ? (negative ? "-" : "") + term : (negative ? " - " : " + ") + term;
-        result_grades |= 1u << grade_of(bt.blade);
+        out.grades |= 1u << grade_of(bt.blade);
+        ++out.count;
       }
-  std::string body;
-  for (const auto& [i, t] : terms) body += "  acc[" + std::to_string(i) + "] += " + t + ";\n";
-  return body;
+  return out;
 }
 
 // y = m x, straight-line, for one grade's change of basis.
@@ -84,12 +96,6 @@ std::string matrix_function(const std::string& name, const Matrix& m) {
 }
 
 }  // namespace
-
-// The generic kernels multiply in the orthogonal basis when it is the cheaper
-// one for the geometric products of grade parts (see OrthogonalBasis::crossover).
-bool multiply_in_orthogonal_basis(const Algebra& alg) {
-  return alg.orthogonal() && alg.orthogonal()->crossover <= 2 * alg.dimension();
-}
 
 // The changes of basis between the user basis and the orthogonal one, grade
 // by grade (for a non-diagonal metric; see congruence.hpp).
@@ -162,34 +168,51 @@ std::string emit_generic_interface(const Algebra& alg) {
   int n = alg.dimension();
   std::ostringstream o;
   o << "// The generic multivector: grade usage gu (bit g set = grade g stored) and\n"
-       "// the coordinates of the stored grades, grade by grade, each grade's blades\n"
-       "// in bitmap order. Every function checks the grade usage at run time.\n"
+       "// the coordinates in grade-major order (grade by grade, each grade's blades\n"
+       "// in bitmap order), grade g at c[grade_start[g]]; the coordinates of the\n"
+       "// grades not in gu are not read. Every function checks the grade usage at\n"
+       "// run time and computes only on the stored grades.\n"
+       "#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC diagnostic push\n"
+       "#pragma GCC diagnostic ignored \"-Wmaybe-uninitialized\"   // the coordinates of grades not in gu are never read\n"
+       "#pragma GCC diagnostic ignored \"-Wuninitialized\"\n#endif\n"
        "class mv {\n public:\n"
        "  static constexpr const char* name = \"mv\";\n"
        "  unsigned gu = 0;\n"
        "  F c[" << alg.size() << "];\n"
        "  mv() = default;\n"
-       "  explicit mv(F scalar) : gu(scalar != F(0) ? 1u : 0u) { c[0] = scalar; }\n"
+       "  explicit mv(F scalar) : gu(scalar != F(0) ? 1u : 0u), c{scalar} {}\n"
        "  // The coordinate of a basis blade (a bitmap, see namespace blade).\n"
        "  F get(unsigned b) const {\n"
-       "    const int g = grade_of_blade[b];\n"
-       "    if (!(gu & (1u << g))) return F(0);\n"
-       "    int offset = 0;\n"
-       "    for (int h = 0; h < g; ++h) offset += (gu & (1u << h)) ? grade_size[h] : 0;\n"
-       "    return c[offset + index_in_grade[b]];\n"
+       "    const int g_ = grade_of_blade[b];\n"
+       "    return (gu >> g_) & 1u ? c[grade_start[g_] + index_in_grade[b]] : F(0);\n"
        "  }\n"
-       "  int size() const { int s = 0; for (int g = 0; g <= dimension; ++g) s += (gu & (1u << g)) ? grade_size[g] : 0; return s; }\n"
-       "  explicit operator F() const { return get(0); }\n"
+       "  // The number of coordinates of the stored grades.\n"
+       "  int size() const { int s_ = 0; for (int g_ = 0; g_ <= dimension; ++g_) s_ += (gu >> g_) & 1u ? grade_size[g_] : 0; return s_; }\n"
+       "  explicit operator F() const { return gu & 1u ? c[0] : F(0); }\n"
        "  // To a specialized type T: T's coordinates (from_mv). Where this drops a\n"
        "  // coordinate that is not zero, it counts itself as the fallback 'lossy T'\n"
        "  // (fallback_report), so that no such loss is silent.\n"
        "  template <class T_> requires requires { T_::blades; } operator T_() const;\n"
-       "  // Compresses a full grade-major array, keeping the grades in 'grades'\n"
-       "  // that have a nonzero coordinate.\n"
-       "  static mv from_full(const F* full, unsigned grades);\n"
+       "  // From a full grade-major array, keeping the grades in 'grades' that have\n"
+       "  // a nonzero coordinate (inline: a conversion from a specialized type folds;\n"
+       "  // it copies every coordinate, so that none is left unset).\n"
+       "  static mv from_full(const F* full_, unsigned grades_) {\n"
+       "    mv r_;\n"
+       "    for (int i_ = 0; i_ < " << alg.size() << "; ++i_) r_.c[i_] = full_[i_];\n"
+       "    for (int g_ = 0; g_ <= dimension; ++g_) {\n"
+       "      if (!((grades_ >> g_) & 1u)) continue;\n"
+       "      bool nonzero_ = false;\n"
+       "      for (int i_ = grade_start[g_]; i_ < grade_start[g_] + grade_size[g_]; ++i_) nonzero_ |= full_[i_] != F(0);\n"
+       "      if (nonzero_) r_.gu |= 1u << g_;\n"
+       "    }\n"
+       "    return r_;\n"
+       "  }\n"
        "  // The full grade-major array of the coordinates.\n"
-       "  void to_full(F* full) const;\n"
-       "};\n\n";
+       "  void to_full(F* full_) const {\n"
+       "    for (int i_ = 0; i_ < " << alg.size() << "; ++i_) full_[i_] = (gu >> grade_of_blade[blade_at[i_]]) & 1u ? c[i_] : F(0);\n"
+       "  }\n"
+       "};\n"
+       "#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC diagnostic pop\n#endif\n" "\n";
   o << emit_outermorphism(alg);
   o << "mv gp(const mv& a, const mv& b);\nmv op(const mv& a, const mv& b);\nmv lc(const mv& a, const mv& b);\n"
        "mv rc(const mv& a, const mv& b);\nF sp(const mv& a, const mv& b);\nmv hip(const mv& a, const mv& b);\n"
@@ -212,142 +235,357 @@ std::string emit_generic_interface(const Algebra& alg) {
   return o.str();
 }
 
+namespace {
+
+// One product's kernels, per pair of grade parts (r, s): its terms in the
+// basis where they cost less (the orthogonal basis when its terms plus the
+// changes of basis of the two parts and of the result grades are fewer than
+// the user basis's terms).
+struct PairKernel {
+  bool orthogonal = false;
+  PairTerms terms;   // on A = the a-side array, B = the b-side array
+};
+
+std::vector<std::vector<PairKernel>> product_kernels(const Algebra& alg, Product p) {
+  int n = alg.dimension();
+  const OrthogonalBasis* o = alg.orthogonal();
+  std::vector<std::vector<PairKernel>> k(n + 1, std::vector<PairKernel>(n + 1));
+  for (int r = 0; r <= n; ++r)
+    for (int s = 0; s <= n; ++s) {
+      PairKernel& pk = k[r][s];
+      pk.terms = pair_terms(alg, nullptr, p, r, s, "A", "B");
+      if (!o || pk.terms.count == 0) continue;
+      PairTerms ot = pair_terms(alg, o, p, r, s, "A", "B");
+      size_t cost = ot.count + nonzeros(o->to_orthogonal[r]) + nonzeros(o->to_orthogonal[s]);
+      for (int t = 0; t <= n; ++t)
+        if (ot.grades & (1u << t)) cost += nonzeros(o->to_user[t]);
+      if (cost < pk.terms.count) pk = PairKernel{true, ot};
+    }
+  return k;
+}
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+  return s;
+}
+
+// The statements of a pair kernel for result grade t, on arrays A and B,
+// into 'out': '=' (every coordinate of grade t, zero where no term) or '+='.
+std::string kernel_lines(const Algebra& alg, const PairTerms& pt, int t, const std::string& A, const std::string& B,
+                         const std::string& out, bool assign, const std::string& indent) {
+  std::vector<Blade> order = grade_major_order(alg);
+  std::string body;
+  for (size_t i = 0; i < order.size(); ++i) {
+    if (grade_of(order[i]) != t) continue;
+    auto it = pt.terms.find(int(i));
+    if (it == pt.terms.end() && !assign) continue;
+    std::string rhs = it == pt.terms.end() ? "F(0)" : replace_all(replace_all(it->second, "A[", A + "["), "B[", B + "[");
+    body += indent + out + "[" + std::to_string(i) + "] " + (assign ? "= " : "+= ") + rhs + ";\n";
+  }
+  return body;
+}
+
+std::string grade_mask_text(unsigned grades) { return std::to_string(grades) + "u"; }
+
+// One product function p_(a, b, want_): the grades in want_ of a p b.
+// Single grade parts (the common case) take one case of a switch with the
+// kernel straight-line into the result; mixed grades accumulate kernel by
+// kernel. Either way the grades that came out zero are dropped.
+std::string emit_product(const Algebra& alg, const char* name, Product p) {
+  int n = alg.dimension();
+  auto k = product_kernels(alg, p);
+  bool any_orthogonal = false;
+  for (int r = 0; r <= n; ++r)
+    for (int s = 0; s <= n; ++s) any_orthogonal |= k[r][s].orthogonal;
+  std::ostringstream o;
+  std::string user_table, orthogonal_table;
+  for (int r = 0; r <= n; ++r) {
+    user_table += "{";
+    orthogonal_table += "{";
+    for (int s = 0; s <= n; ++s) {
+      user_table += grade_mask_text(k[r][s].orthogonal ? 0 : k[r][s].terms.grades) + (s < n ? ", " : "");
+      orthogonal_table += grade_mask_text(k[r][s].orthogonal ? k[r][s].terms.grades : 0) + (s < n ? ", " : "");
+    }
+    user_table += r < n ? "}, " : "}";
+    orthogonal_table += r < n ? "}, " : "}";
+  }
+  // The kernels: r_ += a_ p b_ for the grade parts (r, s), the result grades in want_.
+  for (int r = 0; r <= n; ++r)
+    for (int s = 0; s <= n; ++s) {
+      const PairKernel& pk = k[r][s];
+      if (!pk.terms.grades) continue;
+      o << "kernel_inline_ void " << name << "_" << r << "_" << s << "_(const F* a_, const F* b_, F* r_, unsigned want_) {"
+        << (pk.orthogonal ? "   // orthogonal basis" : "") << "\n";
+      for (int t = 0; t <= n; ++t)
+        if (pk.terms.grades & (1u << t))
+          o << "  if ((want_ >> " << t << ") & 1u) {\n" << kernel_lines(alg, pk.terms, t, "a_", "b_", "r_", false, "    ") << "  }\n";
+      o << "}\n";
+    }
+  o << "// " << name << ": the result grades of each pair of grade parts (user basis";
+  o << (any_orthogonal ? "; orthogonal basis" : "") << ").\n";
+  o << "constexpr unsigned " << name << "_user_grades_[" << n + 1 << "][" << n + 1 << "] = {" << user_table << "};\n";
+  if (any_orthogonal)
+    o << "constexpr unsigned " << name << "_orthogonal_grades_[" << n + 1 << "][" << n + 1 << "] = {" << orthogonal_table << "};\n";
+  o << "// The grades in wanted_ (Want_) or all grades of a " << name << " b.\n"
+       "template <bool Want_> mv " << name << "_(const mv& a, const mv& b, unsigned wanted_) {\n"
+       "  const unsigned want_ = Want_ ? wanted_ : ~0u;\n"
+       "  mv r_;\n"
+       "  const unsigned ga_ = a.gu, gb_ = b.gu;\n"
+       "  if (!ga_ || !gb_) return r_;\n"
+       "  if (!(ga_ & (ga_ - 1)) && !(gb_ & (gb_ - 1))) {   // one grade part each\n"
+       "    switch (lowest_grade_(ga_) * " << n + 1 << " + lowest_grade_(gb_)) {\n";
+  std::vector<Blade> order = grade_major_order(alg);
+  for (int r = 0; r <= n; ++r)
+    for (int s = 0; s <= n; ++s) {
+      const PairKernel& pk = k[r][s];
+      if (!pk.terms.grades) continue;
+      std::string out = pk.orthogonal ? "o_" : "r_.c";
+      o << "      case " << r * (n + 1) + s << ": {\n";
+      if (pk.orthogonal)
+        o << "        F xa_[" << alg.size() << "], xb_[" << alg.size() << "], o_[" << alg.size() << "];\n"
+          << "        to_orthogonal_" << r << "(a.c + " << grade_start_of(alg, r) << ", xa_ + " << grade_start_of(alg, r) << ");\n"
+          << "        to_orthogonal_" << s << "(b.c + " << grade_start_of(alg, s) << ", xb_ + " << grade_start_of(alg, s) << ");\n";
+      // The result starts at -0 where a term comes (-0 + x is x exactly, so the
+      // compiler folds the first addition away), at 0 elsewhere.
+      for (int t = 0; t <= n; ++t) {
+        if (!(pk.terms.grades & (1u << t))) continue;
+        o << "        if ((want_ >> " << t << ") & 1u) {";
+        for (size_t i = 0; i < order.size(); ++i)
+          if (grade_of(order[i]) == t)
+            o << " " << out << "[" << i << "] = " << (pk.terms.terms.count(int(i)) ? "-F(0)" : "F(0)") << ";";
+        o << " }\n";
+      }
+      o << "        " << name << "_" << r << "_" << s << "_(" << (pk.orthogonal ? "xa_, xb_, o_" : "a.c, b.c, r_.c") << ", want_);\n";
+      if (pk.orthogonal)
+        for (int t = 0; t <= n; ++t)
+          if (pk.terms.grades & (1u << t))
+            o << "        if ((want_ >> " << t << ") & 1u) to_user_" << t << "(o_ + " << grade_start_of(alg, t) << ", r_.c + "
+              << grade_start_of(alg, t) << ");\n";
+      o << "        r_.gu = 0u";
+      for (int t = 0; t <= n; ++t)
+        if (pk.terms.grades & (1u << t))
+          o << " | (((want_ >> " << t << ") & 1u) && nonzero_range_(r_.c, " << grade_start_of(alg, t) << ", "
+            << grade_start_of(alg, t) + int(alg.blades_of_grade(t).size()) << ") ? " << (1u << t) << "u : 0u)";
+      o << ";\n        return r_;\n      }\n";
+    }
+  o << "      default: return r_;\n    }\n  }\n";
+  // Mixed grades: accumulate, kernel by kernel.
+  o << "  unsigned touched_ = 0" << (any_orthogonal ? ", touched_o_ = 0" : "") << ";\n"
+       "  for (unsigned x_ = ga_; x_; x_ &= x_ - 1)\n"
+       "    for (unsigned y_ = gb_; y_; y_ &= y_ - 1) {\n"
+       "      touched_ |= " << name << "_user_grades_[lowest_grade_(x_)][lowest_grade_(y_)];\n";
+  if (any_orthogonal)
+    o << "      touched_o_ |= " << name << "_orthogonal_grades_[lowest_grade_(x_)][lowest_grade_(y_)];\n";
+  o << "    }\n  touched_ &= want_;\n";
+  if (any_orthogonal)
+    o << "  touched_o_ &= want_;\n"
+         "  F xa_[" << alg.size() << "], xb_[" << alg.size() << "], o_[" << alg.size() << "];\n"
+         "  if (touched_o_) {\n"
+         "    to_orthogonal_parts_(a, xa_);\n    to_orthogonal_parts_(b, xb_);\n"
+         "    zero_grades_(o_, touched_o_);\n  }\n"
+         "  zero_grades_(r_.c, touched_ | touched_o_);\n";
+  else
+    o << "  zero_grades_(r_.c, touched_);\n";
+  o << "  for (unsigned x_ = ga_; x_; x_ &= x_ - 1)\n"
+       "    for (unsigned y_ = gb_; y_; y_ &= y_ - 1) {\n"
+       "      switch (lowest_grade_(x_) * " << n + 1 << " + lowest_grade_(y_)) {\n";
+  for (int r = 0; r <= n; ++r)
+    for (int s = 0; s <= n; ++s) {
+      const PairKernel& pk = k[r][s];
+      if (!pk.terms.grades) continue;
+      o << "        case " << r * (n + 1) + s << ": " << name << "_" << r << "_" << s << "_("
+        << (pk.orthogonal ? "xa_, xb_, o_" : "a.c, b.c, r_.c") << ", want_); break;\n";
+    }
+  o << "        default: break;\n      }\n    }\n";
+  if (any_orthogonal)
+    o << "  for (unsigned x_ = touched_o_; x_; x_ &= x_ - 1) {\n"
+         "    const int t_ = lowest_grade_(x_);\n"
+         "    F u_[" << alg.size() << "];\n"
+         "    to_user[t_](o_ + grade_start[t_], u_);\n"
+         "    for (int i_ = 0; i_ < grade_size[t_]; ++i_) r_.c[grade_start[t_] + i_] += u_[i_];\n"
+         "  }\n"
+         "  r_.gu = nonzero_grades_(r_.c, touched_ | touched_o_);\n";
+  else
+    o << "  r_.gu = nonzero_grades_(r_.c, touched_);\n";
+  o << "  return r_;\n}\n\n";
+  return o.str();
+}
+
+// sp(a, b) and norm2(a) = <a ~a>_0: the sum over the common grades of the
+// scalar kernels, straight into an F. <A_r B_s>_0 is zero unless r = s.
+std::string emit_scalar_products(const Algebra& alg) {
+  int n = alg.dimension();
+  auto k = product_kernels(alg, Product::scalar);
+  for (int r = 0; r <= n; ++r)
+    for (int s = 0; s <= n; ++s)
+      if (r != s && k[r][s].terms.count) throw std::logic_error("a scalar product of different grades");
+  std::ostringstream o;
+  auto body = [&](bool norm) {
+    std::string text = "  F s_ = F(0);\n  for (unsigned x_ = " + std::string(norm ? "a.gu" : "a.gu & b.gu") +
+                       "; x_; x_ &= x_ - 1) {\n    switch (lowest_grade_(x_)) {\n";
+    for (int g = 0; g <= n; ++g) {
+      const PairKernel& pk = k[g][g];
+      auto it = pk.terms.terms.find(0);
+      if (it == pk.terms.terms.end()) continue;
+      std::string sign = norm && reverse_sign(g) < 0 ? "-" : "";
+      std::string start = std::to_string(grade_start_of(alg, g));
+      text += "      case " + std::to_string(g) + ": {\n";
+      std::string A = "a.c", B = norm ? "a.c" : "b.c";
+      if (pk.orthogonal) {
+        text += "        F xa_[" + std::to_string(alg.size()) + "], xb_[" + std::to_string(alg.size()) + "];\n";
+        text += "        to_orthogonal_" + std::to_string(g) + "(a.c + " + start + ", xa_ + " + start + ");\n";
+        text += "        to_orthogonal_" + std::to_string(g) + "(" + B + " + " + start + ", xb_ + " + start + ");\n";
+        A = "xa_";
+        B = "xb_";
+      }
+      text += "        s_ " + std::string(sign.empty() ? "+=" : "-=") + " " +
+              replace_all(replace_all(it->second, "A[", A + "["), "B[", B + "[") + ";\n        break;\n      }\n";
+    }
+    return text + "      default: break;\n    }\n  }\n  return s_;\n";
+  };
+  o << "F sp(const mv& a, const mv& b) {\n" << body(false) << "}\n";
+  o << "F norm2(const mv& a) {\n" << body(true) << "}\n";
+  return o.str();
+}
+
+}  // namespace
+
 // The kernels and the generic functions (inside a float namespace).
 std::string emit_generic_source(const Algebra& alg, const BladeSum& pseudo, const BladeSum& pseudo_inverse) {
   int n = alg.dimension();
-  std::vector<Blade> order = grade_major_order(alg);
-  std::vector<int> index(alg.size());
-  for (size_t i = 0; i < order.size(); ++i) index[order[i]] = int(i);
   std::ostringstream o;
-  bool orthogonal = multiply_in_orthogonal_basis(alg);
-  const OrthogonalBasis* kernel_basis = orthogonal ? alg.orthogonal() : nullptr;
+  bool orthogonal = alg.orthogonal() != nullptr;
+  o << "// A result's coordinates of the grades it does not use stay unset.\n" "#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC diagnostic push\n"
+       "#pragma GCC diagnostic ignored \"-Wmaybe-uninitialized\"   // the coordinates of grades not in gu are never read\n"
+       "#pragma GCC diagnostic ignored \"-Wuninitialized\"\n#endif\n";
   o << "namespace {\n\n";
   if (orthogonal)
-    o << "// The kernels multiply in the orthogonal basis (see to_orthogonal in the header),\n"
-         "// where a product of two basis blades is one signed, scaled blade.\n";
+    o << "// A kernel multiplies in the orthogonal basis (see to_orthogonal in the header),\n"
+         "// where a product of two basis blades is one signed, scaled blade, where that\n"
+         "// costs fewer terms than the user basis, changes of basis included.\n";
   else if (!alg.orthogonal_note().empty())
     o << "// The kernels multiply in the user basis: " << alg.orthogonal_note() << ".\n";
-  o << "using kernel = void (*)(const F* a, const F* b, F* acc);\n"
-       "struct product_table { kernel k[" << n + 1 << "][" << n + 1 << "]; unsigned grades[" << n + 1 << "][" << n + 1 << "]; };\n\n";
-  for (const KernelSet& ks : kernel_sets) {
-    std::string table_k, table_g;
-    for (int r = 0; r <= n; ++r) {
-      table_k += "  {";
-      table_g += "  {";
-      for (int s = 0; s <= n; ++s) {
-        unsigned grades = 0;
-        std::string body = kernel(alg, kernel_basis, ks.product, r, s, grades);
-        std::string kname = std::string(ks.name) + "_" + std::to_string(r) + "_" + std::to_string(s);
-        if (!body.empty()) {
-          bool uses_a = body.find("a[") != std::string::npos;
-          o << "void " << kname << "(const F* " << (uses_a ? "a" : "") << ", const F* b, F* acc) {\n" << body << "}\n";
-          table_k += kname;
-        } else {
-          table_k += "nullptr";
-        }
-        table_g += std::to_string(grades) + "u";
-        if (s < n) { table_k += ", "; table_g += ", "; }
-      }
-      table_k += "},\n";
-      table_g += "},\n";
-    }
-    o << "constexpr product_table " << ks.name << "_table = {{\n" << table_k << "}, {\n" << table_g << "}};\n\n";
-  }
-  if (orthogonal)
-    o << "// The stored grades of a, each mapped by its grade's change of basis.\n"
-         "void convert(const mv& a, void (*const* by_grade)(const F*, F*), F* out) {\n"
-         "  for (int g = 0, offset = 0; g <= dimension; ++g)\n"
-         "    if (a.gu & (1u << g)) { by_grade[g](a.c + offset, out + offset); offset += grade_size[g]; }\n"
-         "}\n\n";
-  o << "mv run(const product_table& t, const mv& a, const mv& b) {\n"
-       "  F acc[" << alg.size() << "] = {};\n"
-       "  unsigned touched = 0;\n";
-  if (orthogonal)
-    o << "  F xa[" << alg.size() << "], xb[" << alg.size() << "];\n"
-         "  convert(a, to_orthogonal, xa);\n  convert(b, to_orthogonal, xb);\n";
-  o << "  const F* pa = " << (orthogonal ? "xa" : "a.c") << ";\n"
-       "  for (int r = 0; r <= dimension; ++r) {\n"
-       "    if (!(a.gu & (1u << r))) continue;\n"
-       "    const F* pb = " << (orthogonal ? "xb" : "b.c") << ";\n"
-       "    for (int s = 0; s <= dimension; ++s) {\n"
-       "      if (!(b.gu & (1u << s))) continue;\n"
-       "      if (t.k[r][s]) { t.k[r][s](pa, pb, acc); touched |= t.grades[r][s]; }\n"
-       "      pb += grade_size[s];\n"
-       "    }\n"
-       "    pa += grade_size[r];\n"
-       "  }\n";
-  if (orthogonal)
-    o << "  F user[" << alg.size() << "];\n"
-         "  for (int g = 0; g <= dimension; ++g)\n"
-         "    if (touched & (1u << g)) to_user[g](acc + grade_start[g], user + grade_start[g]);\n"
-         "  return mv::from_full(user, touched);\n";
+  o << "// Optimized, every kernel is inlined into its product's cases: the compiler\n"
+       "// then writes a single pair's result in place.\n"
+       "#if defined(__GNUC__) && defined(__OPTIMIZE__)\n#define kernel_inline_ [[gnu::always_inline]] inline\n#else\n#define kernel_inline_ inline\n#endif\n"
+       "inline int lowest_grade_(unsigned x_) {\n"
+       "#if defined(__GNUC__)\n  return __builtin_ctz(x_);\n#else\n"
+       "  int g_ = 0;\n  while (!((x_ >> g_) & 1u)) ++g_;\n  return g_;\n#endif\n}\n"
+       "// Whether c_[begin_, end_) has a coordinate that is not (+ or -) zero: the OR\n"
+       "// of their bits without the sign bit, branch-free (a NaN is not zero).\n"
+       "inline bool nonzero_range_(const F* c_, int begin_, int end_) {\n"
+       "#if defined(__GNUC__)\n"
+       "  using U_ = std::conditional_t<sizeof(F) == 8, std::uint64_t, std::uint32_t>;\n"
+       "  static_assert(sizeof(U_) == sizeof(F));\n"
+       "  U_ bits_ = 0;\n"
+       "  for (int i_ = begin_; i_ < end_; ++i_) {\n"
+       "    U_ u_;\n"
+       "    __builtin_memcpy(&u_, c_ + i_, sizeof u_);\n"
+       "    bits_ |= u_;\n"
+       "  }\n"
+       "  return U_(bits_ << 1) != 0;\n"
+       "#else\n"
+       "  bool nonzero_ = false;\n"
+       "  for (int i_ = begin_; i_ < end_; ++i_) nonzero_ |= c_[i_] != F(0);\n"
+       "  return nonzero_;\n"
+       "#endif\n}\n"
+       "// The grades of 'grades' that have a nonzero coordinate in c_.\n"
+       "inline unsigned nonzero_grades_(const F* c_, unsigned grades_) {\n"
+       "  unsigned out_ = 0;\n"
+       "  for (unsigned x_ = grades_; x_; x_ &= x_ - 1) {\n"
+       "    const int g_ = lowest_grade_(x_);\n"
+       "    if (nonzero_range_(c_, grade_start[g_], grade_start[g_] + grade_size[g_])) out_ |= 1u << g_;\n"
+       "  }\n  return out_;\n}\n"
+       "// Zeroes the grades 'grades' of c_ (in a small algebra all of c_: one fixed-size\n"
+       "// loop costs less than one per grade).\n"
+       "inline void zero_grades_(F* c_, [[maybe_unused]] unsigned grades_) {\n";
+  if (alg.size() <= 64)
+    o << "  for (int i_ = 0; i_ < " << alg.size() << "; ++i_) c_[i_] = F(0);\n}\n";
   else
-    o << "  return mv::from_full(acc, touched);\n";
-  o << "}\n\n"
-       "[[maybe_unused]] mv constant(std::initializer_list<std::pair<unsigned, F>> coordinates) {\n"
+    o << "  for (unsigned x_ = grades_; x_; x_ &= x_ - 1) {\n"
+         "    const int g_ = lowest_grade_(x_);\n"
+         "    for (int i_ = grade_start[g_]; i_ < grade_start[g_] + grade_size[g_]; ++i_) c_[i_] = F(0);\n"
+         "  }\n}\n";
+  if (orthogonal)
+    o << "// The stored grades of a in the orthogonal basis, at their grade-major places.\n"
+         "[[maybe_unused]] void to_orthogonal_parts_(const mv& a, F* out_) {\n"
+         "  for (unsigned x_ = a.gu; x_; x_ &= x_ - 1) {\n"
+         "    const int g_ = lowest_grade_(x_);\n"
+         "    to_orthogonal[g_](a.c + grade_start[g_], out_ + grade_start[g_]);\n"
+         "  }\n}\n";
+  o << "\n";
+  for (const KernelSet& ks : kernel_sets)
+    if (ks.product != Product::scalar) o << emit_product(alg, ks.name, ks.product);
+  o << "[[maybe_unused]] mv constant(std::initializer_list<std::pair<unsigned, F>> coordinates) {\n"
        "  F full[" << alg.size() << "] = {};\n  unsigned grades = 0;\n"
        "  for (auto [b, v] : coordinates) { full[grade_start[grade_of_blade[b]] + index_in_grade[b]] = v; grades |= 1u << grade_of_blade[b]; }\n"
-       "  return mv::from_full(full, grades);\n}\n\n"
-       "mv map_grades(const mv& a, const int* sign) {\n"
-       "  mv r = a;\n  int offset = 0;\n"
-       "  for (int g = 0; g <= dimension; ++g) {\n"
-       "    if (!(a.gu & (1u << g))) continue;\n"
-       "    for (int i = 0; i < grade_size[g]; ++i) r.c[offset + i] = F(sign[g]) * a.c[offset + i];\n"
-       "    offset += grade_size[g];\n  }\n  return r;\n}\n\n";
-  auto signs = [&](int (*f)(int)) {
-    std::string s = "{";
-    for (int g = 0; g <= n; ++g) s += std::to_string(f(g)) + (g < n ? ", " : "}");
-    return s;
+       "  return mv::from_full(full, grades);\n}\n\n";
+  // The grades each sign map negates.
+  auto negated = [&](int (*f)(int)) {
+    unsigned m = 0;
+    for (int g = 0; g <= n; ++g)
+      if (f(g) < 0) m |= 1u << g;
+    return grade_mask_text(m);
   };
-  o << "constexpr int reverse_signs[] = " << signs(reverse_sign) << ";\n"
-    << "constexpr int involution_signs[] = " << signs(involution_sign) << ";\n"
-    << "constexpr int conjugate_signs[] = " << signs(conjugate_sign) << ";\n\n";
+  o << "// a with the grades in 'negated' negated.\n"
+       "mv negate_grades_(const mv& a, unsigned negated_) {\n"
+       "  mv r_ = a;\n"
+       "  for (unsigned x_ = a.gu & negated_; x_; x_ &= x_ - 1) {\n"
+       "    const int g_ = lowest_grade_(x_);\n"
+       "    for (int i_ = grade_start[g_]; i_ < grade_start[g_] + grade_size[g_]; ++i_) r_.c[i_] = -a.c[i_];\n"
+       "  }\n  return r_;\n}\n\n";
+  // a + b or a - b, grade by grade.
+  auto add_sub = [&](const char* name, const char* op) {
+    o << "mv " << name << "(const mv& a, const mv& b) {\n"
+         "  mv r_;\n"
+         "  const unsigned both_ = a.gu & b.gu;\n"
+         "  r_.gu = (a.gu | b.gu) & ~both_;\n"
+         "  for (unsigned x_ = a.gu & ~both_; x_; x_ &= x_ - 1) {\n"
+         "    const int g_ = lowest_grade_(x_);\n"
+         "    for (int i_ = grade_start[g_]; i_ < grade_start[g_] + grade_size[g_]; ++i_) r_.c[i_] = a.c[i_];\n"
+         "  }\n"
+         "  for (unsigned x_ = b.gu & ~both_; x_; x_ &= x_ - 1) {\n"
+         "    const int g_ = lowest_grade_(x_);\n"
+         "    for (int i_ = grade_start[g_]; i_ < grade_start[g_] + grade_size[g_]; ++i_) r_.c[i_] = " << (op[0] == '-' ? "-" : "") << "b.c[i_];\n"
+         "  }\n"
+         "  for (unsigned x_ = both_; x_; x_ &= x_ - 1) {\n"
+         "    const int g_ = lowest_grade_(x_);\n"
+         "    bool nonzero_ = false;\n"
+         "    for (int i_ = grade_start[g_]; i_ < grade_start[g_] + grade_size[g_]; ++i_) {\n"
+         "      r_.c[i_] = a.c[i_] " << op << " b.c[i_];\n"
+         "      nonzero_ |= r_.c[i_] != F(0);\n"
+         "    }\n"
+         "    if (nonzero_) r_.gu |= 1u << g_;\n"
+         "  }\n  return r_;\n}\n";
+  };
+  o << "}  // namespace\n\n";
+  for (const KernelSet& ks : kernel_sets)
+    if (ks.product != Product::scalar)
+      o << "mv " << ks.name << "(const mv& a, const mv& b) { return " << ks.name << "_<false>(a, b, ~0u); }\n";
+  o << emit_scalar_products(alg);
+  add_sub("add", "+");
+  add_sub("sub", "-");
+  o << "mv neg(const mv& a) { return negate_grades_(a, ~0u); }\n"
+       "mv scale(const mv& a, F s) {\n"
+       "  if (s == F(0)) return mv();\n"
+       "  mv r_ = a;\n"
+       "  for (unsigned x_ = a.gu; x_; x_ &= x_ - 1) {\n"
+       "    const int g_ = lowest_grade_(x_);\n"
+       "    for (int i_ = grade_start[g_]; i_ < grade_start[g_] + grade_size[g_]; ++i_) r_.c[i_] *= s;\n"
+       "  }\n  return r_;\n}\n"
+       "mv reverse(const mv& a) { return negate_grades_(a, " << negated(reverse_sign) << "); }\n"
+       "mv involution(const mv& a) { return negate_grades_(a, " << negated(involution_sign) << "); }\n"
+       "mv conjugate(const mv& a) { return negate_grades_(a, " << negated(conjugate_sign) << "); }\n"
+       "mv grade(const mv& a, int g) {\n"
+       "  mv r_;\n"
+       "  if (g < 0 || g > dimension || !((a.gu >> g) & 1u)) return r_;\n"
+       "  for (int i_ = grade_start[g]; i_ < grade_start[g] + grade_size[g]; ++i_) r_.c[i_] = a.c[i_];\n"
+       "  r_.gu = 1u << g;\n  return r_;\n}\n";
   auto constant_text = [&](const BladeSum& v) {
     std::string s = "constant({";
     for (const auto& [b, c] : v) s += "{" + std::to_string(b) + "u, " + c.to_cpp_float() + "}";
     return s + "})";
   };
-  o << "}  // namespace\n\n"
-       "mv mv::from_full(const F* full, unsigned grades) {\n"
-       "  mv r;\n  int offset = 0;\n"
-       "  for (int g = 0; g <= dimension; ++g) {\n"
-       "    if (!(grades & (1u << g))) continue;\n"
-       "    const F* part = full + grade_start[g];\n"
-       "    bool nonzero = false;\n"
-       "    for (int i = 0; i < grade_size[g]; ++i) nonzero |= part[i] != F(0);\n"
-       "    if (!nonzero) continue;\n"
-       "    for (int i = 0; i < grade_size[g]; ++i) r.c[offset + i] = part[i];\n"
-       "    offset += grade_size[g];\n    r.gu |= 1u << g;\n  }\n  return r;\n}\n\n"
-       "void mv::to_full(F* full) const {\n"
-       "  for (int i = 0; i < " << alg.size() << "; ++i) full[i] = F(0);\n"
-       "  int offset = 0;\n"
-       "  for (int g = 0; g <= dimension; ++g) {\n"
-       "    if (!(gu & (1u << g))) continue;\n"
-       "    for (int i = 0; i < grade_size[g]; ++i) full[grade_start[g] + i] = c[offset + i];\n"
-       "    offset += grade_size[g];\n  }\n}\n\n"
-       "mv gp(const mv& a, const mv& b) { return run(gp_table, a, b); }\n"
-       "mv op(const mv& a, const mv& b) { return run(op_table, a, b); }\n"
-       "mv lc(const mv& a, const mv& b) { return run(lc_table, a, b); }\n"
-       "mv rc(const mv& a, const mv& b) { return run(rc_table, a, b); }\n"
-       "F sp(const mv& a, const mv& b) { return run(sp_table, a, b).get(0); }\n"
-       "mv hip(const mv& a, const mv& b) { return run(hip_table, a, b); }\n\n"
-       "mv add(const mv& a, const mv& b) {\n"
-       "  F x[" << alg.size() << "], y[" << alg.size() << "];\n  a.to_full(x);\n  b.to_full(y);\n"
-       "  for (int i = 0; i < " << alg.size() << "; ++i) x[i] += y[i];\n"
-       "  return mv::from_full(x, a.gu | b.gu);\n}\n"
-       "mv sub(const mv& a, const mv& b) {\n"
-       "  F x[" << alg.size() << "], y[" << alg.size() << "];\n  a.to_full(x);\n  b.to_full(y);\n"
-       "  for (int i = 0; i < " << alg.size() << "; ++i) x[i] -= y[i];\n"
-       "  return mv::from_full(x, a.gu | b.gu);\n}\n"
-       "mv neg(const mv& a) { return scale(a, F(-1)); }\n"
-       "mv scale(const mv& a, F s) {\n"
-       "  if (s == F(0)) return mv();\n"
-       "  mv r = a;\n  for (int i = 0, k = a.size(); i < k; ++i) r.c[i] *= s;\n  return r;\n}\n"
-       "mv reverse(const mv& a) { return map_grades(a, reverse_signs); }\n"
-       "mv involution(const mv& a) { return map_grades(a, involution_signs); }\n"
-       "mv conjugate(const mv& a) { return map_grades(a, conjugate_signs); }\n"
-       "mv grade(const mv& a, int g) {\n"
-       "  F x[" << alg.size() << "];\n  a.to_full(x);\n  return mv::from_full(x, a.gu & (1u << g));\n}\n";
   if (!pseudo_inverse.empty()) {
     o << "mv dual(const mv& a) { static const mv inverse_pseudoscalar = " << constant_text(pseudo_inverse) << "; return lc(a, inverse_pseudoscalar); }\n"
       << "mv undual(const mv& a) { static const mv pseudoscalar = " << constant_text(pseudo) << "; return lc(a, pseudoscalar); }\n";
@@ -355,21 +593,21 @@ std::string emit_generic_source(const Algebra& alg, const BladeSum& pseudo, cons
     o << "mv dual(const mv&) { throw std::domain_error(\"" << "dual: the metric is degenerate\"); }\n"
       << "mv undual(const mv&) { throw std::domain_error(\"" << "undual: the metric is degenerate\"); }\n";
   }
-  o << "F norm2(const mv& a) { return sp(a, reverse(a)); }\n"
-       "F norm(const mv& a) { return std::sqrt(std::abs(norm2(a))); }\n"
+  o << "F norm(const mv& a) { return std::sqrt(std::abs(norm2(a))); }\n"
        "mv versor_inverse(const mv& a) { return scale(reverse(a), F(1) / norm2(a)); }\n"
-       "mv apply_versor(const mv& v, const mv& x) {\n"
-       "  F full[" << alg.size() << "];\n  gp(gp(v, x), versor_inverse(v)).to_full(full);\n"
-       "  return mv::from_full(full, x.gu);\n}\n"
-       "mv apply_unit_versor(const mv& v, const mv& x) {\n"
-       "  F full[" << alg.size() << "];\n  gp(gp(v, x), reverse(v)).to_full(full);\n"
-       "  return mv::from_full(full, x.gu);\n}\n"
+       "// Only the grades of x are computed in the second product.\n"
+       "mv apply_versor(const mv& v, const mv& x) { return gp_<true>(gp(v, x), versor_inverse(v), x.gu); }\n"
+       "mv apply_unit_versor(const mv& v, const mv& x) { return gp_<true>(gp(v, x), reverse(v), x.gu); }\n"
        "// exp(a0 + A) = e^a0 exp(A), the scalar part a0 commuting with all. Where\n"
        "// A A is a scalar s2 (up to round-off), the closed form cos/sin, cosh/sinh or\n"
        "// 1 + A; elsewhere (a non-simple bivector, any other A) the Taylor series of\n"
        "// x = A / 2^k, with x and x x at most 1/2 and 1/4, squared k times.\n"
        "F largest_coordinate_(const mv& a) {\n"
-       "  F m = F(0);\n  for (int i = 0, k = a.size(); i < k; ++i) m = std::max(m, std::abs(a.c[i]));\n  return m;\n}\n"
+       "  F m_ = F(0);\n"
+       "  for (unsigned x_ = a.gu; x_; x_ &= x_ - 1) {\n"
+       "    const int g_ = lowest_grade_(x_);\n"
+       "    for (int i_ = grade_start[g_]; i_ < grade_start[g_] + grade_size[g_]; ++i_) m_ = std::max(m_, std::abs(a.c[i_]));\n"
+       "  }\n  return m_;\n}\n"
        "mv exp(const mv& a) {\n"
        "  const F a0 = a.get(0);\n"
        "  const mv A = a0 == F(0) ? a : sub(a, mv(a0));\n"
@@ -395,18 +633,20 @@ std::string emit_generic_source(const Algebra& alg, const BladeSum& pseudo, cons
        "  }\n"
        "  return a0 == F(0) ? e : scale(e, std::exp(a0));\n}\n\n"
        "mv apply_om(const om& M, const mv& a) {\n"
-       "  F in[" << alg.size() << "], out[" << alg.size() << "] = {};\n  a.to_full(in);\n"
-       "  out[0] = in[0];\n"
-       "  const F* matrices[] = {nullptr";
+       "  mv r_;\n"
+       "  const F* matrices_[] = {nullptr";
   for (int g = 1; g <= n; ++g) o << ", &M.g" << g << "[0][0]";
   o << "};\n"
-       "  for (int g = 1; g <= dimension; ++g) {\n"
-       "    if (!(a.gu & (1u << g))) continue;\n"
-       "    const int k = grade_size[g], s = grade_start[g];\n"
-       "    for (int r = 0; r < k; ++r)\n"
-       "      for (int c = 0; c < k; ++c) out[s + r] += matrices[g][r * k + c] * in[s + c];\n"
+       "  for (unsigned x_ = a.gu; x_; x_ &= x_ - 1) {\n"
+       "    const int g_ = lowest_grade_(x_), k_ = grade_size[g_], s_ = grade_start[g_];\n"
+       "    if (g_ == 0) { r_.c[0] = a.c[0]; continue; }\n"
+       "    for (int i_ = 0; i_ < k_; ++i_) {\n"
+       "      F v_ = F(0);\n"
+       "      for (int j_ = 0; j_ < k_; ++j_) v_ += matrices_[g_][i_ * k_ + j_] * a.c[s_ + j_];\n"
+       "      r_.c[s_ + i_] = v_;\n"
+       "    }\n"
        "  }\n"
-       "  return mv::from_full(out, a.gu);\n}\n\n"
+       "  r_.gu = nonzero_grades_(r_.c, a.gu);\n  return r_;\n}\n\n"
        "// The general inverse: solve L_a x = 1 for the left multiplication matrix\n"
        "// L_a, by Gaussian elimination with partial pivoting.\n"
        "mv inverse(const mv& a) {\n"
@@ -432,6 +672,7 @@ std::string emit_generic_source(const Algebra& alg, const BladeSum& pseudo, cons
        "      for (int j = col; j <= n; ++j) m[i * (n + 1) + j] -= f * m[col * (n + 1) + j];\n    }\n  }\n"
        "  F x[n];\n  for (int i = 0; i < n; ++i) x[i] = m[i * (n + 1) + n] / m[i * (n + 1) + i];\n"
        "  return mv::from_full(x, (1u << (dimension + 1)) - 1);\n}\n";
+  o << "#undef kernel_inline_\n" "#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC diagnostic pop\n#endif\n";
   return o.str();
 }
 
