@@ -69,7 +69,9 @@ ROWS = [
     ("paper", "rotation/translation of a plane", "x.1", {
         "3dla": [fn("apply", r"Plane&")], "3dga": [fn("apply", r"Plane&")], "4dla": [fn("apply", r"Plane&")],
         "4dga": [fn("apply", r"const X&")], "5dga": [fn("apply", r"Plane&")]}),
-    ("paper", "line-plane intersection (BSP crossing)", "x.2", {ALL: [fn("cross")]}),
+    ("paper", "line-plane intersection (BSP crossing)", "x.2", {ALL: [fn("cross", r"Line&")]}),
+    ("ray tracer", "traversal form and axis-plane crossing (BSP)", "x.2",
+     {ALL: [fn("axis_line"), fn("cross", r"AxisLine")]}),
     ("paper", "line-triangle intersection", "x.2", {ALL: [fn("intersect", r"Triangle&")]}),
     ("paper", "line-sphere intersection", "x.3", {ALL: [fn("intersect", r"Sphere&")]}),
     ("paper", "reflection of a directed line", "x.4", {ALL: [fn("reflect")]}),

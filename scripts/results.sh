@@ -15,7 +15,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 bin=build/bin
-for exe in gaigen figure4 bench_models bench_products record_rays embree_compare accuracy stability; do
+for exe in gaigen figure4 bench_models bench_products record_rays embree_compare scaling accuracy stability; do
   [ -x "$bin/$exe" ] || { echo "results.sh: $bin/$exe is missing; run ./build.sh first" >&2; exit 1; }
 done
 out=docs/results
@@ -37,6 +37,9 @@ echo "== Embree" >&2
 "$bin/record_rays" --scene scenes/paper.scene --out "$work/paper.rays" >"$work/record.txt"
 "$bin/embree_compare" --rays "$work/paper.rays" --scene scenes/paper.scene --passes 3 --by-kind \
   --markdown "$out/embree.md" >/dev/null
+
+echo "== cost curve (triangles, pixels, threads)" >&2
+"$bin/scaling" --markdown "$out/scaling.md" --plot "$out/scaling.png" >/dev/null
 
 echo "== generator scale" >&2
 bench/gaigen_scale/gaigen_scale.py --gaigen "$bin/gaigen" --append bench/gaigen_scale/before.md --markdown "$out/gaigen-scale.md" --work "$work/gaigen_scale" 2>/dev/null
@@ -102,7 +105,15 @@ commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
   echo "\`build/bin/embree_compare --rays paper.rays --scene scenes/paper.scene --passes 3 --by-kind --markdown docs/results/embree.md\`."
   echo
   sed -n '/^| configuration | model Mrays/,/^$/p' "$out/embree.md"
-  grep '^Target (issue 5)' "$out/embree.md" || true
+  grep '^Target (issue 10)' "$out/embree.md" || true
+  echo
+  echo "## The cost curve: triangles, pixels, threads"
+  echo
+  echo "[scaling.md](scaling.md), made by \`build/bin/scaling --markdown docs/results/scaling.md --plot docs/results/scaling.png\`:"
+  echo
+  sed -n '/^## Triangles/,/^## Pixels/p' "$out/scaling.md" | sed '1d;$d'
+  echo
+  echo "![cost curve](scaling.png)"
   echo
   echo "## Generator scale"
   echo

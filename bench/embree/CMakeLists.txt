@@ -49,6 +49,9 @@ ${entries}};
 extern const std::size_t kConfigCount = sizeof(kConfigs) / sizeof(kConfigs[0]);
 }  // namespace rt::embree_bench
 " @ONLY)
-add_executable(embree_compare embree_compare.cpp ${gen}/configs.cpp ${sources})
-target_link_libraries(embree_compare PRIVATE rt_embree ${rt_libraries} five_models_command)
+# The replays, shared by embree_compare and bench/scaling.
+add_library(rt_replays STATIC ${gen}/configs.cpp ${sources})
+target_link_libraries(rt_replays PUBLIC rt_embree ${rt_libraries})
+add_executable(embree_compare embree_compare.cpp)
+target_link_libraries(embree_compare PRIVATE rt_replays five_models_command)
 add_dependencies(embree_compare rt_textures)

@@ -212,7 +212,8 @@ int main(int argc, char** argv) {
        << ", reflected " << by_kind[2] << ", refracted " << by_kind[3] << "); scene `" << scene_file << "`, "
        << scene.triangles() << " triangles in " << scene.meshes.size() << " meshes.\n\n";
     md << "Each ray replayed on 1 thread as one nearest-hit query over (tmin, tmax), skipping the face it leaves from. "
-          "Model: `World<M>::nearest` (bounding sphere, then the mesh's SAH kd-tree; `M::cross` per node, "
+          "Model: `World<M>::nearest` (bounding sphere, then the mesh's SAH kd-tree: the line's traversal form "
+          "`M::axis_line` once, `M::cross(form, axis, offset)` per node, "
           "`M::intersect` per triangle), the ray made as `M::line(M::point(o), M::point(o + d))`. Embree: "
        << device.describe() << ", `rtcIntersect1`, RTC_BUILD_QUALITY_HIGH" << (robust ? ", RTC_SCENE_FLAG_ROBUST" : "")
        << ", the same triangles in float, the skipped face rejected by a context filter. Rays per second: the median of "
@@ -265,7 +266,7 @@ int main(int argc, char** argv) {
       TraversalStats ts = traversal_stats(scene, rf.rays);
       auto per = [](uint64_t a, uint64_t n) { return fmt("%.2f", n ? double(a) / double(n) : 0.0); };
       md << "\nThe models' traversal per ray (counted on 3dla double; the trees and decisions are the same in every "
-            "model up to rounding): bounding-sphere tests, node crossings (`M::cross`), line-triangle tests "
+            "model up to rounding): bounding-sphere tests, node crossings (`M::cross(form, axis, offset)`), line-triangle tests "
             "(`M::intersect`).\n\n| rays | count | sphere tests | node crossings | triangle tests |\n"
             "|---|---:|---:|---:|---:|\n";
       md << "| all | " << ts.all.rays << " | " << per(ts.all.spheres, ts.all.rays) << " | "
@@ -281,12 +282,33 @@ int main(int argc, char** argv) {
            << ts.mesh_nodes[k] << " nodes) " << per(ts.triangles_by_mesh[k], ts.all.rays);
       md << ".\n";
     }
-    for (const Row& r : rows)
-      if (r.name == "3dla-double" && r.error.empty()) {
-        double ratio = r.model_s / r.embree_s;
-        md << "\nTarget (issue 5): 3dla traversal within 3x of Embree's rays per second: Embree ÷ 3dla-double = "
-           << fmt("%.2f", ratio) << ", " << (ratio <= 3 ? "met" : "missed") << ".\n";
-      }
+    // Targets (issue 10): Embree / 3dla-double <= 2, and every GA model's
+    // specialized traversal within 1.10x of 3dla's time in the same precision.
+    auto find = [&](const std::string& name) -> const Row* {
+      for (const Row& r : rows)
+        if (r.name == name && r.error.empty()) return &r;
+      return nullptr;
+    };
+    if (const Row* la = find("3dla-double")) {
+      double ratio = la->model_s / la->embree_s;
+      md << "\nTarget (issue 10): Embree ÷ 3dla-double ≤ 2.0: " << fmt("%.2f", ratio) << ", "
+         << (ratio <= 2 ? "met" : "missed") << ".";
+      std::string slow;
+      int checked = 0;
+      for (const char* precision : {"double", "float"})
+        for (const char* model : {"3dga", "4dga", "5dga"}) {
+          const Row* ga = find(std::string(model) + "-specialized-" + precision);
+          const Row* base = find(std::string("3dla-") + precision);
+          if (!ga || !base) continue;
+          ++checked;
+          double x = ga->model_s / base->model_s;
+          if (x > 1.10) slow += (slow.empty() ? "" : ", ") + ga->name + " " + fmt("%.2f", x);
+        }
+      if (checked)
+        md << " GA specialized within 1.10× of 3dla's time (same precision): "
+           << (slow.empty() ? "met" : "missed (" + slow + ")") << ".";
+      md << "\n";
+    }
     std::string text = md.str();
     std::printf("%s", text.c_str());
     if (!markdown.empty()) {

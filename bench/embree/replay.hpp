@@ -27,6 +27,7 @@ class ModelReplay {
   // as World<M> computes its vertices, in its local frame as the rays are).
   virtual const std::vector<MeshVertices>& vertices() const = 0;
   virtual double scene_radius() const = 0;
+  virtual std::size_t bsp_bytes() const = 0;  // the trees' memory
   virtual bool single_precision() const = 0;
 };
 
@@ -69,6 +70,7 @@ class ModelReplayT final : public ModelReplay {
   }
   const std::vector<MeshVertices>& vertices() const override { return vertices_; }
   double scene_radius() const override { return world_.radius; }
+  std::size_t bsp_bytes() const override { return world_.bsp_bytes(); }
   bool single_precision() const override { return sizeof(F) < 8; }
 
  private:

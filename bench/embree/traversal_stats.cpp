@@ -25,6 +25,10 @@ struct CountingLA3D : LA3D<double> {
     ++g_counters->crossings;
     return B::cross(l, p);
   }
+  static Crossing<double> cross(const AxisLine<double>& a, int axis, double delta) {
+    ++g_counters->crossings;
+    return B::cross(a, axis, delta);
+  }
   static bool intersect(const Line& l, const Triangle& tri, double tmin, double tmax, TriangleHit<CountingLA3D>& hit) {
     Counters& c = *g_counters;
     ++c.triangles;

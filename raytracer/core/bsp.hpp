@@ -3,9 +3,12 @@
 // heuristic (pbrt-style sweep over the triangles' bounding boxes clipped to
 // the cell; deterministic:
 // ties broken by position, edge kind and triangle index). The bounding boxes
-// come from the model's points in plain numbers (Model::coordinates), but the
-// splitting planes are the model's Planes and every traversal predicate is a
-// model computation (Model::cross, Model::intersect); only the loop is shared.
+// come from the model's points in plain numbers (Model::coordinates); every
+// splitting plane is axis-aligned, x_axis = split, and every traversal
+// predicate is a model computation: the crossing with a split plane by the
+// model's traversal form of the line (Model::axis_line once per line,
+// Model::cross(form, axis, split) per node), the triangles by
+// Model::intersect. Only the loop is shared.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -38,10 +41,14 @@ struct Box3 {
 
 struct BspParams {
   double traversal_cost = 1, intersect_cost = 80, empty_bonus = 0.5;
-  int max_leaf = 16;  // nodes with at most this many triangles become leaves. Measured on
-                      // the paper scene's rays (3dla double, clipped boxes): 16 to 32 are
-                      // ~20% faster than 8 and ~40% faster than 1; a node crossing, with
-                      // its unpredictable branch, costs several triangle tests.
+  int max_leaf = 16;   // nodes with at most this many triangles become leaves. Measured on
+                       // the paper scene's rays (3dla double, clipped boxes): 16 to 32 are
+                       // ~20% faster than 8 and ~40% faster than 1; a node crossing, with
+                       // its unpredictable branch, costs several triangle tests. With the
+                       // axis-plane crossing (issue 10) 8 against 16: 26 against 32 triangle
+                       // tests and 21 against 18 crossings per ray, 10% fewer instructions
+                       // and 7% more mispredicted branches in traversal (callgrind), the same
+                       // rays/s within this machine's noise (embree_compare): kept at 16.
   int max_depth = -1;  // -1: 8 + 1.3 log2(n)
 };
 
@@ -52,8 +59,10 @@ class Bsp {
   using Line = typename M::Line;
   using Triangle = typename M::Triangle;
 
+  // Depth-first order: the below child of an interior node follows it.
   struct Node {
-    uint32_t a = 0;  // interior: plane index; leaf: offset into indices (or the triangle when count == 1)
+    F split = 0;     // interior: the split plane x_axis = split, in the model's float type
+    uint32_t a = 0;  // leaf: offset into indices (or the triangle when count == 1)
     uint32_t b = 0;  // (above child << 2) | axis for interior nodes; (count << 2) | 3 for leaves
     bool leaf() const { return (b & 3) == 3; }
     uint32_t count() const { return b >> 2; }
@@ -65,7 +74,6 @@ class Bsp {
   // corners: the triangles' vertices' plain coordinates.
   void build(const std::vector<std::array<std::array<double, 3>, 3>>& corners, BspParams params = {}) {
     nodes_.clear();
-    planes_.clear();
     indices_.clear();
     std::size_t n = corners.size();
     params_ = params;
@@ -85,24 +93,30 @@ class Bsp {
 
   const Box3& bounds() const { return bounds_; }
   std::size_t node_count() const { return nodes_.size(); }
-  std::size_t memory_bytes() const {
-    return nodes_.capacity() * sizeof(Node) + planes_.capacity() * sizeof(typename M::Plane) +
-           indices_.capacity() * sizeof(uint32_t);
-  }
+  std::size_t memory_bytes() const { return nodes_.capacity() * sizeof(Node) + indices_.capacity() * sizeof(uint32_t); }
 
   // Nearest hit along `line` with tmin < t < best.t (best.t is the incoming
   // upper bound and, on return, the nearest hit's t). Triangles `skip` is
   // ignored (the face a secondary ray leaves from). The traversal starts
-  // with the parameter interval [t0, t1] of the mesh's bounding sphere.
+  // with the parameter interval [t0, t1] of the mesh's bounding sphere;
+  // `axes` is M::axis_line(line) (computed once per line by the caller).
+  bool nearest(const Line& line, const AxisLine<F>& axes, const Triangle* tris, F tmin, F t0, F t1, uint32_t skip,
+               TriangleHit<M>& best, uint32_t& face) const {
+    return traverse<false>(line, axes, tris, tmin, t0, t1, skip, best, face);
+  }
   bool nearest(const Line& line, const Triangle* tris, F tmin, F t0, F t1, uint32_t skip, TriangleHit<M>& best,
                uint32_t& face) const {
-    return traverse<false>(line, tris, tmin, t0, t1, skip, best, face);
+    return nearest(line, M::axis_line(line), tris, tmin, t0, t1, skip, best, face);
   }
   // Whether any triangle is hit with tmin < t < tmax.
-  bool any(const Line& line, const Triangle* tris, F tmin, F tmax, F t0, F t1, uint32_t skip, uint32_t& face) const {
+  bool any(const Line& line, const AxisLine<F>& axes, const Triangle* tris, F tmin, F tmax, F t0, F t1, uint32_t skip,
+           uint32_t& face) const {
     TriangleHit<M> h;
     h.t = tmax;
-    return traverse<true>(line, tris, tmin, t0, t1, skip, h, face);
+    return traverse<true>(line, axes, tris, tmin, t0, t1, skip, h, face);
+  }
+  bool any(const Line& line, const Triangle* tris, F tmin, F tmax, F t0, F t1, uint32_t skip, uint32_t& face) const {
+    return any(line, M::axis_line(line), tris, tmin, tmax, t0, t1, skip, face);
   }
 
  private:
@@ -119,8 +133,8 @@ class Bsp {
   };
 
   template <bool AnyHit>
-  bool traverse(const Line& line, const Triangle* tris, F tmin, F t0, F t1, uint32_t skip, TriangleHit<M>& best,
-                uint32_t& face) const {
+  bool traverse(const Line& line, const AxisLine<F>& axes, const Triangle* tris, F tmin, F t0, F t1, uint32_t skip,
+                TriangleHit<M>& best, uint32_t& face) const {
     struct Todo {
       uint32_t node;
       F lo, hi;
@@ -136,7 +150,7 @@ class Bsp {
       if (best.t < lo) break;
       const Node& nd = nodes_[node];
       if (!nd.leaf()) {
-        Crossing<F> c = M::cross(line, planes_[nd.a]);
+        Crossing<F> c = M::cross(axes, int(nd.b & 3), nd.split);
         uint32_t below = node + 1, above = nd.above();
         uint32_t first = c.positive_first ? above : below, second = c.positive_first ? below : above;
         if (c.t > lo && c.t < hi) {
@@ -146,7 +160,7 @@ class Bsp {
         } else if (c.t <= lo) {
           node = second;
         } else {
-          node = first;  // c.t >= hi, or parallel (+inf)
+          node = first;  // c.t >= hi, parallel (+-inf), or NaN (the line in the plane)
         }
         continue;
       }
@@ -288,14 +302,9 @@ class Bsp {
     for (Prim& p : hi_prims) p.box = clipped_box(p.id, above_box, p.box);
     std::vector<Prim>().swap(prims);
 
-    // The splitting plane, in the model: through a point of the split, normal +axis.
-    using S = typename M::Scalar;
-    std::array<S, 3> pc{S(box.lo[0]), S(box.lo[1]), S(box.lo[2])}, nc{0, 0, 0};
-    pc[best_axis] = S(split);
-    nc[best_axis] = 1;
+    // The splitting plane x_axis = split, in the model's float type.
     uint32_t me = uint32_t(nodes_.size());
-    nodes_.push_back({uint32_t(planes_.size()), uint32_t(best_axis)});
-    planes_.push_back(M::plane(M::point(pc[0], pc[1], pc[2]), M::direction(nc[0], nc[1], nc[2])));
+    nodes_.push_back({F(split), 0, uint32_t(best_axis)});
 
     build_node(below_box, lo_prims, depth - 1, bad_refines);
     nodes_[me].b = (uint32_t(nodes_.size()) << 2) | uint32_t(best_axis);
@@ -305,7 +314,6 @@ class Bsp {
   BspParams params_;
   Box3 bounds_;
   std::vector<Node> nodes_;
-  std::vector<typename M::Plane> planes_;
   std::vector<uint32_t> indices_;
   std::array<std::vector<Edge>, 3> edges_;
   const std::vector<std::array<std::array<double, 3>, 3>>* corners_ = nullptr;  // during build only

@@ -20,6 +20,16 @@
 //    (+inf when l is parallel to p, never NaN); positive_first = whether the
 //    part of l before t lies on p's positive side (when parallel: whether l
 //    lies on the positive side).
+//  * axis_line(l), cross(a, axis, delta): the same crossing for the BSP's
+//    axis-aligned split planes x_axis = delta (normal +e_axis), in two steps:
+//    once per line, the traversal form a = axis_line(l), the incidences of l
+//    with the three axis planes through the origin (s[k]: the signed distance
+//    of l's reference point, w[k]: the reciprocal of the cosine between l and
+//    e_k, +-inf when parallel); then per node cross(a, axis, delta), the
+//    model's line-plane equation with those incidences, t = (delta - s) w.
+//    t is +-inf when parallel off the plane, NaN only when l lies in it
+//    (the traversal then takes either side; no triangle of that plane can be
+//    met by l anyway).
 //  * intersect(l, triangle, tmin, tmax, hit): true iff l meets the triangle at
 //    tmin < t < tmax (either face); fills t, the barycentric weights b1, b2 of
 //    corners 1 and 2, and the point. A degenerate triangle never hits and
@@ -50,6 +60,13 @@ template <class F>
 struct Crossing {
   F t;                  // parameter of the crossing, +inf when parallel
   bool positive_first;  // side of the plane before the crossing
+};
+
+// The traversal form of a line (see axis_line above).
+template <class F>
+struct AxisLine {
+  F s[3];  // signed distance of the reference point from the plane x_k = 0
+  F w[3];  // 1 / cos(angle between the line and e_k); +-inf when parallel
 };
 
 template <class M>
@@ -89,6 +106,8 @@ concept Model =
       { M::apply(T, p) } -> std::same_as<typename M::Plane>;
       // intersections
       { M::cross(l, p) } -> std::same_as<Crossing<typename M::Scalar>>;
+      { M::axis_line(l) } -> std::same_as<AxisLine<typename M::Scalar>>;
+      { M::cross(M::axis_line(l), 0, s) } -> std::same_as<Crossing<typename M::Scalar>>;
       { M::intersect(l, tri, s, s, hit) } -> std::same_as<bool>;
       { M::intersect(l, sphere, t0, t1) } -> std::same_as<bool>;
       // reflection and refraction of directed lines

@@ -162,6 +162,7 @@ struct World {
   bool nearest(const Line& line, F tmin, F tmax, uint32_t skip, TriangleHit<M>& hit, uint32_t& packed) const {
     hit.t = tmax;
     bool found = false;
+    const AxisLine<F> axes = M::axis_line(line);  // the traversal form, once per line
     for (std::size_t k = 0; k < meshes.size(); ++k) {
       const MeshData& md = meshes[k];
       F t0, t1;
@@ -169,7 +170,7 @@ struct World {
       if (!(t1 > tmin && t0 < hit.t)) continue;
       uint32_t skip_face = face_mesh(skip) == k ? face_index(skip) : kNoFace;
       uint32_t f;
-      if (md.bsp.nearest(line, md.tris.data(), tmin, t0, t1, skip_face, hit, f)) {
+      if (md.bsp.nearest(line, axes, md.tris.data(), tmin, t0, t1, skip_face, hit, f)) {
         found = true;
         packed = pack_face(uint32_t(k), f);
       }
@@ -179,6 +180,7 @@ struct World {
 
   // Any hit with tmin < t < tmax; the face found goes to `packed`.
   bool occluded(const Line& line, F tmin, F tmax, uint32_t skip, uint32_t& packed) const {
+    const AxisLine<F> axes = M::axis_line(line);
     for (std::size_t k = 0; k < meshes.size(); ++k) {
       const MeshData& md = meshes[k];
       F t0, t1;
@@ -186,7 +188,7 @@ struct World {
       if (!(t1 > tmin && t0 < tmax)) continue;
       uint32_t skip_face = face_mesh(skip) == k ? face_index(skip) : kNoFace;
       uint32_t f;
-      if (md.bsp.any(line, md.tris.data(), tmin, tmax, t0, t1, skip_face, f)) {
+      if (md.bsp.any(line, axes, md.tris.data(), tmin, tmax, t0, t1, skip_face, f)) {
         packed = pack_face(uint32_t(k), f);
         return true;
       }

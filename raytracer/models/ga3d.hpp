@@ -169,6 +169,22 @@ struct GA3D {
     if (ub == 0) return {std::numeric_limits<F>::infinity(), sd > 0};
     return {-sd / ub, ub < 0};
   }
+  // The BSP's axis planes [b_k, delta] with b_k = undual(e_k) (b_k* = e_k):
+  // (16)'s two incidences (q_l ^ b_k)* and (u ^ b_k)* with the axis planes
+  // through the origin, once per line.
+  static AxisLine<F> axis_line(const Line& l) {
+    AxisLine<F> a;
+    for (int k = 0; k < 3; ++k) {
+      bivector b = undual(direction(F(k == 0), F(k == 1), F(k == 2)));  // b_k, unit
+      a.s[k] = scalar(dual(op(l.q, b)));                                // (q_l ^ b_k)*
+      a.w[k] = F(1) / scalar(dual(op(l.u, b)));                         // 1 / (u ^ b_k)*
+    }
+    return a;
+  }
+  // (16) with p = [b_axis, delta]: t = -((q_l ^ b)* - delta) / (u ^ b)*.
+  static Crossing<F> cross(const AxisLine<F>& a, int axis, F delta) {
+    return {(delta - a.s[axis]) * a.w[axis], a.w[axis] < 0};
+  }
   // Line-triangle: (16) against the supporting plane, then the inside test
   // by the barycentric weights b1 = (q_i - a) . m1, b2 = (q_i - a) . m2.
   static bool intersect(const Line& l, const Triangle& tri, F tmin, F tmax, TriangleHit<GA3D>& hit) {

@@ -209,6 +209,22 @@ struct GA4D {
     if (pu == 0) return {std::numeric_limits<F>::infinity(), pr > 0};
     return {-pr / pu, pu < 0};  // (36)
   }
+  // The BSP's axis planes, p* = e_k - delta e0: (36)'s incidences r . p*
+  // and u . p* with the axis planes through the origin (33), once per line.
+  static AxisLine<F> axis_line(const Line& l) {
+    AxisLine<F> a;
+    Direction u = dir(l);
+    for (int k = 0; k < 3; ++k) {
+      auto pd = dual(plane(point(0, 0, 0), direction(F(k == 0), F(k == 1), F(k == 2))));  // p* = e_k
+      a.s[k] = F(lc(l.r, pd));                                                            // r . p*
+      a.w[k] = F(1) / F(lc(u, pd));                                                       // 1 / (u . p*)
+    }
+    return a;
+  }
+  // (36) with p* = e_axis - delta e0: t = -(r . p*) / (u . p*).
+  static Crossing<F> cross(const AxisLine<F>& a, int axis, F delta) {
+    return {(delta - a.s[axis]) * a.w[axis], a.w[axis] < 0};
+  }
   // Line-triangle: (36) against the supporting plane, then the inside test
   // by the barycentric weights b1 = q . w1, b2 = q . w2.
   static bool intersect(const Line& l, const Triangle& tri, F tmin, F tmax, TriangleHit<GA4D>& hit) {

@@ -193,6 +193,22 @@ struct GA5D {
     if (w == 0) return {std::numeric_limits<F>::infinity(), d > 0};
     return {-d / w, w < 0};
   }
+  // The BSP's axis planes p* = e_k + delta ni: (56)'s weight
+  // (e_inf ^ e0) . (p* . l) and the signed distance q_l . p* for the axis
+  // planes through the origin, once per line.
+  RT_GA5D_INLINE static AxisLine<F> axis_line(const Line& l) {
+    AxisLine<F> a;
+    for (int k = 0; k < 3; ++k) {
+      Plane p = plane(point(0, 0, 0), direction(F(k == 0), F(k == 1), F(k == 2)));  // p* = e_k
+      a.s[k] = F(lc(l.q, p.dual));                                                  // q_l . p*
+      a.w[k] = F(1) / F(lc(A::E0(), lc(p.dual, l.l)));  // 1 / ((e_inf ^ e0) . (p* . l))  (56)
+    }
+    return a;
+  }
+  // (56) with p* = e_axis + delta ni: t = -(q_l . p*) / w, q_l . p* = q_l . e_axis - delta.
+  RT_GA5D_INLINE static Crossing<F> cross(const AxisLine<F>& a, int axis, F delta) {
+    return {(delta - a.s[axis]) * a.w[axis], a.w[axis] < 0};
+  }
   // Line-triangle: the flat point (56), its point (57) by coordinates, then
   // the inside test by the two edge planes.
   RT_GA5D_INLINE static bool intersect(const Line& l, const Triangle& tri, F tmin, F tmax, TriangleHit<GA5D>& hit) {

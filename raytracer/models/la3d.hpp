@@ -130,6 +130,15 @@ struct LA3D {
     if (un == 0) return {std::numeric_limits<F>::infinity(), sd > 0};
     return {-sd / un, un < 0};
   }
+  // The BSP's axis planes x_k = delta, n = e_k: (6)'s two dot products with
+  // n = e_k, once per line, are the coordinates q_l.e_k and u.e_k.
+  static AxisLine<F> axis_line(const Line& l) {
+    return {{l.q.x, l.q.y, l.q.z}, {F(1) / l.u.x, F(1) / l.u.y, F(1) / l.u.z}};
+  }
+  // (6) with n = e_axis: t = -(q_l.n - delta) / (u.n) = (delta - q_l.e_axis) / (u.e_axis).
+  static Crossing<F> cross(const AxisLine<F>& a, int axis, F delta) {
+    return {(delta - a.s[axis]) * a.w[axis], a.w[axis] < 0};
+  }
   // Line-triangle: (6) against the supporting plane, then the inside test by
   // the two barycentric edge planes.
   static bool intersect(const Line& l, const Triangle& tri, F tmin, F tmax, TriangleHit<LA3D>& hit) {

@@ -211,6 +211,22 @@ struct LA4D {
     if (un == 0) return {std::numeric_limits<F>::infinity(), pq > 0};
     return {-pq / un, un < 0};              // (25), as the parameter of q
   }
+  // The BSP's axis planes [e_k : delta]: the incidences p . (q_l : 1) and
+  // p . (u : 0) of (25) with the axis planes [e_k : 0] through the origin,
+  // once per line.
+  static AxisLine<F> axis_line(const Line& l) {
+    AxisLine<F> a;
+    for (int k = 0; k < 3; ++k) {
+      Vec3 n{F(k == 0), F(k == 1), F(k == 2)};
+      a.s[k] = dot(n, l.q.xyz);     // [e_k : 0] . (q_l : 1)
+      a.w[k] = F(1) / dot(l.u, n);  // 1 / ([e_k : 0] . (u : 0))
+    }
+    return a;
+  }
+  // (25)'s parameter with p = [e_axis : delta]: t = -(p . (q_l : 1)) / (p . (u : 0)).
+  static Crossing<F> cross(const AxisLine<F>& a, int axis, F delta) {
+    return {(delta - a.s[axis]) * a.w[axis], a.w[axis] < 0};
+  }
   // Line-triangle: (25) against the supporting plane for t, the inside test
   // by the Plücker products with two edges, the point by (25).
   static bool intersect(const Line& l, const Triangle& tri, F tmin, F tmax, TriangleHit<LA4D>& hit) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "../models/traversal_checks.hpp"
 #include "assets/primitives.hpp"
 #include "core/bsp.hpp"
 #include "core/scene.hpp"
@@ -125,6 +126,15 @@ TEST(Bsp, TeapotMatchesBruteForceDouble) { compare(teapot_soup<double>(), 11, 10
 TEST(Bsp, RandomSoupMatchesBruteForceDouble) { compare(random_soup<double>(7, 1500), 12, 100000, 1e-9, 0); }
 // In float a ray grazing a splitting plane may see a tiny difference; allow 0.1%.
 TEST(Bsp, TeapotMatchesBruteForceFloat) { compare(teapot_soup<float>(), 13, 100000, 1e-4, 1e-3); }
+
+// The traversal form and axis crossing against 3D LA's general crossing
+// (../models/traversal_checks.hpp), and no leak through shared edges.
+TEST(Bsp, AxisCrossingsDouble) { rt::test::expect_axis_crossings_match_la3d<rt::LA3D<double>>(10, 1e-9); }
+TEST(Bsp, AxisCrossingsFloat) { rt::test::expect_axis_crossings_match_la3d<rt::LA3D<float>>(10, 1e-4); }
+TEST(Bsp, WatertightDouble) {
+  rt::test::expect_watertight<rt::LA3D<double>>(11, rt::test::watertight_jitters<double>());
+}
+TEST(Bsp, WatertightFloat) { rt::test::expect_watertight<rt::LA3D<float>>(11, rt::test::watertight_jitters<float>()); }
 
 TEST(Bsp, IsDeterministic) {
   auto s = random_soup<double>(9, 800);

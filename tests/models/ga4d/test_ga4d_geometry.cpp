@@ -15,6 +15,7 @@
 #include <limits>
 #include <random>
 
+#include "../traversal_checks.hpp"
 #include "core/model.hpp"
 #include "models/ga4d.hpp"
 #include "models/la3d.hpp"
@@ -335,3 +336,10 @@ TYPED_TEST(Fixture, DegenerateTriangles) {
 }
 
 }  // namespace
+
+// The traversal form and the axis-plane crossing (issue 10) against 3D LA's,
+// and watertightness through shared edges and vertices (../traversal_checks.hpp).
+TYPED_TEST(Fixture, AxisCrossings) { rt::test::expect_axis_crossings_match_la3d<TypeParam>(10, TestFixture::tol2); }
+TYPED_TEST(Fixture, Watertight) {
+  rt::test::expect_watertight<TypeParam>(11, rt::test::watertight_jitters<typename TypeParam::Scalar>());
+}

@@ -18,6 +18,7 @@
 #include <string>
 #include <type_traits>
 
+#include "../traversal_checks.hpp"
 #include "models/ga5d.hpp"
 #include "models/la3d.hpp"
 
@@ -469,3 +470,13 @@ TYPED_TEST(GA5DvsLA3D, DegenerateTriangleNeverHitsNorMakesNaN) {
 }
 
 }  // namespace
+
+// The traversal form and the axis-plane crossing (issue 10) against 3D LA's,
+// and watertightness through shared edges and vertices (../traversal_checks.hpp).
+TYPED_TEST(GA5DvsLA3D, AxisCrossings) {
+  rt::test::expect_axis_crossings_match_la3d<typename TestFixture::GA>(10, TestFixture::tol);
+}
+TYPED_TEST(GA5DvsLA3D, Watertight) {
+  using GA = typename TestFixture::GA;
+  rt::test::expect_watertight<GA>(11, rt::test::watertight_jitters<typename GA::Scalar>());
+}

@@ -16,6 +16,7 @@
 #include <limits>
 #include <random>
 
+#include "../traversal_checks.hpp"
 #include "core/model.hpp"
 #include "models/la3d.hpp"
 #include "models/la4d.hpp"
@@ -427,3 +428,12 @@ TYPED_TEST(LA4D, DegenerateTriangles) {
 }
 
 }  // namespace
+
+// The traversal form and the axis-plane crossing (issue 10) against 3D LA's,
+// and watertightness through shared edges and vertices (../traversal_checks.hpp).
+TYPED_TEST(LA4D, AxisCrossings) {
+  rt::test::expect_axis_crossings_match_la3d<typename TestFixture::L4>(10, TestFixture::tol);
+}
+TYPED_TEST(LA4D, Watertight) {
+  rt::test::expect_watertight<typename TestFixture::L4>(11, rt::test::watertight_jitters<TypeParam>());
+}

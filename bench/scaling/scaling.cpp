@@ -1,0 +1,347 @@
+// scaling: how the cost of finding the first hit grows with the work (issue
+// 10), for 3dla double, every GA model specialized double, and Embree 3:
+//  * triangles: Newell's teapot tessellated at 4 .. 125 subdivisions per
+//    patch side (32 patches, 2 s^2 triangles each: 10^3 .. 10^6), the world
+//    and its trees built (seconds, the trees' bytes), primary rays of a
+//    320x240 view framing the teapot replayed (Mrays/s), and the line-triangle
+//    tests per ray (3dla's counted traversal; the trees are the same in every
+//    model up to rounding);
+//  * pixels: the paper-sized teapot (8 subdivisions) at 160x120 .. 1280x960;
+//  * threads: 1 and 2, the rays split by alternate rows, at 640x480.
+// Rays per second by the thread's CPU time (one thread) or the wall clock
+// (two), the median of 3 passes. Writes a markdown report and a log-log plot.
+//
+//   scaling [--markdown FILE] [--plot FILE] [--max-subdivisions N]
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "command.hpp"
+#include "core/scene.hpp"
+#include "embree_scene.hpp"
+#include "ray_file.hpp"
+#include "replay.hpp"
+#include "traversal_stats.hpp"
+
+namespace rt::embree_bench {
+extern const ModelConfig kConfigs[];
+extern const std::size_t kConfigCount;
+}  // namespace rt::embree_bench
+
+namespace {
+
+using namespace rt;
+using namespace rt::embree_bench;
+namespace fs = std::filesystem;
+
+double cpu_now() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+double wall_now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// The teapot scene at `subdivisions` per patch side (one object, one light).
+LoadedScene teapot_scene(int subdivisions) {
+  std::ostringstream s;
+  s << "image 320 240\ncamera\n  position 0 3 8\n  look_at 0 1 0\nend\nlight\n  position 5 8 5\nend\n"
+    << "material m\nend\nobject teapot\n  teapot data/teapot.bpt " << subdivisions << "\n  material m\nend\n";
+  return load_scene(parse_scene(s.str(), std::string(RT_SOURCE_ROOT) + "/scenes/scaling.scene"));
+}
+
+// Primary rays of a w x h view of the mesh's box (in the world's frame),
+// from outside it, looking at its centre, the box filling the view.
+std::vector<RayRecord> view_rays(const std::vector<MeshVertices>& meshes, int w, int h) {
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (const auto& m : meshes)
+    for (const auto& p : m.positions)
+      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  double c[3], r = 0;
+  for (int k = 0; k < 3; ++k) c[k] = (lo[k] + hi[k]) / 2, r += (hi[k] - lo[k]) * (hi[k] - lo[k]) / 4;
+  r = std::sqrt(r);
+  // Eye on (0.4, 0.5, 1) from the centre at 2.5 radii; right = up x back, up = back x right.
+  double back[3] = {0.4, 0.5, 1}, bl = std::hypot(back[0], back[1], back[2]);
+  for (double& x : back) x /= bl;
+  double right[3] = {back[2], 0, -back[0]}, rl = std::hypot(right[0], right[2]);
+  for (double& x : right) x /= rl;
+  double up[3] = {back[1] * right[2] - back[2] * right[1], back[2] * right[0] - back[0] * right[2],
+                  back[0] * right[1] - back[1] * right[0]};
+  double eye[3], half = 0.45;  // tan of half the field of view: the box's sphere fills it
+  for (int k = 0; k < 3; ++k) eye[k] = c[k] + 2.5 * r * back[k];
+  std::vector<RayRecord> rays;
+  rays.reserve(std::size_t(w) * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      double sx = (2 * (x + 0.5) / w - 1) * half * w / h, sy = (1 - 2 * (y + 0.5) / h) * half;
+      RayRecord rec{};
+      for (int k = 0; k < 3; ++k) {
+        rec.origin[k] = eye[k];
+        rec.direction[k] = sx * right[k] + sy * up[k] - back[k];
+      }
+      rec.tmin = 0;
+      rec.tmax = std::numeric_limits<double>::infinity();
+      rec.skip_mesh = rec.skip_tri = -1;
+      rec.kind = kPrimary;
+      rays.push_back(rec);
+    }
+  return rays;
+}
+
+// Mrays/s of trace(rays) on `threads` threads (alternate rows), the median of 3 passes.
+// wall: time by the wall clock even on one thread (to compare with two).
+template <class Trace>
+double mrays(const std::vector<RayRecord>& rays, int width, int threads, Trace&& trace, bool wall = false) {
+  std::vector<std::vector<RayRecord>> part(threads);
+  for (std::size_t i = 0; i < rays.size(); ++i) part[(i / width) % threads].push_back(rays[i]);
+  std::vector<double> times;
+  for (int pass = 0; pass < 3; ++pass) {
+    std::vector<std::vector<Answer>> out(threads);
+    double t;
+    if (threads == 1 && !wall) {
+      double a = cpu_now();
+      trace(part[0], out[0]);
+      t = cpu_now() - a;
+    } else {
+      double a = wall_now();
+      std::vector<std::thread> pool;
+      for (int k = 0; k < threads; ++k) pool.emplace_back([&, k] { trace(part[k], out[k]); });
+      for (auto& th : pool) th.join();
+      t = wall_now() - a;
+    }
+    times.push_back(t);
+  }
+  return double(rays.size()) / median(times) / 1e6;
+}
+
+struct Engine {
+  std::string name;
+  const ModelConfig* config = nullptr;  // null: Embree
+};
+
+struct SizeRow {
+  int subdivisions = 0;
+  std::size_t triangles = 0;
+  double tests_per_ray = 0, crossings_per_ray = 0;
+  std::vector<double> build_s, mrays;
+  std::vector<std::size_t> bytes;
+};
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+// How far y / g(n) strays over the sizes: max / min of the ratio.
+double spread(const std::vector<SizeRow>& rows, const std::function<double(const SizeRow&)>& ratio) {
+  double lo = 1e300, hi = 0;
+  for (const auto& r : rows) lo = std::min(lo, ratio(r)), hi = std::max(hi, ratio(r));
+  return hi / lo;
+}
+
+int run(int argc, char** argv) {
+  std::string markdown, plot, gnuplot = RT_GNUPLOT;
+  int max_sub = 125;
+  five_models::cli::Command cmd(
+      "scaling", "Cost of the first hit against triangles, pixels and threads (docs/results/scaling.md).");
+  cmd.option("--markdown", markdown, "write the report as markdown").type_name("FILE");
+  cmd.option("--plot", plot, "write the log-log plot (PNG, gnuplot)").type_name("FILE");
+  cmd.option("--max-subdivisions", max_sub, "the largest teapot, subdivisions per patch side (N >= 4)")
+      .capture_default()
+      .type_name("N")
+      .at_least(4);
+  if (int status = cmd.parse(argc, argv); status >= 0) return status;
+
+  std::vector<Engine> engines;
+  for (std::size_t i = 0; i < kConfigCount; ++i) {
+    std::string n = kConfigs[i].name;
+    n = n.substr(n.find('-') + 1);  // "rt-3dla-double" -> "3dla-double"
+    if (n == "3dla-double" || n.find("-specialized-double") != std::string::npos) engines.push_back({n, &kConfigs[i]});
+  }
+  engines.push_back({"embree", nullptr});
+  EmbreeDevice device;
+
+  // Per size: build, memory, Mrays/s at 320x240, tests per ray.
+  std::vector<SizeRow> sizes;
+  for (int s : {4, 8, 16, 32, 64, 125}) {
+    if (s > max_sub) break;
+    LoadedScene scene = teapot_scene(s);
+    SizeRow row;
+    row.subdivisions = s;
+    row.triangles = scene.triangles();
+    std::vector<RayRecord> rays;
+    std::vector<MeshVertices> verts;  // the first model's triangles, for Embree
+    for (const Engine& e : engines) {
+      double t0 = wall_now();
+      if (e.config) {
+        std::unique_ptr<ModelReplay> replay = e.config->make(scene);
+        row.build_s.push_back(wall_now() - t0);
+        row.bytes.push_back(replay->bsp_bytes());
+        if (rays.empty()) rays = view_rays(replay->vertices(), 320, 240);
+        row.mrays.push_back(mrays(rays, 320, 1, [&](const auto& r, auto& o) { replay->trace(r, o); }));
+        if (verts.empty()) verts = replay->vertices();
+        if (e.name == "3dla-double") {
+          TraversalStats ts = traversal_stats(scene, rays);
+          row.tests_per_ray = double(ts.all.triangles) / double(ts.all.rays);
+          row.crossings_per_ray = double(ts.all.crossings) / double(ts.all.rays);
+        }
+      } else {
+        EmbreeScene es(device, verts);
+        row.build_s.push_back(es.build_seconds());
+        row.bytes.push_back(0);
+        row.mrays.push_back(mrays(rays, 320, 1, [&](const auto& r, auto& o) { es.trace(r, o); }));
+      }
+      std::fprintf(stderr, "scaling: %7zu triangles  %-26s build %.3f s  %.3f Mrays/s\n", row.triangles, e.name.c_str(),
+                   row.build_s.back(), row.mrays.back());
+    }
+    sizes.push_back(row);
+  }
+
+  // Pixels and threads, on the paper-sized teapot.
+  LoadedScene scene = teapot_scene(8);
+  const int res[][2] = {{160, 120}, {320, 240}, {640, 480}, {1280, 960}};
+  std::vector<std::vector<double>> by_res(engines.size()), by_threads(engines.size());
+  for (std::size_t k = 0; k < engines.size(); ++k) {
+    std::unique_ptr<ModelReplay> replay = engines[engines[k].config ? k : 0].config->make(scene);
+    std::unique_ptr<EmbreeScene> es;
+    if (!engines[k].config) es = std::make_unique<EmbreeScene>(device, replay->vertices());
+    auto trace = [&](const std::vector<RayRecord>& r, std::vector<Answer>& o) {
+      if (es)
+        es->trace(r, o);
+      else
+        replay->trace(r, o);
+    };
+    for (const auto& wh : res) by_res[k].push_back(mrays(view_rays(replay->vertices(), wh[0], wh[1]), wh[0], 1, trace));
+    auto rays = view_rays(replay->vertices(), 640, 480);
+    for (int threads : {1, 2}) by_threads[k].push_back(mrays(rays, 640, threads, trace, true));
+    std::fprintf(stderr, "scaling: pixels and threads  %s\n", engines[k].name.c_str());
+  }
+
+  // The report.
+  std::ostringstream md;
+  md << "# The cost curve: triangles, pixels, threads\n\n"
+     << "Made by `build/bin/scaling --markdown docs/results/scaling.md --plot docs/results/scaling.png` "
+        "(bench/scaling/scaling.cpp). Newell's teapot (`scenes/data/teapot.bpt`, 32 patches) tessellated at s "
+        "subdivisions per patch side (2 s² triangles a patch, degenerate ones dropped), one object; the models' "
+        "worlds (`World<M>`: triangles moved by the model, bounding sphere, SAH kd-tree) and Embree 3 "
+        "(RTC_BUILD_QUALITY_HIGH, device threads=1) on the same triangles; primary rays of a view framing the "
+        "teapot (its bounding sphere fills the view), nearest hit. Mrays/s: median of 3 passes, thread CPU time "
+        "(1 thread; the threads table: wall clock for 1 and 2 threads, on a machine shared with other work). Build: "
+        "wall clock of the world (models: triangles and trees) or of "
+        "rtcCommitScene (Embree). Tests and crossings per ray: 3dla double's counted traversal.\n\n";
+  md << "## Triangles (320x240 rays)\n\n| s | triangles | tests/ray | crossings/ray |";
+  for (const auto& e : engines) md << " " << e.name << " build s | MB | Mrays/s |";
+  md << "\n|---:|---:|---:|---:|";
+  for (std::size_t k = 0; k < engines.size(); ++k) md << "---:|---:|---:|";
+  md << "\n";
+  for (const auto& r : sizes) {
+    md << "| " << r.subdivisions << " | " << r.triangles << " | " << fmt("%.1f", r.tests_per_ray) << " | "
+       << fmt("%.1f", r.crossings_per_ray) << " |";
+    for (std::size_t k = 0; k < engines.size(); ++k)
+      md << " " << fmt("%.3f", r.build_s[k]) << " | " << (engines[k].config ? fmt("%.2f", r.bytes[k] / 1e6) : "–")
+         << " | " << fmt("%.3f", r.mrays[k]) << " |";
+    md << "\n";
+  }
+  // Growth: build / (n log2 n) and rays/s * log2 n over the sizes, for 3dla double and Embree.
+  md << "\nGrowth over the sizes (max ÷ min over the rows; 1 = exactly that law):\n\n"
+     << "| engine | build ÷ (n log n) | build ÷ n | Mrays/s × log n | Mrays/s |\n|---|---:|---:|---:|---:|\n";
+  for (std::size_t k = 0; k < engines.size(); ++k) {
+    auto lg = [](const SizeRow& r) { return std::log2(double(r.triangles)); };
+    md << "| " << engines[k].name << " | "
+       << fmt("%.2f", spread(sizes, [&](const SizeRow& r) { return r.build_s[k] / (r.triangles * lg(r)); })) << " | "
+       << fmt("%.2f", spread(sizes, [&](const SizeRow& r) { return r.build_s[k] / r.triangles; })) << " | "
+       << fmt("%.2f", spread(sizes, [&](const SizeRow& r) { return r.mrays[k] * lg(r); })) << " | "
+       << fmt("%.2f", spread(sizes, [&](const SizeRow& r) { return r.mrays[k]; })) << " |\n";
+  }
+  md << "\n## Pixels (s = 8, " << scene.triangles() << " triangles, 1 thread), Mrays/s\n\n| engine |";
+  for (const auto& wh : res) md << " " << wh[0] << "x" << wh[1] << " |";
+  md << "\n|---|---:|---:|---:|---:|\n";
+  for (std::size_t k = 0; k < engines.size(); ++k) {
+    md << "| " << engines[k].name << " |";
+    for (double v : by_res[k]) md << " " << fmt("%.3f", v) << " |";
+    md << "\n";
+  }
+  md << "\n## Threads (s = 8, 640x480), Mrays/s\n\n| engine | 1 thread | 2 threads | speed-up "
+        "|\n|---|---:|---:|---:|\n";
+  for (std::size_t k = 0; k < engines.size(); ++k)
+    md << "| " << engines[k].name << " | " << fmt("%.3f", by_threads[k][0]) << " | " << fmt("%.3f", by_threads[k][1])
+       << " | " << fmt("%.2f", by_threads[k][1] / by_threads[k][0]) << " |\n";
+  std::string report = md.str();
+  if (!markdown.empty()) {
+    std::ofstream f(markdown);
+    f << report;
+    if (!f) throw std::runtime_error(markdown + ": cannot write");
+  }
+  std::fputs(report.c_str(), stdout);
+
+  if (!plot.empty()) {
+    fs::path dir = fs::temp_directory_path() / ("scaling_plot_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    std::ofstream d(dir / "data.txt");
+    for (const auto& r : sizes) {
+      d << r.triangles;
+      for (std::size_t k = 0; k < engines.size(); ++k) d << " " << r.build_s[k] << " " << r.mrays[k];
+      d << " " << r.tests_per_ray << "\n";
+    }
+    d.close();
+    std::ofstream g(dir / "plot.gp");
+    g << "set terminal pngcairo size 1200,480 font ',10'\nset output '" << plot << "'\nset logscale xy\n"
+      << "set multiplot layout 1,2\nset xlabel 'triangles'\nset key top left\nset grid\n"
+      << "set ylabel 'build seconds'\nset title 'Build time (n log n dashed, through 3dla at 10^4)'\n";
+    double n0 = double(sizes[std::min<std::size_t>(1, sizes.size() - 1)].triangles);
+    double b0 = sizes[std::min<std::size_t>(1, sizes.size() - 1)].build_s[0];
+    g << "plot ";
+    for (std::size_t k = 0; k < engines.size(); ++k)
+      g << "'" << (dir / "data.txt").string() << "' using 1:" << 2 + 2 * k << " with linespoints title '"
+        << engines[k].name << "', ";
+    g << b0 << " * x * log(x) / (" << n0 << " * log(" << n0 << ")) with lines dt 2 lc 'black' title 'n log n'\n";
+    g << "set ylabel 'Mrays/s'\nset title 'Rays per second (320x240; 1 / log n dashed) and tests per ray'\nset key "
+         "bottom left\n"
+      << "plot ";
+    double m0 = sizes[std::min<std::size_t>(1, sizes.size() - 1)].mrays[0];
+    for (std::size_t k = 0; k < engines.size(); ++k)
+      g << "'" << (dir / "data.txt").string() << "' using 1:" << 3 + 2 * k << " with linespoints title '"
+        << engines[k].name << "', ";
+    g << "'" << (dir / "data.txt").string() << "' using 1:" << 2 + 2 * engines.size()
+      << " with linespoints dt 3 lc 'gray' title 'tests/ray (3dla)', ";
+    g << m0 << " * log(" << n0 << ") / log(x) with lines dt 2 lc 'black' title '1 / log n'\nunset multiplot\n";
+    g.close();
+    // gnuplot on the script; both paths are ours (the temporary directory, the configured gnuplot).
+    std::string command = "'" + gnuplot + "' '" + (dir / "plot.gp").string() + "'";
+    int status = std::system(command.c_str());
+    fs::remove_all(dir);
+    if (status != 0) throw std::runtime_error("plot: " + gnuplot + " failed (status " + std::to_string(status) + ")");
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "scaling: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,135 @@
+#pragma once
+// Checks of the traversal computations every model runs (issue 10), shared by
+// the model test suites and tests/raytracer/test_bsp.cpp:
+//  * the traversal form and the axis-plane crossing (M::axis_line,
+//    M::cross(form, axis, delta)) against 3D LA's and against the model's
+//    own general crossing with the same plane, on seeded random lines;
+//  * watertightness: rays from outside a closed mesh (a tilted UV sphere, so
+//    that split planes cut its edges at every angle) aimed at points of its
+//    shared edges and vertices, jittered across them, must all hit it in the
+//    model's BSP (a miss is reported with whether brute force over the
+//    model's triangles misses it too: a leak of the tree or of the test).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "assets/primitives.hpp"
+#include "core/bsp.hpp"
+#include "core/model.hpp"
+#include "core/world.hpp"
+#include "models/la3d.hpp"
+
+namespace rt::test {
+
+// M's axis crossings against LA3D<F>'s and against M::cross(l, M::plane(...)):
+// t within tol * (1 + |q| + |delta|) / |cos|, the same side.
+template <Model M>
+void expect_axis_crossings_match_la3d(uint64_t seed, double tol) {
+  using F = typename M::Scalar;
+  using LA = LA3D<F>;
+  std::mt19937_64 g(seed);
+  std::uniform_real_distribution<double> u(-5, 5);
+  for (int i = 0; i < 3000; ++i) {
+    std::array<double, 3> a{u(g), u(g), u(g)}, b{u(g), u(g), u(g)};
+    if (i % 10 == 0) b[i / 10 % 3] = a[i / 10 % 3];  // parallel to an axis plane
+    auto lm = M::line(M::point(F(a[0]), F(a[1]), F(a[2])), M::point(F(b[0]), F(b[1]), F(b[2])));
+    auto ll = LA::line(LA::point(F(a[0]), F(a[1]), F(a[2])), LA::point(F(b[0]), F(b[1]), F(b[2])));
+    AxisLine<F> fm = M::axis_line(lm), fl = LA::axis_line(ll);
+    for (int k = 0; k < 3; ++k) {
+      double delta = u(g);
+      std::array<double, 3> at{0, 0, 0}, n{0, 0, 0};
+      at[k] = delta, n[k] = 1;
+      Crossing<F> cm = M::cross(fm, k, F(delta)), cl = LA::cross(fl, k, F(delta));
+      Crossing<F> cg =
+          M::cross(lm, M::plane(M::point(F(at[0]), F(at[1]), F(at[2])), M::direction(F(n[0]), F(n[1]), F(n[2]))));
+      double cosine = std::abs(double(b[k] - a[k])) / std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+      if (cosine == 0) {
+        // Parallel: no crossing within any interval the traversal meets, and
+        // the side the traversal keeps is the side the line lies on.
+        ASSERT_GT(std::abs(double(cm.t)), 1e6) << "case " << i << " axis " << k << ": t " << cm.t;
+        bool kept_above = cm.t > 0 ? cm.positive_first : !cm.positive_first;
+        ASSERT_EQ(kept_above, double(F(a[k])) > double(F(delta)))
+            << "case " << i << " axis " << k << ": the wrong side";
+        continue;
+      }
+      double scale = tol * (1 + std::abs(a[k]) + std::abs(delta) + 10) / cosine;
+      ASSERT_NEAR(double(cm.t), double(cl.t), scale) << "case " << i << " axis " << k << " vs 3dla";
+      ASSERT_NEAR(double(cm.t), double(cg.t), scale) << "case " << i << " axis " << k << " vs M::cross(line, plane)";
+      ASSERT_EQ(cm.positive_first, cl.positive_first) << "case " << i << " axis " << k;
+      ASSERT_EQ(cm.positive_first, cg.positive_first) << "case " << i << " axis " << k;
+    }
+  }
+}
+
+// Zero misses through shared edges and vertices of a closed mesh, for every
+// jitter scale in `jitters` (fractions of the radius; the line-triangle test
+// is per triangle, so a hit within rounding of an edge is not guaranteed:
+// the smallest scale is the model's stated limit).
+template <Model M>
+void expect_watertight(uint64_t seed, const std::vector<double>& jitters) {
+  using F = typename M::Scalar;
+  Mesh mesh = make_sphere(1.0, 16, 32);
+  const Vec3d centre{0.3, -0.2, 0.1};
+  const double tilt = 0.37;  // tilted about x, so no edge lies in an axis plane by construction
+  std::vector<std::array<double, 3>> pos;
+  for (const Vec3d& p : mesh.positions)
+    pos.push_back({centre[0] + p[0], centre[1] + std::cos(tilt) * p[1] - std::sin(tilt) * p[2],
+                   centre[2] + std::sin(tilt) * p[1] + std::cos(tilt) * p[2]});
+  std::vector<typename M::Point> pts;
+  for (const auto& p : pos) pts.push_back(M::point(F(p[0]), F(p[1]), F(p[2])));
+  std::vector<typename M::Triangle> tris;
+  std::vector<std::array<std::array<double, 3>, 3>> corners;
+  for (const auto& t : mesh.triangles) {
+    tris.push_back(M::triangle(pts[t[0]], pts[t[1]], pts[t[2]]));
+    corners.push_back({M::coordinates(pts[t[0]]), M::coordinates(pts[t[1]]), M::coordinates(pts[t[2]])});
+  }
+  Bsp<M> bsp;
+  bsp.build(corners);
+  std::mt19937_64 g(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::normal_distribution<double> n;
+  const F inf = std::numeric_limits<F>::infinity();
+  for (double jitter : jitters) {
+    int bsp_misses = 0, brute_misses = 0, rays = 0;
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+      for (int e = 0; e < 3; ++e) {
+        // A point of the edge (or, every third one, its first vertex), moved
+        // across it by the jitter and inwards by a tenth of it.
+        const auto &a = pos[mesh.triangles[f][e]], &b = pos[mesh.triangles[f][(e + 1) % 3]];
+        double s = (f + e) % 3 == 0 ? 0 : u(g);
+        std::array<double, 3> p, o;
+        for (int k = 0; k < 3; ++k) p[k] = a[k] + s * (b[k] - a[k]) + jitter * n(g) + 0.1 * jitter * (centre[k] - a[k]);
+        // From outside, at distance 3 from the centre, on p's side.
+        std::array<double, 3> d{n(g), n(g), n(g)};
+        double dl = std::hypot(d[0], d[1], d[2]);
+        for (int k = 0; k < 3; ++k) o[k] = centre[k] + 3 * (p[k] - centre[k]) + 1.5 * d[k] / dl;
+        auto line = M::line(M::point(F(o[0]), F(o[1]), F(o[2])), M::point(F(p[0]), F(p[1]), F(p[2])));
+        ++rays;
+        TriangleHit<M> best;
+        best.t = inf;
+        uint32_t face = kNoFace;
+        if (bsp.nearest(line, tris.data(), F(0), -inf, inf, kNoFace, best, face)) continue;
+        ++bsp_misses;  // a leak; by brute force too?
+        TriangleHit<M> h;
+        bool brute = false;
+        for (std::size_t j = 0; j < tris.size() && !brute; ++j) brute = M::intersect(line, tris[j], F(0), inf, h);
+        if (!brute) ++brute_misses;
+      }
+    EXPECT_EQ(bsp_misses, 0) << M::name << ": " << rays << " rays at jitter " << jitter << " of the radius, "
+                             << brute_misses << " of the misses also by brute force";
+  }
+}
+
+// The jitter scales each precision is held to.
+template <class F>
+std::vector<double> watertight_jitters() {
+  if constexpr (sizeof(F) >= 8) return {1e-3, 1e-6, 1e-9};
+  return {1e-2, 1e-4};
+}
+
+}  // namespace rt::test
