@@ -25,6 +25,19 @@ inline CLI::Validator at_least(long long min) {
       "");
 }
 
+// An integer in min..max.
+inline CLI::Validator between(long long min, long long max) {
+  return CLI::Validator(
+      [min, max](std::string& v) -> std::string {
+        long long x = 0;
+        auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+        if (ec != std::errc() || end != v.data() + v.size() || x < min || x > max)
+          return "must be an integer in " + std::to_string(min) + ".." + std::to_string(max) + ", got '" + v + "'";
+        return {};
+      },
+      "");
+}
+
 // A finite number greater than 0.
 inline CLI::Validator positive_number() {
   return CLI::Validator(

@@ -13,6 +13,8 @@ Option& Option::expected(int min, int max) { return o_->expected(min, max), *thi
 Option& Option::one_per_occurrence() { return o_->allow_extra_args(false), *this; }
 Option& Option::delimiter(char c) { return o_->delimiter(c), *this; }
 Option& Option::at_least(long long min) { return o_->check(five_models::cli::at_least(min)), *this; }
+Option& Option::between(long long min, long long max) { return o_->check(five_models::cli::between(min, max)), *this; }
+Option& Option::one_of(const std::vector<std::string>& values) { return o_->check(CLI::IsMember(values)), *this; }
 Option& Option::positive_number() { return o_->check(five_models::cli::positive_number()), *this; }
 Option& Option::needs(const Option& other) { return o_->needs(other.o_), *this; }
 std::size_t Option::count() const { return o_->count(); }

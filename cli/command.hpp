@@ -28,6 +28,8 @@ class Option {
   Option& one_per_occurrence();        // --opt A --opt B, not --opt A B
   Option& delimiter(char c);           // --opt a,b,c
   Option& at_least(long long min);     // an integer >= min
+  Option& between(long long min, long long max);           // an integer in min..max
+  Option& one_of(const std::vector<std::string>& values);  // shown in --help as TYPE:{a,b}
   Option& positive_number();           // a finite number > 0
   Option& needs(const Option& other);
   std::size_t count() const;  // how often it was given

@@ -6,7 +6,7 @@ add_library(gaigen_core STATIC
 target_include_directories(gaigen_core PUBLIC src)
 target_compile_definitions(gaigen_core PUBLIC GAIGEN_VERSION="${PROJECT_VERSION}")
 add_executable(gaigen src/main.cpp)
-target_link_libraries(gaigen PRIVATE gaigen_core five_models_cli)
+target_link_libraries(gaigen PRIVATE gaigen_core five_models_command)
 
 # A profiling build: every generated algebra counts its calls and fallbacks
 # and writes a profile at exit (docs/profile-format.md).

@@ -83,6 +83,19 @@ function(rt_add_model)
   set(RT_TYPE ${A_TYPE})
   set(RT_HEADER ${A_HEADER})
   set(gen ${CMAKE_BINARY_DIR}/raytracer/generated)
+  # A listed configuration's entry also holds its viewer engine (rtview).
+  set(RT_VIEWER_INCLUDE "")
+  set(RT_VIEWER_FACTORY "")
+  if(NOT A_UNLISTED)
+    set(RT_VIEWER_INCLUDE "#include \"viewer/model_render_of.hpp\"\n")
+    set(RT_VIEWER_FACTORY "
+namespace rt::viewer {
+std::unique_ptr<ModelRender> make_${RT_ID}(std::shared_ptr<const LoadedScene> scene, RenderSettings s) {
+  return std::make_unique<ModelRenderOf<${A_TYPE}>>(std::move(scene), s, \"${exe}\");
+}
+}  // namespace rt::viewer
+")
+  endif()
   configure_file(${RT_SOURCE_DIR}/app/model_entry.cpp.in ${gen}/${RT_ID}_entry.cpp @ONLY)
   configure_file(${RT_SOURCE_DIR}/app/model_main.cpp.in ${gen}/${RT_ID}_main.cpp @ONLY)
   add_library(rtm_${RT_ID} STATIC ${gen}/${RT_ID}_entry.cpp)

@@ -80,6 +80,11 @@ ROWS = [
     ("paper", "signed distance of a point to a plane", "3", {ALL: [fn("signed_distance")]}),
     ("shading", "blend of shading normals", "-", {ALL: [fn("blend")]}),
     ("shading", "coordinates out (BSP build, bounds)", "-", {ALL: [fn("coordinates")]}),
+    ("shading", "chains of motions: compose, renormalize (issue 12)", "-", {
+        "3dla": [fn("compose"), fn("renormalize")], "3dga": [fn("compose"), fn("renormalize")],
+        "4dla": [fn("compose"), fn("renormalize"), fn("rigid")],
+        "4dga": [fn("compose"), fn("renormalize"), struct("Matrix"), fn("matrix_of")],
+        "5dga": [fn("compose"), fn("renormalize")]}),
     ("model", "representations (the seven Model types)", "x", {
         "3dla": [using("Point"), using("Direction"), struct("Line"), struct("Plane"), struct("Sphere"),
                  struct("Transform"), struct("Triangle")],

@@ -23,16 +23,17 @@
 #    renders below and the model tests already run every configuration;
 #  - pgo_tests (tests/pgo): they compile models at test time, unsanitized,
 #    against this tree's libraries, and check the generator, not memory;
-#  - the viewer's tests (tests/viewer, every test named viewer_* or viewer.*): rtview
-#    compiles every configuration once more (raytracer/viewer's engines, about
-#    2 minutes of the 2 cores even unsanitized), and its X tests wait on an
-#    Xvfb and on renders at -O1 under ASan; the renders below and the model
-#    tests already run every configuration's code under the sanitizers.
+#  - the viewer's tests (tests/viewer, every test named viewer_* or viewer.*): its
+#    X tests wait on an Xvfb and on renders at -O1 under ASan (rtview and
+#    gaigen-ui are not among the TARGETS); the renders below and the model tests already run every
+#    configuration's code under the sanitizers (each configuration's viewer
+#    engine is in its rtm_ library, which raytrace links, so it compiles here).
 #  - the package.* tests (tests/package): they install gaigen and build the
 #    consumer example with the system compiler, unsanitized; they check the
 #    packaging, not memory (gaigen itself runs sanitized in gaigen_tests);
-#  - the cli.* checks of figure4, accuracy, record_rays and embree_compare,
-#    which are not built here (the cli.* checks of the programs built here run).
+#  - the cli.* checks of figure4, accuracy, record_rays, embree_compare,
+#    rtview, gaigen-ui and stability, which are not built here (the cli.*
+#    checks of the programs built here run).
 # The renders: tests/raytracer/data/small.scene at its 64x48 with every model,
 # implementation and precision through build-sanitize/bin/raytrace, each
 # compared with 3dla double by imgdiff under the model tests' bound (no NaN or
@@ -55,7 +56,7 @@ TARGETS=(
 )
 # The test executables not built: ctest lists each as NAME_NOT_BUILT. Any other
 # NOT_BUILT test (a new test target missing from TARGETS) fails the run.
-skipped="^((accuracy_tests|embree_tests|pgo_tests|stability_tests)(_NOT_BUILT)?|viewer[._].*|package\..*|cli\.(figure4|accuracy|record_rays|embree_compare)\..*)$"
+skipped="^((accuracy_tests|embree_tests|pgo_tests|stability_tests)(_NOT_BUILT)?|viewer[._].*|package\..*|cli\.(figure4|accuracy|record_rays|embree_compare|rtview|gaigen-ui|stability)\..*)$"
 start=$SECONDS
 cmake --build "$dir" --parallel "$(nproc)" --target "${TARGETS[@]}" >> "$log" 2>&1 || { tail -50 "$log"; exit 1; }
 echo "== build: $((SECONDS - start)) s (log: $log)"

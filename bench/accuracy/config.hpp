@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "assets/image.hpp"
+#include "core/motion.hpp"
 #include "core/render.hpp"
 #include "core/scene.hpp"
 
@@ -75,6 +76,11 @@ class Config {
   // the sphere (centre, radius); needs no world.
   virtual SphereAnswer sphere(const RayInput& ray, const std::array<double, 3>& centre, double radius) const = 0;
   virtual void release() = 0;  // frees the world
+  // Case 7 of the stability suite (bench/stability): `steps` compositions,
+  // in the model's own operator (M::compose), of the motions of `cycle` in
+  // turn, each followed by M::renormalize when `renormalize`; returns where
+  // the composed motion moves the origin and the points e1, e2, e3.
+  virtual std::array<Vec3L, 4> chain(const std::vector<Motion>& cycle, std::size_t steps, bool renormalize) const = 0;
 };
 
 // Every registered configuration (generated from rt_add_model's

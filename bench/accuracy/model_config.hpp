@@ -89,6 +89,18 @@ class ModelConfig final : public Config {
     return a;
   }
 
+  std::array<Vec3L, 4> chain(const std::vector<Motion>& cycle, std::size_t steps, bool renormalize) const override {
+    std::vector<typename M::Transform> ops;
+    for (const Motion& m : cycle) ops.push_back(M::transform(m));
+    typename M::Transform T = M::transform(Motion{});
+    for (std::size_t i = 0; i < steps; ++i) {
+      T = M::compose(T, ops[i % ops.size()]);
+      if (renormalize) T = M::renormalize(T);
+    }
+    return {point_of(M::apply(T, M::point(F(0), F(0), F(0)))), point_of(M::apply(T, M::point(F(1), F(0), F(0)))),
+            point_of(M::apply(T, M::point(F(0), F(1), F(0)))), point_of(M::apply(T, M::point(F(0), F(0), F(1))))};
+  }
+
  private:
   // M::coordinates gives doubles, which would round the long double
   // reference's points to double precision; the reference is LA3D, whose

@@ -15,14 +15,14 @@
 
 namespace rt::accuracy {
 
-namespace {
-
 std::string format(const char* fmt, double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, fmt, v);
   return buf;
 }
 std::string sci(double v) { return v == 0 ? "0" : format("%.1e", v); }
+
+namespace {
 
 // The first line of a command's output, or "" on failure.
 std::string first_line_of(const std::string& command) {

@@ -15,6 +15,11 @@ struct Machine {
 };
 Machine this_machine(const std::string& source_dir);
 
+// One number through a printf format ("%.3f"), for the tables.
+std::string format(const char* fmt, double v);
+// "1.2e-05", or "0".
+std::string sci(double v);
+
 // The table alone: one row per configuration.
 std::string markdown_table(const Results& r);
 // The table with what it measures, where, and the command that made it.

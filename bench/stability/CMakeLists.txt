@@ -6,6 +6,6 @@ target_include_directories(rt_stability PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rt_stability PUBLIC rt_accuracy)
 
 add_executable(stability main.cpp)
-target_link_libraries(stability PRIVATE rt_stability CLI11::CLI11)
+target_link_libraries(stability PRIVATE rt_stability five_models_command)
 target_compile_definitions(stability PRIVATE RT_GNUPLOT="${GNUPLOT_EXECUTABLE}" RT_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 add_dependencies(stability rt_textures)

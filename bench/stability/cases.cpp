@@ -116,14 +116,32 @@ std::vector<RayAnswer> trace(const Config& c, const std::vector<RayInput>& scene
   return out;
 }
 
-void violate(CaseRow& row, std::size_t count, const std::string& what) {
-  if (count) row.violations.push_back(std::to_string(count) + " " + what);
+// Builds c's world for `scene`, runs f(), and releases the world (also when
+// f throws).
+template <class F>
+auto with_world(Config& c, const LoadedScene& scene, const RenderSettings& rs, F&& f) {
+  struct Release {
+    Config& c;
+    ~Release() { c.release(); }
+  };
+  c.build(scene, rs);
+  Release release{c};
+  return f();
 }
 
 RenderSettings trace_settings() {
   RenderSettings rs;
   rs.width = 16, rs.height = 12;
   return rs;
+}
+
+// The rays (in the scene's coordinates) traced through c's world of `scene`.
+std::vector<RayAnswer> trace_in(Config& c, const LoadedScene& scene, const std::vector<RayInput>& rays) {
+  return with_world(c, scene, trace_settings(), [&] { return trace(c, rays); });
+}
+
+void violate(CaseRow& row, std::size_t count, const std::string& what) {
+  if (count) row.violations.push_back(std::to_string(count) + " " + what);
 }
 
 }  // namespace
@@ -178,9 +196,7 @@ CaseResult grazing_rays(Configs& configs) {
   for (auto& c : configs) {
     std::vector<RayInput> in;
     for (const auto& e : rays) in.push_back(e.r);
-    c->build(scene, trace_settings());
-    std::vector<RayAnswer> out = trace(*c, in);
-    c->release();
+    std::vector<RayAnswer> out = trace_in(*c, scene, in);
     CaseRow row = row_of(*c);
     std::size_t nan = 0, missed = 0, false_hits = 0;
     double worst = 0;
@@ -254,9 +270,7 @@ CaseResult shared_edges(Configs& configs) {
   }
   LoadedScene scene = scene_of(std::move(meshes), {material("solid")}, {0, 0});
   for (auto& c : configs) {
-    c->build(scene, trace_settings());
-    std::vector<RayAnswer> out = trace(*c, rays);
-    c->release();
+    std::vector<RayAnswer> out = trace_in(*c, scene, rays);
     CaseRow row = row_of(*c);
     std::size_t leaks = 0, nan = 0;
     for (const auto& a : out) {
@@ -344,15 +358,11 @@ CaseResult degenerate_triangles(Configs& configs) {
   for (auto& c : configs) {
     std::vector<RayInput> flat_rays, thin_rays;
     for (std::size_t i = 0; i < rays.size(); ++i) (kind[i] == 0 ? flat_rays : thin_rays).push_back(rays[i]);
-    c->build(flat, trace_settings());
-    std::vector<RayAnswer> out = trace(*c, flat_rays);
-    c->build(thin, trace_settings());
-    for (RayAnswer a : trace(*c, thin_rays)) {
-      if (a.face != kNoFace) a.face = pack_face(face_mesh(a.face) + 1,
-                                                face_index(a.face));  // meshes 1, 2 as before
+    std::vector<RayAnswer> out = trace_in(*c, flat, flat_rays);
+    for (RayAnswer a : trace_in(*c, thin, thin_rays)) {
+      if (a.face != kNoFace) a.face = pack_face(face_mesh(a.face) + 1, face_index(a.face));  // meshes 1, 2 as before
       out.push_back(a);
     }
-    c->release();
     std::vector<int> kinds;
     for (int k : kind)
       if (k == 0) kinds.push_back(k);
@@ -520,8 +530,27 @@ CaseResult refraction(Configs& configs) {
     double tol = dbl ? 1e-12 : 1e-5;
     std::vector<RayInput> in;
     for (const auto& r : rays) in.push_back(r.in);
-    c->build(scene, trace_settings());
-    std::vector<RayAnswer> out = trace(*c, in);
+    // The rays; then through the slab: the model's own refracted line, from
+    // its own hit point, in its own frame.
+    std::vector<RayAnswer> out, first, second;
+    with_world(*c, scene, trace_settings(), [&] {
+      out = trace(*c, in);
+      c->trace(in_frame(*c, entries), first);
+      std::vector<RayInput> inner;
+      for (const auto& a : first) {
+        RayInput r;
+        r.a = {double(a.point[0]), double(a.point[1]), double(a.point[2])};
+        r.b = {double(a.point[0] + a.refracted[0]), double(a.point[1] + a.refracted[1]),
+               double(a.point[2] + a.refracted[2])};
+        r.tmax = std::numeric_limits<double>::infinity();
+        r.skip = a.face;
+        inner.push_back(r);
+      }
+      c->trace(inner, second);
+      const LocalFrame& f = c->frame();
+      for (RayAnswer& a : second)
+        for (int i = 0; i < 3; ++i) a.point[i] = Real(f.origin[i]) + Real(f.unit) * a.point[i];
+    });
     std::size_t nan = 0, tir = 0, missed = 0;
     double worst = 0;
     for (std::size_t i = 0; i < rays.size(); ++i) {
@@ -540,25 +569,6 @@ CaseResult refraction(Configs& configs) {
           worst = std::max(worst, distance(a.refracted, rays[i].u));
       }
     }
-    // Through the slab: the model's own refracted line, from its own hit
-    // point, in its own frame.
-    std::vector<RayAnswer> first, second;
-    c->trace(in_frame(*c, entries), first);
-    std::vector<RayInput> inner;
-    for (const auto& a : first) {
-      RayInput r;
-      r.a = {double(a.point[0]), double(a.point[1]), double(a.point[2])};
-      r.b = {double(a.point[0] + a.refracted[0]), double(a.point[1] + a.refracted[1]),
-             double(a.point[2] + a.refracted[2])};
-      r.tmax = std::numeric_limits<double>::infinity();
-      r.skip = a.face;
-      inner.push_back(r);
-    }
-    c->trace(inner, second);
-    const LocalFrame& f = c->frame();
-    for (RayAnswer& a : second)
-      for (int i = 0; i < 3; ++i) a.point[i] = Real(f.origin[i]) + Real(f.unit) * a.point[i];
-    c->release();
     double parallel = 0, offset = 0;
     std::size_t lost = 0;
     for (std::size_t i = 0; i < entries.size(); ++i) {
@@ -580,6 +590,82 @@ CaseResult refraction(Configs& configs) {
     if (worst > tol) row.violations.push_back("a refracted direction is " + std::to_string(worst) + " off");
     if (parallel > tol) row.violations.push_back("a slab's exit direction is " + std::to_string(parallel) + " off");
     if (offset > tol) row.violations.push_back("a slab's exit point is " + std::to_string(offset) + " off");
+    res.rows.push_back(row);
+  }
+  return res;
+}
+
+// Case 7: long chains of motions in each model's own operator (rotor,
+// versor, matrix, outermorphism): M::compose and M::renormalize.
+CaseResult motion_chains(Configs& configs, std::size_t steps) {
+  CaseResult res{"long chains of motions",
+                 "A cycle of 1000 small motions (seed 7: 500 random rotations of up to 0.05 rad about random axes, "
+                 "each with a random translation of up to 0.01 per coordinate, then their inverses in reverse order, "
+                 "so that every full cycle is exactly the identity) composed " +
+                     std::to_string(steps) +
+                     " times by the model's M::compose, without and with M::renormalize after each composition. "
+                     "The composed motion moves the origin o and the points e_i to p_o and p_i; with c_i = p_i - p_o, "
+                     "orthogonality is max |c_i . c_j| (i != j), length max ||c_i| - 1|, position max |p - p_exact| "
+                     "(the exact motion is the identity).",
+                 {"steps", "orthogonality", "length", "position", "renormalized: orthogonality", "renormalized: length",
+                  "renormalized: position"},
+                 {"Asserted: no NaN or Inf, and with renormalization orthogonality and length within 16 times the "
+                  "float type's epsilon; without it, and the positions, are measured, not asserted: "
+                  "they grow with the chain, which is what renormalization is for."},
+                 {}};
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Motion> cycle;
+  for (int i = 0; i < 500; ++i) {
+    Motion m = Motion::rotation({u(rng), u(rng), u(rng)}, 0.05 * u(rng));
+    m.t = {0.01 * u(rng), 0.01 * u(rng), 0.01 * u(rng)};
+    cycle.push_back(m);
+  }
+  for (int i = 499; i >= 0; --i) {  // the inverses: q conjugated, t' = -R^T t
+    Motion inv;
+    const Motion& m = cycle[std::size_t(i)];
+    inv.q = {m.q[0], -m.q[1], -m.q[2], -m.q[3]};
+    Vec3d r = inv.rotate(m.t);
+    inv.t = {-r[0], -r[1], -r[2]};
+    cycle.push_back(inv);
+  }
+  const accuracy::Vec3L exact[4] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  struct Drift {
+    double orthogonality = 0, length = 0, position = 0;
+    bool finite = true;
+  };
+  auto drift = [&](const std::array<accuracy::Vec3L, 4>& p) {
+    Drift d;
+    accuracy::Vec3L c[3];
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) c[i][k] = p[i + 1][k] - p[0][k];
+    auto dot = [](const accuracy::Vec3L& a, const accuracy::Vec3L& b) {
+      return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    };
+    for (int i = 0; i < 3; ++i) {
+      d.length = std::max(d.length, double(std::abs(std::sqrt(dot(c[i], c[i])) - 1)));
+      for (int j = 0; j < i; ++j) d.orthogonality = std::max(d.orthogonality, double(std::abs(dot(c[i], c[j]))));
+    }
+    for (int i = 0; i < 4; ++i) {
+      d.finite = d.finite && finite(p[i]);
+      Real dx = p[i][0] - exact[i][0], dy = p[i][1] - exact[i][1], dz = p[i][2] - exact[i][2];
+      d.position = std::max(d.position, double(std::sqrt(dx * dx + dy * dy + dz * dz)));
+    }
+    return d;
+  };
+  for (auto& c : configs) {
+    Drift raw = drift(c->chain(cycle, steps, false)), renormalized = drift(c->chain(cycle, steps, true));
+    CaseRow row = row_of(*c);
+    row.values = {double(steps),       raw.orthogonality,    raw.length, raw.position, renormalized.orthogonality,
+                  renormalized.length, renormalized.position};
+    if (!raw.finite || !renormalized.finite) row.violations.push_back("a composed motion moved a point to NaN or Inf");
+    const double bound = 16 * (c->info().precision == "float"    ? 0x1p-23
+                               : c->info().precision == "double" ? 0x1p-52
+                                                                 : 0x1p-63);
+    if (renormalized.orthogonality > bound || renormalized.length > bound)
+      row.violations.push_back("renormalized, the motion is not rigid: orthogonality " +
+                               std::to_string(renormalized.orthogonality) + ", length " +
+                               std::to_string(renormalized.length));
     res.rows.push_back(row);
   }
   return res;
@@ -619,10 +705,8 @@ CaseResult deep_recursion(Configs& configs) {
   auto render = [](Config& c, const LoadedScene& s, int depth) {
     RenderSettings rs;
     rs.width = 40, rs.height = 30, rs.max_depth = depth;
-    c.build(s, rs);
     Image im;
-    c.render(im);
-    c.release();
+    with_world(c, s, rs, [&] { c.render(im); });
     return im;
   };
   auto nan_pixels = [](const Image& im) {
@@ -655,9 +739,10 @@ CaseResult deep_recursion(Configs& configs) {
   return res;
 }
 
-std::vector<CaseResult> run_cases(Configs& configs) {
-  return {grazing_rays(configs), shared_edges(configs), degenerate_triangles(configs),
-          spheres(configs),      refraction(configs),   deep_recursion(configs)};
+std::vector<CaseResult> run_cases(Configs& configs, std::size_t chain_steps) {
+  return {grazing_rays(configs),  shared_edges(configs), degenerate_triangles(configs),
+          spheres(configs),       refraction(configs),   motion_chains(configs, chain_steps),
+          deep_recursion(configs)};
 }
 
 }  // namespace rt::stability

@@ -1,8 +1,8 @@
 #pragma once
-// Cases 2-6 and 8 of the stability suite (issue 12): small seeded scenes and
-// rays at the edges of each computation, run through every configuration
-// and checked against the analytic answer (and the long double reference
-// where there is none). Each case reports counts per configuration and the
+// Cases 2-8 of the stability suite (issue 12): small seeded scenes and rays
+// at the edges of each computation, and long chains of motions, run through
+// every configuration and checked against the analytic answer (and the long
+// double reference where there is none). Each case reports counts per configuration and the
 // invariants it broke; tests/stability asserts that none is broken.
 //
 // Where a float configuration cannot meet an invariant at the stated
@@ -36,10 +36,14 @@ CaseResult shared_edges(Configs& configs);          // case 3
 CaseResult degenerate_triangles(Configs& configs);  // case 4
 CaseResult spheres(Configs& configs);               // case 5
 CaseResult refraction(Configs& configs);            // case 6
-CaseResult deep_recursion(Configs& configs);        // case 8
+// Case 7: `steps` compositions (a multiple of 1000, the cycle's length).
+CaseResult motion_chains(Configs& configs, std::size_t steps);
+CaseResult deep_recursion(Configs& configs);  // case 8
+
+inline constexpr std::size_t kChainSteps = 1000000;  // case 7's chain in the tool (the issue's 10^6)
 
 // All of them, in order; `configs` is the reference followed by the
 // configurations.
-std::vector<CaseResult> run_cases(Configs& configs);
+std::vector<CaseResult> run_cases(Configs& configs, std::size_t chain_steps = kChainSteps);
 
 }  // namespace rt::stability

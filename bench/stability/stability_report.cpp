@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -15,15 +16,12 @@ namespace rt::stability {
 
 namespace {
 
-std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
-std::string mag(double v) { return v == 0 ? "—" : fmt("%.0e", v); }
-std::string percent(double f) { return f == 0 ? "0" : fmt(f < 0.001 ? "%.3f" : "%.2f", 100 * f); }
+using accuracy::format;
+using accuracy::sci;
+
+std::string mag(double v) { return v == 0 ? "—" : format("%.0e", v); }
+std::string percent(double f) { return f == 0 ? "0" : format(f < 0.001 ? "%.3f" : "%.2f", 100 * f); }
 std::string axis_name(Axis a) { return a == Axis::Translate ? "translate" : "scale"; }
-std::string sci(double v) { return v == 0 ? "0" : fmt("%.1e", v); }
 
 struct Breaks {
   BreakPoints translate, down, up;
@@ -174,7 +172,8 @@ std::string markdown_document(const std::vector<Sweep>& sweeps, const std::vecto
     o << "---|\n";
     for (const CaseRow& r : c.rows) {
       o << "| " << r.info.label() << " |";
-      for (double v : r.values) o << " " << (v == std::floor(v) && std::abs(v) < 1e9 ? fmt("%.0f", v) : sci(v)) << " |";
+      for (double v : r.values)
+        o << " " << (v == std::floor(v) && std::abs(v) < 1e9 ? format("%.0f", v) : sci(v)) << " |";
       std::string broken;
       for (const std::string& v : r.violations) broken += (broken.empty() ? "" : "; ") + v;
       o << " " << (broken.empty() ? "hold" : "**" + broken + "**") << " |\n";
@@ -184,12 +183,13 @@ std::string markdown_document(const std::vector<Sweep>& sweeps, const std::vecto
   return o.str();
 }
 
-void write_plot(const std::vector<Sweep>& sweeps, const std::string& png, const std::string& gnuplot) {
+void write_plot(const std::vector<Sweep>& sweeps, AtomicFile& png, const std::string& gnuplot) {
   namespace fs = std::filesystem;
   fs::path dir = fs::temp_directory_path() / ("stability-plot-" + std::to_string(getpid()));
   fs::create_directories(dir);
+  const fs::path drawn = dir / "plot.png";
   std::ostringstream script;
-  script << "set terminal pngcairo size 1200,560 font 'Sans,9'\nset output '" << png << "'\n"
+  script << "set terminal pngcairo size 1200,560 font 'Sans,9'\nset output '" << drawn.string() << "'\n"
          << "set multiplot layout 1,2\nset logscale xy\nset grid\nset format x "
             "'10^{%T}'\n"
          << "set ylabel 'pixels over 2/255 (%)'\nset yrange [0.005:100]\nset "
@@ -213,7 +213,7 @@ void write_plot(const std::vector<Sweep>& sweeps, const std::string& png, const 
       for (std::size_t p = 0; p < s->points.size(); ++p)
         if (r.cells[p].measured) pts.push_back({s->points[p], std::max(0.005, 100 * r.cells[p].bad_fraction)});
       std::sort(pts.begin(), pts.end());
-      for (auto [x, y] : pts) d << fmt("%.17g", x) << ' ' << fmt("%.17g", y) << "\n";
+      for (auto [x, y] : pts) d << format("%.17g", x) << ' ' << format("%.17g", y) << "\n";
       bool dbl = r.info.precision != "float";
       script << (k ? ", \\\n     " : "") << "'" << data.string() << "' using 1:2 with linespoints pt " << (dbl ? 7 : 5)
              << " ps 0.5 dt " << (r.info.impl == "generic" ? 2 : 1) << " title '" << r.info.label() << "'";
@@ -227,6 +227,10 @@ void write_plot(const std::vector<Sweep>& sweeps, const std::string& png, const 
   }
   try {
     accuracy::run_gnuplot((dir / "plot.gp").string(), gnuplot);
+    std::ifstream in(drawn, std::ios::binary);
+    const std::string bytes(std::istreambuf_iterator<char>(in), {});
+    if (!in || std::fwrite(bytes.data(), 1, bytes.size(), png.stream()) != bytes.size())
+      throw std::runtime_error(png.path() + ": cannot copy gnuplot's " + drawn.string());
   } catch (...) {
     fs::remove_all(dir);
     throw;

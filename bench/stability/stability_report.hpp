@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "assets/atomic_file.hpp"
 #include "cases.hpp"
 #include "report.hpp"  // accuracy's Machine
 #include "sweep.hpp"
@@ -26,7 +27,8 @@ std::string markdown_document(const std::vector<Sweep>& sweeps, const std::vecto
                               const std::vector<Earlier>& earlier, const std::string& plot_link);
 
 // Two panels, translation and scale: pixels over 2/255 (percent, log scale)
-// against the magnitude, one line per configuration, the paper scene's sweeps.
-void write_plot(const std::vector<Sweep>& sweeps, const std::string& png, const std::string& gnuplot);
+// against the magnitude, one line per configuration, the paper scene's sweeps;
+// written into `png` (the caller commits it).
+void write_plot(const std::vector<Sweep>& sweeps, AtomicFile& png, const std::string& gnuplot);
 
 }  // namespace rt::stability

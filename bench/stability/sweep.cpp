@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <memory>
+#include <mutex>
 #include <thread>
 
 #include "accuracy.hpp"
@@ -48,51 +49,38 @@ std::size_t count_new_black(const Image& truth, const Image& im) {
   return n;
 }
 
-// One point of a sweep: every configuration still running renders; at the
-// decades (`geometry`) the reference also records the moved scene's rays,
-// and the configurations replay them, for the per-computation errors.
-void run_point(const LoadedScene& scene, const RenderSettings& rs, const Image& truth, std::size_t rays,
-               std::vector<std::unique_ptr<Config>>& configs, const std::vector<bool>& run, std::vector<Cell>& out,
-               int threads, bool geometry) {
-  accuracy::Recording rec;
-  std::vector<RayAnswer> expected;
-  if (geometry) {
-    rec = accuracy::record_reference(scene, rs, rays);
-    auto ref = accuracy::make_reference();
-    ref->build(scene, rs);
-    ref->trace(rec.rays, expected);
-    // The reference row: its own render of the moved scene against the truth.
-    out[0].measured = true;
-    out[0].bad_fraction =
-        double(accuracy::compare_image(truth, rec.image).pixels_over_2) / double(truth.width * truth.height);
-    out[0].nan_pixels = count_nan(rec.image);
-    out[0].black_pixels = count_new_black(truth, rec.image);
-  }
-  auto measure = [&](Config& c, Cell& cell) {
-    c.build(scene, rs);
-    if (geometry) {
-      std::vector<RayAnswer> got;
-      c.trace(rec.rays, got);
-      cell.geometry = accuracy::compare_rays(expected, got, rec.scene_radius);
-    }
-    Image image;
-    c.render(image);
-    c.release();
-    cell.measured = true;
-    cell.bad_fraction =
-        double(accuracy::compare_image(truth, image).pixels_over_2) / double(truth.width * truth.height);
-    cell.nan_pixels = count_nan(image);
-    cell.black_pixels = count_new_black(truth, image);
-  };
+Cell measure(const Image& truth, const Image& image) {
+  Cell cell;
+  cell.measured = true;
+  cell.bad_fraction = double(accuracy::compare_image(truth, image).pixels_over_2) / double(truth.width * truth.height);
+  cell.nan_pixels = count_nan(image);
+  cell.black_pixels = count_new_black(truth, image);
+  return cell;
+}
+
+// Runs job(i) for i in 0..n-1 on `threads` threads, each taking the next.
+template <class Job>
+void in_parallel(std::size_t n, int threads, Job job) {
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
-    for (std::size_t k; (k = next.fetch_add(1)) < configs.size();)
-      if (run[k]) measure(*configs[k], out[k + 1]);
+    for (std::size_t i; (i = next.fetch_add(1)) < n;) job(i);
   };
   std::vector<std::thread> pool;
   for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
+}
+
+// At a decade, the reference's own render of the moved scene, and the rays
+// it recorded there with its answers, which every configuration replays for
+// the per-computation errors.
+struct Decade {
+  accuracy::Recording rec;
+  std::vector<RayAnswer> expected;
+};
+
+LoadedScene moved_to(const LoadedScene& scene, Axis axis, double v) {
+  return axis == Axis::Translate ? moved(scene, 1, {v, v, v}) : moved(scene, v, {0, 0, 0});
 }
 
 Sweep sweep_axis(const std::string& file, const LoadedScene& scene, const RenderSettings& rs, const Image& truth,
@@ -111,28 +99,66 @@ Sweep sweep_axis(const std::string& file, const LoadedScene& scene, const Render
   s.rows.push_back({accuracy::make_reference()->info(), {}});
   for (const auto& c : configs) s.rows.push_back({c->info(), {}});
   for (auto& r : s.rows) r.cells.resize(s.points.size());
-  // A configuration broken at two points in a row of one direction is not
-  // run further in that direction: past its break-point the sweep only
-  // confirms it (and the tail of a broken float model is the slowest part).
-  std::vector<int> broken_run(configs.size(), 0);
-  for (std::size_t p = 0; p < s.points.size(); ++p) {
-    double v = s.points[p];
-    if (axis == Axis::Scale && p > 0 && s.points[p - 1] < 1 && v > 1)
-      std::fill(broken_run.begin(), broken_run.end(), 0);
-    std::vector<bool> run(configs.size());
-    for (std::size_t k = 0; k < configs.size(); ++k)
-      run[k] =
-          broken_run[k] < 2 && (!o.generic_every_decade_only || configs[k]->info().impl != "generic" || is_decade(v));
-    if (o.progress)
-      o.progress(file + ": " + (axis == Axis::Translate ? "translate " : "scale ") + std::to_string(p + 1) + "/" +
-                 std::to_string(s.points.size()));
-    LoadedScene moved_scene = axis == Axis::Translate ? moved(scene, 1, {v, v, v}) : moved(scene, v, {0, 0, 0});
-    std::vector<Cell> cells(configs.size() + 1);
-    run_point(moved_scene, rs, truth, o.rays, configs, run, cells, o.threads, is_decade(v));
-    for (std::size_t k = 0; k < cells.size(); ++k) s.rows[k].cells[p] = cells[k];
-    for (std::size_t k = 0; k < configs.size(); ++k)
-      if (cells[k + 1].measured) broken_run[k] = cells[k + 1].bad_fraction > kBrokenFraction ? broken_run[k] + 1 : 0;
-  }
+  const std::string name = file + ": " + (axis == Axis::Translate ? "translate" : "scale");
+  std::mutex progress_lock;
+  auto progress = [&](const std::string& what) {
+    std::lock_guard<std::mutex> lock(progress_lock);
+    if (o.progress) o.progress(what);
+  };
+
+  // The reference at the decades, first: the configurations' replays need it.
+  std::vector<std::size_t> decades;
+  for (std::size_t p = 0; p < s.points.size(); ++p)
+    if (is_decade(s.points[p])) decades.push_back(p);
+  std::vector<Decade> at(s.points.size());
+  std::atomic<std::size_t> done{0};
+  in_parallel(decades.size(), o.threads, [&](std::size_t i) {
+    std::size_t p = decades[i];
+    LoadedScene m = moved_to(scene, axis, s.points[p]);
+    Decade& d = at[p];
+    d.rec = accuracy::record_reference(m, rs, o.rays);
+    auto ref = accuracy::make_reference();
+    ref->build(m, rs);
+    ref->trace(d.rec.rays, d.expected);
+    s.rows[0].cells[p] = measure(truth, d.rec.image);
+    progress(name + ": the reference at " + std::to_string(++done) + "/" + std::to_string(decades.size()) + " decades");
+  });
+
+  // Then each configuration along the whole axis, on its own: no waiting for
+  // the others at each point. The slowest (generic) first, so that the
+  // threads finish together.
+  std::vector<std::size_t> order(configs.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return (configs[a]->info().impl == "generic") > (configs[b]->info().impl == "generic");
+  });
+  done = 0;
+  in_parallel(order.size(), o.threads, [&](std::size_t i) {
+    std::size_t k = order[i];
+    Config& c = *configs[k];
+    std::vector<Cell>& cells = s.rows[k + 1].cells;
+    // Broken at two points in a row of one direction, a configuration is not
+    // run further in that direction: past its break-point the sweep only
+    // confirms it (and the tail of a broken float model is the slowest part).
+    int broken_run = 0;
+    for (std::size_t p = 0; p < s.points.size(); ++p) {
+      double v = s.points[p];
+      if (axis == Axis::Scale && p > 0 && s.points[p - 1] < 1 && v > 1) broken_run = 0;
+      bool decade = is_decade(v);
+      if (broken_run >= 2 || (o.generic_every_decade_only && c.info().impl == "generic" && !decade)) continue;
+      LoadedScene m = moved_to(scene, axis, v);
+      c.build(m, rs);
+      std::vector<RayAnswer> got;
+      if (decade) c.trace(at[p].rec.rays, got);
+      Image image;
+      c.render(image);
+      c.release();
+      cells[p] = measure(truth, image);
+      if (decade) cells[p].geometry = accuracy::compare_rays(at[p].expected, got, at[p].rec.scene_radius);
+      broken_run = cells[p].bad_fraction > kBrokenFraction ? broken_run + 1 : 0;
+    }
+    progress(name + ": " + std::to_string(++done) + "/" + std::to_string(configs.size()) + " configurations");
+  });
   return s;
 }
 

@@ -24,8 +24,9 @@ enum class Axis { Translate, Scale };
 struct SweepOptions {
   std::vector<std::string> scenes{"scenes/paper.scene"};
   int width = 160, height = 120;
-  std::size_t rays = 20000;               // rays replayed per decade for the geometric errors
-  int threads = 2;                        // configurations measured at once
+  std::size_t rays = 5000;                // rays replayed per decade for the geometric errors (the
+                                          // break-points are the images')
+  int threads = 2;                        // configurations measured at once, each along a whole axis
   bool generic_every_decade_only = true;  // generic configurations at 10^k only
                                           // (their renders are 8-18x slower)
   int max_exponent = 12;                  // translations up to 10^max, scales 10^-max .. 10^max

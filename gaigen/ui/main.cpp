@@ -1,43 +1,26 @@
-// gaigen-ui [SPEC] [--out DIR] [--generate] [--profile FILE]: the generator's
-// window (docs/viewer.md).
+// gaigen-ui [SPEC] [--out DIR] [--generate] [--profile FILE] [--help] [--version]:
+// the generator's window (docs/viewer.md).
 #include <FL/Fl.H>
 #include <FL/x.H>
 
 #include <cstdio>
 #include <string>
 
+#include "command.hpp"
 #include "viewer/display.hpp"
 #include "window.hpp"
-
-namespace {
-int usage(const std::string& error) {
-  if (!error.empty()) std::fprintf(stderr, "gaigen-ui: error: %s\n", error.c_str());
-  std::fprintf(error.empty() ? stdout : stderr,
-               "usage: gaigen-ui [SPEC] [--out DIR] [--generate] [--profile FILE]\n"
-               "Edits an algebra spec and generates its code (docs/viewer.md). --out fills the output folder,\n"
-               "--profile the profile field (and loads it); --generate presses Generate once SPEC is open and\n"
-               "prints the X window's id ('gaigen-ui: window 0x...', for xwd -id).\n");
-  return error.empty() ? 0 : 2;
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   std::string spec, out, profile;
   bool generate = false;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--help" || a == "-h") return usage("");
-    if (a == "--generate") {
-      generate = true;
-    } else if (a == "--out" || a == "--profile") {
-      if (i + 1 >= argc) return usage(a + " needs a value");
-      (a == "--out" ? out : profile) = argv[++i];
-    } else if ((!a.empty() && a[0] == '-') || !spec.empty()) {
-      return usage("unexpected argument '" + a + "'");
-    } else {
-      spec = a;
-    }
-  }
+  five_models::cli::Command cmd("gaigen-ui",
+                                "Edits an algebra spec and generates its code, in a window (docs/viewer.md).");
+  cmd.option("SPEC", spec, "the spec to open").type_name("FILE");
+  cmd.option("--out", out, "the output folder field").type_name("DIR");
+  cmd.option("--profile", profile, "the profile field (and load the profile)").type_name("FILE");
+  cmd.flag("--generate", generate,
+           "press Generate once SPEC is open and print the X window's id ('gaigen-ui: window 0x...', for xwd -id)");
+  if (int status = cmd.parse(argc, argv); status >= 0) return status;
   rt::viewer::open_display_or_exit("gaigen-ui");
   auto* win = new gaigen::ui::GaigenWindow(1100, 780);
   win->out_dir_->value(out.c_str());

@@ -18,7 +18,7 @@ target_link_libraries(rt_assets PUBLIC PNG::PNG PRIVATE tinyobjloader::tinyobjlo
 target_compile_features(rt_assets PUBLIC cxx_std_20)
 
 add_executable(make_textures make_textures.cpp)
-target_link_libraries(make_textures PRIVATE rt_assets)
+target_link_libraries(make_textures PRIVATE rt_assets five_models_command)
 
 # The textures are generated at build time, never stored in git.
 set(RT_TEXTURE_DIR ${CMAKE_BINARY_DIR}/scenes/textures)

@@ -38,6 +38,9 @@
 //    bump-perturbing shading normals (not normalised).
 //  * coordinates(point): plain numbers out, used only where no geometry is
 //    done: building the BSP (bounding boxes) and the bounding spheres.
+//  * compose(A, B): the motion "A, then B" in the model's own operator, as
+//    Motion's then(a, b); renormalize(T): T made a rigid motion again after
+//    the rounding of long chains of compositions (issue 12, case 7).
 #include <array>
 #include <concepts>
 #include <string_view>
@@ -101,6 +104,9 @@ concept Model =
       { M::signed_distance(q, p) } -> std::same_as<typename M::Scalar>;
       // plain numbers out (BSP build and bounding spheres only)
       { M::coordinates(q) } -> std::same_as<std::array<double, 3>>;
+      // chains of motions
+      { M::compose(T, T) } -> std::same_as<typename M::Transform>;
+      { M::renormalize(T) } -> std::same_as<typename M::Transform>;
     };
 // clang-format on
 

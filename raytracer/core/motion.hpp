@@ -74,6 +74,24 @@ inline Motion then(const Motion& a, const Motion& b) {
   return m;
 }
 
+// The rows of a rotation matrix that rounding has made slightly
+// non-orthonormal, orthonormal again (Gram-Schmidt: the first row keeps its
+// direction, the third is the cross product of the first two). For the
+// models' renormalize (core/model.hpp), in their own float type.
+template <class F>
+void orthonormalize_rows(F (&R)[3][3]) {
+  auto dot = [&](int a, int b) { return R[a][0] * R[b][0] + R[a][1] * R[b][1] + R[a][2] * R[b][2]; };
+  F n0 = F(1) / std::sqrt(dot(0, 0));
+  for (F& c : R[0]) c *= n0;
+  F d = dot(1, 0);
+  for (int j = 0; j < 3; ++j) R[1][j] -= d * R[0][j];
+  F n1 = F(1) / std::sqrt(dot(1, 1));
+  for (F& c : R[1]) c *= n1;
+  R[2][0] = R[0][1] * R[1][2] - R[0][2] * R[1][1];
+  R[2][1] = R[0][2] * R[1][0] - R[0][0] * R[1][2];
+  R[2][2] = R[0][0] * R[1][1] - R[0][1] * R[1][0];
+}
+
 inline Motion Motion::from_matrix(const std::array<std::array<double, 3>, 3>& R, Vec3d t) {
   Motion m;
   m.t = t;

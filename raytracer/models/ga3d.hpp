@@ -160,6 +160,17 @@ struct GA3D {
     bivector b = grade2(gp(gp(T.R, p.b), T.Rr));     // (14) b' = R b R^-1 = R b R~
     return {b, p.delta + scalar(dual(op(T.t, b)))};  // (15) delta' = delta + (t ^ b')*
   }
+  // T1, then T2: x' = R2 (R1 x R1~ + t1) R2~ + t2 by (13), so R = R2 R1 and
+  // t = R2 t1 R2~ + t2.
+  static Transform compose(const Transform& T1, const Transform& T2) {
+    rotor R = gp(T2.R, T1.R);
+    return {R, reverse(R), add(sandwich(T2, T1.t), T2.t)};
+  }
+  // R unit again: R / |R|, so that R~ = R^-1 holds as (13) assumes.
+  static Transform renormalize(const Transform& T) {
+    rotor R = scale(T.R, F(1) / norm(T.R));
+    return {R, reverse(R), T.t};
+  }
 
   // ---- intersections ----
   // Line-plane (16): q_i = q_l - (((q_l ^ b)* - delta) / (u ^ b)*) u, here as its parameter.

@@ -198,6 +198,34 @@ struct GA4D {
     return A::from(typename typed::direction{x.get(h3ga::blade::e1), x.get(h3ga::blade::e2), x.get(h3ga::blade::e3)});
   }
   static Line apply(const Transform& M, const Line& l) { return {apply(M, l.r), apply_om(M, l.l)}; }  // (35)
+  // M1, then M2: the outermorphism of the composed map, made by make_om (34)
+  // from the images M2(M1(e_j)) of the basis vectors (e0, the origin, as a point).
+  static Transform compose(const Transform& M1, const Transform& M2) {
+    const Vector4 images[4] = {apply_om(M2, apply_om(M1, point(F(0), F(0), F(0)))),
+                               apply_om(M2, apply_om(M1, direction(F(1), F(0), F(0)))),
+                               apply_om(M2, apply_om(M1, direction(F(0), F(1), F(0)))),
+                               apply_om(M2, apply_om(M1, direction(F(0), F(0), F(1))))};
+    return A::make_om(matrix_of(images).m);
+  }
+  // The map's matrix [1 0; t R] with R orthonormal again (Gram-Schmidt on
+  // its rows) and its first row exactly (1, 0, 0, 0), made an outermorphism
+  // again by make_om (34).
+  static Transform renormalize(const Transform& T) {
+    const Vector4 images[4] = {apply_om(T, point(F(0), F(0), F(0))), apply_om(T, direction(F(1), F(0), F(0))),
+                               apply_om(T, direction(F(0), F(1), F(0))), apply_om(T, direction(F(0), F(0), F(1)))};
+    Matrix M = matrix_of(images);
+    F R[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) R[i][j] = M.m[i + 1][j + 1];
+    orthonormalize_rows(R);
+    F m[4][4] = {};
+    m[0][0] = F(1);
+    for (int i = 0; i < 3; ++i) {
+      m[i + 1][0] = M.m[i + 1][0];
+      for (int j = 0; j < 3; ++j) m[i + 1][j + 1] = R[i][j];
+    }
+    return A::make_om(m);
+  }
 
   // ---- intersections ----
   // Line-plane (36) q = p* . l, as its parameter t = -(r . p*) / (u . p*)
@@ -276,6 +304,19 @@ struct GA4D {
 
   static std::array<double, 3> coordinates(const Point& q) {
     return {double(q.get(h3ga::blade::e1)), double(q.get(h3ga::blade::e2)), double(q.get(h3ga::blade::e3))};
+  }
+
+ private:
+  // make_om's matrix from the images of e0, e1, e2, e3: m[i][j] = coordinate i of f(e_j).
+  struct Matrix {
+    F m[4][4];
+  };
+  static Matrix matrix_of(const Vector4 (&images)[4]) {
+    Matrix M;
+    const unsigned basis[4] = {h3ga::blade::e0, h3ga::blade::e1, h3ga::blade::e2, h3ga::blade::e3};
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) M.m[i][j] = F(images[j].get(basis[i]));
+    return M;
   }
 };
 

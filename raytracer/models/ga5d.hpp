@@ -184,6 +184,11 @@ struct GA5D {
   RT_GA5D_INLINE static Direction rotate(const Transform& V, const Direction& d) { return apply_unit_versor(V, d); }   // (54)
   RT_GA5D_INLINE static Line apply(const Transform& V, const Line& l) { return {apply_unit_versor(V, l.l), apply(V, l.q)}; }  // (54)
   RT_GA5D_INLINE static Plane apply(const Transform& V, const Plane& p) { return {apply_unit_versor(V, p.dual)}; }  // (54)
+  // V1, then V2: V = V2 V1, as (53) composes T R.
+  RT_GA5D_INLINE static Transform compose(const Transform& V1, const Transform& V2) { return gp(V2, V1); }
+  // V unit again, V / sqrt(<V ~V>_0), so that V^-1 = ~V holds as (54) assumes. (The grade-4 part
+  // of V ~V, zero for a rigid motion, is not corrected: the case 7 table shows what remains.)
+  RT_GA5D_INLINE static Transform renormalize(const Transform& V) { return scale(V, F(1) / F(norm(V))); }
 
   // ---- intersections ----
   // Line-plane: the flat point (56) f = p* . l, here only its weight (see above).

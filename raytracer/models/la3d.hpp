@@ -121,6 +121,21 @@ struct LA3D {
     Vec n = rotate(T, p.n);           // (4) n' = R n
     return {n, p.delta + dot(T.t, n)};  // (5) delta' = delta + t . n'
   }
+  // T1, then T2: (1) twice, x' = R2 (R1 x + t1) + t2, so R = R2 R1 and t = R2 t1 + t2.
+  static Transform compose(const Transform& T1, const Transform& T2) {
+    Transform T;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        T.R[i][j] = T2.R[i][0] * T1.R[0][j] + T2.R[i][1] * T1.R[1][j] + T2.R[i][2] * T1.R[2][j];
+    T.t = apply(T2, T1.t);
+    return T;
+  }
+  // R orthonormal again (Gram-Schmidt on its rows); t is kept.
+  static Transform renormalize(const Transform& T) {
+    Transform out = T;
+    orthonormalize_rows(out.R);
+    return out;
+  }
 
   // ---- intersections ----
   // Line-plane (6): q_i = q_l - ((q_l.n - delta) / (u.n)) u, here as its parameter.

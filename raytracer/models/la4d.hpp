@@ -176,15 +176,21 @@ struct LA4D {
   // M = [R t; 0 1]. For a rigid motion M^-1 = [R^T -R^T t; 0 1], so
   // M^-T = [R 0; -t^T R 1]: the closed form of (24)'s matrix.
   static Transform transform(const Motion& m) {
-    Transform T;
     auto R = m.matrix();
-    F t[3] = {F(m.t[0]), F(m.t[1]), F(m.t[2])};
+    F r[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r[i][j] = F(R[i][j]);
+    return rigid(r, {F(m.t[0]), F(m.t[1]), F(m.t[2])});
+  }
+  // M = [R t; 0 1] and its M^-T, for a rotation matrix R.
+  static Transform rigid(const F (&R)[3][3], const Vec3& t) {
+    Transform T;
     for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) T.M[i][j] = T.MinvT[i][j] = F(R[i][j]);
-      T.M[i][3] = t[i];
+      for (int j = 0; j < 3; ++j) T.M[i][j] = T.MinvT[i][j] = R[i][j];
       T.M[3][i] = T.MinvT[i][3] = 0;
-      T.MinvT[3][i] = -(t[0] * F(R[0][i]) + t[1] * F(R[1][i]) + t[2] * F(R[2][i]));
+      T.MinvT[3][i] = -(t.x * R[0][i] + t.y * R[1][i] + t.z * R[2][i]);
     }
+    T.M[0][3] = t.x, T.M[1][3] = t.y, T.M[2][3] = t.z;
     T.M[3][3] = T.MinvT[3][3] = 1;
     return T;
   }
@@ -200,6 +206,26 @@ struct LA4D {
   static Plane apply(const Transform& T, const Plane& p) {
     Vec4 c = mul(T.MinvT, Vec4{p.n, -p.delta});  // (24) p' = M^-T p, p as the covector (n, -delta)
     return {c.xyz, -c.w};
+  }
+  // T1, then T2: M = M2 M1 (20), and for planes (M2 M1)^-T = M2^-T M1^-T (24).
+  static Transform compose(const Transform& T1, const Transform& T2) {
+    Transform T;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+        for (int k = 0; k < 4; ++k) {
+          T.M[i][j] += T2.M[i][k] * T1.M[k][j];
+          T.MinvT[i][j] += T2.MinvT[i][k] * T1.MinvT[k][j];
+        }
+    return T;
+  }
+  // M = [R t; 0 1] with R orthonormal again (Gram-Schmidt on its rows), and
+  // M^-T rebuilt from it in the closed form of transform().
+  static Transform renormalize(const Transform& T) {
+    F R[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) R[i][j] = T.M[i][j];
+    orthonormalize_rows(R);
+    return rigid(R, {T.M[0][3], T.M[1][3], T.M[2][3]});
   }
 
   // ---- intersections ----

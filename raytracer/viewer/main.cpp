@@ -1,41 +1,32 @@
 // rtview [SCENE] [--model M] [--impl I] [--precision P] [--size WxH] [--depth N]
-//        [--threads N] [--compare] [--save-when-done OUT.png] [--inspect X,Y]
+//        [--threads N] [--compare] [--save-when-done OUT.png] [--inspect X,Y] [--help] [--version]
 // The interactive viewer of the five models (docs/viewer.md).
 #include <FL/Fl.H>
 
-#include <cstdio>
-#include <cstdlib>
 #include <initializer_list>
 #include <string>
 #include <utility>
 
+#include "command.hpp"
 #include "viewer/display.hpp"
 #include "viewer/window.hpp"
 
 namespace {
-int usage(const std::string& error) {
-  if (!error.empty()) std::fprintf(stderr, "rtview: error: %s\n", error.c_str());
-  std::fprintf(stderr,
-               "usage: rtview [SCENE] [--model 3dla|3dga|4dla|4dga|5dga] [--impl specialized|generic]\n"
-               "              [--precision double|float] [--size WxH] [--depth N] [--threads N] [--compare]\n"
-               "              [--save-when-done OUT.png] [--inspect X,Y]\n"
-               "--compare: the compare view (3dla is rendered first when the model is another).\n"
-               "--save-when-done: once the render is done, save it and print 'rtview: saved OUT.png' and\n"
-               "the X window's id ('rtview: window 0x...', for xwd -id); --inspect: then show pixel X,Y's rays.\n"
-               "Renders SCENE in a window, tile by tile; see docs/viewer.md.\n");
-  return error.empty() ? 0 : 2;
-}
-bool to_int(const std::string& s, int lo, int hi, int& out) {
-  char* end = nullptr;
-  long v = std::strtol(s.c_str(), &end, 10);
-  if (s.empty() || *end != '\0' || v < lo || v > hi) return false;
-  out = int(v);
-  return true;
-}
-// "AsepB" with both in lo..65536.
+// "AsepB" with A and B integers in lo..65536.
 bool to_pair(const std::string& s, char sep, int lo, int& a, int& b) {
+  auto to_int = [lo](const std::string& t, int& out) {
+    std::size_t used = 0;
+    try {
+      long v = std::stol(t, &used);
+      if (used != t.size() || v < lo || v > (1 << 16)) return false;
+      out = int(v);
+      return true;
+    } catch (const std::exception&) {
+      return false;
+    }
+  };
   auto at = s.find(sep);
-  return at != std::string::npos && to_int(s.substr(0, at), lo, 1 << 16, a) && to_int(s.substr(at + 1), lo, 1 << 16, b);
+  return at != std::string::npos && to_int(s.substr(0, at), a) && to_int(s.substr(at + 1), b);
 }
 int pick(Fl_Choice* c, const std::string& value) { return c->find_index(value.c_str()); }
 }  // namespace
@@ -44,49 +35,40 @@ int main(int argc, char** argv) {
   std::string scene, save, model, impl, precision, size, inspect;
   int depth = -1, threads = 0;
   bool compare = false;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    auto value = [&](std::string& out) {
-      if (i + 1 >= argc) return false;
-      out = argv[++i];
-      return true;
-    };
-    std::string v;
-    if (a == "--help" || a == "-h") return usage("");
-    if (a == "--compare") {
-      compare = true;
-    } else if (a == "--model" || a == "--impl" || a == "--precision" || a == "--size" || a == "--save-when-done" ||
-               a == "--depth" || a == "--threads" || a == "--inspect") {
-      if (!value(v)) return usage(a + " needs a value");
-      if (a == "--model") model = v;
-      if (a == "--impl") impl = v;
-      if (a == "--precision") precision = v;
-      if (a == "--size") size = v;
-      if (a == "--save-when-done") save = v;
-      if (a == "--inspect") inspect = v;
-      if (a == "--depth" && !to_int(v, 0, 64, depth)) return usage("--depth: '" + v + "' is not in 0..64");
-      if (a == "--threads" && !to_int(v, 0, 256, threads)) return usage("--threads: '" + v + "' is not in 0..256");
-    } else if (!a.empty() && a[0] == '-') {
-      return usage("unknown option '" + a + "'");
-    } else if (scene.empty()) {
-      scene = a;
-    } else {
-      return usage("more than one scene given");
-    }
-  }
+  five_models::cli::Command cmd("rtview",
+                                "The interactive viewer of the five models: renders SCENE in a window, tile by tile "
+                                "(docs/viewer.md).");
+  cmd.option("SCENE", scene, "the scene to open").type_name("FILE");
+  cmd.option("--model", model, "the model")
+      .type_name("M")
+      .one_of({"3dla", "3dga", "4dla", "4dga", "5dga"})
+      .default_str("the window's");
+  cmd.option("--impl", impl, "the implementation")
+      .type_name("I")
+      .one_of({"specialized", "generic"})
+      .default_str("the window's");
+  cmd.option("--precision", precision, "the float type")
+      .type_name("P")
+      .one_of({"double", "float"})
+      .default_str("the window's");
+  cmd.option("--size", size, "the image size").type_name("WxH").default_str("the window's");
+  cmd.option("--depth", depth, "the recursion depth (0..64)").type_name("N").between(0, 64).default_str("the scene's");
+  cmd.option("--threads", threads, "render threads (0..256, 0: all cores)")
+      .type_name("N")
+      .between(0, 256)
+      .capture_default();
+  cmd.flag("--compare", compare, "the compare view (3dla is rendered first when the model is another)");
+  cmd.option("--save-when-done", save,
+             "once the render is done, save it and print 'rtview: saved OUT.png' and the X window's id "
+             "('rtview: window 0x...', for xwd -id)")
+      .type_name("OUT.png");
+  cmd.option("--inspect", inspect, "once the render is done, show pixel X,Y's rays").type_name("X,Y");
+  if (int status = cmd.parse(argc, argv); status >= 0) return status;
   // Every argument is checked before the window exists.
-  auto one_of = [](const std::string& v, std::initializer_list<const char*> names) {
-    for (const char* n : names)
-      if (v == n) return true;
-    return v.empty();
-  };
-  if (!one_of(model, {"3dla", "3dga", "4dla", "4dga", "5dga"}))
-    return usage("--model: '" + model + "' is not one of 3dla 3dga 4dla 4dga 5dga");
-  if (!one_of(impl, {"specialized", "generic"})) return usage("--impl: '" + impl + "' is not specialized or generic");
-  if (!one_of(precision, {"double", "float"})) return usage("--precision: '" + precision + "' is not double or float");
   int w = 0, h = 0, x = 0, y = 0;
-  if (!size.empty() && !to_pair(size, 'x', 1, w, h)) return usage("--size: '" + size + "' is not WxH");
-  if (!inspect.empty() && !to_pair(inspect, ',', 0, x, y)) return usage("--inspect: '" + inspect + "' is not X,Y");
+  if (!size.empty() && !to_pair(size, 'x', 1, w, h)) return cmd.usage_error("--size: expected WxH, got '" + size + "'");
+  if (!inspect.empty() && !to_pair(inspect, ',', 0, x, y))
+    return cmd.usage_error("--inspect: expected X,Y, got '" + inspect + "'");
   rt::viewer::open_display_or_exit("rtview");
 
   auto* win = new rt::viewer::ViewerWindow(1100, 780);

@@ -1,8 +1,9 @@
 #pragma once
 // The viewer's seam to the ray tracer: one model configuration's renderer
 // behind a virtual interface, so that the session and the window are compiled
-// once and every configuration rt_add_model registered is one small generated
-// file (raytracer/viewer/CMakeLists.txt) instantiating ModelRenderOf<M>.
+// once and every configuration rt_add_model registered instantiates
+// ModelRenderOf<M> in its own entry (raytracer/app/model_entry.cpp.in, beside
+// run_model<M>); raytracer/viewer/CMakeLists.txt makes the table of them.
 #include <array>
 #include <atomic>
 #include <cstdint>

@@ -14,7 +14,10 @@ function(cli_test program name rc match)
   set_tests_properties(cli.${program}.${name} PROPERTIES LABELS cli)
 endfunction()
 # --version and --help for every program.
-foreach(program gaigen raytrace rt-3dla-double imgdiff figure4 accuracy record_rays embree_compare)
+# rtview and gaigen-ui parse their command line before they open a window:
+# these checks need no display.
+foreach(program gaigen raytrace rt-3dla-double imgdiff figure4 accuracy record_rays embree_compare rtview gaigen-ui
+        make_textures stability)
   cli_test(${program} version 0 "^${program} ${PROJECT_VERSION}\n$" --version)
   cli_test(${program} help 0 "Usage: ${program} .*--version" --help)
   cli_test(${program} unknown_option 2 "^${program}: error: unknown option '--colour'\nRun '${program} --help'" --colour)
@@ -45,3 +48,16 @@ cli_test(record_rays size_bad 2 "record_rays: error: --size: expected WxH, got '
 cli_test(embree_compare passes_zero 2 "embree_compare: error: --passes: must be an integer >= 1, got '0'" --rays r --scene s --passes 0)
 cli_test(embree_compare models_equals 2 "embree_compare: error: --examples: must be an integer >= 0, got '-1'" --rays=r --scene=s
          --models=3dla,4dla --examples=-1)
+cli_test(rtview help_values 0 "--model M:\\{3dla,3dga,4dla,4dga,5dga\\}=the window's" --help)
+cli_test(rtview model_bad 2 "rtview: error: --model: 5dla not in \\{3dla,3dga,4dla,4dga,5dga\\}" --model=5dla)
+cli_test(rtview depth_bad 2 "rtview: error: --depth: must be an integer in 0..64, got '65'" --depth 65)
+cli_test(rtview size_bad 2 "rtview: error: --size: expected WxH, got '3'" --size=3)
+cli_test(rtview two_scenes 2 "rtview: error: unexpected argument 'b.scene'" a.scene b.scene)
+cli_test(gaigen-ui out_missing_value 2 "gaigen-ui: error: --out: missing value" --out)
+cli_test(make_textures out_required 2 "make_textures: error: --out is required" --size 4)
+cli_test(make_textures size_bad 2 "make_textures: error: --size: must be an integer in 1..8192, got '0'" --out ${cli_out} --size=0)
+cli_test(stability help_values 0 "--threads N=2 .*1..64" --help)
+cli_test(stability threads_bad 2 "stability: error: --threads: must be an integer in 1..64, got '0'" --threads=0)
+cli_test(stability configs_bad 2 "stability: error: --configs: unknown configuration 'x' \\(see --list\\)" --configs x)
+cli_test(stability markdown_dir 2 "stability: error: --markdown: directory '${cli_out}/no' does not exist" --no-sweeps
+         --markdown ${cli_out}/no/s.md)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "../models/motion_chains.hpp"
 #include "models/la3d.hpp"
 
 namespace {
@@ -207,6 +208,13 @@ TEST(LA3D, DegenerateTrianglesNeverHit) {
       (void)c;
     }
   }
+}
+
+// compose and renormalize (issue 12, case 7): R_B R_A, R_B t_A + t_B, and
+// Gram-Schmidt, against the plain Motion's quaternions (and itself).
+TEST(LA3D, ComposedAndRenormalizedMotions) {
+  rt::test::expect_motion_chains<rt::LA3D<double>, rt::LA3D<double>>(1e-9);
+  rt::test::expect_motion_chains<rt::LA3D<float>, rt::LA3D<float>>(1e-4);
 }
 
 }  // namespace

@@ -41,6 +41,8 @@ TEST(Stability, NoLeaksThroughSharedEdgesInDouble) { expect_invariants(shared_ed
 TEST(Stability, DegenerateTrianglesNeverHit) { expect_invariants(degenerate_triangles(configs())); }
 TEST(Stability, Spheres) { expect_invariants(spheres(configs())); }
 TEST(Stability, TotalInternalReflectionAndTheSlab) { expect_invariants(refraction(configs())); }
+// 20000 compositions here (the tool runs 10^6): the renormalized chains' bound holds at any length.
+TEST(Stability, LongChainsOfMotions) { expect_invariants(motion_chains(configs(), 20000)); }
 TEST(Stability, DeepRecursion) { expect_invariants(deep_recursion(configs())); }
 
 // The cases' checks are not vacuous: a case finds what it looks for.

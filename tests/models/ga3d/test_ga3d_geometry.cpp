@@ -15,6 +15,7 @@
 #include <string>
 #include <type_traits>
 
+#include "../motion_chains.hpp"
 #include "models/ga3d.hpp"
 #include "models/la3d.hpp"
 
@@ -414,6 +415,11 @@ TYPED_TEST(GA3DvsLA3D, DegenerateTrianglesNeverHit) {
       EXPECT_FALSE(std::isnan(hg.t));
     }
   }
+}
+
+// compose and renormalize (issue 12, case 7): R_B R_A and R / |R|.
+TYPED_TEST(GA3DvsLA3D, ComposedAndRenormalizedMotions) {
+  rt::test::expect_motion_chains<typename TestFixture::GA, typename TestFixture::LA>(TestFixture::tol);
 }
 
 }  // namespace

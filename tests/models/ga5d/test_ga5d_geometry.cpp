@@ -18,6 +18,7 @@
 #include <string>
 #include <type_traits>
 
+#include "../motion_chains.hpp"
 #include "models/ga5d.hpp"
 #include "models/la3d.hpp"
 
@@ -466,6 +467,11 @@ TYPED_TEST(GA5DvsLA3D, DegenerateTriangleNeverHitsNorMakesNaN) {
       EXPECT_EQ(h.t, F(-7));  // untouched
     }
   }
+}
+
+// compose and renormalize (issue 12, case 7): V_B V_A and V / sqrt(<V ~V>_0).
+TYPED_TEST(GA5DvsLA3D, ComposedAndRenormalizedMotions) {
+  rt::test::expect_motion_chains<typename TestFixture::GA, typename TestFixture::LA>(TestFixture::tol);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include <limits>
 #include <random>
 
+#include "../motion_chains.hpp"
 #include "core/model.hpp"
 #include "models/la3d.hpp"
 #include "models/la4d.hpp"
@@ -424,6 +425,12 @@ TYPED_TEST(LA4D, DegenerateTriangles) {
       EXPECT_EQ(h4.t, 42);  // untouched: no NaN
     }
   }
+}
+
+// compose and renormalize (issue 12, case 7): M_B M_A, M_B^-T M_A^-T, and
+// Gram-Schmidt of the rotation block.
+TYPED_TEST(LA4D, ComposedAndRenormalizedMotions) {
+  rt::test::expect_motion_chains<typename TestFixture::L4, typename TestFixture::L3>(TestFixture::tol);
 }
 
 }  // namespace
