@@ -27,7 +27,7 @@ function op vector pointPair
 function op pointPair vector
 function gp pointPair pointPair
 function op pointPair pointPair
-function lc pointPair vector
+function lc vector pointPair
 )";
 
 const gaigen::ExpandedFunction& find(const gaigen::Expansion& e, const std::string& name, const std::string& a,
@@ -49,7 +49,7 @@ TEST(ResultTypes, SyntheticTypesAreExactlyTheResultsBlades) {
   EXPECT_EQ(find(e, "op", "pointPair", "vector").result_type, "grades_3");
   EXPECT_EQ(find(e, "gp", "pointPair", "pointPair").result_type, "grades_0_2_4");
   EXPECT_EQ(find(e, "op", "pointPair", "pointPair").result_type, "grades_4");
-  EXPECT_EQ(find(e, "lc", "pointPair", "vector").result_type, "vector");
+  EXPECT_EQ(find(e, "lc", "vector", "pointPair").result_type, "vector");
   // No function writes a field of a synthetic type that is identically zero.
   for (const gaigen::ExpandedFunction& f : e.functions) {
     auto t = std::find_if(e.types.begin(), e.types.end(),
