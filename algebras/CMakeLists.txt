@@ -5,6 +5,9 @@
 # NAME*.profile there is a profile of algebra NAME.
 set(GAIGEN_SPEC_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE PATH "Directory of the model algebras' specs")
 set(GAIGEN_PROFILE_DIR "" CACHE PATH "Directory of profiles to read back (empty: none)")
+# Extra compile options of the algebras' generated sources (empty: the build
+# type's; scripts/sanitize.sh: -O0, where c3ga.cpp takes 4 s against 64 s at -O1).
+set(GAIGEN_ALGEBRAS_COMPILE_OPTIONS "" CACHE STRING "Extra compile options of the model algebras' generated sources")
 option(GAIGEN_ONLY_USED "Keep only the functions the profiles saw called" OFF)
 foreach(algebra e3ga h3ga c3ga)
   set(profile_options)
@@ -18,4 +21,5 @@ foreach(algebra e3ga h3ga c3ga)
     endif()
   endif()
   gaigen_add_algebra(TARGET ${algebra} SPEC ${GAIGEN_SPEC_DIR}/${algebra}.gaspec ${profile_options})
+  target_compile_options(${algebra} PRIVATE ${GAIGEN_ALGEBRAS_COMPILE_OPTIONS})
 endforeach()

@@ -5,7 +5,8 @@
 # First every saved crash input (tests/fuzz/crashes/HARNESS/*) runs as a
 # regression; then each harness fuzzes from a seed corpus of the project's own
 # files, with its dictionary. A finding is saved to build-fuzz/findings/ and
-# fails the run. CI runs it for 30 seconds each (.ci/run).
+# fails the run. The harnesses run nproc at a time. CI runs each for 30 seconds
+# (.ci/run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
@@ -25,18 +26,16 @@ declare -A seeds=(
 )
 declare -A patterns=([spec]="*.gaspec" [scene]="*.scene" [obj]="*.obj" [png]="*.png")
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
-status=0
-for h in spec scene obj png; do
-  exe=build-fuzz/bin/fuzz_$h
-  crashes=tests/fuzz/crashes/$h
+# One harness: its regressions, then its fuzzing; its report in build-fuzz/$h.report.
+fuzz_one() {
+  local h=$1 exe=build-fuzz/bin/fuzz_$1 crashes=tests/fuzz/crashes/$1 corpus=build-fuzz/corpus/$1 log=build-fuzz/$1.log
+  local status=0
   if compgen -G "$crashes/*" > /dev/null; then
     echo "== fuzz_$h: $(ls "$crashes" | wc -l) saved inputs"
     "$exe" -runs=0 "$crashes"/* > "build-fuzz/$h-regressions.log" 2>&1 || { tail -30 "build-fuzz/$h-regressions.log"; status=1; }
   fi
-  corpus=build-fuzz/corpus/$h
   rm -rf "$corpus" && mkdir -p "$corpus" build-fuzz/findings/$h
   for dir in ${seeds[$h]}; do find "$dir" -maxdepth 1 -name "${patterns[$h]}" -size -1M -exec cp {} "$corpus"/ \; ; done
-  log=build-fuzz/$h.log
   if "$exe" -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
        -dict=tests/fuzz/$h.dict -artifact_prefix=build-fuzz/findings/$h/ "$corpus" > "$log" 2>&1; then
     echo "== fuzz_$h: $(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$') executions in ${seconds} s, no finding"
@@ -45,5 +44,21 @@ for h in spec scene obj png; do
     tail -40 "$log"
     status=1
   fi
+  return $status
+}
+# The harnesses run nproc at a time (each is one process on one core); their
+# reports are printed in order.
+harnesses=(spec scene obj png)
+status=0
+for ((i = 0; i < ${#harnesses[@]}; i += $(nproc))); do
+  pids=()
+  for h in "${harnesses[@]:i:$(nproc)}"; do
+    fuzz_one "$h" > "build-fuzz/$h.report" 2>&1 &
+    pids+=($!)
+  done
+  for j in "${!pids[@]}"; do
+    wait "${pids[$j]}" || status=1
+    cat "build-fuzz/${harnesses[$((i + j))]}.report"
+  done
 done
 exit $status

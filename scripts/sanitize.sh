@@ -10,9 +10,11 @@
 # rebuilds only what changed.
 #
 # Targets: only what the tests run (TARGETS below), never bench_products,
-# bench_models or figure4. For time, the test algebras and gaigen_tests compile
-# at -O0 (GAIGEN_TESTS_COMPILE_OPTIONS; their straight-line code takes three
-# times as long at -O1, and runs in seconds either way), and these are left out:
+# bench_models or figure4. For time, the generated algebras' sources and
+# gaigen_tests compile at -O0 (GAIGEN_TESTS_COMPILE_OPTIONS and
+# GAIGEN_ALGEBRAS_COMPILE_OPTIONS; their straight-line code takes three to
+# fifteen times as long at -O1, c3ga.cpp 64 s against 4 s, and runs in
+# seconds either way), and these are left out:
 #  - the 8D algebras rand8 and cl44 (GAIGEN_TESTS_8D=OFF): 18 MB of generated
 #    code, minutes to compile even at -O0, whose checks run the same generated
 #    code paths (dense metrics, products in the orthogonal basis) as dense6
@@ -48,7 +50,7 @@ mkdir -p "$dir"
 log=$dir/build.log
 flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all"
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_COMPILER=clang++-14 \
-  -DCMAKE_CXX_FLAGS="$flags" -DGAIGEN_TESTS_8D=OFF -DGAIGEN_TESTS_COMPILE_OPTIONS=-O0 > "$log" 2>&1 || { cat "$log"; exit 1; }
+  -DCMAKE_CXX_FLAGS="$flags" -DGAIGEN_TESTS_8D=OFF -DGAIGEN_TESTS_COMPILE_OPTIONS=-O0 -DGAIGEN_ALGEBRAS_COMPILE_OPTIONS=-O0 > "$log" 2>&1 || { cat "$log"; exit 1; }
 TARGETS=(
   gaigen gaigen_tests gaigen_reference_selftest
   raytrace rt-3dla-double rt-3dla-float rt-5dga-generic-float imgdiff rt_textures

@@ -7,9 +7,11 @@ add_subdirectory(reference)
 # Lorentzian, skewed split, zero and one-dimensional metrics, and dense
 # metrics whose products run in the orthogonal basis (dense6, cl33,
 # degenerate5). Their generated code must compile without any warning.
-# GAIGEN_TESTS_COMPILE_OPTIONS is added to them and to gaigen_tests
-# (scripts/sanitize.sh: -O0, a third of the compile time at -O1).
-set(GAIGEN_TESTS_COMPILE_OPTIONS "" CACHE STRING "Extra compile options of the test algebras and gaigen_tests")
+# GAIGEN_TESTS_COMPILE_OPTIONS is added to them and to gaigen_tests: -O1 by
+# default, for time (dense6.cpp compiles in 25 s at -O1, 41 s at -O3; the
+# checks need no speed, and -O1 keeps GCC's flow-based warnings, such as
+# -Wmaybe-uninitialized, that -O0 turns off); scripts/sanitize.sh: -O0.
+set(GAIGEN_TESTS_COMPILE_OPTIONS "-O1" CACHE STRING "Extra compile options of the test algebras and gaigen_tests")
 set(test_algebras skew4 pga3 cga2 sta cl22 grassmann3 complex1 exactness dense6 cl33 degenerate5)
 foreach(name IN LISTS test_algebras)
   gaigen_add_algebra(TARGET ${name} SPEC specs/${name}.gaspec)
