@@ -332,31 +332,30 @@ int main(int argc, char** argv) {
        << fixed(double(c.scene_total) / 1024, 1) << " KiB | " << fixed(ratio_scene, 2) << " | "
        << (paper_row ? p.memory : "") << " | " << fixed(double(c.peak_rss) / (1024 * 1024), 1) << " MiB | "
        << c.diff.pixels_over_2_of_255 << " | " << fixed(c.diff.mean_abs_diff, 3) << " |\n";
-    rows.push_back({{"model", c.model},
-                    {"impl", c.impl},
-                    {"precision", c.precision},
-                    {"seconds_full", full},
-                    {"seconds_full_min", *std::min_element(c.full.begin(), c.full.end())},
-                    {"seconds_full_max", *std::max_element(c.full.begin(), c.full.end())},
-                    {"seconds_full_rounds", c.full},
-                    {"renders_full", c.renders_full},
-                    {"spread_full", spread_full},
-                    {"seconds_without_bsp", without},
-                    {"seconds_without_bsp_min", *std::min_element(c.without_bsp.begin(), c.without_bsp.end())},
-                    {"seconds_without_bsp_max", *std::max_element(c.without_bsp.begin(), c.without_bsp.end())},
-                    {"seconds_without_bsp_rounds", c.without_bsp},
-                    {"renders_without_bsp", c.renders_without_bsp},
-                    {"spread_without_bsp", spread_without},
-                    {"noisy", noisy},
-                    {"ratio_full", ratio_full},
-                    {"ratio_without_bsp", ratio_without},
-                    {"scene_bytes", c.scene_total},
-                    {"scene_bytes_by_part", c.scene_bytes},
-                    {"ratio_scene_bytes", ratio_scene},
-                    {"executable_bytes", c.stripped_bytes},
-                    {"peak_rss_bytes", c.peak_rss},
-                    {"pixels_over_2", c.diff.pixels_over_2_of_255},
-                    {"mean_abs_diff", c.diff.mean_abs_diff}});
+    nlohmann::json row = {{"model", c.model}, {"impl", c.impl}, {"precision", c.precision}};
+    // One column's keys: its median, min, max and rounds, renders per round, spread.
+    auto column = [&row](const std::string& name, const std::vector<double>& rounds, double median, int renders,
+                         double spread) {
+      row["seconds_" + name] = median;
+      row["seconds_" + name + "_min"] = *std::min_element(rounds.begin(), rounds.end());
+      row["seconds_" + name + "_max"] = *std::max_element(rounds.begin(), rounds.end());
+      row["seconds_" + name + "_rounds"] = rounds;
+      row["renders_" + name] = renders;
+      row["spread_" + name] = spread;
+    };
+    column("full", c.full, full, c.renders_full, spread_full);
+    column("without_bsp", c.without_bsp, without, c.renders_without_bsp, spread_without);
+    row.update({{"noisy", noisy},
+                {"ratio_full", ratio_full},
+                {"ratio_without_bsp", ratio_without},
+                {"scene_bytes", c.scene_total},
+                {"scene_bytes_by_part", c.scene_bytes},
+                {"ratio_scene_bytes", ratio_scene},
+                {"executable_bytes", c.stripped_bytes},
+                {"peak_rss_bytes", c.peak_rss},
+                {"pixels_over_2", c.diff.pixels_over_2_of_255},
+                {"mean_abs_diff", c.diff.mean_abs_diff}});
+    rows.push_back(std::move(row));
   }
   md << "\nThe 2003 columns are the paper's Figure 4 (Gaigen 1 for the GA models, shown beside both of our "
         "implementations); its memory is the whole process's.\n";

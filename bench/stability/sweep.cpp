@@ -88,6 +88,7 @@ Sweep sweep_axis(const std::string& file, const LoadedScene& scene, const Render
   Sweep s;
   s.scene = file;
   s.axis = axis;
+  s.local_frame = o.local_frame;
   std::vector<double> g = grid_1_2_5(o.max_exponent);
   if (axis == Axis::Translate) {
     s.points = g;

@@ -54,6 +54,7 @@ struct Sweep {
   std::vector<double> points;  // translation d or scale s, in the order run
                                // (scales: 1 down, then up)
   std::vector<Row> rows;
+  bool local_frame = true;  // SweepOptions::local_frame of the run
 };
 
 struct BreakPoints {
