@@ -80,7 +80,13 @@ std::string markdown_document(const std::vector<Sweep>& sweeps, const std::vecto
        "8-18x slower; their equations are "
        "the specialized ones'). A configuration broken at two points in a row "
        "is not run further in that "
-       "direction.\n\n";
+       "direction.\n\n"
+    << "Limit: in float, a pixel black where the truth is not (■ below) can be a ray through a shared edge of a "
+       "closed mesh that misses both triangles. Each triangle's barycentric weights (the paper's inside test, one "
+       "triangle at a time) round by about eps |q| / h, q the hit point in the local frame and h the triangle's "
+       "height, so two neighbours can both reject a ray that close to their edge. The sweeps count such pixels; "
+       "the float limit that ctest holds is the watertightness test's (`tests/models/traversal_checks.hpp`: no "
+       "leak at jitters down to 1e-4 of the radius in float, 1e-9 in double).\n\n";
   auto now = collect(sweeps);
   std::vector<nlohmann::json> prev;
   for (const Earlier& e : earlier) {
