@@ -195,7 +195,7 @@ TEST(HostileNames, AcceptedNamesCompileWithoutWarnings) {
       std::string name = std::string(basis) == "m r x g" ? "y" : "x";
       std::ofstream(dir / "use.cpp") << "#include \"" << name << "_testing.hpp\"\nint main() { return 0; }\n";
       std::string flags = " -std=c++20 -Wall -Wextra -Wshadow -Werror -fsyntax-only -I" + dir.string() + " ";
-      for (const std::string source : {name + ".cpp", std::string("use.cpp")}) {
+      for (const std::string& source : {name + ".cpp", std::string("use.cpp")}) {
         Outcome c = run_command(std::string(CXX_COMPILER) + flags + (dir / source).string());
         EXPECT_EQ(c.status, 0) << source << ":\n" << c.output.substr(0, 4000);
       }

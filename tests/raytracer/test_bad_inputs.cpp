@@ -250,7 +250,9 @@ TEST_P(BadInput, Row) {
     const fs::path p = dir / f.name;
     if (f.kind == "text") std::ofstream(p, std::ios::binary) << substitute(f.text, vars);
     if (f.kind == "dir") fs::create_directories(p);
-    if (f.kind == "fifo") ASSERT_EQ(mkfifo(p.c_str(), 0600), 0);
+    if (f.kind == "fifo") {
+      ASSERT_EQ(mkfifo(p.c_str(), 0600), 0);
+    }
     if (f.kind == "png-header") std::ofstream(p, std::ios::binary) << png_header_only(uint32_t(f.a), uint32_t(f.b));
     if (f.kind == "png") write_valid_png(p.string(), uint32_t(f.a), uint32_t(f.b));
     if (f.kind == "sparse") {
@@ -271,8 +273,9 @@ TEST_P(BadInput, Row) {
   const std::string where = std::string("bad_inputs.table:") + std::to_string(c.line) + " (" + c.name + ")\n--- output:\n" + r.output;
   EXPECT_EQ(r.status, c.exit_status) << where;
   EXPECT_NE(r.output.find(substitute(c.message, vars)), std::string::npos) << "expected '" << c.message << "'\n" << where;
-  if (c.exit_status == 0)
+  if (c.exit_status == 0) {
     EXPECT_EQ(read_file(out).substr(0, 4), "\x89PNG") << "the output was not replaced by a PNG\n" << where;
+  }
   for (const std::string& o : outputs) {
     if (c.exit_status == 0)
       EXPECT_NE(read_file(dir / o), kept[o]) << o << " was not replaced\n" << where;
