@@ -3,7 +3,7 @@
 # table, the microbenchmarks, error against run time, and the Embree
 # comparison, the profile-guided loop from the thin specs (scripts/pgo.sh); then
 # docs/results/README.md, which holds them all with the commands that made them.
-# Takes about 35 minutes on 2 cores.
+# Takes about 18 minutes on 2 cores (17 min 40 s on an idle 2-core machine, 2026-12-21).
 #   scripts/results.sh [--runs N]     (Figure 4 rounds, default 5)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -66,7 +66,7 @@ commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
   echo
   echo "Measured on $(date -u +%Y-%m-%d), $cpu, $(nproc) cores (shared, noisy: ratios within one"
   echo "run, alternating configurations, medians), commit $commit, Release build."
-  echo "Regenerate everything with \`scripts/results.sh\` (about 35 minutes)."
+  echo "Regenerate everything with \`scripts/results.sh\` (about 18 minutes)."
   echo
   echo "## The paper's Figure 4"
   echo
