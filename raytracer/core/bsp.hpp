@@ -87,6 +87,18 @@ class Bsp {
     int depth = params.max_depth >= 0 ? params.max_depth : int(std::lround(8 + 1.3 * std::log2(std::max<std::size_t>(n, 1))));
     for (auto& e : edges_) e.resize(2 * n);
     build_node(bounds_, prims, depth, 0);
+    // The box the traversal clips each line to, in the model's float type:
+    // widened by 1e-4 of its diagonal, so that the rounding of the box to F
+    // and of the crossings never clips a hit off (a relative margin: the tree
+    // behaves alike at every scale). No clipping for a box of one point.
+    double dx = bounds_.hi[0] - bounds_.lo[0], dy = bounds_.hi[1] - bounds_.lo[1], dz = bounds_.hi[2] - bounds_.lo[2];
+    double margin = 1e-4 * std::sqrt(dx * dx + dy * dy + dz * dz);
+    const F inf = std::numeric_limits<F>::infinity();
+    for (int k = 0; k < 3; ++k) {
+      bool clip = n > 0 && margin > 0 && std::isfinite(margin);
+      box_lo_[k] = clip ? F(bounds_.lo[k] - margin) : -inf;
+      box_hi_[k] = clip ? F(bounds_.hi[k] + margin) : inf;
+    }
     for (auto& e : edges_) e = {};
     corners_ = nullptr;
   }
@@ -142,6 +154,15 @@ class Bsp {
     Todo stack[64];
     int top = 0;
     F lo = std::max(tmin, t0), hi = std::min(best.t, t1);
+    // Clipped to the tree's box: the line's crossings with its six axis
+    // planes, by the model. A NaN crossing (the line in a face's plane) or
+    // an infinite one (parallel) leaves that axis unclipped or empty.
+    for (int k = 0; k < 3; ++k) {
+      F ta = M::cross(axes, k, box_lo_[k]).t, tb = M::cross(axes, k, box_hi_[k]).t;
+      if (ta != ta || tb != tb) continue;
+      lo = std::max(lo, std::min(ta, tb));
+      hi = std::min(hi, std::max(ta, tb));
+    }
     if (!(lo <= hi) || nodes_.empty()) return false;
     bool found = false;
     uint32_t node = 0;
@@ -313,6 +334,7 @@ class Bsp {
 
   BspParams params_;
   Box3 bounds_;
+  F box_lo_[3] = {}, box_hi_[3] = {};  // bounds_, widened (build)
   std::vector<Node> nodes_;
   std::vector<uint32_t> indices_;
   std::array<std::vector<Edge>, 3> edges_;

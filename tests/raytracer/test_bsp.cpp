@@ -57,6 +57,13 @@ void compare(const Soup<F>& soup, uint64_t seed, int rays, double t_tol, double 
     }
     if (i % 7 == 0) p = {o[0] + n(g), o[1] + n(g), o[2] + n(g)};  // random directions too
     if (i % 11 == 0) p = {o[0] + 1, o[1], o[2]};                     // axis-parallel rays
+    // Onto the tree's box, which the traversal clips each line to (the
+    // teapot's flat base lies in its bottom face): aimed at a point of a
+    // face, and lying in a face's plane.
+    int k = i % 3;
+    double face_k = i % 2 ? b.lo[k] : b.hi[k];
+    if (i % 13 == 0) p[k] = face_k;
+    if (i % 17 == 0) o[k] = p[k] = face_k;
     auto line = M::line(M::point(F(o[0]), F(o[1]), F(o[2])), M::point(F(p[0]), F(p[1]), F(p[2])));
     F tmin = F(1e-6);
     rt::TriangleHit<M> brute, h;
