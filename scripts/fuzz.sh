@@ -49,10 +49,11 @@ fuzz_one() {
 # The harnesses run nproc at a time (each is one process on one core); their
 # reports are printed in order.
 harnesses=(spec scene obj png)
+jobs=$(nproc)
 status=0
-for ((i = 0; i < ${#harnesses[@]}; i += $(nproc))); do
+for ((i = 0; i < ${#harnesses[@]}; i += jobs)); do
   pids=()
-  for h in "${harnesses[@]:i:$(nproc)}"; do
+  for h in "${harnesses[@]:i:jobs}"; do
     fuzz_one "$h" > "build-fuzz/$h.report" 2>&1 &
     pids+=($!)
   done

@@ -99,10 +99,10 @@ std::string markdown_document(const std::vector<Sweep>& sweeps, const std::vecto
   std::vector<std::string> scenes;  // in the order swept (the command line's)
   for (const Sweep& s : sweeps)
     if (std::find(scenes.begin(), scenes.end(), s.scene) == scenes.end()) scenes.push_back(s.scene);
+  const bool local = std::all_of(sweeps.begin(), sweeps.end(), [](const Sweep& s) { return s.local_frame; });
   for (const std::string& scene : scenes) {
     const auto& rows = now.at(scene);
     o << "## Break-points: " << scene << "\n\n";
-    const bool local = std::all_of(sweeps.begin(), sweeps.end(), [](const Sweep& s) { return s.local_frame; });
     o << "onset / broken: translation d, scale s below 1 (down) and above (up). **This run**: "
       << (local ? "the local frame." : "every model in the scene's own coordinates (`--world-frame`).");
     for (std::size_t i = 0; i < earlier.size(); ++i) o << " **(" << i + 1 << ")**: " << earlier[i].label << ".";

@@ -94,8 +94,8 @@ class Bsp {
     double dx = bounds_.hi[0] - bounds_.lo[0], dy = bounds_.hi[1] - bounds_.lo[1], dz = bounds_.hi[2] - bounds_.lo[2];
     double margin = 1e-4 * std::sqrt(dx * dx + dy * dy + dz * dz);
     const F inf = std::numeric_limits<F>::infinity();
+    const bool clip = n > 0 && margin > 0 && std::isfinite(margin);
     for (int k = 0; k < 3; ++k) {
-      bool clip = n > 0 && margin > 0 && std::isfinite(margin);
       box_lo_[k] = clip ? F(bounds_.lo[k] - margin) : -inf;
       box_hi_[k] = clip ? F(bounds_.hi[k] + margin) : inf;
     }
