@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "core/model.hpp"
@@ -62,7 +63,7 @@ class Bsp {
   // Depth-first order: the below child of an interior node follows it.
   struct Node {
     F split = 0;     // interior: the split plane x_axis = split, in the model's float type
-    uint32_t a = 0;  // leaf: offset into indices (or the triangle when count == 1)
+    uint32_t a = 0;  // leaf: offset into indices and leaf_tris
     uint32_t b = 0;  // (above child << 2) | axis for interior nodes; (count << 2) | 3 for leaves
     bool leaf() const { return (b & 3) == 3; }
     uint32_t count() const { return b >> 2; }
@@ -71,8 +72,13 @@ class Bsp {
 
   Bsp() = default;
 
-  // corners: the triangles' vertices' plain coordinates.
-  void build(const std::vector<std::array<std::array<double, 3>, 3>>& corners, BspParams params = {}) {
+  // corners: the triangles' vertices' plain coordinates; tris: the same
+  // triangles in the model, which the tree copies in leaf order so that a
+  // leaf's tests read consecutive memory (each triangle once per leaf it is
+  // in). Faces are reported by their index in both.
+  void build(const std::vector<std::array<std::array<double, 3>, 3>>& corners, const std::vector<Triangle>& tris,
+             BspParams params = {}) {
+    if (tris.size() != corners.size()) throw std::invalid_argument("Bsp::build: corners and triangles differ in count");
     nodes_.clear();
     indices_.clear();
     std::size_t n = corners.size();
@@ -85,6 +91,7 @@ class Bsp {
       for (const auto& c : corners[i]) prims[i].box.add(c), bounds_.add(c);
     }
     int depth = params.max_depth >= 0 ? params.max_depth : int(std::lround(8 + 1.3 * std::log2(std::max<std::size_t>(n, 1))));
+    depth = std::min(depth, kStackSize - 1);  // the traversal's stack holds one entry per level
     for (auto& e : edges_) e.resize(2 * n);
     build_node(bounds_, prims, depth, 0);
     // The box the traversal clips each line to, in the model's float type:
@@ -101,34 +108,40 @@ class Bsp {
     }
     for (auto& e : edges_) e = {};
     corners_ = nullptr;
+    leaf_tris_.clear();
+    leaf_tris_.reserve(indices_.size());
+    for (uint32_t f : indices_) leaf_tris_.push_back(tris[f]);
   }
 
   const Box3& bounds() const { return bounds_; }
   std::size_t node_count() const { return nodes_.size(); }
-  std::size_t memory_bytes() const { return nodes_.capacity() * sizeof(Node) + indices_.capacity() * sizeof(uint32_t); }
+  std::size_t memory_bytes() const {
+    return nodes_.capacity() * sizeof(Node) + indices_.capacity() * sizeof(uint32_t) +
+           leaf_tris_.capacity() * sizeof(Triangle);
+  }
 
   // Nearest hit along `line` with tmin < t < best.t (best.t is the incoming
   // upper bound and, on return, the nearest hit's t). Triangles `skip` is
   // ignored (the face a secondary ray leaves from). The traversal starts
   // with the parameter interval [t0, t1] of the mesh's bounding sphere;
   // `axes` is M::axis_line(line) (computed once per line by the caller).
-  bool nearest(const Line& line, const AxisLine<F>& axes, const Triangle* tris, F tmin, F t0, F t1, uint32_t skip,
+  bool nearest(const Line& line, const AxisLine<F>& axes, F tmin, F t0, F t1, uint32_t skip,
                TriangleHit<M>& best, uint32_t& face) const {
-    return traverse<false>(line, axes, tris, tmin, t0, t1, skip, best, face);
+    return traverse<false>(line, axes, tmin, t0, t1, skip, best, face);
   }
-  bool nearest(const Line& line, const Triangle* tris, F tmin, F t0, F t1, uint32_t skip, TriangleHit<M>& best,
+  bool nearest(const Line& line, F tmin, F t0, F t1, uint32_t skip, TriangleHit<M>& best,
                uint32_t& face) const {
-    return nearest(line, M::axis_line(line), tris, tmin, t0, t1, skip, best, face);
+    return nearest(line, M::axis_line(line), tmin, t0, t1, skip, best, face);
   }
   // Whether any triangle is hit with tmin < t < tmax.
-  bool any(const Line& line, const AxisLine<F>& axes, const Triangle* tris, F tmin, F tmax, F t0, F t1, uint32_t skip,
+  bool any(const Line& line, const AxisLine<F>& axes, F tmin, F tmax, F t0, F t1, uint32_t skip,
            uint32_t& face) const {
     TriangleHit<M> h;
     h.t = tmax;
-    return traverse<true>(line, axes, tris, tmin, t0, t1, skip, h, face);
+    return traverse<true>(line, axes, tmin, t0, t1, skip, h, face);
   }
-  bool any(const Line& line, const Triangle* tris, F tmin, F tmax, F t0, F t1, uint32_t skip, uint32_t& face) const {
-    return any(line, M::axis_line(line), tris, tmin, tmax, t0, t1, skip, face);
+  bool any(const Line& line, F tmin, F tmax, F t0, F t1, uint32_t skip, uint32_t& face) const {
+    return any(line, M::axis_line(line), tmin, tmax, t0, t1, skip, face);
   }
 
  private:
@@ -145,13 +158,13 @@ class Bsp {
   };
 
   template <bool AnyHit>
-  bool traverse(const Line& line, const AxisLine<F>& axes, const Triangle* tris, F tmin, F t0, F t1, uint32_t skip,
+  bool traverse(const Line& line, const AxisLine<F>& axes, F tmin, F t0, F t1, uint32_t skip,
                 TriangleHit<M>& best, uint32_t& face) const {
     struct Todo {
       uint32_t node;
       F lo, hi;
     };
-    Todo stack[64];
+    Todo stack[kStackSize];
     int top = 0;
     F lo = std::max(tmin, t0), hi = std::min(best.t, t1);
     // Clipped to the tree's box: the line's crossings with its six axis
@@ -168,40 +181,45 @@ class Bsp {
     uint32_t node = 0;
     TriangleHit<M> h;
     for (;;) {
-      if (best.t < lo) break;
       const Node& nd = nodes_[node];
       if (!nd.leaf()) {
+        // One crossing, three outcomes: inside (lo, hi) the far child is
+        // pushed and the near one taken; before lo only the far child; after
+        // hi, parallel or in the plane (NaN) only the near one. The far
+        // child's entry is written every time and kept only in the first
+        // case, so that the outcome is a selection rather than nested
+        // branches (measured: 8% more rays/s). Fully branch-free selection by
+        // masks measured 5% slower than this.
         Crossing<F> c = M::cross(axes, int(nd.b & 3), nd.split);
         uint32_t below = node + 1, above = nd.above();
         uint32_t first = c.positive_first ? above : below, second = c.positive_first ? below : above;
-        if (c.t > lo && c.t < hi) {
-          stack[top++] = {second, c.t, hi};
-          node = first;
-          hi = c.t;
-        } else if (c.t <= lo) {
-          node = second;
-        } else {
-          node = first;  // c.t >= hi, parallel (+-inf), or NaN (the line in the plane)
-        }
+        bool split = c.t > lo && c.t < hi;
+        stack[top] = {second, c.t, hi};
+        top += split;
+        node = c.t <= lo ? second : first;
+        hi = split ? c.t : hi;
         continue;
       }
       uint32_t cnt = nd.count();
-      const uint32_t* ids = cnt == 1 ? &nd.a : indices_.data() + nd.a;
+      const uint32_t* ids = indices_.data() + nd.a;
+      const Triangle* lt = leaf_tris_.data() + nd.a;
       for (uint32_t i = 0; i < cnt; ++i) {
         uint32_t f = ids[i];
         if (f == skip) continue;
-        if (M::intersect(line, tris[f], tmin, best.t, h)) {
+        if (M::intersect(line, lt[i], tmin, best.t, h)) {
           best = h;
           face = f;
           found = true;
           if constexpr (AnyHit) return true;
         }
       }
-      if (top == 0) break;
-      --top;
-      node = stack[top].node;
-      lo = stack[top].lo;
-      hi = stack[top].hi;
+      do {  // the next interval, skipping those that begin beyond the nearest hit so far
+        if (top == 0) return found;
+        --top;
+        node = stack[top].node;
+        lo = stack[top].lo;
+        hi = stack[top].hi;
+      } while (best.t < lo);
     }
     return found;
   }
@@ -253,12 +271,8 @@ class Bsp {
   void make_leaf(const std::vector<Prim>& prims) {
     Node nd;
     nd.b = (uint32_t(prims.size()) << 2) | 3;
-    if (prims.size() == 1) {
-      nd.a = prims[0].id;
-    } else {
-      nd.a = uint32_t(indices_.size());
-      for (const Prim& p : prims) indices_.push_back(p.id);
-    }
+    nd.a = uint32_t(indices_.size());
+    for (const Prim& p : prims) indices_.push_back(p.id);
     nodes_.push_back(nd);
   }
 
@@ -332,11 +346,13 @@ class Bsp {
     build_node(above_box, hi_prims, depth - 1, bad_refines);
   }
 
+  static constexpr int kStackSize = 64;
   BspParams params_;
   Box3 bounds_;
   F box_lo_[3] = {}, box_hi_[3] = {};  // bounds_, widened (build)
   std::vector<Node> nodes_;
   std::vector<uint32_t> indices_;
+  std::vector<Triangle> leaf_tris_;  // tris[indices_[i]]
   std::array<std::vector<Edge>, 3> edges_;
   const std::vector<std::array<std::array<double, 3>, 3>>* corners_ = nullptr;  // during build only
 };

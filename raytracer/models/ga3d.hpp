@@ -204,9 +204,8 @@ struct GA3D {
     if (!(t > tmin && t < tmax)) return false;  // also rejects NaN (parallel, degenerate)
     vector qi = add(l.q, scale(l.u, t));        // (16)
     F b1 = scalar(lc(tri.m1, qi)) - tri.d1;
-    if (!(b1 >= 0)) return false;
     F b2 = scalar(lc(tri.m2, qi)) - tri.d2;
-    if (!(b2 >= 0) || b1 + b2 > 1) return false;
+    if (!inside_triangle(b1, b2)) return false;
     hit.t = t;
     hit.b1 = b1;
     hit.b2 = b2;

@@ -263,9 +263,8 @@ struct GA4D {
     if (!(t > tmin && t < tmax)) return false;            // also rejects NaN (parallel, degenerate)
     Point q = add(l.r, scale(u, t));                      // (36) q = p* . l / (e0 . (p* . l))
     F b1 = F(lc(q, tri.w1));
-    if (!(b1 >= 0)) return false;
     F b2 = F(lc(q, tri.w2));
-    if (!(b2 >= 0) || b1 + b2 > 1) return false;
+    if (!inside_triangle(b1, b2)) return false;
     hit.t = t;
     hit.b1 = b1;
     hit.b2 = b2;

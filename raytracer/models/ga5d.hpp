@@ -224,9 +224,8 @@ struct GA5D {
     Point q = point(l.q.get(c3ga::blade::e1) + t * u[0], l.q.get(c3ga::blade::e2) + t * u[1],
                     l.q.get(c3ga::blade::e3) + t * u[2]);  // (57) f = q ^ e_inf (times -w): q = q_l + t u
     F b1 = F(lc(q, tri.m1));
-    if (!(b1 >= 0)) return false;
     F b2 = F(lc(q, tri.m2));
-    if (!(b2 >= 0) || b1 + b2 > 1) return false;
+    if (!inside_triangle(b1, b2)) return false;
     hit.t = t;
     hit.b1 = b1;
     hit.b2 = b2;

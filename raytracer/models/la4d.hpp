@@ -261,9 +261,8 @@ struct LA4D {
     F t = (tri.p.delta - dot(tri.p.n, l.q.xyz)) * r;  // (25), its parameter
     if (!(t > tmin && t < tmax)) return false;        // also rejects NaN (parallel, degenerate)
     F b1 = side(l.plucker(), tri.e1) * r;
-    if (!(b1 >= 0)) return false;
     F b2 = side(l.plucker(), tri.e2) * r;
-    if (!(b2 >= 0) || b1 + b2 > 1) return false;
+    if (!inside_triangle(b1, b2)) return false;
     hit.t = t;
     hit.b1 = b1;
     hit.b2 = b2;
