@@ -60,9 +60,12 @@ class Bsp {
   using Line = typename M::Line;
   using Triangle = typename M::Triangle;
 
-  // Depth-first order: the below child of an interior node follows it.
+  // Depth-first order: the below child of an interior node follows it. The
+  // split plane's offset is stored in the model's float type, and the tree
+  // is built around that value (build_node), so that the plane the
+  // traversal crosses is the plane the triangles were sorted by.
   struct Node {
-    F split = 0;     // interior: the split plane x_axis = split, in the model's float type
+    F split = 0;     // interior: the split plane x_axis = split
     uint32_t a = 0;  // leaf: offset into indices and leaf_tris
     uint32_t b = 0;  // (above child << 2) | axis for interior nodes; (count << 2) | 3 for leaves
     bool leaf() const { return (b & 3) == 3; }
@@ -115,6 +118,7 @@ class Bsp {
 
   const Box3& bounds() const { return bounds_; }
   std::size_t node_count() const { return nodes_.size(); }
+  const std::vector<Triangle>& leaf_triangles() const { return leaf_tris_; }  // what the leaves test
   std::size_t memory_bytes() const {
     return nodes_.capacity() * sizeof(Node) + indices_.capacity() * sizeof(uint32_t) +
            leaf_tris_.capacity() * sizeof(Triangle);
@@ -148,8 +152,16 @@ class Bsp {
   struct Edge {
     double t;
     uint32_t prim;  // index into the node's prims
-    uint8_t start;  // 1 = start (low side), 0 = end; starts sort before ends at equal t, so
-                    // that a triangle flat in the splitting plane lands in one child
+    uint8_t start;  // 1 = start (low side), 0 = end; starts sort before ends at equal t
+    // The split plane at this edge as the node stores it, in the model's
+    // float type, rounded so that the edge's own triangle stays on its side:
+    // down at a start, up at an end.
+    F plane() const {
+      F f = F(t);
+      if (start && double(f) > t) f = std::nextafter(f, -std::numeric_limits<F>::infinity());
+      if (!start && double(f) < t) f = std::nextafter(f, std::numeric_limits<F>::infinity());
+      return f;
+    }
     bool operator<(const Edge& o) const {
       if (t != o.t) return t < o.t;
       if (start != o.start) return start > o.start;
@@ -291,7 +303,7 @@ class Bsp {
     double total = box.area(), inv_total = total > 0 ? 1 / total : 0;
     double best_cost = std::numeric_limits<double>::infinity(), old_cost = params_.intersect_cost * double(n);
     int best_axis = -1;
-    std::size_t best_offset = 0;
+    double best_t = 0;
     double d[3] = {box.hi[0] - box.lo[0], box.hi[1] - box.lo[1], box.hi[2] - box.lo[2]};
     int axis = box.longest();
     for (int retries = 0; retries < 3 && best_axis == -1; ++retries, axis = (axis + 1) % 3) {
@@ -301,7 +313,7 @@ class Bsp {
       int o0 = (axis + 1) % 3, o1 = (axis + 2) % 3;
       for (std::size_t i = 0; i < 2 * n; ++i) {
         if (e[i].start == 0) --above;
-        double t = e[i].t;
+        double t = e[i].plane();
         if (t > box.lo[axis] && t < box.hi[axis]) {
           double below_area = 2 * (d[o0] * d[o1] + (t - box.lo[axis]) * (d[o0] + d[o1]));
           double above_area = 2 * (d[o0] * d[o1] + (box.hi[axis] - t) * (d[o0] + d[o1]));
@@ -309,7 +321,7 @@ class Bsp {
           double bonus = (above == 0 || below == 0) ? params_.empty_bonus : 0;
           double cost = params_.traversal_cost +
                         params_.intersect_cost * (1 - bonus) * (pb * double(below) + pa * double(above));
-          if (cost < best_cost) best_cost = cost, best_axis = axis, best_offset = i;
+          if (cost < best_cost) best_cost = cost, best_axis = axis, best_t = t;
         }
         if (e[i].start == 1) ++below;
       }
@@ -317,29 +329,31 @@ class Bsp {
     if (best_cost > old_cost) ++bad_refines;
     if ((best_cost > 4 * old_cost && n < 16) || best_axis == -1 || bad_refines == 3) return make_leaf(prims);
 
-    // Re-sort the chosen axis (the retries may have overwritten it) and split,
-    // clipping each triangle's box to the child cell it goes to.
-    sweep_edges(prims, best_axis);
-    const std::vector<Edge>& e = edges_[best_axis];
-    double split = e[best_offset].t;
+    // The splitting plane x_axis = split, in the model's float type (the
+    // node stores it; the sweep above only proposes values inside the cell);
+    // the triangles are sorted to the children by that value, so that what
+    // the traversal crosses is the plane the tree was built on. Each
+    // triangle's box is clipped to the child cell it goes to.
+    const F split_f = F(best_t);  // exact: best_t is an Edge::plane()
+    const double split = split_f;
     Box3 below_box = box, above_box = box;
     below_box.hi[best_axis] = split;
     above_box.lo[best_axis] = split;
-    std::vector<Prim> lo_prims, hi_prims;
-    for (std::size_t i = 0; i < best_offset; ++i)
-      if (e[i].start == 1) lo_prims.push_back(prims[e[i].prim]);
-    for (std::size_t i = best_offset + 1; i < 2 * n; ++i)
-      if (e[i].start == 0) hi_prims.push_back(prims[e[i].prim]);
-    auto by_id = [](const Prim& a, const Prim& b) { return a.id < b.id; };
-    std::sort(lo_prims.begin(), lo_prims.end(), by_id);
-    std::sort(hi_prims.begin(), hi_prims.end(), by_id);
+    std::vector<Prim> lo_prims, hi_prims;  // in id order, as prims are
+    for (const Prim& p : prims) {
+      double lo = p.box.lo[best_axis], hi = p.box.hi[best_axis];
+      // A triangle that only touches the plane goes to its own side (a
+      // neighbour through a shared vertex is not duplicated); one flat in
+      // the plane goes below.
+      if (lo < split || (lo == split && hi == split)) lo_prims.push_back(p);
+      if (hi > split) hi_prims.push_back(p);
+    }
     for (Prim& p : lo_prims) p.box = clipped_box(p.id, below_box, p.box);
     for (Prim& p : hi_prims) p.box = clipped_box(p.id, above_box, p.box);
     std::vector<Prim>().swap(prims);
 
-    // The splitting plane x_axis = split, in the model's float type.
     uint32_t me = uint32_t(nodes_.size());
-    nodes_.push_back({F(split), 0, uint32_t(best_axis)});
+    nodes_.push_back({split_f, 0, uint32_t(best_axis)});
 
     build_node(below_box, lo_prims, depth - 1, bad_refines);
     nodes_[me].b = (uint32_t(nodes_.size()) << 2) | uint32_t(best_axis);
