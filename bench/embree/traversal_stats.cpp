@@ -55,9 +55,8 @@ TraversalStats traversal_stats(const LoadedScene& scene, const std::vector<RayRe
   World<M> world(scene);
   c.meshes = std::min<std::size_t>(world.meshes.size(), 256);
   for (std::size_t k = 0; k < c.meshes; ++k) {
-    const auto& tested = world.meshes[k].bsp.leaf_triangles();  // the copies the traversal tests
-    c.mesh_lo[k] = tested.data();
-    c.mesh_hi[k] = tested.data() + tested.size();
+    c.mesh_lo[k] = world.meshes[k].tris.data();
+    c.mesh_hi[k] = world.meshes[k].tris.data() + world.meshes[k].tris.size();
   }
   TraversalStats s;
   for (const RayRecord& r : rays) {

@@ -14,7 +14,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <stdexcept>
 #include <vector>
 
 #include "core/model.hpp"
@@ -66,7 +65,7 @@ class Bsp {
   // traversal crosses is the plane the triangles were sorted by.
   struct Node {
     F split = 0;     // interior: the split plane x_axis = split
-    uint32_t a = 0;  // leaf: offset into indices and leaf_tris
+    uint32_t a = 0;  // leaf: offset into indices (or the triangle when count == 1)
     uint32_t b = 0;  // (above child << 2) | axis for interior nodes; (count << 2) | 3 for leaves
     bool leaf() const { return (b & 3) == 3; }
     uint32_t count() const { return b >> 2; }
@@ -75,13 +74,8 @@ class Bsp {
 
   Bsp() = default;
 
-  // corners: the triangles' vertices' plain coordinates; tris: the same
-  // triangles in the model, which the tree copies in leaf order so that a
-  // leaf's tests read consecutive memory (each triangle once per leaf it is
-  // in). Faces are reported by their index in both.
-  void build(const std::vector<std::array<std::array<double, 3>, 3>>& corners, const std::vector<Triangle>& tris,
-             BspParams params = {}) {
-    if (tris.size() != corners.size()) throw std::invalid_argument("Bsp::build: corners and triangles differ in count");
+  // corners: the triangles' vertices' plain coordinates.
+  void build(const std::vector<std::array<std::array<double, 3>, 3>>& corners, BspParams params = {}) {
     nodes_.clear();
     indices_.clear();
     std::size_t n = corners.size();
@@ -111,17 +105,12 @@ class Bsp {
     }
     for (auto& e : edges_) e = {};
     corners_ = nullptr;
-    leaf_tris_.clear();
-    leaf_tris_.reserve(indices_.size());
-    for (uint32_t f : indices_) leaf_tris_.push_back(tris[f]);
   }
 
   const Box3& bounds() const { return bounds_; }
   std::size_t node_count() const { return nodes_.size(); }
-  const std::vector<Triangle>& leaf_triangles() const { return leaf_tris_; }  // what the leaves test
   std::size_t memory_bytes() const {
-    return nodes_.capacity() * sizeof(Node) + indices_.capacity() * sizeof(uint32_t) +
-           leaf_tris_.capacity() * sizeof(Triangle);
+    return nodes_.capacity() * sizeof(Node) + indices_.capacity() * sizeof(uint32_t);
   }
 
   // Nearest hit along `line` with tmin < t < best.t (best.t is the incoming
@@ -129,23 +118,23 @@ class Bsp {
   // ignored (the face a secondary ray leaves from). The traversal starts
   // with the parameter interval [t0, t1] of the mesh's bounding sphere;
   // `axes` is M::axis_line(line) (computed once per line by the caller).
-  bool nearest(const Line& line, const AxisLine<F>& axes, F tmin, F t0, F t1, uint32_t skip,
+  bool nearest(const Line& line, const AxisLine<F>& axes, const Triangle* tris, F tmin, F t0, F t1, uint32_t skip,
                TriangleHit<M>& best, uint32_t& face) const {
-    return traverse<false>(line, axes, tmin, t0, t1, skip, best, face);
+    return traverse<false>(line, axes, tris, tmin, t0, t1, skip, best, face);
   }
-  bool nearest(const Line& line, F tmin, F t0, F t1, uint32_t skip, TriangleHit<M>& best,
+  bool nearest(const Line& line, const Triangle* tris, F tmin, F t0, F t1, uint32_t skip, TriangleHit<M>& best,
                uint32_t& face) const {
-    return nearest(line, M::axis_line(line), tmin, t0, t1, skip, best, face);
+    return nearest(line, M::axis_line(line), tris, tmin, t0, t1, skip, best, face);
   }
   // Whether any triangle is hit with tmin < t < tmax.
-  bool any(const Line& line, const AxisLine<F>& axes, F tmin, F tmax, F t0, F t1, uint32_t skip,
+  bool any(const Line& line, const AxisLine<F>& axes, const Triangle* tris, F tmin, F tmax, F t0, F t1, uint32_t skip,
            uint32_t& face) const {
     TriangleHit<M> h;
     h.t = tmax;
-    return traverse<true>(line, axes, tmin, t0, t1, skip, h, face);
+    return traverse<true>(line, axes, tris, tmin, t0, t1, skip, h, face);
   }
-  bool any(const Line& line, F tmin, F tmax, F t0, F t1, uint32_t skip, uint32_t& face) const {
-    return any(line, M::axis_line(line), tmin, tmax, t0, t1, skip, face);
+  bool any(const Line& line, const Triangle* tris, F tmin, F tmax, F t0, F t1, uint32_t skip, uint32_t& face) const {
+    return any(line, M::axis_line(line), tris, tmin, tmax, t0, t1, skip, face);
   }
 
  private:
@@ -170,7 +159,7 @@ class Bsp {
   };
 
   template <bool AnyHit>
-  bool traverse(const Line& line, const AxisLine<F>& axes, F tmin, F t0, F t1, uint32_t skip,
+  bool traverse(const Line& line, const AxisLine<F>& axes, const Triangle* tris, F tmin, F t0, F t1, uint32_t skip,
                 TriangleHit<M>& best, uint32_t& face) const {
     struct Todo {
       uint32_t node;
@@ -213,12 +202,11 @@ class Bsp {
         continue;
       }
       uint32_t cnt = nd.count();
-      const uint32_t* ids = indices_.data() + nd.a;
-      const Triangle* lt = leaf_tris_.data() + nd.a;
+      const uint32_t* ids = cnt == 1 ? &nd.a : indices_.data() + nd.a;
       for (uint32_t i = 0; i < cnt; ++i) {
         uint32_t f = ids[i];
         if (f == skip) continue;
-        if (M::intersect(line, lt[i], tmin, best.t, h)) {
+        if (M::intersect(line, tris[f], tmin, best.t, h)) {
           best = h;
           face = f;
           found = true;
@@ -283,8 +271,12 @@ class Bsp {
   void make_leaf(const std::vector<Prim>& prims) {
     Node nd;
     nd.b = (uint32_t(prims.size()) << 2) | 3;
-    nd.a = uint32_t(indices_.size());
-    for (const Prim& p : prims) indices_.push_back(p.id);
+    if (prims.size() == 1) {
+      nd.a = prims[0].id;
+    } else {
+      nd.a = uint32_t(indices_.size());
+      for (const Prim& p : prims) indices_.push_back(p.id);
+    }
     nodes_.push_back(nd);
   }
 
@@ -366,7 +358,6 @@ class Bsp {
   F box_lo_[3] = {}, box_hi_[3] = {};  // bounds_, widened (build)
   std::vector<Node> nodes_;
   std::vector<uint32_t> indices_;
-  std::vector<Triangle> leaf_tris_;  // tris[indices_[i]]
   std::array<std::vector<Edge>, 3> edges_;
   const std::vector<std::array<std::array<double, 3>, 3>>* corners_ = nullptr;  // during build only
 };

@@ -136,7 +136,7 @@ struct World {
       double r = std::sqrt(r2);
       r = r * (1 + 1e-5) + 1e-6 * (std::abs(centre[0]) + std::abs(centre[1]) + std::abs(centre[2]));
       md.bound = M::sphere(M::point(F(centre[0]), F(centre[1]), F(centre[2])), F(r));
-      md.bsp.build(corners, md.tris);
+      md.bsp.build(corners);
       triangles += nt;
     }
     for (const LightDesc& l : d.lights) {
@@ -170,7 +170,7 @@ struct World {
       if (!(t1 > tmin && t0 < hit.t)) continue;
       uint32_t skip_face = face_mesh(skip) == k ? face_index(skip) : kNoFace;
       uint32_t f;
-      if (md.bsp.nearest(line, axes, tmin, t0, t1, skip_face, hit, f)) {
+      if (md.bsp.nearest(line, axes, md.tris.data(), tmin, t0, t1, skip_face, hit, f)) {
         found = true;
         packed = pack_face(uint32_t(k), f);
       }
@@ -188,7 +188,7 @@ struct World {
       if (!(t1 > tmin && t0 < tmax)) continue;
       uint32_t skip_face = face_mesh(skip) == k ? face_index(skip) : kNoFace;
       uint32_t f;
-      if (md.bsp.any(line, axes, tmin, tmax, t0, t1, skip_face, f)) {
+      if (md.bsp.any(line, axes, md.tris.data(), tmin, tmax, t0, t1, skip_face, f)) {
         packed = pack_face(uint32_t(k), f);
         return true;
       }

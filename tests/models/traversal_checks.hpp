@@ -89,7 +89,7 @@ void expect_watertight(uint64_t seed, const std::vector<double>& jitters) {
     corners.push_back({M::coordinates(pts[t[0]]), M::coordinates(pts[t[1]]), M::coordinates(pts[t[2]])});
   }
   Bsp<M> bsp;
-  bsp.build(corners, tris);
+  bsp.build(corners);
   std::mt19937_64 g(seed);
   std::uniform_real_distribution<double> u(0, 1);
   std::normal_distribution<double> n;
@@ -113,7 +113,7 @@ void expect_watertight(uint64_t seed, const std::vector<double>& jitters) {
         TriangleHit<M> best;
         best.t = inf;
         uint32_t face = kNoFace;
-        if (bsp.nearest(line, F(0), -inf, inf, kNoFace, best, face)) continue;
+        if (bsp.nearest(line, tris.data(), F(0), -inf, inf, kNoFace, best, face)) continue;
         ++bsp_misses;  // a leak; by brute force too?
         TriangleHit<M> h;
         bool brute = false;

@@ -41,7 +41,7 @@ template <class F>
 void compare(const Soup<F>& soup, uint64_t seed, int rays, double t_tol, double max_mismatch_fraction) {
   using M = rt::LA3D<F>;
   rt::Bsp<M> bsp;
-  bsp.build(soup.corners, soup.tris);
+  bsp.build(soup.corners);
   const rt::Box3& b = bsp.bounds();
   std::mt19937_64 g(seed);
   std::uniform_real_distribution<double> u(0, 1);
@@ -75,7 +75,7 @@ void compare(const Soup<F>& soup, uint64_t seed, int rays, double t_tol, double 
     best.t = std::numeric_limits<F>::infinity();
     uint32_t face = rt::kNoFace;
     F inf = std::numeric_limits<F>::infinity();
-    bool found = bsp.nearest(line, tmin, -inf, inf, rt::kNoFace, best, face);
+    bool found = bsp.nearest(line, soup.tris.data(), tmin, -inf, inf, rt::kNoFace, best, face);
     bool ok = found == (brute_face != rt::kNoFace);
     if (ok && found) {
       ++hits;
@@ -91,11 +91,11 @@ void compare(const Soup<F>& soup, uint64_t seed, int rays, double t_tol, double 
     // A shadow query agrees with the nearest hit.
     if (i % 5 == 0) {
       uint32_t any_face;
-      bool any = bsp.any(line, tmin, brute.t * F(0.999), -inf, inf, rt::kNoFace, any_face);
+      bool any = bsp.any(line, soup.tris.data(), tmin, brute.t * F(0.999), -inf, inf, rt::kNoFace, any_face);
       if (max_mismatch_fraction == 0) {
         ASSERT_FALSE(any && brute_face != rt::kNoFace && brute.t > F(1e-3));
       }
-      bool any2 = bsp.any(line, tmin, inf, -inf, inf, rt::kNoFace, any_face);
+      bool any2 = bsp.any(line, soup.tris.data(), tmin, inf, -inf, inf, rt::kNoFace, any_face);
       if (max_mismatch_fraction == 0) {
         ASSERT_EQ(any2, brute_face != rt::kNoFace);
       }
@@ -147,8 +147,8 @@ TEST(Bsp, IsDeterministic) {
   auto s = random_soup<double>(9, 800);
   using M = rt::LA3D<double>;
   rt::Bsp<M> a, b;
-  a.build(s.corners, s.tris);
-  b.build(s.corners, s.tris);
+  a.build(s.corners);
+  b.build(s.corners);
   EXPECT_EQ(a.node_count(), b.node_count());
   EXPECT_EQ(a.memory_bytes(), b.memory_bytes());
 }
