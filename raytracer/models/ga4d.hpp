@@ -276,7 +276,9 @@ struct GA4D {
     Direction u = dir(l);
     Direction t = sub(s.c, A::e0());                             // t = q_s - e0
     Blade2 lt = sub(l.l, op(t, u));                              // (37) l_t = l - t ^ (e0 . l)
-    Vector4 o = lc(lc(A::e0(), lt), versor_inverse(lt));         // (38) (e0 . l_t) l_t^-1
+    // (38) (e0 . l_t) l_t^-1, with l_t^-1 = ~l_t / (l_t ~l_t) taken as ~l_t:
+    // the scalar 1 / (l_t ~l_t) cancels in the normalisation below.
+    Vector4 o = lc(lc(A::e0(), lt), reverse(lt));
     Vector4 qc = add(scale(o, F(1) / F(lc(A::e0(), o))), t);     // (38) q_c, normalised, + t
     Vector4 d = sub(qc, s.c);
     F dn2 = F(lc(d, d)) * s.inv_rho2;                            // (39)
