@@ -112,8 +112,9 @@ struct GA4D {
   using Point = typename A::point;
   using Direction = typename A::direction;
   struct Line {
-    Point r;   // the reference point
-    Blade2 l;  // r ^ q (32), |e0 . l| = 1
+    Point r;      // the reference point
+    Blade2 l;     // r ^ q (32), |e0 . l| = 1
+    Direction u;  // e0 . l, its direction: computed once, since every intersection asks for it
   };
   using Plane = Blade3;  // q1 ^ q2 ^ q3 (33), |e0 . p| = 1, p* = n - delta e0
   struct Sphere {
@@ -130,14 +131,15 @@ struct GA4D {
   };
 
   // e0 . l, the direction of a line (unit by construction).
-  static Direction dir(const Line& l) { return lc(A::e0(), l.l); }
+  static const Direction& dir(const Line& l) { return l.u; }
+  static Line make_line(const Point& r, const Blade2& l) { return {r, l, lc(A::e0(), l)}; }
 
   // ---- primitives from plain coordinates ----
   static Point point(F x, F y, F z) { return A::from(typename typed::point{x, y, z}); }  // (31) q + e0
   static Direction direction(F x, F y, F z) { return A::from(typename typed::direction{x, y, z}); }
   static Line line(const Point& a, const Point& b) {
     Blade2 l = op(a, b);                                     // (32) l = q1 ^ q2
-    return {a, scale(l, F(1) / norm(lc(A::e0(), l)))};       // e0 . l = q2 - q1, made unit
+    return make_line(a, scale(l, F(1) / norm(lc(A::e0(), l))));  // e0 . l = q2 - q1, made unit
   }
   static Plane plane(const Point& at, const Direction& n) {
     return op(at, lc(scale(n, F(1) / norm(n)), A::I3inv()));  // at ^ n*, n* = n I3^-1
@@ -197,7 +199,7 @@ struct GA4D {
     Vector4 x = apply_om(M, d);  // (35); e0 . x' = 0: only the rotation acts
     return A::from(typename typed::direction{x.get(h3ga::blade::e1), x.get(h3ga::blade::e2), x.get(h3ga::blade::e3)});
   }
-  static Line apply(const Transform& M, const Line& l) { return {apply(M, l.r), apply_om(M, l.l)}; }  // (35)
+  static Line apply(const Transform& M, const Line& l) { return make_line(apply(M, l.r), apply_om(M, l.l)); }  // (35)
   // M1, then M2: the outermorphism of the composed map, made by make_om (34)
   // from the images M2(M1(e_j)) of the basis vectors (e0, the origin, as a point).
   static Transform compose(const Transform& M1, const Transform& M2) {
@@ -241,7 +243,7 @@ struct GA4D {
   // and u . p* with the axis planes through the origin (33), once per line.
   static AxisLine<F> axis_line(const Line& l) {
     AxisLine<F> a;
-    Direction u = dir(l);
+    const Direction& u = dir(l);
     for (int k = 0; k < 3; ++k) {
       // The plane x_k = 0 (33), by its dual p* = n - delta e0 = e_k (delta = 0).
       Vector4 pd = A::from(typename typed::vector{F(0), F(k == 0), F(k == 1), F(k == 2)});
@@ -257,7 +259,7 @@ struct GA4D {
   // Line-triangle: (36) against the supporting plane, then the inside test
   // by the barycentric weights b1 = q . w1, b2 = q . w2.
   static bool intersect(const Line& l, const Triangle& tri, F tmin, F tmax, TriangleHit<GA4D>& hit) {
-    Direction u = dir(l);
+    const Direction& u = dir(l);
     auto pd = dual(tri.p);                                // p*
     F t = -F(lc(l.r, pd)) / F(lc(u, pd));                 // (36)
     if (!(t > tmin && t < tmax)) return false;            // also rejects NaN (parallel, degenerate)
@@ -273,7 +275,7 @@ struct GA4D {
   }
   // Line-sphere (37)-(40), reported as the parameters of q-+.
   static bool intersect(const Line& l, const Sphere& s, F& t0, F& t1) {
-    Direction u = dir(l);
+    const Direction& u = dir(l);
     Direction t = sub(s.c, A::e0());                             // t = q_s - e0
     Blade2 lt = sub(l.l, op(t, u));                              // (37) l_t = l - t ^ (e0 . l)
     // (38) (e0 . l_t) l_t^-1, with l_t^-1 = ~l_t / (l_t ~l_t) taken as ~l_t:
@@ -296,21 +298,21 @@ struct GA4D {
   static Line reflect(const Line& l, const Plane& p, const Point& at) {
     // (41) q = p* . l / (e0 . (p* . l)) is `at`, the hit point
     Direction t = sub(at, A::e0());              // (42) t = q - e0
-    OLine lt = op(A::e0(), lc(A::e0(), l.l));    // (43) l_t = l - t ^ (e0 . l) = e0 ^ (e0 . l)
+    OLine lt = op(A::e0(), dir(l));              // (43) l_t = l - t ^ (e0 . l) = e0 ^ (e0 . l)
     OPlane pt = op(A::e0(), lc(A::e0(), p));     // (44) p_t = p - t ^ (e0 . p) = e0 ^ (e0 . p)
     OLine lr = apply_versor(pt, lt);             // (45) l_t' = p_t l_t p_t^-1
-    return {at, add(lr, op(t, lc(A::e0(), lr)))};  // (46) l' = l_t' + t ^ (e0 . l_t')
+    return make_line(at, add(lr, op(t, lc(A::e0(), lr))));  // (46) l' = l_t' + t ^ (e0 . l_t')
   }
   // Snell's law (4.4.5): u = e0 . l refracted by (12) with n = (e0 . p) I3,
   // the new line rebuilt from the point q = at.
   static bool refract(const Line& l, const Plane& p, const Point& at, F eta, Line& out) {
-    Direction u = dir(l);
+    const Direction& u = dir(l);
     Direction n = lc(lc(A::e0(), p), A::I3());     // n = (e0 . p) I3, the 3D undual of the attitude
     F nu = F(lc(n, u));
     F k = F(1) - eta * eta + nu * nu * eta * eta;  // (12), the radicand
     if (k < 0) return false;                       // total internal reflection
     F s = (nu < 0 ? F(-1) : F(1)) * std::sqrt(k) - nu * eta;
-    out = {at, op(at, add(scale(u, eta), scale(n, s)))};  // q ^ u', u' by (12)
+    out = make_line(at, op(at, add(scale(u, eta), scale(n, s))));  // q ^ u', u' by (12)
     return true;
   }
 
