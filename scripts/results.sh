@@ -3,7 +3,7 @@
 # table, the microbenchmarks, error against run time, and the Embree
 # comparison, the profile-guided loop from the thin specs (scripts/pgo.sh); then
 # docs/results/README.md, which holds them all with the commands that made them.
-# Takes about 18 minutes on 2 cores (17 min 40 s on an idle 2-core machine, 2026-12-21).
+# Takes about 15-18 minutes on 2 cores (14 min 59 s on a fresh clone, 2026-12-22).
 #   scripts/results.sh [--runs N]     (Figure 4 rounds, default 5)
 set -euo pipefail
 cd "$(dirname "$0")/.."
