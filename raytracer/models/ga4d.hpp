@@ -126,7 +126,7 @@ struct GA4D {
   // product with a point of the plane is its barycentric weight of corner 1
   // and corner 2 (see the header comment).
   struct Triangle {
-    Plane p;
+    Vector4 pd;  // p*, the supporting plane by its dual, which every line-triangle test (36) asks for
     Vector4 w1, w2;
   };
 
@@ -151,11 +151,10 @@ struct GA4D {
     F B2 = F(norm2(B));
     Triangle tri;
     if (!(B2 > 0) || !std::isfinite(B2)) {  // degenerate: the zero plane, which no line meets (t = 0/0)
-      tri.p = A::from(typename typed::plane{0, 0, 0, 0});
-      tri.w1 = tri.w2 = A::from(typename typed::vector{0, 0, 0, 0});
+      tri.pd = tri.w1 = tri.w2 = A::from(typename typed::vector{0, 0, 0, 0});
       return tri;
     }
-    tri.p = op(a, scale(B, F(-1) / std::sqrt(B2)));  // (33) p = a ^ c ^ b = -(a ^ ((b - a) ^ (c - a))), made unit
+    tri.pd = dual(op(a, scale(B, F(-1) / std::sqrt(B2))));  // (33) p = a ^ c ^ b = -(a ^ ((b - a) ^ (c - a))), made unit
     // B^-1 = ~B / |B|^2 = -B / |B|^2
     Direction m1 = scale(lc(e2, B), F(-1) / B2);  // m1 = e2 . B^-1:     b1 = ((x - a) ^ e2) B^-1 = (x - a) . m1
     Direction m2 = scale(lc(e1, B), F(1) / B2);   // m2 = -(e1 . B^-1):  b2 = (e1 ^ (x - a)) B^-1 = (x - a) . m2
@@ -163,7 +162,7 @@ struct GA4D {
     tri.w2 = lc(a, op(A::e0(), m2));
     return tri;
   }
-  static const Plane& plane_of(const Triangle& tri) { return tri.p; }
+  static Plane plane_of(const Triangle& tri) { return undual(tri.pd); }
   static Direction blend(const Direction& a, const Direction& b, const Direction& c, F wa, F wb, F wc) {
     return add(add(scale(a, wa), scale(b, wb)), scale(c, wc));
   }
@@ -260,7 +259,7 @@ struct GA4D {
   // by the barycentric weights b1 = q . w1, b2 = q . w2.
   static bool intersect(const Line& l, const Triangle& tri, F tmin, F tmax, TriangleHit<GA4D>& hit) {
     const Direction& u = dir(l);
-    auto pd = dual(tri.p);                                // p*
+    const Vector4& pd = tri.pd;                           // p*
     F t = -F(lc(l.r, pd)) / F(lc(u, pd));                 // (36)
     if (!(t > tmin && t < tmax)) return false;            // also rejects NaN (parallel, degenerate)
     Point q = add(l.r, scale(u, t));                      // (36) q = p* . l / (e0 . (p* . l))
