@@ -40,15 +40,18 @@ struct Box3 {
 };
 
 struct BspParams {
-  double traversal_cost = 1, intersect_cost = 80, empty_bonus = 0.5;
-  int max_leaf = 16;   // nodes with at most this many triangles become leaves. Measured on
-                       // the paper scene's rays (3dla double, clipped boxes): 16 to 32 are
-                       // ~20% faster than 8 and ~40% faster than 1; a node crossing, with
-                       // its unpredictable branch, costs several triangle tests. With the
-                       // axis-plane crossing (issue 10) 8 against 16: 26 against 32 triangle
-                       // tests and 21 against 18 crossings per ray, 10% fewer instructions
-                       // and 7% more mispredicted branches in traversal (callgrind), the same
-                       // rays/s within this machine's noise (embree_compare): kept at 16.
+  // Measured on the paper scene's recorded rays (embree_compare, 2026-12-22,
+  // with the float split planes and the one-branch inside test), Mrays/s of
+  // 3dla double / 4dga generic double / 5dga generic double:
+  //   empty_bonus 0.5 (pbrt's), max_leaf 16: 3.20 / 1.13 / 0.66
+  //   empty_bonus 0.1, max_leaf 16:          3.46 / 1.14 / 0.68 (kept)
+  //   empty_bonus 0.1, max_leaf 20:          3.52 / 1.11 / 0.62
+  //   empty_bonus 0.1, max_leaf 12:          3.35 / 1.18 / 0.75
+  // Larger leaves trade crossings for triangle tests, which suits the
+  // specialized models and costs the generic ones, whose triangle test is
+  // dearer; one tree serves every model, so that all do the same work.
+  double traversal_cost = 1, intersect_cost = 80, empty_bonus = 0.1;
+  int max_leaf = 16;   // nodes with at most this many triangles become leaves
   int max_depth = -1;  // -1: 8 + 1.3 log2(n)
 };
 
