@@ -321,7 +321,7 @@ std::string emit_product(const Algebra& alg, const char* name, Product p) {
     for (int s = 0; s <= n; ++s) {
       const PairKernel& pk = k[r][s];
       if (!pk.terms.grades) continue;
-      o << "kernel_inline_ void " << name << "_" << r << "_" << s << "_(const F* a_, const F* b_, F* r_, unsigned want_) {"
+      o << "kernel_inline_ void " << name << "_" << r << "_" << s << "_(const F* __restrict a_, const F* __restrict b_, F* __restrict r_, unsigned want_) {"
         << (pk.orthogonal ? "   // orthogonal basis" : "") << "\n";
       for (int t = 0; t <= n; ++t)
         if (pk.terms.grades & (1u << t))
@@ -632,23 +632,22 @@ std::string emit_generic_hot(const Algebra& alg, bool in_header) {
        "  for (int i_ = begin_; i_ < end_; ++i_) nonzero_ |= c_[i_] != F(0);\n"
        "  return nonzero_;\n"
        "#endif\n}\n"
-       "// The grades of 'grades' that have a nonzero coordinate in c_.\n"
+       "// The grades of 'grades' that have a nonzero coordinate in c_, grade by\n"
+       "// grade with each grade's fixed range.\n"
        "inline unsigned nonzero_grades_(const F* c_, unsigned grades_) {\n"
-       "  unsigned out_ = 0;\n"
-       "  for (unsigned x_ = grades_; x_; x_ &= x_ - 1) {\n"
-       "    const int g_ = lowest_grade_(x_);\n"
-       "    if (nonzero_range_(c_, grade_start[g_], grade_start[g_] + grade_size[g_])) out_ |= 1u << g_;\n"
-       "  }\n  return out_;\n}\n"
-       "// Zeroes the grades 'grades' of c_ (in a small algebra all of c_: one fixed-size\n"
-       "// loop costs less than one per grade).\n"
-       "inline void zero_grades_(F* c_, [[maybe_unused]] unsigned grades_) {\n";
-  if (alg.size() <= 64)
-    o << "  for (int i_ = 0; i_ < " << alg.size() << "; ++i_) c_[i_] = F(0);\n}\n";
-  else
-    o << "  for (unsigned x_ = grades_; x_; x_ &= x_ - 1) {\n"
-         "    const int g_ = lowest_grade_(x_);\n"
-         "    for (int i_ = grade_start[g_]; i_ < grade_start[g_] + grade_size[g_]; ++i_) c_[i_] = F(0);\n"
-         "  }\n}\n";
+       "  unsigned out_ = 0;\n";
+  for (int g = 0; g <= alg.dimension(); ++g)
+    o << "  if (((grades_ >> " << g << ") & 1u) && nonzero_range_(c_, " << grade_start_of(alg, g) << ", "
+      << grade_start_of(alg, g + 1) << ")) out_ |= " << (1u << g) << "u;\n";
+  o << "  return out_;\n}\n"
+       "// Zeroes the grades 'grades' of c_, grade by grade with each grade's fixed\n"
+       "// range (a store per coordinate; one loop over all of c_ compiled to 'rep\n"
+       "// stos', whose start-up cost more than the product it served).\n"
+       "inline void zero_grades_(F* c_, unsigned grades_) {\n";
+  for (int g = 0; g <= alg.dimension(); ++g)
+    o << "  if ((grades_ >> " << g << ") & 1u) for (int i_ = " << grade_start_of(alg, g) << "; i_ < "
+      << grade_start_of(alg, g + 1) << "; ++i_) c_[i_] = F(0);\n";
+  o << "}\n";
   o << "\n";
   for (const KernelSet& ks : kernel_sets)
     if (ks.product != Product::scalar) o << emit_product(alg, ks.name, ks.product);

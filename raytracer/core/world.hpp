@@ -162,17 +162,32 @@ struct World {
   bool nearest(const Line& line, F tmin, F tmax, uint32_t skip, TriangleHit<M>& hit, uint32_t& packed) const {
     hit.t = tmax;
     bool found = false;
-    const AxisLine<F> axes = M::axis_line(line);  // the traversal form, once per line
-    for (std::size_t k = 0; k < meshes.size(); ++k) {
-      const MeshData& md = meshes[k];
+    // The meshes whose bounding sphere the line enters within (tmin, tmax),
+    // in the order it enters them, so that a near hit cuts the later ones.
+    struct Entered {
       F t0, t1;
-      if (!M::intersect(line, md.bound, t0, t1)) continue;  // the bounding sphere test
-      if (!(t1 > tmin && t0 < hit.t)) continue;
+      uint32_t k;
+    };
+    Entered order[256];
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < meshes.size(); ++k) {
+      F t0, t1;
+      if (!M::intersect(line, meshes[k].bound, t0, t1)) continue;  // the bounding sphere test
+      if (!(t1 > tmin && t0 < tmax)) continue;
+      std::size_t i = n++;
+      for (; i > 0 && order[i - 1].t0 > t0; --i) order[i] = order[i - 1];
+      order[i] = {t0, t1, uint32_t(k)};
+    }
+    if (n == 0) return false;
+    const AxisLine<F> axes = M::axis_line(line);  // the traversal form, once per line
+    for (std::size_t i = 0; i < n && order[i].t0 < hit.t; ++i) {
+      uint32_t k = order[i].k;
+      const MeshData& md = meshes[k];
       uint32_t skip_face = face_mesh(skip) == k ? face_index(skip) : kNoFace;
       uint32_t f;
-      if (md.bsp.nearest(line, axes, md.tris.data(), tmin, t0, t1, skip_face, hit, f)) {
+      if (md.bsp.nearest(line, axes, md.tris.data(), tmin, order[i].t0, order[i].t1, skip_face, hit, f)) {
         found = true;
-        packed = pack_face(uint32_t(k), f);
+        packed = pack_face(k, f);
       }
     }
     return found;
