@@ -72,6 +72,7 @@ ROWS = [
     ("paper", "line-plane intersection (BSP crossing)", "x.2", {ALL: [fn("cross", r"Line&")]}),
     ("ray tracer", "traversal form and axis-plane crossing (BSP)", "x.2",
      {ALL: [fn("axis_line"), fn("cross", r"AxisLine")]}),
+    ("ray tracer", "triangle form for the four-at-a-time filter (BSP leaves)", "x.2", {ALL: [fn("triangle_form")]}),
     ("paper", "line-triangle intersection", "x.2", {ALL: [fn("intersect", r"Triangle&")]}),
     ("paper", "line-sphere intersection", "x.3", {ALL: [fn("intersect", r"Sphere&")]}),
     ("paper", "reflection of a directed line", "x.4", {ALL: [fn("reflect")]}),

@@ -21,6 +21,9 @@ Counters* g_counters = nullptr;
 // LA3D<double> with counted intersections (all else inherited).
 struct CountingLA3D : LA3D<double> {
   using B = LA3D<double>;
+  // Every triangle of a visited leaf through intersect, so that each is
+  // counted (LA3D's four-at-a-time filter would hide those it drops).
+  static void triangle_form(const Triangle&) = delete;
   static Crossing<double> cross(const Line& l, const Plane& p) {
     ++g_counters->crossings;
     return B::cross(l, p);

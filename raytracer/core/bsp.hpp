@@ -8,14 +8,17 @@
 // predicate is a model computation: the crossing with a split plane by the
 // model's traversal form of the line (Model::axis_line once per line,
 // Model::cross(form, axis, split) per node), the triangles by
-// Model::intersect. Only the loop is shared.
+// Model::intersect, behind the four-at-a-time filter of core/lanes.hpp where
+// the model has triangle forms. Only the loop is shared.
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
 
+#include "core/lanes.hpp"
 #include "core/model.hpp"
 
 namespace rt {
@@ -40,18 +43,22 @@ struct Box3 {
 };
 
 struct BspParams {
-  // Measured on the paper scene's recorded rays (embree_compare, 2026-12-22,
-  // with the float split planes and the one-branch inside test), Mrays/s of
-  // 3dla double / 4dga generic double / 5dga generic double:
-  //   empty_bonus 0.5 (pbrt's), max_leaf 16: 3.20 / 1.13 / 0.66
-  //   empty_bonus 0.1, max_leaf 16:          3.46 / 1.14 / 0.68 (kept)
-  //   empty_bonus 0.1, max_leaf 20:          3.52 / 1.11 / 0.62
-  //   empty_bonus 0.1, max_leaf 12:          3.35 / 1.18 / 0.75
-  // Larger leaves trade crossings for triangle tests, which suits the
-  // specialized models and costs the generic ones, whose triangle test is
-  // dearer; one tree serves every model, so that all do the same work.
+  // Measured on the paper scene's recorded rays (embree_compare, 2026-12-22),
+  // Mrays/s of 3dla double / 4dga generic double / 5dga specialized double,
+  // with the leaves' four-at-a-time filter (core/lanes.hpp):
+  //   empty_bonus 0.1, max_leaf 12: 3.80 / 1.24 / 3.69
+  //   empty_bonus 0.1, max_leaf 16: 3.99 / 1.19 / 3.67
+  //   empty_bonus 0.1, max_leaf 20: 4.09 / 1.16 / 3.93
+  //   empty_bonus 0.1, max_leaf 24: 4.22 / 1.13 / 3.96 (kept)
+  //   empty_bonus 0.1, max_leaf 32: 3.96 / 1.02 / 3.82
+  //   empty_bonus 0.3, max_leaf 24: 3.88 / 1.13 / 3.66
+  // (before the filter, max_leaf 16 was best for 3dla, and empty_bonus 0.1
+  // against pbrt's 0.5 gave 3.46 against 3.20). Larger leaves trade
+  // crossings for triangle tests, which suits the filtered leaves and costs
+  // the generic models, whose triangle test is dearer; one tree serves every
+  // model, so that all do the same work.
   double traversal_cost = 1, intersect_cost = 80, empty_bonus = 0.1;
-  int max_leaf = 16;   // nodes with at most this many triangles become leaves
+  int max_leaf = 24;   // nodes with at most this many triangles become leaves
   int max_depth = -1;  // -1: 8 + 1.3 log2(n)
 };
 
@@ -68,7 +75,7 @@ class Bsp {
   // traversal crosses is the plane the triangles were sorted by.
   struct Node {
     F split = 0;     // interior: the split plane x_axis = split
-    uint32_t a = 0;  // leaf: offset into indices (or the triangle when count == 1)
+    uint32_t a = 0;  // leaf: offset into indices, or into lanes (LaneModel), or the triangle when count == 1
     uint32_t b = 0;  // (above child << 2) | axis for interior nodes; (count << 2) | 3 for leaves
     bool leaf() const { return (b & 3) == 3; }
     uint32_t count() const { return b >> 2; }
@@ -77,10 +84,17 @@ class Bsp {
 
   Bsp() = default;
 
-  // corners: the triangles' vertices' plain coordinates.
-  void build(const std::vector<std::array<std::array<double, 3>, 3>>& corners, BspParams params = {}) {
+  // corners: the triangles' vertices' plain coordinates; tris: the same
+  // triangles in the model (their forms go into the leaves of a LaneModel).
+  void build(const std::vector<std::array<std::array<double, 3>, 3>>& corners, const Triangle* tris,
+             BspParams params = {}) {
     nodes_.clear();
     indices_.clear();
+    lanes_.clear();
+    if constexpr (LaneModel<M>) {
+      forms_.resize(corners.size());
+      for (std::size_t i = 0; i < corners.size(); ++i) forms_[i] = M::triangle_form(tris[i]);
+    }
     std::size_t n = corners.size();
     params_ = params;
     corners_ = &corners;
@@ -102,18 +116,22 @@ class Bsp {
     double margin = 1e-4 * std::sqrt(dx * dx + dy * dy + dz * dz);
     const F inf = std::numeric_limits<F>::infinity();
     const bool clip = n > 0 && margin > 0 && std::isfinite(margin);
+    extent_ = 0;
     for (int k = 0; k < 3; ++k) {
       box_lo_[k] = clip ? F(bounds_.lo[k] - margin) : -inf;
       box_hi_[k] = clip ? F(bounds_.hi[k] + margin) : inf;
+      if (n > 0) extent_ = std::max({extent_, F(std::abs(bounds_.lo[k])), F(std::abs(bounds_.hi[k]))});
     }
     for (auto& e : edges_) e = {};
+    std::vector<TriangleForm<F>>().swap(forms_);
     corners_ = nullptr;
   }
 
   const Box3& bounds() const { return bounds_; }
   std::size_t node_count() const { return nodes_.size(); }
   std::size_t memory_bytes() const {
-    return nodes_.capacity() * sizeof(Node) + indices_.capacity() * sizeof(uint32_t);
+    return nodes_.capacity() * sizeof(Node) + indices_.capacity() * sizeof(uint32_t) +
+           lanes_.capacity() * sizeof(TriangleLanes<F>);
   }
 
   // Nearest hit along `line` with tmin < t < best.t (best.t is the incoming
@@ -184,6 +202,8 @@ class Bsp {
     bool found = false;
     uint32_t node = 0;
     TriangleHit<M> h;
+    LaneWindow<F> window{};
+    if constexpr (LaneModel<M>) window = lane_window(axes, extent_, tmin, best.t);
     for (;;) {
       const Node& nd = nodes_[node];
       if (!nd.leaf()) {
@@ -205,15 +225,32 @@ class Bsp {
         continue;
       }
       uint32_t cnt = nd.count();
-      const uint32_t* ids = cnt == 1 ? &nd.a : indices_.data() + nd.a;
-      for (uint32_t i = 0; i < cnt; ++i) {
-        uint32_t f = ids[i];
-        if (f == skip) continue;
-        if (M::intersect(line, tris[f], tmin, best.t, h)) {
-          best = h;
-          face = f;
-          found = true;
-          if constexpr (AnyHit) return true;
+      if (LaneModel<M> && cnt > 1) {
+        // Four triangles at a time through the filter; the model's own test
+        // decides on each triangle the filter keeps.
+        for (uint32_t k = nd.a, end = nd.a + (cnt + 3) / 4; k < end; ++k) {
+          const TriangleLanes<F>& l = lanes_[k];
+          for (unsigned keep = candidate_lanes(axes, l, window); keep; keep &= keep - 1) {
+            uint32_t f = l.face[std::countr_zero(keep)];
+            if (f == skip || !M::intersect(line, tris[f], tmin, best.t, h)) continue;
+            best = h;
+            face = f;
+            found = true;
+            if constexpr (AnyHit) return true;
+            window = lane_window(axes, extent_, tmin, best.t);
+          }
+        }
+      } else {
+        const uint32_t* ids = cnt == 1 ? &nd.a : indices_.data() + nd.a;
+        for (uint32_t i = 0; i < cnt; ++i) {
+          uint32_t f = ids[i];
+          if (f == skip) continue;
+          if (M::intersect(line, tris[f], tmin, best.t, h)) {
+            best = h;
+            face = f;
+            found = true;
+            if constexpr (AnyHit) return true;
+          }
         }
       }
       do {  // the next interval, skipping those that begin beyond the nearest hit so far
@@ -276,6 +313,15 @@ class Bsp {
     nd.b = (uint32_t(prims.size()) << 2) | 3;
     if (prims.size() == 1) {
       nd.a = prims[0].id;
+    } else if constexpr (LaneModel<M>) {
+      nd.a = uint32_t(lanes_.size());
+      for (std::size_t i = 0; i < prims.size(); i += 4) {
+        TriangleForm<F> f[4];
+        uint32_t ids[4];
+        int n = int(std::min<std::size_t>(4, prims.size() - i));
+        for (int j = 0; j < n; ++j) f[j] = forms_[prims[i + j].id], ids[j] = prims[i + j].id;
+        lanes_.push_back(make_lanes(f, ids, n));
+      }
     } else {
       nd.a = uint32_t(indices_.size());
       for (const Prim& p : prims) indices_.push_back(p.id);
@@ -359,8 +405,11 @@ class Bsp {
   BspParams params_;
   Box3 bounds_;
   F box_lo_[3] = {}, box_hi_[3] = {};  // bounds_, widened (build)
+  F extent_ = 0;                       // the largest magnitude of a coordinate in bounds_
   std::vector<Node> nodes_;
   std::vector<uint32_t> indices_;
+  std::vector<TriangleLanes<F>> lanes_;  // LaneModel: each leaf's triangles, four to an entry
+  std::vector<TriangleForm<F>> forms_;   // during build only
   std::array<std::vector<Edge>, 3> edges_;
   const std::vector<std::array<std::array<double, 3>, 3>>* corners_ = nullptr;  // during build only
 };

@@ -24,12 +24,16 @@
 //    axis-aligned split planes x_axis = delta (normal +e_axis), in two steps:
 //    once per line, the traversal form a = axis_line(l), the incidences of l
 //    with the three axis planes through the origin (s[k]: the signed distance
-//    of l's reference point, w[k]: the reciprocal of the cosine between l and
-//    e_k, +-inf when parallel); then per node cross(a, axis, delta), the
+//    of l's reference point, u[k]: the cosine between l and e_k, w[k]: its
+//    reciprocal, +-inf when parallel); then per node cross(a, axis, delta), the
 //    model's line-plane equation with those incidences, t = (delta - s) w.
 //    t is +-inf when parallel off the plane, NaN only when l lies in it
 //    (the traversal then takes either side; no triangle of that plane can be
 //    met by l anyway).
+//  * triangle_form(triangle), optional (core/lanes.hpp): the triangle's plane
+//    and barycentric weights as affine functions of a point's coordinates,
+//    from the model's own triangle; the BSP's leaves evaluate them on
+//    (s, u) four triangles at a time, as a filter in front of intersect.
 //  * intersect(l, triangle, tmin, tmax, hit): true iff l meets the triangle at
 //    tmin < t < tmax (either face); fills t, the barycentric weights b1, b2 of
 //    corners 1 and 2, and the point. A degenerate triangle never hits and
@@ -69,7 +73,8 @@ struct Crossing {
 template <class F>
 struct AxisLine {
   F s[3];  // signed distance of the reference point from the plane x_k = 0
-  F w[3];  // 1 / cos(angle between the line and e_k); +-inf when parallel
+  F u[3];  // cos(angle between the line and e_k)
+  F w[3];  // 1 / u[k]; +-inf when parallel
 };
 
 template <class M>

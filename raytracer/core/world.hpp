@@ -136,7 +136,7 @@ struct World {
       double r = std::sqrt(r2);
       r = r * (1 + 1e-5) + 1e-6 * (std::abs(centre[0]) + std::abs(centre[1]) + std::abs(centre[2]));
       md.bound = M::sphere(M::point(F(centre[0]), F(centre[1]), F(centre[2])), F(r));
-      md.bsp.build(corners);
+      md.bsp.build(corners, md.tris.data());
       triangles += nt;
     }
     for (const LightDesc& l : d.lights) {

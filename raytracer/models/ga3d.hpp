@@ -52,6 +52,7 @@
 #include <string_view>
 #include <type_traits>
 
+#include "core/lanes.hpp"
 #include "core/model.hpp"
 #include "e3ga.hpp"
 
@@ -188,7 +189,8 @@ struct GA3D {
     for (int k = 0; k < 3; ++k) {
       bivector b = undual(direction(F(k == 0), F(k == 1), F(k == 2)));  // b_k, unit
       a.s[k] = scalar(dual(op(l.q, b)));                                // (q_l ^ b_k)*
-      a.w[k] = F(1) / scalar(dual(op(l.u, b)));                         // 1 / (u ^ b_k)*
+      a.u[k] = scalar(dual(op(l.u, b)));                                // (u ^ b_k)*
+      a.w[k] = F(1) / a.u[k];
     }
     return a;
   }
@@ -211,6 +213,25 @@ struct GA3D {
     hit.b2 = b2;
     hit.point = qi;
     return true;
+  }
+  // The test below in coordinates (core/lanes.hpp): the plane (x ^ b)* -
+  // delta of (16) and the weights m1 . x - d1, m2 . x - d2, their
+  // coefficients the products with the basis vectors. Specialized only: the
+  // generic implementation keeps the 2003 per-triangle test.
+  static TriangleForm<F> triangle_form(const Triangle& tri)
+    requires is_specialized_impl<A>
+  {
+    TriangleForm<F> f;
+    for (int k = 0; k < 3; ++k) {
+      vector e = direction(F(k == 0), F(k == 1), F(k == 2));
+      f.plane.c[k] = scalar(dual(op(e, tri.p.b)));
+      f.b1.c[k] = scalar(lc(tri.m1, e));
+      f.b2.c[k] = scalar(lc(tri.m2, e));
+    }
+    f.plane.c[3] = -tri.p.delta;
+    f.b1.c[3] = -tri.d1;
+    f.b2.c[3] = -tri.d2;
+    return f;
   }
   // Line-sphere: (7)-(9) as in 3D LA with inner products, as parameters:
   // q_+- = q_c +- rho sqrt(1 - dn^2) u.

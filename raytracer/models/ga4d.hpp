@@ -90,6 +90,7 @@
 #include <string_view>
 #include <type_traits>
 
+#include "core/lanes.hpp"
 #include "core/model.hpp"
 #include "h3ga.hpp"
 
@@ -246,8 +247,9 @@ struct GA4D {
     for (int k = 0; k < 3; ++k) {
       // The plane x_k = 0 (33), by its dual p* = n - delta e0 = e_k (delta = 0).
       Vector4 pd = A::from(typename typed::vector{F(0), F(k == 0), F(k == 1), F(k == 2)});
-      a.s[k] = F(lc(l.r, pd));       // r . p*
-      a.w[k] = F(1) / F(lc(u, pd));  // 1 / (u . p*)
+      a.s[k] = F(lc(l.r, pd));  // r . p*
+      a.u[k] = F(lc(u, pd));    // u . p*
+      a.w[k] = F(1) / a.u[k];
     }
     return a;
   }
@@ -271,6 +273,26 @@ struct GA4D {
     hit.b2 = b2;
     hit.point = q;
     return true;
+  }
+  // The test below in coordinates (core/lanes.hpp): x . p* of (36) and the
+  // weights x . w1, x . w2 for the point x + e0, their coefficients the
+  // products with e0 and the basis directions. Specialized only: the generic
+  // implementation keeps the 2003 per-triangle test.
+  static TriangleForm<F> triangle_form(const Triangle& tri)
+    requires is_specialized_impl<A>
+  {
+    TriangleForm<F> f;
+    const Point o = point(0, 0, 0);  // e0
+    for (int k = 0; k < 3; ++k) {
+      Direction e = direction(F(k == 0), F(k == 1), F(k == 2));
+      f.plane.c[k] = F(lc(e, tri.pd));
+      f.b1.c[k] = F(lc(e, tri.w1));
+      f.b2.c[k] = F(lc(e, tri.w2));
+    }
+    f.plane.c[3] = F(lc(o, tri.pd));
+    f.b1.c[3] = F(lc(o, tri.w1));
+    f.b2.c[3] = F(lc(o, tri.w2));
+    return f;
   }
   // Line-sphere (37)-(40), reported as the parameters of q-+.
   static bool intersect(const Line& l, const Sphere& s, F& t0, F& t1) {

@@ -87,6 +87,7 @@
 #include <type_traits>
 
 #include "c3ga.hpp"
+#include "core/lanes.hpp"
 #include "core/model.hpp"
 
 // The generated products are small inline functions, but inside the ray
@@ -206,7 +207,8 @@ struct GA5D {
     for (int k = 0; k < 3; ++k) {
       Plane p{A::from(typename typed::dualPlane{F(k == 0), F(k == 1), F(k == 2), F(0)})};  // x_k = 0: p* = n + delta ni = e_k
       a.s[k] = F(lc(l.q, p.dual));                                                        // q_l . p*
-      a.w[k] = F(1) / F(lc(A::E0(), lc(p.dual, l.l)));  // 1 / ((e_inf ^ e0) . (p* . l))  (56)
+      a.u[k] = F(lc(A::E0(), lc(p.dual, l.l)));  // (e_inf ^ e0) . (p* . l)  (56)
+      a.w[k] = F(1) / a.u[k];
     }
     return a;
   }
@@ -231,6 +233,26 @@ struct GA5D {
     hit.b2 = b2;
     hit.point = q;
     return true;
+  }
+  // The test below in coordinates (core/lanes.hpp): q . p* of (56) and the
+  // weights q . m1*, q . m2* for the point q of x (49), their coefficients
+  // the products with e0 and the basis directions. Specialized only: the
+  // generic implementation keeps the 2003 per-triangle test.
+  RT_GA5D_INLINE static TriangleForm<F> triangle_form(const Triangle& tri)
+    requires is_specialized_impl<A>
+  {
+    TriangleForm<F> f;
+    const Point o = point(0, 0, 0);  // e0
+    for (int k = 0; k < 3; ++k) {
+      typename A::direction e = A::from(typename typed::direction{F(k == 0), F(k == 1), F(k == 2)});
+      f.plane.c[k] = F(lc(e, tri.p.dual));
+      f.b1.c[k] = F(lc(e, tri.m1));
+      f.b2.c[k] = F(lc(e, tri.m2));
+    }
+    f.plane.c[3] = F(lc(o, tri.p.dual));
+    f.b1.c[3] = F(lc(o, tri.m1));
+    f.b2.c[3] = F(lc(o, tri.m2));
+    return f;
   }
   // Line-sphere: the point pair (61), the sign of its square (62), its two
   // points (63) as parameters along l.

@@ -15,6 +15,7 @@
 #include <limits>
 #include <string_view>
 
+#include "core/lanes.hpp"
 #include "core/model.hpp"
 
 namespace rt {
@@ -148,7 +149,7 @@ struct LA3D {
   // The BSP's axis planes x_k = delta, n = e_k: (6)'s two dot products with
   // n = e_k, once per line, are the coordinates q_l.e_k and u.e_k.
   static AxisLine<F> axis_line(const Line& l) {
-    return {{l.q.x, l.q.y, l.q.z}, {F(1) / l.u.x, F(1) / l.u.y, F(1) / l.u.z}};
+    return {{l.q.x, l.q.y, l.q.z}, {l.u.x, l.u.y, l.u.z}, {F(1) / l.u.x, F(1) / l.u.y, F(1) / l.u.z}};
   }
   // (6) with n = e_axis: t = -(q_l.n - delta) / (u.n) = (delta - q_l.e_axis) / (u.e_axis).
   static Crossing<F> cross(const AxisLine<F>& a, int axis, F delta) {
@@ -169,6 +170,13 @@ struct LA3D {
     hit.b2 = b2;
     hit.point = qi;
     return true;
+  }
+  // The test below in coordinates (core/lanes.hpp): the plane x . n - delta
+  // of (6), and the edge planes b1 = m1 . x - d1, b2 = m2 . x - d2.
+  static TriangleForm<F> triangle_form(const Triangle& tri) {
+    return {{tri.p.n.x, tri.p.n.y, tri.p.n.z, -tri.p.delta},
+            {tri.m1.x, tri.m1.y, tri.m1.z, -tri.d1},
+            {tri.m2.x, tri.m2.y, tri.m2.z, -tri.d2}};
   }
   // Line-sphere (7)-(9), as parameters: q_+- = q_c +- rho sqrt(1 - dn^2) u.
   static bool intersect(const Line& l, const Sphere& s, F& t0, F& t1) {

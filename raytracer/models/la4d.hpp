@@ -59,6 +59,7 @@
 #include <limits>
 #include <string_view>
 
+#include "core/lanes.hpp"
 #include "core/model.hpp"
 
 namespace rt {
@@ -244,8 +245,9 @@ struct LA4D {
     AxisLine<F> a;
     for (int k = 0; k < 3; ++k) {
       Vec3 n{F(k == 0), F(k == 1), F(k == 2)};
-      a.s[k] = dot(n, l.q.xyz);     // [e_k : 0] . (q_l : 1)
-      a.w[k] = F(1) / dot(l.u, n);  // 1 / ([e_k : 0] . (u : 0))
+      a.s[k] = dot(n, l.q.xyz);  // [e_k : 0] . (q_l : 1)
+      a.u[k] = dot(l.u, n);      // [e_k : 0] . (u : 0)
+      a.w[k] = F(1) / a.u[k];
     }
     return a;
   }
@@ -269,6 +271,22 @@ struct LA4D {
     Vec3 vn = cross_product(l.v, tri.p.n);
     hit.point = {mul(r, madd(vn, tri.p.delta, l.u)), F(1)};  // (25) q = ((v x n + delta u) / (u . n) : 1)
     return true;
+  }
+  // The test below in coordinates (core/lanes.hpp): the plane n . x - delta
+  // of (25), and the weights b = side(l, e) / (u . n) at a point x of the
+  // plane, taken on the line through x along n, (n : n x x) (18): with
+  // u . n = 1 that is side((n : 0), e) + side((0 : n x x), e), affine in x,
+  // its coefficients side((0 : n x e_k), e).
+  static TriangleForm<F> triangle_form(const Triangle& tri) {
+    const Vec3& n = tri.p.n;
+    TriangleForm<F> f{{n.x, n.y, n.z, -tri.p.delta}, {}, {}};
+    Affine<F>* b[2] = {&f.b1, &f.b2};
+    const Plucker* e[2] = {&tri.e1, &tri.e2};
+    for (int i = 0; i < 2; ++i) {
+      for (int k = 0; k < 3; ++k) b[i]->c[k] = side({{0, 0, 0}, cross_product(n, Vec3{F(k == 0), F(k == 1), F(k == 2)})}, *e[i]);
+      b[i]->c[3] = side({n, {0, 0, 0}}, *e[i]);
+    }
+    return f;
   }
   // Line-sphere (26)-(29), as parameters on l.
   static bool intersect(const Line& l, const Sphere& s, F& t0, F& t1) {

@@ -8,7 +8,8 @@
 //    that split planes cut its edges at every angle) aimed at points of its
 //    shared edges and vertices, jittered across them, must all hit it in the
 //    model's BSP (a miss is reported with whether brute force over the
-//    model's triangles misses it too: a leak of the tree or of the test).
+//    model's triangles misses it too: a leak of the tree or of the test);
+//  * the four-at-a-time filter of core/lanes.hpp (expect_lanes_keep_every_hit).
 #include <gtest/gtest.h>
 
 #include <array>
@@ -20,6 +21,7 @@
 
 #include "assets/primitives.hpp"
 #include "core/bsp.hpp"
+#include "core/lanes.hpp"
 #include "core/model.hpp"
 #include "core/world.hpp"
 #include "models/la3d.hpp"
@@ -89,7 +91,7 @@ void expect_watertight(uint64_t seed, const std::vector<double>& jitters) {
     corners.push_back({M::coordinates(pts[t[0]]), M::coordinates(pts[t[1]]), M::coordinates(pts[t[2]])});
   }
   Bsp<M> bsp;
-  bsp.build(corners);
+  bsp.build(corners, tris.data());
   std::mt19937_64 g(seed);
   std::uniform_real_distribution<double> u(0, 1);
   std::normal_distribution<double> n;
@@ -122,6 +124,86 @@ void expect_watertight(uint64_t seed, const std::vector<double>& jitters) {
       }
     EXPECT_EQ(bsp_misses, 0) << M::name << ": " << rays << " rays at jitter " << jitter << " of the radius, "
                              << brute_misses << " of the misses also by brute force";
+  }
+}
+
+// The four-at-a-time filter of a LaneModel (core/lanes.hpp), on seeded
+// random triangles and lines (through the triangle, near its edges and
+// vertices, and grazing its plane):
+//  * the traversal form's cosines u[k] against 3D LA's;
+//  * the triangle's form against 3D LA's: the same plane and the same
+//    barycentric weights, coefficient by coefficient;
+//  * the filter keeps every triangle that the model's own M::intersect hits.
+// Every model has forms but a GA model on the generic implementation.
+template <class M>
+constexpr bool expects_lanes = true;  // 3D LA, 4D LA
+template <template <class, class> class G, class F, class A>
+constexpr bool expects_lanes<G<F, A>> = is_specialized_impl<A>;  // a GA model on implementation A
+
+template <Model M>
+void expect_lanes_keep_every_hit(uint64_t seed, double tol) {
+  ASSERT_EQ(LaneModel<M>, expects_lanes<M>) << M::name;
+  if constexpr (LaneModel<M>) {
+    using F = typename M::Scalar;
+    using LA = LA3D<F>;
+    std::mt19937_64 g(seed);
+    std::uniform_real_distribution<double> u(-2, 2), w(-0.2, 1.2);
+    std::normal_distribution<double> n;
+    auto pm = [](const std::array<double, 3>& p) { return M::point(F(p[0]), F(p[1]), F(p[2])); };
+    auto pl = [](const std::array<double, 3>& p) { return LA::point(F(p[0]), F(p[1]), F(p[2])); };
+    int hits = 0;
+    for (int i = 0; i < 20000; ++i) {
+      std::array<std::array<double, 3>, 3> c;
+      for (auto& v : c) v = {u(g), u(g), u(g)};
+      typename M::Triangle tm = M::triangle(pm(c[0]), pm(c[1]), pm(c[2]));
+      typename LA::Triangle tl = LA::triangle(pl(c[0]), pl(c[1]), pl(c[2]));
+      TriangleForm<F> fm = M::triangle_form(tm), fl = LA::triangle_form(tl);
+      const Affine<F>*am[3] = {&fm.plane, &fm.b1, &fm.b2}, *al[3] = {&fl.plane, &fl.b1, &fl.b2};
+      for (int f = 0; f < 3; ++f) {
+        double scale = 1;
+        for (int k = 0; k < 4; ++k) scale = std::max(scale, std::abs(double(al[f]->c[k])));
+        for (int k = 0; k < 4; ++k)
+          ASSERT_NEAR(double(am[f]->c[k]), double(al[f]->c[k]), tol * scale)
+              << M::name << " case " << i << ": function " << f << " coefficient " << k;
+      }
+      // A line through a point of the plane with weights (w1, w2): inside,
+      // near an edge or a vertex (within 1e-7 or exactly on it), or outside;
+      // every fifth nearly in the plane.
+      double b1 = w(g), b2 = w(g);
+      if (i % 4 == 1) b1 = (i % 8 == 1 ? 0 : 1e-7 * n(g));
+      if (i % 4 == 2) b2 = 1 - b1 + (i % 8 == 2 ? 0 : 1e-7 * n(g));
+      std::array<double, 3> x, d, o;
+      for (int k = 0; k < 3; ++k) x[k] = c[0][k] + b1 * (c[1][k] - c[0][k]) + b2 * (c[2][k] - c[0][k]);
+      d = {n(g), n(g), n(g)};
+      if (i % 5 == 0) {  // nearly in the plane: d minus its normal part, plus 1e-6 or 2e-3 of it (about that cosine)
+        std::array<double, 3> e1{c[1][0] - c[0][0], c[1][1] - c[0][1], c[1][2] - c[0][2]};
+        std::array<double, 3> e2{c[2][0] - c[0][0], c[2][1] - c[0][1], c[2][2] - c[0][2]};
+        std::array<double, 3> nn{e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+        double nl = std::hypot(nn[0], nn[1], nn[2]), dn = (d[0] * nn[0] + d[1] * nn[1] + d[2] * nn[2]) / (nl * nl);
+        double keep = i % 10 == 0 ? 1e-6 : 2e-3;
+        for (int k = 0; k < 3; ++k) d[k] -= (1 - keep) * dn * nn[k];
+      }
+      double back = 0.5 + 3 * std::abs(n(g));
+      for (int k = 0; k < 3; ++k) o[k] = x[k] - back * d[k];
+      auto lm = M::line(pm(o), pm(x));
+      auto ll = LA::line(pl(o), pl(x));
+      AxisLine<F> xm = M::axis_line(lm), xl = LA::axis_line(ll);
+      for (int k = 0; k < 3; ++k) ASSERT_NEAR(double(xm.u[k]), double(xl.u[k]), tol) << M::name << " case " << i;
+      // The triangle in every lane position, beside three others.
+      TriangleForm<F> four[4] = {fm, fm, fm, fm};
+      uint32_t faces[4] = {0, 1, 2, 3};
+      const F tmin = F(1e-4), tmax = i % 3 == 0 ? std::numeric_limits<F>::infinity() : F(20);
+      TriangleHit<M> h;
+      if (!M::intersect(lm, tm, tmin, tmax, h)) continue;
+      ++hits;
+      TriangleLanes<F> l = make_lanes(four, faces, 1 + i % 4);
+      double extent = 0;  // of the triangle's box, as a tree holding it has
+      for (const auto& v : c)
+        for (double x : v) extent = std::max(extent, std::abs(x));
+      ASSERT_TRUE(candidate_lanes(xm, l, lane_window(xm, F(extent), tmin, tmax)) & 1u)
+          << M::name << " case " << i << ": the filter drops a hit at t " << h.t << ", weights " << h.b1 << " " << h.b2;
+    }
+    EXPECT_GT(hits, 2000) << M::name;
   }
 }
 

@@ -41,7 +41,7 @@ template <class F>
 void compare(const Soup<F>& soup, uint64_t seed, int rays, double t_tol, double max_mismatch_fraction) {
   using M = rt::LA3D<F>;
   rt::Bsp<M> bsp;
-  bsp.build(soup.corners);
+  bsp.build(soup.corners, soup.tris.data());
   const rt::Box3& b = bsp.bounds();
   std::mt19937_64 g(seed);
   std::uniform_real_distribution<double> u(0, 1);
@@ -143,12 +143,70 @@ TEST(Bsp, WatertightDouble) {
 }
 TEST(Bsp, WatertightFloat) { rt::test::expect_watertight<rt::LA3D<float>>(11, rt::test::watertight_jitters<float>()); }
 
+// The four-at-a-time filter (core/lanes.hpp) keeps every hit of 3D LA's own test.
+TEST(Bsp, LanesKeepEveryHitDouble) { rt::test::expect_lanes_keep_every_hit<rt::LA3D<double>>(12, 1e-9); }
+TEST(Bsp, LanesKeepEveryHitFloat) { rt::test::expect_lanes_keep_every_hit<rt::LA3D<float>>(12, 1e-4); }
+
+// 3D LA without its triangle forms: the tree's leaves test triangle by triangle.
+struct LA3DWithoutLanes : rt::LA3D<double> {
+  using B = rt::LA3D<double>;
+  static void triangle_form(const Triangle&) = delete;
+  static bool intersect(const Line& l, const Triangle& tri, double tmin, double tmax,
+                        rt::TriangleHit<LA3DWithoutLanes>& hit) {
+    rt::TriangleHit<B> h;
+    if (!B::intersect(l, tri, tmin, tmax, h)) return false;
+    hit.t = h.t, hit.b1 = h.b1, hit.b2 = h.b2, hit.point = h.point;
+    return true;
+  }
+  using B::intersect;
+};
+static_assert(rt::LaneModel<rt::LA3D<double>> && !rt::LaneModel<LA3DWithoutLanes>);
+
+// With and without the filter, the same tree gives the same answers, bit for
+// bit: the filter only drops triangles the model's test would not hit.
+TEST(Bsp, LanesGiveTheAnswersOfTheTriangleLoop) {
+  auto soup = teapot_soup<double>();
+  rt::Bsp<rt::LA3D<double>> lanes;
+  rt::Bsp<LA3DWithoutLanes> loop;
+  lanes.build(soup.corners, soup.tris.data());
+  loop.build(soup.corners, soup.tris.data());
+  ASSERT_EQ(lanes.node_count(), loop.node_count());
+  const rt::Box3& b = lanes.bounds();
+  std::mt19937_64 g(14);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double inf = std::numeric_limits<double>::infinity();
+  int hits = 0;
+  for (int i = 0; i < 50000; ++i) {
+    std::array<double, 3> o, p;
+    for (int k = 0; k < 3; ++k) {
+      double span = b.hi[k] - b.lo[k];
+      o[k] = b.lo[k] - span + 3 * span * u(g);
+      p[k] = b.lo[k] + span * u(g);
+    }
+    using M = rt::LA3D<double>;
+    auto line = M::line(M::point(o[0], o[1], o[2]), M::point(p[0], p[1], p[2]));
+    rt::TriangleHit<M> h1;
+    rt::TriangleHit<LA3DWithoutLanes> h2;
+    h1.t = h2.t = inf;
+    uint32_t f1 = rt::kNoFace, f2 = rt::kNoFace;
+    bool a = lanes.nearest(line, soup.tris.data(), 1e-6, -inf, inf, uint32_t(i % 7 == 0 ? i % 4000 : rt::kNoFace), h1, f1);
+    bool c = loop.nearest(line, soup.tris.data(), 1e-6, -inf, inf, uint32_t(i % 7 == 0 ? i % 4000 : rt::kNoFace), h2, f2);
+    ASSERT_EQ(a, c) << i;
+    ASSERT_EQ(f1, f2) << i;
+    if (a) {
+      ++hits;
+      ASSERT_EQ(h1.t, h2.t) << i;
+    }
+  }
+  EXPECT_GT(hits, 5000);
+}
+
 TEST(Bsp, IsDeterministic) {
   auto s = random_soup<double>(9, 800);
   using M = rt::LA3D<double>;
   rt::Bsp<M> a, b;
-  a.build(s.corners);
-  b.build(s.corners);
+  a.build(s.corners, s.tris.data());
+  b.build(s.corners, s.tris.data());
   EXPECT_EQ(a.node_count(), b.node_count());
   EXPECT_EQ(a.memory_bytes(), b.memory_bytes());
 }

@@ -482,6 +482,7 @@ TYPED_TEST(GA5DvsLA3D, ComposedAndRenormalizedMotions) {
 TYPED_TEST(GA5DvsLA3D, AxisCrossings) {
   rt::test::expect_axis_crossings_match_la3d<typename TestFixture::GA>(10, TestFixture::tol);
 }
+TYPED_TEST(GA5DvsLA3D, Lanes) { rt::test::expect_lanes_keep_every_hit<typename TestFixture::GA>(12, TestFixture::tol); }
 TYPED_TEST(GA5DvsLA3D, Watertight) {
   using GA = typename TestFixture::GA;
   rt::test::expect_watertight<GA>(11, rt::test::watertight_jitters<typename GA::Scalar>());

@@ -441,6 +441,7 @@ TYPED_TEST(LA4D, ComposedAndRenormalizedMotions) {
 TYPED_TEST(LA4D, AxisCrossings) {
   rt::test::expect_axis_crossings_match_la3d<typename TestFixture::L4>(10, TestFixture::tol);
 }
+TYPED_TEST(LA4D, Lanes) { rt::test::expect_lanes_keep_every_hit<typename TestFixture::L4>(12, TestFixture::tol); }
 TYPED_TEST(LA4D, Watertight) {
   rt::test::expect_watertight<typename TestFixture::L4>(11, rt::test::watertight_jitters<TypeParam>());
 }

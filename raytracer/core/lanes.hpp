@@ -1,0 +1,139 @@
+#pragma once
+// A leaf's triangles four at a time (issue 10). A model that can state its
+// line-triangle test in coordinates gives, once per triangle at build time,
+// its TriangleForm: the triangle's plane and its two barycentric weights as
+// affine functions of a point's Euclidean coordinates, computed from the
+// model's own representation (M::triangle_form). The tree keeps a leaf's
+// forms four to a TriangleLanes, and the traversal evaluates them on the
+// line's traversal form (AxisLine: the reference point's coordinates s and
+// the direction's u, from M::axis_line) in four SIMD lanes. That is only a
+// filter: every lane it keeps is tested again by the model's own
+// M::intersect, which alone decides a hit, its t and its weights, so the
+// answers are the model's. The filter keeps a margin so that it never drops
+// a triangle that M::intersect would hit (lanes.cpp of the tests checks it
+// against every model's own test on random lines).
+#include <cmath>
+#include <cstdint>
+#include <experimental/simd>
+#include <limits>
+#include <string_view>
+
+#include "core/model.hpp"
+
+namespace rt {
+
+// f(x) = c[0] x + c[1] y + c[2] z + c[3].
+template <class F>
+struct Affine {
+  F c[4];
+};
+
+// A triangle's test in coordinates: `plane` vanishes on its plane (any
+// nonzero multiple of the signed distance); b1, b2 are the barycentric
+// weights of corners 1 and 2 at a point of the plane. A degenerate triangle
+// has a zero plane (never kept).
+template <class F>
+struct TriangleForm {
+  Affine<F> plane, b1, b2;
+};
+
+// Four triangles' forms, structure of arrays: c[function][coefficient][lane],
+// the plane's linear part made unit (so that its value on a unit direction is
+// a cosine), with their faces; bit j of `used` is set for a triangle in lane j.
+template <class F>
+struct TriangleLanes {
+  F c[3][4][4];
+  uint32_t face[4];
+  unsigned used;
+};
+
+template <class F>
+TriangleLanes<F> make_lanes(const TriangleForm<F>* forms, const uint32_t* faces, int n) {
+  TriangleLanes<F> l{};
+  l.used = (1u << n) - 1;
+  for (int j = 0; j < 4; ++j) {
+    TriangleForm<F> f = j < n ? forms[j] : TriangleForm<F>{};
+    F norm = std::sqrt(f.plane.c[0] * f.plane.c[0] + f.plane.c[1] * f.plane.c[1] + f.plane.c[2] * f.plane.c[2]);
+    if (norm > 0 && std::isfinite(norm))
+      for (F& c : f.plane.c) c /= norm;
+    const Affine<F>* fn[3] = {&f.plane, &f.b1, &f.b2};
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 4; ++k) l.c[i][k][j] = fn[i]->c[k];
+    l.face[j] = j < n ? faces[j] : 0xffffffffu;
+  }
+  return l;
+}
+
+// The filter's margins over the rounding by which its t and weights differ
+// from the model's own: on the weights and relative to t, 64 sqrt(epsilon)
+// (1e-6 in double, 0.02 in float); a line within a cosine of 1e-3 of the
+// plane (where t is ill-conditioned) is always kept, and elsewhere t has
+// besides an absolute margin of 16 epsilon / 1e-3 times the size of the
+// coordinates (the line's reference point's and the tree's box's).
+template <class F>
+inline F lane_margin() {
+  return F(64) * std::sqrt(std::numeric_limits<F>::epsilon());
+}
+template <class F>
+inline constexpr F lane_grazing = F(1e-3);
+
+// (tmin, tmax) widened by those margins, for the line a in a tree whose box
+// lies within `extent` (a coordinate's largest magnitude) of the origin:
+// t + m |t| + slack > tmin and t - m |t| - slack < tmax as bounds on t.
+template <class F>
+struct LaneWindow {
+  F lo, hi;
+};
+template <class F>
+inline LaneWindow<F> lane_window(const AxisLine<F>& a, F extent, F tmin, F tmax) {
+  const F m = lane_margin<F>(), e = F(16) * std::numeric_limits<F>::epsilon() / lane_grazing<F>;
+  const F slack = e * (std::abs(a.s[0]) + std::abs(a.s[1]) + std::abs(a.s[2]) + extent);
+  const F lo = tmin - slack, hi = tmax + slack;
+  return {lo > 0 ? lo / (F(1) + m) : lo / (F(1) - m), hi > 0 ? hi / (F(1) - m) : hi / (F(1) + m)};
+}
+
+// The lanes (bit j for lane j) whose triangle the line may meet within the
+// window: t = -plane(s) / plane'(u), where plane' is the linear part, the
+// point x = s + t u, and b1(x), b2(x) inside the triangle within the margin.
+// The same steps as 3D LA's (6), in four lanes.
+// With the simd operations it calls inlined ([[gnu::flatten]]): in a large
+// translation unit GCC's inliner leaves them out of line, one call per
+// addition (a full render measured 1.8 times slower so). Not always_inline,
+// which would inline it first and leave them to the caller's budget.
+#if defined(__GNUC__)
+#define RT_LANES_INLINE [[gnu::flatten]] inline
+#else
+#define RT_LANES_INLINE inline
+#endif
+template <class F>
+RT_LANES_INLINE unsigned candidate_lanes(const AxisLine<F>& a, const TriangleLanes<F>& l, const LaneWindow<F>& w) {
+  namespace sx = std::experimental;
+  using V = sx::fixed_size_simd<F, 4>;
+  auto c = [&](int i, int k) { return V(l.c[i][k], sx::element_aligned); };
+  V p0 = c(0, 0), p1 = c(0, 1), p2 = c(0, 2);
+  V un = a.u[0] * p0 + a.u[1] * p1 + a.u[2] * p2;  // the cosine with the plane's normal
+  V t = -(a.s[0] * p0 + a.s[1] * p1 + a.s[2] * p2 + c(0, 3)) / un;
+  V x = a.s[0] + t * a.u[0], y = a.s[1] + t * a.u[1], z = a.s[2] + t * a.u[2];
+  V b1 = c(1, 0) * x + c(1, 1) * y + c(1, 2) * z + c(1, 3);
+  V b2 = c(2, 0) * x + c(2, 1) * y + c(2, 2) * z + c(2, 3);
+  const F m = lane_margin<F>();
+  auto keep = ((t > w.lo) && (t < w.hi) && (b1 >= -m) && (b2 >= -m) && (b1 + b2 <= F(1) + m)) ||
+              (sx::abs(un) < lane_grazing<F>);
+  unsigned bits = 0;
+  for (int j = 0; j < 4; ++j) bits |= unsigned(bool(keep[j])) << j;
+  return bits & l.used;
+}
+
+// Whether a generated implementation A (gaigen's impl<F>::specialized or
+// ::generic) is the specialized one.
+template <class A>
+inline constexpr bool is_specialized_impl = std::string_view(A::name) == "specialized";
+
+// A model whose triangles have a TriangleForm (every specialized model; the
+// generic implementation keeps the 2003 per-triangle test).
+template <class M>
+concept LaneModel = Model<M> && requires(const typename M::Triangle& tri) {
+  { M::triangle_form(tri) } -> std::same_as<TriangleForm<typename M::Scalar>>;
+};
+
+}  // namespace rt
