@@ -241,7 +241,8 @@ class Bsp {
           }
         }
       } else {
-        const uint32_t* ids = cnt == 1 ? &nd.a : indices_.data() + nd.a;
+        // (An empty leaf's `a` indexes nothing: of a LaneModel's tree, lanes.)
+        const uint32_t* ids = cnt <= 1 ? &nd.a : indices_.data() + nd.a;
         for (uint32_t i = 0; i < cnt; ++i) {
           uint32_t f = ids[i];
           if (f == skip) continue;

@@ -139,8 +139,10 @@ struct GA4D {
   static Point point(F x, F y, F z) { return A::from(typename typed::point{x, y, z}); }  // (31) q + e0
   static Direction direction(F x, F y, F z) { return A::from(typename typed::direction{x, y, z}); }
   static Line line(const Point& a, const Point& b) {
-    Blade2 l = op(a, b);                                     // (32) l = q1 ^ q2
-    return make_line(a, scale(l, F(1) / norm(lc(A::e0(), l))));  // e0 . l = q2 - q1, made unit
+    Blade2 l = op(a, b);       // (32) l = q1 ^ q2
+    Direction u = lc(A::e0(), l);  // e0 . l = q2 - q1, made unit with l
+    F s = F(1) / norm(u);
+    return {a, scale(l, s), scale(u, s)};
   }
   static Plane plane(const Point& at, const Direction& n) {
     return op(at, lc(scale(n, F(1) / norm(n)), A::I3inv()));  // at ^ n*, n* = n I3^-1
