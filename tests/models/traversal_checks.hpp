@@ -189,7 +189,7 @@ void expect_lanes_keep_every_hit(uint64_t seed, double tol) {
       auto ll = LA::line(pl(o), pl(x));
       AxisLine<F> xm = M::axis_line(lm), xl = LA::axis_line(ll);
       for (int k = 0; k < 3; ++k) ASSERT_NEAR(double(xm.u[k]), double(xl.u[k]), tol) << M::name << " case " << i;
-      // The triangle in every lane position, beside three others.
+      // The triangle in each of 1-4 used lanes: the filter keeps every one.
       TriangleForm<F> four[4] = {fm, fm, fm, fm};
       uint32_t faces[4] = {0, 1, 2, 3};
       const F tmin = F(1e-4), tmax = i % 3 == 0 ? std::numeric_limits<F>::infinity() : F(20);
@@ -200,7 +200,7 @@ void expect_lanes_keep_every_hit(uint64_t seed, double tol) {
       double extent = 0;  // of the triangle's box, as a tree holding it has
       for (const auto& v : c)
         for (double x : v) extent = std::max(extent, std::abs(x));
-      ASSERT_TRUE(candidate_lanes(xm, l, lane_window(xm, F(extent), tmin, tmax)) & 1u)
+      ASSERT_EQ(candidate_lanes(xm, l, lane_window(xm, F(extent), tmin, tmax)), l.used)
           << M::name << " case " << i << ": the filter drops a hit at t " << h.t << ", weights " << h.b1 << " " << h.b2;
     }
     EXPECT_GT(hits, 2000) << M::name;
