@@ -10,8 +10,9 @@
 // filter: every lane it keeps is tested again by the model's own
 // M::intersect, which alone decides a hit, its t and its weights, so the
 // answers are the model's. The filter keeps a margin so that it never drops
-// a triangle that M::intersect would hit (lanes.cpp of the tests checks it
-// against every model's own test on random lines).
+// a triangle that M::intersect would hit (expect_lanes_keep_every_hit in
+// tests/models/traversal_checks.hpp checks it against every model's own
+// test on random and grazing lines).
 #include <cmath>
 #include <cstdint>
 #include <experimental/simd>
