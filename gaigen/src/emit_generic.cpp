@@ -180,6 +180,13 @@ std::string emit_outermorphism(const Algebra& alg) {
 bool generic_inline(const Algebra& alg);
 std::string emit_generic_hot(const Algebra& alg, bool in_header);
 
+// Whether an mv copies only its used grades. Above 16 coordinates a whole
+// copy of c is a block move ('rep movs', 264 bytes for c3ga) that cost more
+// than the grade tests: measured on the paper's scene without BSP, the
+// graded copy made 5dga generic 8% faster, and 3dga and 4dga (8 and 16
+// coordinates, copied by a few vector moves) 3% slower.
+bool graded_copy(const Algebra& alg) { return alg.size() > 16; }
+
 // The mv class and the generic functions: inline, or their declarations
 // (inside a float namespace).
 std::string emit_generic_interface(const Algebra& alg) {
@@ -197,9 +204,17 @@ std::string emit_generic_interface(const Algebra& alg) {
        "  static constexpr const char* name = \"mv\";\n"
        "  unsigned gu = 0;\n"
        "  F c[" << alg.size() << "];\n"
-       "  mv() = default;\n"
-       "  explicit mv(F scalar) : gu(scalar != F(0) ? 1u : 0u), c{scalar} {}\n"
-       "  // The coordinate of a basis blade (a bitmap, see namespace blade).\n"
+       "  // Only gu is set: the coordinates of grades not in gu are never read, and\n"
+       "  // zeroing all of c (as mv{} or a struct holding one did) cost a block store\n"
+       "  // per temporary.\n"
+       "  constexpr mv() {}\n"
+       "  explicit mv(F scalar) : gu(scalar != F(0) ? 1u : 0u) { c[0] = scalar; }\n";
+  if (graded_copy(alg))
+    o << "  // A copy copies the used grades only: a whole copy of c was a block move\n"
+         "  // per value.\n"
+         "  mv(const mv& o_) : gu(o_.gu) { copy_grades_(o_); }\n"
+         "  mv& operator=(const mv& o_) { gu = o_.gu; copy_grades_(o_); return *this; }\n";
+  o << "  // The coordinate of a basis blade (a bitmap, see namespace blade).\n"
        "  F get(unsigned b) const {\n"
        "    const int g_ = grade_of_blade[b];\n"
        "    return (gu >> g_) & 1u ? c[grade_start[g_] + index_in_grade[b]] : F(0);\n"
@@ -228,8 +243,16 @@ std::string emit_generic_interface(const Algebra& alg) {
        "  // The full grade-major array of the coordinates.\n"
        "  void to_full(F* full_) const {\n"
        "    for (int i_ = 0; i_ < " << alg.size() << "; ++i_) full_[i_] = (gu >> grade_of_blade[blade_at[i_]]) & 1u ? c[i_] : F(0);\n"
-       "  }\n"
-       "};\n"
+       "  }\n";
+  if (graded_copy(alg)) {
+    o << " private:\n"
+         "  void copy_grades_(const mv& o_) {\n";
+    for (int g = 0; g <= alg.dimension(); ++g)
+      o << "    if ((o_.gu >> " << g << ") & 1u) for (int i_ = " << grade_start_of(alg, g) << "; i_ < " << grade_start_of(alg, g + 1)
+        << "; ++i_) c[i_] = o_.c[i_];\n";
+    o << "  }\n";
+  }
+  o << "};\n"
        "#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC diagnostic pop\n#endif\n" "\n";
   o << emit_outermorphism(alg);
   o << emit_orthogonal_conversions(alg);
@@ -624,6 +647,7 @@ std::string emit_generic_hot(const Algebra& alg, bool in_header) {
        "  for (int i_ = begin_; i_ < end_; ++i_) {\n"
        "    U_ u_;\n"
        "    __builtin_memcpy(&u_, c_ + i_, sizeof u_);\n"
+       "    __asm__(\"\" : \"+r\"(u_));   // one scalar load each: a vector load of coordinates just stored one by one stalls on store forwarding\n"
        "    bits_ |= u_;\n"
        "  }\n"
        "  return U_(bits_ << 1) != 0;\n"

@@ -3,6 +3,7 @@
 // implementation traits that models are written against.
 #include <algorithm>
 #include <sstream>
+#include <utility>
 
 #include "emit.hpp"
 
@@ -62,10 +63,24 @@ void emit_type(std::ostringstream& o, const Algebra& alg, const TypeSpec& t) {
 void emit_conversions(std::ostringstream& o, const TypeSpec& t) {
   unsigned grades = 0;
   for (const Slot& s : t.slots) grades |= 1u << grade_of(s.blade);
-  o << "inline mv to_mv(const " << t.name << "& x_) {\n  F full_[sizeof(mv::c) / sizeof(F)] = {};\n";
+  // Only the type's grades are written, every coordinate of them (zero, then
+  // the slots), and a grade is used where one of its slots is not (+ or -)
+  // zero, as from_full decides, from the values rather than from memory.
+  o << "inline mv to_mv(const " << t.name << "& x_) {\n  mv r_;\n";
+  for (int g = 0; g < 32; ++g)
+    if ((grades >> g) & 1u)
+      o << "  for (int i_ = grade_start[" << g << "]; i_ < grade_start[" << g << "] + grade_size[" << g << "]; ++i_) r_.c[i_] = F(0);\n";
   for (const Slot& s : t.slots)
-    o << "  full_[grade_start[" << grade_of(s.blade) << "] + index_in_grade[" << s.blade << "]] = " << (s.sign < 0 ? "-" : "") << "x_." << s.identifier << ";\n";
-  o << "  return mv::from_full(full_, " << grades << "u);\n}\n";
+    o << "  r_.c[grade_start[" << grade_of(s.blade) << "] + index_in_grade[" << s.blade << "]] = " << (s.sign < 0 ? "-" : "") << "x_." << s.identifier << ";\n";
+  for (int g = 0; g < 32; ++g) {
+    if (!((grades >> g) & 1u)) continue;
+    o << "  if (";
+    bool first = true;
+    for (const Slot& s : t.slots)
+      if (grade_of(s.blade) == g) o << (std::exchange(first, false) ? "" : " | ") << "(x_." << s.identifier << " != F(0))";
+    o << ") r_.gu |= " << (1u << g) << "u;\n";
+  }
+  o << "  return r_;\n}\n";
   o << "template <> inline " << t.name << " from_mv<" << t.name << ">([[maybe_unused]] const mv& m_) {\n  " << t.name << " r_;\n";
   for (const Slot& s : t.slots)
     if (!s.constant) o << "  r_." << s.identifier << " = " << (s.sign < 0 ? "-" : "") << "m_.get(" << s.blade << "u);\n";
@@ -155,7 +170,11 @@ std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Exp
   o << "\n// ---- conversions: specialized -> generic, and generic -> specialized (the\n"
        "// coordinates of the target's blades; constant coordinates are not checked) ----\n\n";
   o << "template <class T> T from_mv(const mv& m);\n\n";
+  o << "#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC diagnostic push\n"
+       "#pragma GCC diagnostic ignored \"-Wmaybe-uninitialized\"   // to_mv sets the type's grades only; the others are never read\n"
+       "#pragma GCC diagnostic ignored \"-Wuninitialized\"\n#endif\n";
   for (const auto& t : e.types) emit_conversions(o, t);
+  o << "#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC diagnostic pop\n#endif\n";
   o << "template <class T_> requires requires { T_::blades; } mv::operator T_() const {\n"
        "  const T_ r_ = from_mv<T_>(*this);\n"
        "  const mv back_ = to_mv(r_);\n"
