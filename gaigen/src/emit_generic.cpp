@@ -212,8 +212,8 @@ std::string emit_generic_interface(const Algebra& alg) {
   if (graded_copy(alg))
     o << "  // A copy copies the used grades only: a whole copy of c was a block move\n"
          "  // per value.\n"
-         "  mv(const mv& o_) : gu(o_.gu) { copy_grades_(o_); }\n"
-         "  mv& operator=(const mv& o_) { gu = o_.gu; copy_grades_(o_); return *this; }\n";
+         "  constexpr mv(const mv& o_) : gu(o_.gu) { copy_grades_(o_); }\n"
+         "  constexpr mv& operator=(const mv& o_) { gu = o_.gu; copy_grades_(o_); return *this; }\n";
   o << "  // The coordinate of a basis blade (a bitmap, see namespace blade).\n"
        "  F get(unsigned b) const {\n"
        "    const int g_ = grade_of_blade[b];\n"
@@ -246,7 +246,11 @@ std::string emit_generic_interface(const Algebra& alg) {
        "  }\n";
   if (graded_copy(alg)) {
     o << " private:\n"
-         "  void copy_grades_(const mv& o_) {\n";
+         "  constexpr void copy_grades_(const mv& o_) {\n"
+         "    if (std::is_constant_evaluated()) {   // a constant sets every coordinate\n"
+         "      for (int i_ = 0; i_ < " << alg.size() << "; ++i_) c[i_] = o_.c[i_];\n"
+         "      return;\n"
+         "    }\n";
     for (int g = 0; g <= alg.dimension(); ++g)
       o << "    if ((o_.gu >> " << g << ") & 1u) for (int i_ = " << grade_start_of(alg, g) << "; i_ < " << grade_start_of(alg, g + 1)
         << "; ++i_) c[i_] = o_.c[i_];\n";

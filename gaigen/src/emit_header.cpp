@@ -66,7 +66,10 @@ void emit_conversions(std::ostringstream& o, const TypeSpec& t) {
   // Only the type's grades are written, every coordinate of them (zero, then
   // the slots), and a grade is used where one of its slots is not (+ or -)
   // zero, as from_full decides, from the values rather than from memory.
-  o << "inline mv to_mv(const " << t.name << "& x_) {\n  mv r_;\n";
+  // At compile time (the generic constants) every coordinate is set, as a
+  // constant expression needs.
+  o << "constexpr mv to_mv(const " << t.name << "& x_) {\n  mv r_;\n"
+       "  if (std::is_constant_evaluated()) for (F& v_ : r_.c) v_ = F(0);\n";
   for (int g = 0; g < 32; ++g)
     if ((grades >> g) & 1u)
       o << "  for (int i_ = grade_start[" << g << "]; i_ < grade_start[" << g << "] + grade_size[" << g << "]; ++i_) r_.c[i_] = F(0);\n";
@@ -237,7 +240,7 @@ std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Exp
   o << "  using om = " << float_namespace(ftype) << "::om;\n  static om make_om(const F (&m_)[" << alg.dimension() << "][" << alg.dimension()
     << "]) { return " << float_namespace(ftype) << "::make_om(m_); }\n";
   for (const auto& c : spec.constants)
-    o << "  static const mv& " << c.name << "() { static const mv value_ = to_mv(" << float_namespace(ftype) << "::" << c.name << "); return value_; }\n";
+    o << "  static const mv& " << c.name << "() { static constexpr mv value_ = to_mv(" << float_namespace(ftype) << "::" << c.name << "); return value_; }\n";
   o << "};\n";
   o << "#endif  // GAIGEN_GENERIC_SOURCE_\n\n";
   o << "}  // namespace " << float_namespace(ftype) << "\n\n";

@@ -17,7 +17,6 @@
 #include <cstdint>
 #include <experimental/simd>
 #include <limits>
-#include <string_view>
 
 #include "core/model.hpp"
 
@@ -125,13 +124,9 @@ RT_LANES_INLINE unsigned candidate_lanes(const AxisLine<F>& a, const TriangleLan
   return bits & l.used;
 }
 
-// Whether a generated implementation A (gaigen's impl<F>::specialized or
-// ::generic) is the specialized one.
-template <class A>
-inline constexpr bool is_specialized_impl = std::string_view(A::name) == "specialized";
-
-// A model whose triangles have a TriangleForm (every specialized model; the
-// generic implementation keeps the 2003 per-triangle test).
+// A model whose triangles have a TriangleForm (every model, on either
+// implementation: the form is computed once per triangle by the model's own
+// products).
 template <class M>
 concept LaneModel = Model<M> && requires(const typename M::Triangle& tri) {
   { M::triangle_form(tri) } -> std::same_as<TriangleForm<typename M::Scalar>>;

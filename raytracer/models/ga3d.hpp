@@ -216,10 +216,8 @@ struct GA3D {
   }
   // The test below in coordinates (core/lanes.hpp): the plane (x ^ b)* -
   // delta of (16) and the weights m1 . x - d1, m2 . x - d2, their
-  // coefficients the products with the basis vectors. Specialized only: the
-  // generic implementation keeps the 2003 per-triangle test.
+  // coefficients the products with the basis vectors.
   static TriangleForm<F> triangle_form(const Triangle& tri)
-    requires is_specialized_impl<A>
   {
     TriangleForm<F> f;
     for (int k = 0; k < 3; ++k) {

@@ -278,10 +278,8 @@ struct GA4D {
   }
   // The test below in coordinates (core/lanes.hpp): x . p* of (36) and the
   // weights x . w1, x . w2 for the point x + e0, their coefficients the
-  // products with e0 and the basis directions. Specialized only: the generic
-  // implementation keeps the 2003 per-triangle test.
+  // products with e0 and the basis directions.
   static TriangleForm<F> triangle_form(const Triangle& tri)
-    requires is_specialized_impl<A>
   {
     TriangleForm<F> f;
     const Point o = point(0, 0, 0);  // e0

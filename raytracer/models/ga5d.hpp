@@ -236,10 +236,8 @@ struct GA5D {
   }
   // The test below in coordinates (core/lanes.hpp): q . p* of (56) and the
   // weights q . m1*, q . m2* for the point q of x (49), their coefficients
-  // the products with e0 and the basis directions. Specialized only: the
-  // generic implementation keeps the 2003 per-triangle test.
+  // the products with e0 and the basis directions.
   RT_GA5D_INLINE static TriangleForm<F> triangle_form(const Triangle& tri)
-    requires is_specialized_impl<A>
   {
     TriangleForm<F> f;
     const Point o = point(0, 0, 0);  // e0

@@ -134,15 +134,10 @@ void expect_watertight(uint64_t seed, const std::vector<double>& jitters) {
 //  * the triangle's form against 3D LA's: the same plane and the same
 //    barycentric weights, coefficient by coefficient;
 //  * the filter keeps every triangle that the model's own M::intersect hits.
-// Every model has forms but a GA model on the generic implementation.
-template <class M>
-constexpr bool expects_lanes = true;  // 3D LA, 4D LA
-template <template <class, class> class G, class F, class A>
-constexpr bool expects_lanes<G<F, A>> = is_specialized_impl<A>;  // a GA model on implementation A
-
+// Every model, on either implementation, has forms.
 template <Model M>
 void expect_lanes_keep_every_hit(uint64_t seed, double tol) {
-  ASSERT_EQ(LaneModel<M>, expects_lanes<M>) << M::name;
+  ASSERT_TRUE(LaneModel<M>) << M::name;
   if constexpr (LaneModel<M>) {
     using F = typename M::Scalar;
     using LA = LA3D<F>;
