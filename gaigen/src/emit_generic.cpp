@@ -178,7 +178,16 @@ std::string emit_outermorphism(const Algebra& alg) {
 // product's kernels stay small enough to inline at every call site; larger
 // algebras keep them in the source, so that including their header stays cheap.
 bool generic_inline(const Algebra& alg);
+bool mixed_inline(const Algebra& alg);
 std::string emit_generic_hot(const Algebra& alg, bool in_header);
+
+// apply_versor and apply_unit_versor: only the grades of x are computed in the
+// second product.
+std::string emit_versor_applications(const char* linkage) {
+  return std::string("// Only the grades of x are computed in the second product.\n") + linkage +
+         "mv apply_versor(const mv& v, const mv& x) { return gp_<true>(gp(v, x), versor_inverse(v), x.gu); }\n" + linkage +
+         "mv apply_unit_versor(const mv& v, const mv& x) { return gp_<true>(gp(v, x), reverse(v), x.gu); }\n";
+}
 
 // Whether an mv copies only its used grades. Above 16 coordinates a whole
 // copy of c is a block move ('rep movs', 264 bytes for c3ga) that cost more
@@ -274,9 +283,10 @@ std::string emit_generic_interface(const Algebra& alg) {
          "mv versor_inverse(const mv& a);\n";
   for (int g = 0; g <= n; ++g) o << "inline mv grade" << g << "(const mv& a) { return grade(a, " << g << "); }\n";
   o << "mv inverse(const mv& a);   // general inverse (throws std::domain_error if there is none)\n"
-       "mv apply_versor(const mv& v, const mv& x);  // V X V^-1, grade-preserving\n"
-       "mv apply_unit_versor(const mv& v, const mv& x);  // V X ~V, grade-preserving: V X V^-1 for a unit versor (V ~V = 1)\n"
-       "mv exp(const mv& a);       // exp of a 2-blade\n"
+       "// V X V^-1 and V X ~V (V X V^-1 for a unit versor, V ~V = 1), grade-preserving.\n"
+    << (mixed_inline(alg) ? emit_versor_applications("inline ")
+                          : "mv apply_versor(const mv& v, const mv& x);\nmv apply_unit_versor(const mv& v, const mv& x);\n")
+    << "mv exp(const mv& a);       // exp of a 2-blade\n"
        "mv apply_om(const om& M, const mv& a);   // f(X) for the outermorphism M\n"
        "inline mv to_mv(const mv& a) { return a; }\n\n";
   return o.str();
@@ -339,6 +349,8 @@ std::string grade_mask_text(unsigned grades) { return std::to_string(grades) + "
 // the kernel straight-line into the result; mixed grades go to p_mixed_ (in the
 // source, emit_product_mixed), which accumulates kernel by kernel. Either way
 // the grades that came out zero are dropped.
+std::string emit_product_mixed(const Algebra& alg, const char* name, Product p, const char* linkage);
+
 std::string emit_product(const Algebra& alg, const char* name, Product p) {
   int n = alg.dimension();
   auto k = product_kernels(alg, p);
@@ -355,7 +367,8 @@ std::string emit_product(const Algebra& alg, const char* name, Product p) {
           o << "  if ((want_ >> " << t << ") & 1u) {\n" << kernel_lines(alg, pk.terms, t, "a_", "b_", "r_", false, "    ") << "  }\n";
       o << "}\n";
     }
-  o << "mv " << name << "_mixed_(const mv& a, const mv& b, unsigned want_);   // more than one grade part\n";
+  if (mixed_inline(alg)) o << emit_product_mixed(alg, name, p, "entry_inline_ ");
+  else o << "mv " << name << "_mixed_(const mv& a, const mv& b, unsigned want_);   // more than one grade part\n";
   o << "// The grades in wanted_ (Want_) or all grades of a " << name << " b.\n"
        "template <bool Want_> entry_inline_ mv " << name << "_(const mv& a, const mv& b, unsigned wanted_) {\n"
        "  const unsigned want_ = Want_ ? wanted_ : ~0u;\n"
@@ -409,7 +422,7 @@ std::string emit_product(const Algebra& alg, const char* name, Product p) {
 
 // The mixed-grade path of a product (see emit_product): its result grades per
 // pair of grade parts, and p_mixed_(a, b, want_).
-std::string emit_product_mixed(const Algebra& alg, const char* name, Product p) {
+std::string emit_product_mixed(const Algebra& alg, const char* name, Product p, const char* linkage) {
   int n = alg.dimension();
   auto k = product_kernels(alg, p);
   bool any_orthogonal = false;
@@ -432,7 +445,7 @@ std::string emit_product_mixed(const Algebra& alg, const char* name, Product p) 
   o << "constexpr unsigned " << name << "_user_grades_[" << n + 1 << "][" << n + 1 << "] = {" << user_table << "};\n";
   if (any_orthogonal)
     o << "constexpr unsigned " << name << "_orthogonal_grades_[" << n + 1 << "][" << n + 1 << "] = {" << orthogonal_table << "};\n";
-  o << "mv " << name << "_mixed_(const mv& a, const mv& b, unsigned want_) {\n"
+  o << linkage << "mv " << name << "_mixed_(const mv& a, const mv& b, unsigned want_) {\n"
        "  mv r_;\n"
        "  const unsigned ga_ = a.gu, gb_ = b.gu;\n";
   o << "  unsigned touched_ = 0" << (any_orthogonal ? ", touched_o_ = 0" : "") << ";\n"
@@ -617,6 +630,10 @@ std::string emit_grade_map(const Algebra& alg, const std::string& signature, con
 }  // namespace
 
 bool generic_inline(const Algebra& alg) { return alg.size() <= 32; }
+// Whether the mixed-grade products and the versor applications are inline in
+// the header too (small algebras in their own basis): a call site's wanted
+// grades then reach the kernels.
+bool mixed_inline(const Algebra& alg) { return alg.size() <= 16 && alg.orthogonal() == nullptr; }
 
 // The generic functions on the hot path: the helpers, the products' kernels and
 // single-grade cases, the scalar products, sums, scalings, sign maps, grade
@@ -738,11 +755,9 @@ std::string emit_generic_source(const Algebra& alg) {
          "    to_orthogonal[g_](a.c + grade_start[g_], out_ + grade_start[g_]);\n"
          "  }\n}\n";
   for (const KernelSet& ks : kernel_sets)
-    if (ks.product != Product::scalar) o << emit_product_mixed(alg, ks.name, ks.product);
-  o << "// Only the grades of x are computed in the second product.\n"
-       "mv apply_versor(const mv& v, const mv& x) { return gp_<true>(gp(v, x), versor_inverse(v), x.gu); }\n"
-       "mv apply_unit_versor(const mv& v, const mv& x) { return gp_<true>(gp(v, x), reverse(v), x.gu); }\n"
-       "// exp(a0 + A) = e^a0 exp(A), the scalar part a0 commuting with all. Where\n"
+    if (ks.product != Product::scalar && !mixed_inline(alg)) o << emit_product_mixed(alg, ks.name, ks.product, "");
+  if (!mixed_inline(alg)) o << emit_versor_applications("");
+  o << "// exp(a0 + A) = e^a0 exp(A), the scalar part a0 commuting with all. Where\n"
        "// A A is a scalar s2 (up to round-off), the closed form cos/sin, cosh/sinh or\n"
        "// 1 + A; elsewhere (a non-simple bivector, any other A) the Taylor series of\n"
        "// x = A / 2^k, with x and x x at most 1/2 and 1/4, squared k times.\n"
