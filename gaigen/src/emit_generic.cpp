@@ -344,13 +344,14 @@ std::string kernel_lines(const Algebra& alg, const PairTerms& pt, int t, const s
 
 std::string grade_mask_text(unsigned grades) { return std::to_string(grades) + "u"; }
 
-// One product's kernels and its function p_(a, b, want_): the grades in want_
-// of a p b. Single grade parts (the common case) take one case of a switch with
-// the kernel straight-line into the result; mixed grades go to p_mixed_ (in the
-// source, emit_product_mixed), which accumulates kernel by kernel. Either way
-// the grades that came out zero are dropped.
 std::string emit_product_mixed(const Algebra& alg, const char* name, Product p, const char* linkage);
 
+// One product's kernels and its function p_(a, b, want_): the grades in want_
+// of a p b. Single grade parts (the common case) take one case of a switch with
+// the kernel straight-line into the result; mixed grades go to p_mixed_
+// (emit_product_mixed: here, where mixed_inline, else in the source), which
+// accumulates kernel by kernel. Either way the grades that came out zero are
+// dropped.
 std::string emit_product(const Algebra& alg, const char* name, Product p) {
   int n = alg.dimension();
   auto k = product_kernels(alg, p);
@@ -643,8 +644,12 @@ bool mixed_inline(const Algebra& alg) { return alg.size() <= 16 && alg.orthogona
 std::string emit_generic_hot(const Algebra& alg, bool in_header) {
   int n = alg.dimension();
   std::ostringstream o;
-  o << "// ---- the generic functions" << (in_header ? ", inline (the mixed-grade products, exp, inverse and the\n"
-                                                        "// versor and outermorphism applications are in the source)" : "") << " ----\n"
+  o << "// ---- the generic functions"
+    << (!in_header ? ""
+        : mixed_inline(alg) ? ", inline (exp, inverse and the outermorphism application are in the source)"
+                            : ", inline (the mixed-grade products, exp, inverse and the\n"
+                              "// versor and outermorphism applications are in the source)")
+    << " ----\n"
        "// A result's coordinates of the grades it does not use stay unset.\n"
        "#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC diagnostic push\n"
        "#pragma GCC diagnostic ignored \"-Wmaybe-uninitialized\"   // the coordinates of grades not in gu are never read\n"

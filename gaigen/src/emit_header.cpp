@@ -70,12 +70,12 @@ void emit_conversions(std::ostringstream& o, const TypeSpec& t) {
   // constant expression needs.
   o << "constexpr mv to_mv(const " << t.name << "& x_) {\n  mv r_;\n"
        "  if (std::is_constant_evaluated()) for (F& v_ : r_.c) v_ = F(0);\n";
-  for (int g = 0; g < 32; ++g)
+  for (int g = 0; grades >> g; ++g)
     if ((grades >> g) & 1u)
       o << "  for (int i_ = grade_start[" << g << "]; i_ < grade_start[" << g << "] + grade_size[" << g << "]; ++i_) r_.c[i_] = F(0);\n";
   for (const Slot& s : t.slots)
     o << "  r_.c[grade_start[" << grade_of(s.blade) << "] + index_in_grade[" << s.blade << "]] = " << (s.sign < 0 ? "-" : "") << "x_." << s.identifier << ";\n";
-  for (int g = 0; g < 32; ++g) {
+  for (int g = 0; grades >> g; ++g) {
     if (!((grades >> g) & 1u)) continue;
     o << "  if (";
     bool first = true;

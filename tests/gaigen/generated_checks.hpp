@@ -261,6 +261,32 @@ void check_generic_on_full(const Ref& ref, double tol) {
   }
 }
 
+// A copy, by construction and by assignment, of values with every subset of
+// the grades (each grade's coordinates random, or all +-0, which from_full
+// drops): the same grade usage and every stored coordinate, bit for bit.
+// (Above 16 coordinates a copy copies the stored grades only.)
+template <class Alg, class MV, class F>
+void check_copies(const Ref& ref) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-2, 2);
+  const unsigned all = (1u << (Alg::dimension + 1)) - 1;
+  for (unsigned grades = 1; grades <= all; grades += 1 + all / 64) {
+    F full[std::size(MV().c)];
+    for (size_t i = 0; i < std::size(full); ++i) full[i] = F(u(rng));
+    full[0] = -F(0);   // the scalar part, when kept, is -0: not stored
+    const MV a = MV::from_full(full, grades);
+    const MV b(a);
+    MV c(F(1));
+    c = a;
+    const MV* copies[] = {&b, &c};
+    for (const MV* x : copies) {
+      EXPECT_EQ(x->gu, a.gu) << "grades " << grades;
+      const RMV ra = to_ref(a, ref.size()), rx = to_ref(*x, ref.size());
+      for (size_t k = 0; k < ra.size(); ++k) EXPECT_EQ(rx[k], ra[k]) << "grades " << grades << ", blade " << k;
+    }
+  }
+}
+
 }  // namespace checks
 
 namespace checks {
@@ -311,5 +337,9 @@ template <class F, size_t N> std::vector<std::vector<double>> set_om_matrix(F (&
   }                                                                                                       \
   TEST(NAME, GenericOnFullMultivectorsFloat) {                                                            \
     checks::check_generic_on_full<NAME##_tables, NAME::f32::mv, float>(NAME##_reference(), FLOAT_TOLERANCE); \
+  }                                                                                                       \
+  TEST(NAME, GenericCopiesKeepEveryStoredGrade) {                                                         \
+    checks::check_copies<NAME##_tables, NAME::f64::mv, double>(NAME##_reference());                       \
+    checks::check_copies<NAME##_tables, NAME::f32::mv, float>(NAME##_reference());                        \
   }                                                                                                       \
   }
