@@ -8,6 +8,7 @@ packages=(
   libbenchmark-dev libgtest-dev libgmock-dev
   nlohmann-json3-dev libtinyobjloader-dev libcli11-dev
   libembree-dev gnuplot-nox
+  valgrind   # callgrind, for scripts/instruction_counts.py
   clang-14 libclang-rt-14-dev
   xvfb xauth x11-apps   # the viewer tests' X server, and xwd for their screenshots (tests/viewer)
 )

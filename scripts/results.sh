@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Regenerates docs/results/ on this machine from a Release build: the Figure 4
-# table, the microbenchmarks, error against run time, and the Embree
+# table and its instruction counts, the microbenchmarks, error against run time, and the Embree
 # comparison, the profile-guided loop from the thin specs (scripts/pgo.sh); then
 # docs/results/README.md, which holds them all with the commands that made them.
-# Takes about 15-18 minutes on 2 cores (14 min 59 s on a fresh clone, 2026-12-22).
+# Takes about 18-21 minutes on 2 cores (14 min 59 s on a fresh clone, 2026-12-22, before the
+# instruction counts, which add about 3 minutes).
 #   scripts/results.sh [--runs N]     (Figure 4 rounds, default 5)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,6 +25,12 @@ mkdir -p "$out" "$work"
 
 echo "== Figure 4 ($runs rounds)" >&2
 "$bin/figure4" --runs "$runs" --markdown "$work/figure4.md" --json "$out/figure4.json" --plot "$out/figure4.png" >/dev/null
+
+# Instruction counts: the same render phases under callgrind, which the
+# machine's load does not move (after Figure 4, whose time ratios they sit beside).
+echo "== instruction counts (callgrind)" >&2
+scripts/instruction_counts.py --figure4 "$out/figure4.json" --markdown "$out/instructions.md" \
+  --json "$out/instructions.json" 2>/dev/null
 
 echo "== microbenchmarks" >&2
 "$bin/bench_models" --benchmark_format=json --benchmark_repetitions=5 --benchmark_min_time=0.05 \
@@ -79,6 +86,14 @@ commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
   cat "$work/figure4.md"
   echo
   echo "![Figure 4: ratios to 3dla beside the paper's](figure4.png)"
+  echo
+  echo "## Instruction counts of the render phase"
+  echo
+  echo "[instructions.md](instructions.md), made by \`scripts/instruction_counts.py --markdown docs/results/instructions.md\`"
+  echo "(JSON: [instructions.json](instructions.json)): the instructions each configuration's render phase executes,"
+  echo "counted by callgrind, beside figure4's time ratios, and where they go."
+  echo
+  sed '/^### The model functions/,$d' "$out/instructions.md"
   echo
   echo "## Microbenchmarks: the paper's computations, ns per operation"
   echo

@@ -1,0 +1,61 @@
+#!/usr/bin/env python3
+"""scripts/instruction_counts.py on the small scene, for two configurations
+and the 3dla of their precisions: every count read (the split sums to the
+total), the render phase alone counted (no leaf test without the BSP), the
+generic implementation counted above 3dla, the report's sections, and a
+located error for an unknown configuration.
+
+  instruction_counts_check.py SOURCE_DIR BIN_DIR OUT_DIR
+"""
+import json
+import os
+import subprocess
+import sys
+
+source, bin_dir, out = sys.argv[1:4]
+os.makedirs(out, exist_ok=True)
+script = os.path.join(source, "scripts", "instruction_counts.py")
+scene = os.path.join(source, "tests", "raytracer", "data", "small.scene")
+md, js = os.path.join(out, "instructions.md"), os.path.join(out, "instructions.json")
+failures = []
+
+
+def check(ok, what):
+    if not ok:
+        failures.append(what)
+
+
+run = subprocess.run([sys.executable, script, "--bin", bin_dir, "--scene", scene, "--size", "32x24", "--figure4", "",
+                      "--configs", "4dga-generic-double,5dga-specialized-float", "--markdown", md, "--json", js],
+                     capture_output=True, text=True)
+if run.returncode != 0:
+    sys.exit(f"instruction_counts.py failed ({run.returncode}):\n{run.stderr}")
+rows = {f"{r['model']}-{r['impl']}-{r['precision']}": r for r in json.load(open(js))}
+check(sorted(rows) == ["3dla-none-double", "3dla-none-float", "4dga-generic-double", "5dga-specialized-float"],
+      f"configurations: {sorted(rows)}")
+for name, r in rows.items():
+    for mode in ("full", "prepass"):
+        m = r[mode]
+        check(m["total"] > 0, f"{name} {mode}: no instructions")
+        check(sum(m["categories"].values()) == m["total"], f"{name} {mode}: the split does not sum to the total")
+        check(m["categories"]["shading"] > 0, f"{name} {mode}: no shading counted")
+    check(r["full"]["categories"]["leaf tests"] > 0, f"{name}: the full render has no leaf tests")
+    check(r["prepass"]["categories"]["leaf tests"] == 0, f"{name}: leaf tests counted without the BSP")
+g, la = rows.get("4dga-generic-double"), rows.get("3dla-none-double")
+if g and la:
+    check(g["prepass"]["total"] > la["prepass"]["total"], "4dga generic counted at or below 3dla without BSP")
+    check(any(k.startswith("reflect(") for k in g["prepass"]["functions"]), "4dga generic: no call of reflect counted")
+text = open(md).read()
+for section in ("### The render phase", "### Where the instructions go, full render",
+                "### Where the instructions go, without BSP", "### The model functions that are calls of their own"):
+    check(section in text, f"the report has no '{section}'")
+check("time ratio" not in text, "time ratios without figure4's JSON")
+
+bad = subprocess.run([sys.executable, script, "--bin", bin_dir, "--scene", scene, "--figure4", "",
+                      "--configs", "6dga-double"], capture_output=True, text=True)
+check(bad.returncode != 0 and "unknown configuration(s) 6dga-double" in bad.stderr,
+      f"--configs 6dga-double: exit {bad.returncode}, {bad.stderr.strip()}")
+
+if failures:
+    sys.exit("\n".join(failures))
+print("instruction counts: ok")
