@@ -28,8 +28,9 @@ import tempfile
 
 MODELS = ["3dla", "3dga", "4dla", "4dga", "5dga"]
 GA_MODELS = {"3dga", "4dga", "5dga"}
-# The render phase: the per-thread tile loop std::function of Renderer::render
-# (its prepass has its own, which is not counted).
+# The render phase: the per-worker tile loop (a std::function) that
+# Renderer::for_tiles hands to run_workers for render(); the prepass has its
+# own, which is not counted.
 RENDER_PHASE = "std::_Function_handler<void (int), rt::Renderer<*>::for_tiles<*::render(*"
 MODEL_CLASS = re.compile(r"^rt::(LA3D|LA4D|GA3D|GA4D|GA5D)<[^>]*(<[^>]*>)?[^>]*>::(\w+)")
 ALGEBRA_FUNCTION = re.compile(r"^(e3ga|h3ga|c3ga)::(f32|f64)::(\w+)")
