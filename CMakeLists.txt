@@ -10,6 +10,12 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra)
+# GCC 12 warns -Wrestrict inside libstdc++'s operator+("literal", std::string&&),
+# a false positive of its optimizer (GCC bug 105329): the project's code has
+# nothing to fix there, and the warning would hide real ones in the build log.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 include(cmake/compiler_checks.cmake)
 
 # Every dependency is a Debian package (see run.sh for the list).

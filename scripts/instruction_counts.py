@@ -97,7 +97,9 @@ def measure(binary, scene, size, prepass):
                "--quiet"] + (["--prepass"] if prepass else [])
         run = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
         if run.returncode != 0:
-            raise RuntimeError(f"{' '.join(cmd)} failed ({run.returncode}):\n{run.stderr[-2000:]}")
+            own = "\n".join(l for l in run.stderr.splitlines() if not re.match(r"^==\d+==", l))  # not valgrind's
+            raise RuntimeError(f"{os.path.basename(binary)}{' --prepass' if prepass else ''} failed "
+                               f"(exit {run.returncode}):\n{own[-2000:]}")
         text = subprocess.run(["callgrind_annotate", "--tree=caller", "--threshold=100", out], check=True,
                               capture_output=True, text=True).stdout
     total, funcs = parse_annotate(text)
@@ -268,7 +270,12 @@ def main():
         done = 0
         for fut in concurrent.futures.as_completed(futures):
             c, mode = futures[fut]
-            results[c][mode] = fut.result()
+            try:
+                results[c][mode] = fut.result()
+            except RuntimeError as e:
+                for f in futures:
+                    f.cancel()
+                sys.exit(f"instruction_counts.py: {e}")
             done += 1
             print(f"instruction_counts.py: {done}/{len(jobs)} {exe_name(*c)} {mode}", file=sys.stderr)
     if args.json:

@@ -3,8 +3,8 @@
 # table and its instruction counts, the microbenchmarks, error against run time, and the Embree
 # comparison, the profile-guided loop from the thin specs (scripts/pgo.sh); then
 # docs/results/README.md, which holds them all with the commands that made them.
-# Takes about 18-21 minutes on 2 cores (14 min 59 s on a fresh clone, 2026-12-22, before the
-# instruction counts, which add about 3 minutes).
+# Takes about 13-15 minutes on 2 cores after the build (14 min 2 s with a cached build on a fresh
+# clone, 2026-12-22; the instruction counts are about 3 of them).
 #   scripts/results.sh [--runs N]     (Figure 4 rounds, default 5)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -73,7 +73,7 @@ commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
   echo
   echo "Measured on $(date -u +%Y-%m-%d), $cpu, $(nproc) cores (shared, noisy: ratios within one"
   echo "run, alternating configurations, medians), commit $commit, Release build."
-  echo "Regenerate everything with \`scripts/results.sh\` (about 18 minutes)."
+  echo "Regenerate everything with \`scripts/results.sh\` (about 15 minutes after the build)."
   echo
   echo "## The paper's Figure 4"
   echo

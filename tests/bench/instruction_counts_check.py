@@ -2,8 +2,8 @@
 """scripts/instruction_counts.py on the small scene, for two configurations
 and the 3dla of their precisions: every count read (the split sums to the
 total), the render phase alone counted (no leaf test without the BSP), the
-generic implementation counted above 3dla, the report's sections, and a
-located error for an unknown configuration.
+generic implementation counted above 3dla, the report's sections, and the
+errors for an unknown configuration and for a render that fails.
 
   instruction_counts_check.py SOURCE_DIR BIN_DIR OUT_DIR
 """
@@ -55,6 +55,13 @@ bad = subprocess.run([sys.executable, script, "--bin", bin_dir, "--scene", scene
                       "--configs", "6dga-double"], capture_output=True, text=True)
 check(bad.returncode != 0 and "unknown configuration(s) 6dga-double" in bad.stderr,
       f"--configs 6dga-double: exit {bad.returncode}, {bad.stderr.strip()}")
+
+# A render that fails: its own error, not valgrind's log or a traceback.
+bad = subprocess.run([sys.executable, script, "--bin", bin_dir, "--scene", scene, "--figure4", "", "--size", "0x0",
+                      "--configs", "3dla-double", "--jobs", "1"], capture_output=True, text=True)
+check(bad.returncode == 1 and "rt-3dla-double failed (exit 2)" in bad.stderr and "zero-size image" in bad.stderr
+      and "Traceback" not in bad.stderr and "==" not in bad.stderr,
+      f"--size 0x0: exit {bad.returncode}, {bad.stderr.strip()}")
 
 if failures:
     sys.exit("\n".join(failures))
