@@ -348,7 +348,9 @@ std::string emit_product_mixed(const Algebra& alg, const char* name, Product p, 
 
 // One product's kernels and its function p_(a, b, want_): the grades in want_
 // of a p b. Single grade parts (the common case) take one case of a switch with
-// the kernel straight-line into the result; mixed grades go to p_mixed_
+// the kernel straight-line into the result (in the user basis, its terms into
+// locals whose bits decide the grade usage: reading the stored coordinates
+// back cost 9-17% of a single-grade product); mixed grades go to p_mixed_
 // (emit_product_mixed: here, where mixed_inline, else in the source), which
 // accumulates kernel by kernel. Either way the grades that came out zero are
 // dropped.
@@ -389,6 +391,27 @@ std::string emit_product(const Algebra& alg, const char* name, Product p) {
       if (!pk.terms.grades) continue;
       std::string out = pk.orthogonal ? "o_" : "r_.c";
       o << "      case " << r * (n + 1) + s << ": {\n";
+      if (!pk.orthogonal) {
+        // In the user basis: each coordinate computed into a local, stored, and
+        // the grade's usage decided from the locals (never read back from r_).
+        o << "        r_.gu = 0u;\n";
+        for (int t = 0; t <= n; ++t) {
+          if (!(pk.terms.grades & (1u << t))) continue;
+          std::string locals;
+          o << "        if ((want_ >> " << t << ") & 1u) {\n";
+          for (size_t i = 0; i < order.size(); ++i) {
+            if (grade_of(order[i]) != t) continue;
+            auto it = pk.terms.terms.find(int(i));
+            std::string rhs = it == pk.terms.terms.end() ? "F(0)" : replace_all(replace_all(it->second, "A[", "a.c["), "B[", "b.c[");
+            std::string x = "x" + std::to_string(i) + "_";
+            o << "          const F " << x << " = " << rhs << ";\n          r_.c[" << i << "] = " << x << ";\n";
+            locals += (locals.empty() ? "" : ", ") + x;
+          }
+          o << "          if (nonzero_values_(" << locals << ")) r_.gu |= " << (1u << t) << "u;\n        }\n";
+        }
+        o << "        return r_;\n      }\n";
+        continue;
+      }
       if (pk.orthogonal)
         o << "        F xa_[" << alg.size() << "], xb_[" << alg.size() << "], o_[" << alg.size() << "];\n"
           << "        to_orthogonal_" << r << "(a.c + " << grade_start_of(alg, r) << ", xa_ + " << grade_start_of(alg, r) << ");\n"
@@ -681,6 +704,17 @@ std::string emit_generic_hot(const Algebra& alg, bool in_header) {
        "  bool nonzero_ = false;\n"
        "  for (int i_ = begin_; i_ < end_; ++i_) nonzero_ |= c_[i_] != F(0);\n"
        "  return nonzero_;\n"
+       "#endif\n}\n"
+       "// Whether one of the values is not (+ or -) zero, by the same rule, on\n"
+       "// values in registers (nothing to reload).\n"
+       "template <class... X_> kernel_inline_ bool nonzero_values_(X_... x_) {\n"
+       "#if defined(__GNUC__)\n"
+       "  using U_ = std::conditional_t<sizeof(F) == 8, std::uint64_t, std::uint32_t>;\n"
+       "  U_ bits_ = 0;\n"
+       "  ((bits_ |= __builtin_bit_cast(U_, x_)), ...);\n"
+       "  return U_(bits_ << 1) != 0;\n"
+       "#else\n"
+       "  return ((x_ != F(0)) || ...);\n"
        "#endif\n}\n"
        "// The grades of 'grades' that have a nonzero coordinate in c_, grade by\n"
        "// grade with each grade's fixed range.\n"

@@ -3,6 +3,7 @@
 #pragma once
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -287,6 +288,35 @@ void check_copies(const Ref& ref) {
   }
 }
 
+// The products of single grade parts (every pair of grades, the cases a
+// product computes straight into its result), of two random parts and of a
+// part with itself (where x ^ x and the like come out exactly zero): every
+// grade in the result's usage has a stored coordinate that is not +-0 (the
+// generic drops the grades that come out zero; that it keeps the others, the
+// comparisons with the reference check).
+template <class Alg, class MV, class F>
+void check_products_drop_zero_grades(const Ref& ref) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(-2, 2);
+  const char* kinds[] = {"gp", "op", "lc", "rc", "hip"};
+  for (int r = 0; r <= Alg::dimension; ++r)
+    for (int s = 0; s <= Alg::dimension; ++s) {
+      F fa[std::size(MV().c)], fb[std::size(MV().c)];
+      for (size_t i = 0; i < std::size(fa); ++i) fa[i] = F(u(rng)), fb[i] = F(u(rng));
+      const MV a = MV::from_full(fa, 1u << r), b = MV::from_full(fb, 1u << s), a2 = MV::from_full(fa, 1u << s);
+      const MV* pairs[][2] = {{&a, &b}, {&a, &a2}};
+      for (const auto& pair : pairs)
+        for (const char* kind : kinds) {
+          const MV args[2] = {*pair[0], *pair[1]};
+          const MV x = generic_call<MV, F>(kind, -1, args, F(0));
+          unsigned nonzero = 0;
+          for (int blade = 0; blade < ref.size(); ++blade)
+            if (x.get(unsigned(blade)) != F(0)) nonzero |= 1u << std::popcount(unsigned(blade));
+          EXPECT_EQ(x.gu & ~nonzero, 0u) << kind << " of grades " << r << " and " << s << ": a grade of zeros kept";
+        }
+    }
+}
+
 }  // namespace checks
 
 namespace checks {
@@ -337,6 +367,10 @@ template <class F, size_t N> std::vector<std::vector<double>> set_om_matrix(F (&
   }                                                                                                       \
   TEST(NAME, GenericOnFullMultivectorsFloat) {                                                            \
     checks::check_generic_on_full<NAME##_tables, NAME::f32::mv, float>(NAME##_reference(), FLOAT_TOLERANCE); \
+  }                                                                                                       \
+  TEST(NAME, GenericProductsDropTheGradesThatComeOutZero) {                                               \
+    checks::check_products_drop_zero_grades<NAME##_tables, NAME::f64::mv, double>(NAME##_reference());    \
+    checks::check_products_drop_zero_grades<NAME##_tables, NAME::f32::mv, float>(NAME##_reference());     \
   }                                                                                                       \
   TEST(NAME, GenericCopiesKeepEveryStoredGrade) {                                                         \
     checks::check_copies<NAME##_tables, NAME::f64::mv, double>(NAME##_reference());                       \
