@@ -357,6 +357,7 @@ std::string emit_product_mixed(const Algebra& alg, const char* name, Product p, 
 std::string emit_product(const Algebra& alg, const char* name, Product p) {
   int n = alg.dimension();
   auto k = product_kernels(alg, p);
+  std::vector<Blade> order = grade_major_order(alg);
   std::ostringstream o;
   // The kernels: r_ += a_ p b_ for the grade parts (r, s), the result grades in want_.
   for (int r = 0; r <= n; ++r)
@@ -369,6 +370,28 @@ std::string emit_product(const Algebra& alg, const char* name, Product p) {
         if (pk.terms.grades & (1u << t))
           o << "  if ((want_ >> " << t << ") & 1u) {\n" << kernel_lines(alg, pk.terms, t, "a_", "b_", "r_", false, "    ") << "  }\n";
       o << "}\n";
+      if (pk.orthogonal) continue;
+      // The single-grade case's kernel (user basis): r_ = a_ p b_, each
+      // coordinate computed into a local and stored; returns the grades whose
+      // locals are not all +-0 (nothing read back from r_). A function of its
+      // own, so that unoptimized builds keep one case's locals on the stack.
+      o << "kernel_inline_ unsigned " << name << "_" << r << "_" << s << "_set_(const F* __restrict a_, const F* __restrict b_, F* __restrict r_, unsigned want_) {\n"
+           "  unsigned gu_ = 0u;\n";
+      for (int t = 0; t <= n; ++t) {
+        if (!(pk.terms.grades & (1u << t))) continue;
+        std::string locals;
+        o << "  if ((want_ >> " << t << ") & 1u) {\n";
+        for (size_t i = 0; i < order.size(); ++i) {
+          if (grade_of(order[i]) != t) continue;
+          auto it = pk.terms.terms.find(int(i));
+          std::string rhs = it == pk.terms.terms.end() ? "F(0)" : replace_all(replace_all(it->second, "A[", "a_["), "B[", "b_[");
+          std::string x = "x" + std::to_string(i) + "_";
+          o << "    const F " << x << " = " << rhs << ";\n    r_[" << i << "] = " << x << ";\n";
+          locals += (locals.empty() ? "" : ", ") + x;
+        }
+        o << "    if (nonzero_values_(" << locals << ")) gu_ |= " << (1u << t) << "u;\n  }\n";
+      }
+      o << "  return gu_;\n}\n";
     }
   if (mixed_inline(alg)) o << emit_product_mixed(alg, name, p, "entry_inline_ ");
   else o << "mv " << name << "_mixed_(const mv& a, const mv& b, unsigned want_);   // more than one grade part\n";
@@ -384,7 +407,6 @@ std::string emit_product(const Algebra& alg, const char* name, Product p) {
        "  }\n"
        "  {   // one grade part each\n"
        "    switch (lowest_grade_(ga_) * " << n + 1 << " + lowest_grade_(gb_)) {\n";
-  std::vector<Blade> order = grade_major_order(alg);
   for (int r = 0; r <= n; ++r)
     for (int s = 0; s <= n; ++s) {
       const PairKernel& pk = k[r][s];
@@ -392,24 +414,7 @@ std::string emit_product(const Algebra& alg, const char* name, Product p) {
       std::string out = pk.orthogonal ? "o_" : "r_.c";
       o << "      case " << r * (n + 1) + s << ": {\n";
       if (!pk.orthogonal) {
-        // In the user basis: each coordinate computed into a local, stored, and
-        // the grade's usage decided from the locals (never read back from r_).
-        o << "        r_.gu = 0u;\n";
-        for (int t = 0; t <= n; ++t) {
-          if (!(pk.terms.grades & (1u << t))) continue;
-          std::string locals;
-          o << "        if ((want_ >> " << t << ") & 1u) {\n";
-          for (size_t i = 0; i < order.size(); ++i) {
-            if (grade_of(order[i]) != t) continue;
-            auto it = pk.terms.terms.find(int(i));
-            std::string rhs = it == pk.terms.terms.end() ? "F(0)" : replace_all(replace_all(it->second, "A[", "a.c["), "B[", "b.c[");
-            std::string x = "x" + std::to_string(i) + "_";
-            o << "          const F " << x << " = " << rhs << ";\n          r_.c[" << i << "] = " << x << ";\n";
-            locals += (locals.empty() ? "" : ", ") + x;
-          }
-          o << "          if (nonzero_values_(" << locals << ")) r_.gu |= " << (1u << t) << "u;\n        }\n";
-        }
-        o << "        return r_;\n      }\n";
+        o << "        r_.gu = " << name << "_" << r << "_" << s << "_set_(a.c, b.c, r_.c, want_);\n        return r_;\n      }\n";
         continue;
       }
       if (pk.orthogonal)
