@@ -47,10 +47,22 @@ CATEGORIES = [
 ]
 
 
+def load_figure4(path):
+    """figure4's rows by configuration, in its order; None for ''."""
+    if not path:
+        return None
+    if not os.path.isfile(path):
+        sys.exit(f"instruction_counts.py: --figure4 {path}: no such file ('' for none)")
+    try:
+        rows = json.load(open(path))
+        return {(r["model"], r["impl"], r["precision"]): r for r in rows}
+    except (ValueError, KeyError, TypeError) as e:
+        sys.exit(f"instruction_counts.py: {path}: not figure4's JSON ({type(e).__name__}: {e})")
+
+
 def configurations(figure4):
-    if figure4 and os.path.exists(figure4):
-        rows = json.load(open(figure4))
-        return [(r["model"], r["impl"], r["precision"]) for r in rows]
+    if figure4:
+        return list(figure4)
     out = []
     for precision in ("double", "float"):
         for m in MODELS:
@@ -247,7 +259,8 @@ def main():
             sys.exit(f"instruction_counts.py: {tool} not found (Debian package valgrind)")
     if not os.path.exists(args.scene):
         sys.exit(f"instruction_counts.py: {args.scene}: no such scene")
-    configs = configurations(args.figure4)
+    times = load_figure4(args.figure4) or {}
+    configs = configurations(times)
     if args.configs:
         wanted = set(args.configs.split(","))
         unknown = wanted - {exe_name(*c)[3:] for c in configs}
@@ -258,10 +271,6 @@ def main():
     for c in configs:
         if not os.access(os.path.join(args.bin, exe_name(*c)), os.X_OK):
             sys.exit(f"instruction_counts.py: {os.path.join(args.bin, exe_name(*c))} is missing; run ./build.sh first")
-    times = {}
-    if args.figure4 and os.path.exists(args.figure4):
-        for r in json.load(open(args.figure4)):
-            times[(r["model"], r["impl"], r["precision"])] = r
     jobs = [(c, mode) for c in configs for mode in ("full", "prepass")]
     results = {c: {} for c in configs}
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:

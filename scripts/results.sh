@@ -30,7 +30,7 @@ echo "== Figure 4 ($runs rounds)" >&2
 # machine's load does not move (after Figure 4, whose time ratios they sit beside).
 echo "== instruction counts (callgrind)" >&2
 scripts/instruction_counts.py --figure4 "$out/figure4.json" --markdown "$out/instructions.md" \
-  --json "$out/instructions.json" 2>/dev/null
+  --json "$out/instructions.json"
 
 echo "== microbenchmarks" >&2
 "$bin/bench_models" --benchmark_format=json --benchmark_repetitions=5 --benchmark_min_time=0.05 \

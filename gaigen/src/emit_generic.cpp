@@ -326,18 +326,20 @@ std::string replace_all(std::string s, const std::string& from, const std::strin
   return s;
 }
 
-// The statements of a pair kernel for result grade t, on arrays A and B,
-// into 'out': '=' (every coordinate of grade t, zero where no term) or '+='.
-std::string kernel_lines(const Algebra& alg, const PairTerms& pt, int t, const std::string& A, const std::string& B,
-                         const std::string& out, bool assign, const std::string& indent) {
+// The terms of a pair kernel's coordinate i, on arrays A and B; empty where
+// the kernel has none.
+std::string coordinate_terms(const PairTerms& pt, int i, const std::string& A, const std::string& B) {
+  auto it = pt.terms.find(i);
+  return it == pt.terms.end() ? "" : replace_all(replace_all(it->second, "A[", A + "["), "B[", B + "[");
+}
+
+// The statements r_[i] += terms of a pair kernel for result grade t, on a_ and b_.
+std::string kernel_lines(const Algebra& alg, const PairTerms& pt, int t, const std::string& indent) {
   std::vector<Blade> order = grade_major_order(alg);
   std::string body;
   for (size_t i = 0; i < order.size(); ++i) {
-    if (grade_of(order[i]) != t) continue;
-    auto it = pt.terms.find(int(i));
-    if (it == pt.terms.end() && !assign) continue;
-    std::string rhs = it == pt.terms.end() ? "F(0)" : replace_all(replace_all(it->second, "A[", A + "["), "B[", B + "[");
-    body += indent + out + "[" + std::to_string(i) + "] " + (assign ? "= " : "+= ") + rhs + ";\n";
+    std::string rhs = grade_of(order[i]) == t ? coordinate_terms(pt, int(i), "a_", "b_") : "";
+    if (!rhs.empty()) body += indent + "r_[" + std::to_string(i) + "] += " + rhs + ";\n";
   }
   return body;
 }
@@ -368,7 +370,7 @@ std::string emit_product(const Algebra& alg, const char* name, Product p) {
         << (pk.orthogonal ? "   // orthogonal basis" : "") << "\n";
       for (int t = 0; t <= n; ++t)
         if (pk.terms.grades & (1u << t))
-          o << "  if ((want_ >> " << t << ") & 1u) {\n" << kernel_lines(alg, pk.terms, t, "a_", "b_", "r_", false, "    ") << "  }\n";
+          o << "  if ((want_ >> " << t << ") & 1u) {\n" << kernel_lines(alg, pk.terms, t, "    ") << "  }\n";
       o << "}\n";
       if (pk.orthogonal) continue;
       // The single-grade case's kernel (user basis): r_ = a_ p b_, each
@@ -383,10 +385,9 @@ std::string emit_product(const Algebra& alg, const char* name, Product p) {
         o << "  if ((want_ >> " << t << ") & 1u) {\n";
         for (size_t i = 0; i < order.size(); ++i) {
           if (grade_of(order[i]) != t) continue;
-          auto it = pk.terms.terms.find(int(i));
-          std::string rhs = it == pk.terms.terms.end() ? "F(0)" : replace_all(replace_all(it->second, "A[", "a_["), "B[", "b_[");
+          std::string rhs = coordinate_terms(pk.terms, int(i), "a_", "b_");
           std::string x = "x" + std::to_string(i) + "_";
-          o << "    const F " << x << " = " << rhs << ";\n    r_[" << i << "] = " << x << ";\n";
+          o << "    const F " << x << " = " << (rhs.empty() ? "F(0)" : rhs) << ";\n    r_[" << i << "] = " << x << ";\n";
           locals += (locals.empty() ? "" : ", ") + x;
         }
         o << "    if (nonzero_values_(" << locals << ")) gu_ |= " << (1u << t) << "u;\n  }\n";
@@ -411,14 +412,14 @@ std::string emit_product(const Algebra& alg, const char* name, Product p) {
     for (int s = 0; s <= n; ++s) {
       const PairKernel& pk = k[r][s];
       if (!pk.terms.grades) continue;
-      std::string out = pk.orthogonal ? "o_" : "r_.c";
       o << "      case " << r * (n + 1) + s << ": {\n";
       if (!pk.orthogonal) {
         o << "        r_.gu = " << name << "_" << r << "_" << s << "_set_(a.c, b.c, r_.c, want_);\n        return r_;\n      }\n";
         continue;
       }
-      if (pk.orthogonal)
-        o << "        F xa_[" << alg.size() << "], xb_[" << alg.size() << "], o_[" << alg.size() << "];\n"
+      // In the orthogonal basis: the parts converted in, the kernel, the result
+      // converted out and its grades tested.
+      o << "        F xa_[" << alg.size() << "], xb_[" << alg.size() << "], o_[" << alg.size() << "];\n"
           << "        to_orthogonal_" << r << "(a.c + " << grade_start_of(alg, r) << ", xa_ + " << grade_start_of(alg, r) << ");\n"
           << "        to_orthogonal_" << s << "(b.c + " << grade_start_of(alg, s) << ", xb_ + " << grade_start_of(alg, s) << ");\n";
       // The result starts at -0 where a term comes (-0 + x is x exactly, so the
@@ -428,15 +429,14 @@ std::string emit_product(const Algebra& alg, const char* name, Product p) {
         o << "        if ((want_ >> " << t << ") & 1u) {";
         for (size_t i = 0; i < order.size(); ++i)
           if (grade_of(order[i]) == t)
-            o << " " << out << "[" << i << "] = " << (pk.terms.terms.count(int(i)) ? "-F(0)" : "F(0)") << ";";
+            o << " o_[" << i << "] = " << (pk.terms.terms.count(int(i)) ? "-F(0)" : "F(0)") << ";";
         o << " }\n";
       }
-      o << "        " << name << "_" << r << "_" << s << "_(" << (pk.orthogonal ? "xa_, xb_, o_" : "a.c, b.c, r_.c") << ", want_);\n";
-      if (pk.orthogonal)
-        for (int t = 0; t <= n; ++t)
-          if (pk.terms.grades & (1u << t))
-            o << "        if ((want_ >> " << t << ") & 1u) to_user_" << t << "(o_ + " << grade_start_of(alg, t) << ", r_.c + "
-              << grade_start_of(alg, t) << ");\n";
+      o << "        " << name << "_" << r << "_" << s << "_(xa_, xb_, o_, want_);\n";
+      for (int t = 0; t <= n; ++t)
+        if (pk.terms.grades & (1u << t))
+          o << "        if ((want_ >> " << t << ") & 1u) to_user_" << t << "(o_ + " << grade_start_of(alg, t) << ", r_.c + "
+            << grade_start_of(alg, t) << ");\n";
       o << "        r_.gu = 0u";
       for (int t = 0; t <= n; ++t)
         if (pk.terms.grades & (1u << t))

@@ -3,7 +3,8 @@
 and the 3dla of their precisions: every count read (the split sums to the
 total), the render phase alone counted (no leaf test without the BSP), the
 generic implementation counted above 3dla, the report's sections, and the
-errors for an unknown configuration and for a render that fails.
+errors for an unknown configuration, for a JSON that is not figure4's and
+for a render that fails.
 
   instruction_counts_check.py SOURCE_DIR BIN_DIR OUT_DIR
 """
@@ -55,6 +56,15 @@ bad = subprocess.run([sys.executable, script, "--bin", bin_dir, "--scene", scene
                       "--configs", "6dga-double"], capture_output=True, text=True)
 check(bad.returncode != 0 and "unknown configuration(s) 6dga-double" in bad.stderr,
       f"--configs 6dga-double: exit {bad.returncode}, {bad.stderr.strip()}")
+
+# figure4's JSON that is not: located, before any render.
+not_figure4 = os.path.join(out, "not_figure4.json")
+with open(not_figure4, "w") as f:
+    f.write('[{"model": "3dla"}]')
+bad = subprocess.run([sys.executable, script, "--bin", bin_dir, "--scene", scene, "--figure4", not_figure4],
+                     capture_output=True, text=True)
+check(bad.returncode == 1 and f"{not_figure4}: not figure4's JSON (KeyError: 'impl')" in bad.stderr,
+      f"--figure4 {not_figure4}: exit {bad.returncode}, {bad.stderr.strip()}")
 
 # A render that fails: its own error, not valgrind's log or a traceback.
 bad = subprocess.run([sys.executable, script, "--bin", bin_dir, "--scene", scene, "--figure4", "", "--size", "0x0",
