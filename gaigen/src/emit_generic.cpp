@@ -528,27 +528,26 @@ std::string emit_scalar_products(const Algebra& alg) {
       if (r != s && k[r][s].terms.count) throw std::logic_error("a scalar product of different grades");
   std::ostringstream o;
   auto body = [&](bool norm) {
-    std::string text = "  F s_ = F(0);\n  for (unsigned x_ = " + std::string(norm ? "a.gu" : "a.gu & b.gu") +
-                       "; x_; x_ &= x_ - 1) {\n    switch (lowest_grade_(x_)) {\n";
+    std::string text = "  F s_ = F(0);\n  const unsigned x_ = " + std::string(norm ? "a.gu" : "a.gu & b.gu") + ";\n";
     for (int g = 0; g <= n; ++g) {
       const PairKernel& pk = k[g][g];
       auto it = pk.terms.terms.find(0);
       if (it == pk.terms.terms.end()) continue;
       std::string sign = norm && reverse_sign(g) < 0 ? "-" : "";
       std::string start = std::to_string(grade_start_of(alg, g));
-      text += "      case " + std::to_string(g) + ": {\n";
+      text += "  if ((x_ >> " + std::to_string(g) + ") & 1u) {\n";
       std::string A = "a.c", B = norm ? "a.c" : "b.c";
       if (pk.orthogonal) {
-        text += "        F xa_[" + std::to_string(alg.size()) + "], xb_[" + std::to_string(alg.size()) + "];\n";
-        text += "        to_orthogonal_" + std::to_string(g) + "(a.c + " + start + ", xa_ + " + start + ");\n";
-        text += "        to_orthogonal_" + std::to_string(g) + "(" + B + " + " + start + ", xb_ + " + start + ");\n";
+        text += "    F xa_[" + std::to_string(alg.size()) + "], xb_[" + std::to_string(alg.size()) + "];\n";
+        text += "    to_orthogonal_" + std::to_string(g) + "(a.c + " + start + ", xa_ + " + start + ");\n";
+        text += "    to_orthogonal_" + std::to_string(g) + "(" + B + " + " + start + ", xb_ + " + start + ");\n";
         A = "xa_";
         B = "xb_";
       }
-      text += "        s_ " + std::string(sign.empty() ? "+=" : "-=") + " " +
-              replace_all(replace_all(it->second, "A[", A + "["), "B[", B + "[") + ";\n        break;\n      }\n";
+      text += "    s_ " + std::string(sign.empty() ? "+=" : "-=") + " " +
+              replace_all(replace_all(it->second, "A[", A + "["), "B[", B + "[") + ";\n  }\n";
     }
-    return text + "      default: break;\n    }\n  }\n  return s_;\n";
+    return text + "  return s_;\n";
   };
   o << "entry_inline_ F sp(const mv& a, const mv& b) {\n" << body(false) << "}\n";
   o << "entry_inline_ F norm2(const mv& a) {\n" << body(true) << "}\n";
@@ -567,12 +566,23 @@ GradeRange grade_range(const Algebra& alg, int g) {
   int s = grade_start_of(alg, g);
   return {s, s + int(alg.blades_of_grade(g).size())};
 }
+// The locals x<i>_ that hold a grade's new coordinates, as arguments.
+std::string locals_of(const GradeRange& gr) {
+  std::string t;
+  for (int i = gr.begin; i < gr.end; ++i) t += (t.empty() ? "x" : ", x") + std::to_string(i) + "_";
+  return t;
+}
 
 // c x as one term of a sum: signed, with " + " or " - " unless it is the first.
 std::string scaled_term(const Rational& c, const std::string& x, bool first) {
   bool negative = c < Rational(0);
   return (first ? (negative ? "-" : "") : (negative ? " - " : " + ")) + factor_text(negative ? -c : c) + x;
 }
+
+// The coordinate-wise functions below (dual and undual, sums, grade maps, and
+// the scalar products above) test each grade's bit in turn rather than loop
+// over the set bits: in such a loop GCC moved the stores out of it, behind a
+// flag per grade, and a scaling of one grade cost about 70 instructions.
 
 // f(a) = a lc K for a constant multiple K = k I of the pseudoscalar (dual: K = I^-1,
 // undual: K = I), grade by grade: each grade g of a goes to grade n - g, its
@@ -583,8 +593,7 @@ std::string emit_pseudoscalar_contraction(const Algebra& alg, const std::string&
   std::vector<int> index(alg.size());
   for (size_t i = 0; i < order.size(); ++i) index[order[i]] = int(i);
   std::ostringstream o;
-  o << "entry_inline_ mv " << name << "(const mv& a) {\n  mv r_;\n"
-       "  for (unsigned x_ = a.gu; x_; x_ &= x_ - 1) {\n    switch (lowest_grade_(x_)) {\n";
+  o << "entry_inline_ mv " << name << "(const mv& a) {\n  mv r_;\n  const unsigned x_ = a.gu;\n";
   for (int g = 0; g <= n; ++g) {
     std::map<int, std::map<int, Rational>> terms;   // result coordinate -> a's coordinate -> coefficient
     for (Blade x : alg.blades_of_grade(g))
@@ -595,46 +604,47 @@ std::string emit_pseudoscalar_contraction(const Algebra& alg, const std::string&
           t = t + c * cy;
         }
     GradeRange out = grade_range(alg, n - g);
-    o << "      case " << g << ":";
+    o << "  if ((x_ >> " << g << ") & 1u) {";
     for (int i = out.begin; i < out.end; ++i) {
       std::string rhs;
       if (terms.count(i))
         for (const auto& [j, c] : terms[i])
           if (!c.is_zero()) rhs += scaled_term(c, "a.c[" + std::to_string(j) + "]", rhs.empty());
-      o << " r_.c[" << i << "] = " << (rhs.empty() ? "F(0)" : rhs) << ";";
+      o << " const F x" << i << "_ = " << (rhs.empty() ? "F(0)" : rhs) << "; r_.c[" << i << "] = x" << i << "_;";
     }
-    o << "\n        if (nonzero_range_(r_.c, " << out.begin << ", " << out.end << ")) r_.gu |= " << (1u << (n - g)) << "u;\n        break;\n";
+    o << "\n    if (nonzero_values_(" << locals_of(out) << ")) r_.gu |= " << (1u << (n - g)) << "u;\n  }\n";
   }
-  o << "      default: break;\n    }\n  }\n  return r_;\n}\n";
+  o << "  return r_;\n}\n";
   return o.str();
 }
 
 // a + b or a - b, grade by grade: a grade of one only is copied (negated for
-// b in a - b), a grade of both summed and kept if it is not zero.
+// b in a - b), a grade of both summed and kept if it is not zero (tested on
+// the sums, not on the stored coordinates read back).
 std::string emit_sum(const Algebra& alg, const std::string& name, bool minus) {
   int n = alg.dimension();
   std::ostringstream o;
-  o << "entry_inline_ mv " << name << "(const mv& a, const mv& b) {\n  mv r_;\n"
-       "  for (unsigned x_ = a.gu | b.gu; x_; x_ &= x_ - 1) {\n    switch (lowest_grade_(x_)) {\n";
+  o << "entry_inline_ mv " << name << "(const mv& a, const mv& b) {\n  mv r_;\n  const unsigned x_ = a.gu | b.gu;\n";
   for (int g = 0; g <= n; ++g) {
     GradeRange gr = grade_range(alg, g);
     std::string bit = std::to_string(1u << g) + "u";
-    auto each = [&](const std::string& f) {
+    auto each = [&](const std::string& f, bool local) {
       std::string t;
       for (int i = gr.begin; i < gr.end; ++i) {
         std::string k = std::to_string(i);
-        t += " r_.c[" + k + "] = " + replace_all(f, "#", k) + ";";
+        t += local ? " const F x" + k + "_ = " + replace_all(f, "#", k) + "; r_.c[" + k + "] = x" + k + "_;"
+                   : " r_.c[" + k + "] = " + replace_all(f, "#", k) + ";";
       }
       return t;
     };
-    o << "      case " << g << ":\n"
-      << "        if (!(b.gu & " << bit << ")) {" << each("a.c[#]") << " r_.gu |= " << bit << "; }\n"
-      << "        else if (!(a.gu & " << bit << ")) {" << each(minus ? "-b.c[#]" : "b.c[#]") << " r_.gu |= " << bit << "; }\n"
-      << "        else {" << each(minus ? "a.c[#] - b.c[#]" : "a.c[#] + b.c[#]") << "\n"
-      << "          if (nonzero_range_(r_.c, " << gr.begin << ", " << gr.end << ")) r_.gu |= " << bit << ";\n        }\n"
-      << "        break;\n";
+    o << "  if (x_ & " << bit << ") {\n"
+      << "    if (!(b.gu & " << bit << ")) {" << each("a.c[#]", false) << " r_.gu |= " << bit << "; }\n"
+      << "    else if (!(a.gu & " << bit << ")) {" << each(minus ? "-b.c[#]" : "b.c[#]", false) << " r_.gu |= " << bit << "; }\n"
+      << "    else {" << each(minus ? "a.c[#] - b.c[#]" : "a.c[#] + b.c[#]", true) << "\n"
+      << "      if (nonzero_values_(" << locals_of(gr) << ")) r_.gu |= " << bit << ";\n    }\n"
+      << "  }\n";
   }
-  o << "      default: break;\n    }\n  }\n  return r_;\n}\n";
+  o << "  return r_;\n}\n";
   return o.str();
 }
 
@@ -644,15 +654,14 @@ std::string emit_grade_map(const Algebra& alg, const std::string& signature, con
                            const std::function<std::string(int)>& f) {
   int n = alg.dimension();
   std::ostringstream o;
-  o << "entry_inline_ mv " << signature << " {\n  mv r_;\n" << before << "  r_.gu = a.gu;\n"
-       "  for (unsigned x_ = a.gu; x_; x_ &= x_ - 1) {\n    switch (lowest_grade_(x_)) {\n";
+  o << "entry_inline_ mv " << signature << " {\n  mv r_;\n" << before << "  const unsigned x_ = a.gu;\n  r_.gu = x_;\n";
   for (int g = 0; g <= n; ++g) {
     GradeRange gr = grade_range(alg, g);
-    o << "      case " << g << ":";
+    o << "  if ((x_ >> " << g << ") & 1u) {";
     for (int i = gr.begin; i < gr.end; ++i) o << " r_.c[" << i << "] = " << replace_all(f(g), "#", "a.c[" + std::to_string(i) + "]") << ";";
-    o << " break;\n";
+    o << " }\n";
   }
-  o << "      default: break;\n    }\n  }\n  return r_;\n}\n";
+  o << "  return r_;\n}\n";
   return o.str();
 }
 

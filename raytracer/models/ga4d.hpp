@@ -71,11 +71,13 @@
 //    form them so, in the spec types originLine (e0^e1 e0^e2 e0^e3) and
 //    originPlane (e0^e3^e2 ...), which makes (45) a product of two
 //    3-coordinate blades rather than of a general plane and line (and the
-//    rounding of the subtractions does not enter). (45) is computed as
-//    p_t l_t p_t^-1 by the generated apply_versor: for a unit plane
-//    p_t^-1 = -p_t, so the paper's p_t l_t p_t is the same line with the
-//    opposite direction, and the inverse keeps the reflected line directed
-//    away from the plane.
+//    rounding of the subtractions does not enter). (45) is p_t l_t p_t^-1:
+//    the inverse, not the paper's p_t l_t p_t (for a unit plane p_t^-1 =
+//    -p_t, the same line with the opposite direction), keeps the reflected
+//    line directed away from the plane. As |e0 . p| = 1, p_t = e0 ^ (e0 . p)
+//    is unit (p_t ~p_t = 1), so p_t^-1 = ~p_t: the generated
+//    apply_unit_versor, p_t l_t ~p_t, with no division by <p_t ~p_t>_0 (as
+//    5D GA reflects by its unit p*, and 3D GA by its unit b).
 //  * Snell's law (4.4.5): the line is taken apart into u = e0 . l and the
 //    point q = at, u is refracted by equation (12) with n = (e0 . p) I3,
 //    and the new line is q ^ u'.
@@ -321,7 +323,7 @@ struct GA4D {
     Direction t = sub(at, A::e0());              // (42) t = q - e0
     OLine lt = op(A::e0(), dir(l));              // (43) l_t = l - t ^ (e0 . l) = e0 ^ (e0 . l)
     OPlane pt = op(A::e0(), lc(A::e0(), p));     // (44) p_t = p - t ^ (e0 . p) = e0 ^ (e0 . p)
-    OLine lr = apply_versor(pt, lt);             // (45) l_t' = p_t l_t p_t^-1
+    OLine lr = apply_unit_versor(pt, lt);        // (45) l_t' = p_t l_t p_t^-1 = p_t l_t ~p_t
     return make_line(at, add(lr, op(t, lc(A::e0(), lr))));  // (46) l' = l_t' + t ^ (e0 . l_t')
   }
   // Snell's law (4.4.5): u = e0 . l refracted by (12) with n = (e0 . p) I3,
