@@ -181,13 +181,10 @@ bool generic_inline(const Algebra& alg);
 bool mixed_inline(const Algebra& alg);
 std::string emit_generic_hot(const Algebra& alg, bool in_header);
 
-// apply_versor and apply_unit_versor: only the grades of x are computed in the
-// second product.
-std::string emit_versor_applications(const char* linkage) {
-  return std::string("// Only the grades of x are computed in the second product.\n") + linkage +
-         "mv apply_versor(const mv& v, const mv& x) { return gp_<true>(gp(v, x), versor_inverse(v), x.gu); }\n" + linkage +
-         "mv apply_unit_versor(const mv& v, const mv& x) { return gp_<true>(gp(v, x), reverse(v), x.gu); }\n";
-}
+std::string emit_versor_applications(const Algebra& alg, const char* linkage);
+// Kernels are always inlined where the code is optimized.
+const char* const kernel_inline_definition =
+    "#if defined(__GNUC__) && defined(__OPTIMIZE__)\n#define kernel_inline_ [[gnu::always_inline]] inline\n#else\n#define kernel_inline_ inline\n#endif\n";
 
 // Whether an mv copies only its used grades. Above 16 coordinates a whole
 // copy of c is a block move ('rep movs', 264 bytes for c3ga) that cost more
@@ -284,7 +281,7 @@ std::string emit_generic_interface(const Algebra& alg) {
   for (int g = 0; g <= n; ++g) o << "inline mv grade" << g << "(const mv& a) { return grade(a, " << g << "); }\n";
   o << "mv inverse(const mv& a);   // general inverse (throws std::domain_error if there is none)\n"
        "// V X V^-1 and V X ~V (V X V^-1 for a unit versor, V ~V = 1), grade-preserving.\n"
-    << (mixed_inline(alg) ? emit_versor_applications("inline ")
+    << (mixed_inline(alg) ? emit_versor_applications(alg, "inline ")
                           : "mv apply_versor(const mv& v, const mv& x);\nmv apply_unit_versor(const mv& v, const mv& x);\n")
     << "mv exp(const mv& a);       // exp of a 2-blade\n"
        "mv apply_om(const om& M, const mv& a);   // f(X) for the outermorphism M\n"
@@ -667,6 +664,70 @@ std::string emit_grade_map(const Algebra& alg, const std::string& signature, con
 
 }  // namespace
 
+// apply_versor and apply_unit_versor, V X W on the grades of X with W = ~V /
+// <V ~V>_0 or ~V. Where V and X are one grade part each (r and s) and every
+// kernel on the way is in the user basis, the sandwich kernel sandwich_r_s_:
+// V X into locals, then (V X) W accumulated kernel by kernel into grade s
+// (with W_r = k V_r, k the sign of the reverse over <V ~V>_0, or the sign),
+// with no intermediate multivector, dispatch or grade test between the two
+// products. Elsewhere, the two generic products.
+std::string emit_versor_applications(const Algebra& alg, const char* linkage) {
+  int n = alg.dimension();
+  auto k = product_kernels(alg, Product::geometric);
+  std::ostringstream o, cases;
+  o << kernel_inline_definition;
+  for (int r = 0; r <= n; ++r)
+    for (int s = 0; s <= n; ++s) {
+      const PairKernel& first = k[r][s];
+      if (!first.terms.grades || first.orthogonal) continue;
+      // the second product's kernels (t, r) that reach grade s
+      std::vector<int> second;
+      bool user_basis = true;
+      for (int t = 0; t <= n; ++t)
+        if ((first.terms.grades >> t) & 1u && (k[t][r].terms.grades >> s) & 1u) {
+          second.push_back(t);
+          user_basis &= !k[t][r].orthogonal;
+        }
+      if (!user_basis) continue;
+      if (second.empty()) {   // no term reaches grade s (a degenerate metric): zero
+        cases << "      case " << r * (n + 1) + s << ": return r_;\n";
+        continue;
+      }
+      std::string rs = std::to_string(r) + "_" + std::to_string(s);
+      GradeRange gv = grade_range(alg, r), gx = grade_range(alg, s);
+      o << "kernel_inline_ unsigned sandwich_" << rs << "_(const F* __restrict v_, const F* __restrict x_, F k_, F* __restrict r_) {\n"
+           "  F t_[" << alg.size() << "], w_[" << alg.size() << "];\n"
+           "  const unsigned gt_ = gp_" << rs << "_set_(v_, x_, t_, ~0u);   // V X\n";
+      for (int i = gv.begin; i < gv.end; ++i) o << "  w_[" << i << "] = v_[" << i << "] * k_;\n";
+      // -0 + x is x exactly: a single contribution is stored as computed
+      for (int i = gx.begin; i < gx.end; ++i) o << "  r_[" << i << "] = -F(0);\n";
+      for (int t : second)
+        o << "  if (gt_ & " << (1u << t) << "u) gp_" << t << "_" << r << "_(t_, w_, r_, " << (1u << s) << "u);\n";
+      o << "  return nonzero_grades_(r_, " << (1u << s) << "u);\n}\n";
+      cases << "      case " << r * (n + 1) + s << ": r_.gu = sandwich_" << rs << "_(v.c, x.c, F(" << reverse_sign(r)
+            << ")#, r_.c); return r_;\n";
+    }
+  o << "#undef kernel_inline_\n";
+  // W_r = k V_r: k the sign of the reverse on grade r, over <V ~V>_0 for apply_versor
+  auto function = [&](const std::string& name, bool inverse, const std::string& general) {
+    o << linkage << "mv " << name << "(const mv& v, const mv& x) {\n"
+         "  const unsigned gv_ = v.gu, gx_ = x.gu;\n"
+         "  if (gv_ && gx_ && !(gv_ & (gv_ - 1)) && !(gx_ & (gx_ - 1))) {   // one grade part each\n"
+         "    mv r_;\n"
+      << (inverse ? "    const F inverse_norm2_ = F(1) / norm2(v);\n"
+                    "    if (inverse_norm2_ == F(0)) return r_;   // as scale(~V, 0)\n"
+                  : "")
+      << "    switch (lowest_grade_(gv_) * " << n + 1 << " + lowest_grade_(gx_)) {\n"
+      << replace_all(cases.str(), "#", inverse ? " * inverse_norm2_" : "")
+      << "      default: break;\n    }\n  }\n"
+         "  return " << general << ";\n}\n";
+  };
+  o << "// Only the grades of x are computed in the second product.\n";
+  function("apply_versor", true, "gp_<true>(gp(v, x), versor_inverse(v), x.gu)");
+  function("apply_unit_versor", false, "gp_<true>(gp(v, x), reverse(v), x.gu)");
+  return o.str();
+}
+
 bool generic_inline(const Algebra& alg) { return alg.size() <= 32; }
 // Whether the mixed-grade products and the versor applications are inline in
 // the header too (small algebras in their own basis): a call site's wanted
@@ -696,7 +757,7 @@ std::string emit_generic_hot(const Algebra& alg, bool in_header) {
     << (in_header ? "; and every function here into its caller.\n" : ".\n")
     << (in_header ? "#if defined(__GNUC__) && defined(__OPTIMIZE__)\n#define entry_inline_ [[gnu::always_inline]] inline\n#else\n#define entry_inline_ inline\n#endif\n"
                   : "#define entry_inline_\n");
-  o << "#if defined(__GNUC__) && defined(__OPTIMIZE__)\n#define kernel_inline_ [[gnu::always_inline]] inline\n#else\n#define kernel_inline_ inline\n#endif\n"
+  o << kernel_inline_definition <<
        "inline int lowest_grade_(unsigned x_) {\n"
        "#if defined(__GNUC__)\n  return __builtin_ctz(x_);\n#else\n"
        "  int g_ = 0;\n  while (!((x_ >> g_) & 1u)) ++g_;\n  return g_;\n#endif\n}\n"
@@ -809,7 +870,7 @@ std::string emit_generic_source(const Algebra& alg) {
          "  }\n}\n";
   for (const KernelSet& ks : kernel_sets)
     if (ks.product != Product::scalar && !mixed_inline(alg)) o << emit_product_mixed(alg, ks.name, ks.product, "");
-  if (!mixed_inline(alg)) o << emit_versor_applications("");
+  if (!mixed_inline(alg)) o << emit_versor_applications(alg, "");
   o << "// exp(a0 + A) = e^a0 exp(A), the scalar part a0 commuting with all. Where\n"
        "// A A is a scalar s2 (up to round-off), the closed form cos/sin, cosh/sinh or\n"
        "// 1 + A; elsewhere (a non-simple bivector, any other A) the Taylor series of\n"

@@ -317,6 +317,40 @@ void check_products_drop_zero_grades(const Ref& ref) {
     }
 }
 
+// apply_versor and apply_unit_versor of one grade part by one grade part
+// (every pair of grades: the sandwich kernels) against the reference's
+// V X ~V (/ <V ~V>_0) on the grade of X, and against the two general products
+// they replace, value for value; every grade kept is not all +-0.
+template <class Alg, class MV, class F>
+void check_single_grade_sandwiches(const Ref& ref, double tol) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-2, 2);
+  for (int r = 0; r <= Alg::dimension; ++r)
+    for (int s = 0; s <= Alg::dimension; ++s) {
+      F fv[std::size(MV().c)], fx[std::size(MV().c)];
+      for (size_t i = 0; i < std::size(fv); ++i) fv[i] = F(u(rng)), fx[i] = F(u(rng));
+      const MV v = MV::from_full(fv, 1u << r), x = MV::from_full(fx, 1u << s);
+      const RMV rv = to_ref(v, ref.size()), rx = to_ref(x, ref.size());
+      const bool invertible = ref.norm2(rv) != 0;
+      for (bool unit : {false, true}) {
+        SCOPED_TRACE(std::string(unit ? "apply_unit_versor" : "apply_versor") + " of grades " + std::to_string(r) + " and " +
+                     std::to_string(s));
+        if (!unit && !invertible) continue;
+        const MV got = unit ? apply_unit_versor(v, x) : apply_versor(v, x);
+        const MV two = grade(gp(gp(v, x), unit ? reverse(v) : versor_inverse(v)), s);
+        for (int blade = 0; blade < ref.size(); ++blade) EXPECT_EQ(got.get(unsigned(blade)), two.get(unsigned(blade))) << "blade " << blade;
+        // V X ~V (/ <V ~V>_0) on grade s: v is any grade part, not only a versor
+        const RMV vxw = ref.gp(ref.gp(rv, rx), ref.reverse(rv));
+        const RMV expected = ref.grade(unit ? vxw : ref.scale(vxw, 1 / ref.norm2(rv)), s);
+        EXPECT_TRUE(close(to_ref(got, ref.size()), expected, tol));
+        unsigned nonzero = 0;
+        for (int blade = 0; blade < ref.size(); ++blade)
+          if (got.get(unsigned(blade)) != F(0)) nonzero |= 1u << std::popcount(unsigned(blade));
+        EXPECT_EQ(got.gu & ~nonzero, 0u) << "a grade of zeros kept";
+      }
+    }
+}
+
 }  // namespace checks
 
 namespace checks {
@@ -371,6 +405,10 @@ template <class F, size_t N> std::vector<std::vector<double>> set_om_matrix(F (&
   TEST(NAME, GenericProductsDropTheGradesThatComeOutZero) {                                               \
     checks::check_products_drop_zero_grades<NAME##_tables, NAME::f64::mv, double>(NAME##_reference());    \
     checks::check_products_drop_zero_grades<NAME##_tables, NAME::f32::mv, float>(NAME##_reference());     \
+  }                                                                                                       \
+  TEST(NAME, GenericSingleGradeSandwiches) {                                                              \
+    checks::check_single_grade_sandwiches<NAME##_tables, NAME::f64::mv, double>(NAME##_reference(), 1e-10);  \
+    checks::check_single_grade_sandwiches<NAME##_tables, NAME::f32::mv, float>(NAME##_reference(), FLOAT_TOLERANCE); \
   }                                                                                                       \
   TEST(NAME, GenericCopiesKeepEveryStoredGrade) {                                                         \
     checks::check_copies<NAME##_tables, NAME::f64::mv, double>(NAME##_reference());                       \
