@@ -905,20 +905,22 @@ std::string emit_generic_source(const Algebra& alg) {
        "    for (int k = 0; k < halvings; ++k) e = gp(e, e);\n"
        "  }\n"
        "  return a0 == F(0) ? e : scale(e, std::exp(a0));\n}\n\n"
+       "// Grade by grade, each grade's matrix times its coordinates, the loop bounds\n"
+       "// constants (the compiler unrolls the small grades).\n"
        "mv apply_om(const om& M, const mv& a) {\n"
        "  mv r_;\n"
-       "  const F* matrices_[] = {nullptr";
-  for (int g = 1; g <= n; ++g) o << ", &M.g" << g << "[0][0]";
-  o << "};\n"
-       "  for (unsigned x_ = a.gu; x_; x_ &= x_ - 1) {\n"
-       "    const int g_ = lowest_grade_(x_), k_ = grade_size[g_], s_ = grade_start[g_];\n"
-       "    if (g_ == 0) { r_.c[0] = a.c[0]; continue; }\n"
-       "    for (int i_ = 0; i_ < k_; ++i_) {\n"
-       "      F v_ = F(0);\n"
-       "      for (int j_ = 0; j_ < k_; ++j_) v_ += matrices_[g_][i_ * k_ + j_] * a.c[s_ + j_];\n"
-       "      r_.c[s_ + i_] = v_;\n"
-       "    }\n"
-       "  }\n"
+       "  const unsigned x_ = a.gu;\n"
+       "  if (x_ & 1u) r_.c[0] = a.c[0];\n";
+  for (int g = 1; g <= n; ++g) {
+    const std::string k = std::to_string(alg.blades_of_grade(g).size()), start = std::to_string(grade_start_of(alg, g));
+    o << "  if ((x_ >> " << g << ") & 1u)\n"
+         "    for (int i_ = 0; i_ < " << k << "; ++i_) {\n"
+         "      F v_ = F(0);\n"
+         "      for (int j_ = 0; j_ < " << k << "; ++j_) v_ += M.g" << g << "[i_][j_] * a.c[" << start << " + j_];\n"
+         "      r_.c[" << start << " + i_] = v_;\n"
+         "    }\n";
+  }
+  o <<
        "  r_.gu = nonzero_grades_(r_.c, a.gu);\n  return r_;\n}\n\n"
        "// The general inverse: solve L_a x = 1 for the left multiplication matrix\n"
        "// L_a, by Gaussian elimination with partial pivoting.\n"

@@ -337,8 +337,9 @@ void check_single_grade_sandwiches(const Ref& ref, double tol) {
                      std::to_string(s));
         if (!unit && !invertible) continue;
         const MV got = unit ? apply_unit_versor(v, x) : apply_versor(v, x);
-        const MV two = grade(gp(gp(v, x), unit ? reverse(v) : versor_inverse(v)), s);
-        for (int blade = 0; blade < ref.size(); ++blade) EXPECT_EQ(got.get(unsigned(blade)), two.get(unsigned(blade))) << "blade " << blade;
+        const MV two = gp(gp(v, x), unit ? reverse(v) : versor_inverse(v));   // on grade s below
+        for (int blade = 0; blade < ref.size(); ++blade)
+          EXPECT_EQ(got.get(unsigned(blade)), std::popcount(unsigned(blade)) == s ? two.get(unsigned(blade)) : F(0)) << "blade " << blade;
         // V X ~V (/ <V ~V>_0) on grade s: v is any grade part, not only a versor
         const RMV vxw = ref.gp(ref.gp(rv, rx), ref.reverse(rv));
         const RMV expected = ref.grade(unit ? vxw : ref.scale(vxw, 1 / ref.norm2(rv)), s);
