@@ -291,6 +291,27 @@ std::string emit_generic_interface(const Algebra& alg) {
 
 namespace {
 
+// The grades of an algebra's coordinates, each grade's grade-major range.
+struct GradeRange {
+  int begin, end;
+};
+GradeRange grade_range(const Algebra& alg, int g) {
+  int s = grade_start_of(alg, g);
+  return {s, s + int(alg.blades_of_grade(g).size())};
+}
+// The locals x<i>_ that hold a grade's new coordinates, as arguments.
+std::string locals_of(const GradeRange& gr) {
+  std::string t;
+  for (int i = gr.begin; i < gr.end; ++i) t += (t.empty() ? "x" : ", x") + std::to_string(i) + "_";
+  return t;
+}
+// Coordinate i computed into its local x<i>_ and stored at out[i]: the grade
+// usage is then decided from the locals (nonzero_values_), not read back.
+std::string stored_local(const std::string& out, int i, const std::string& rhs) {
+  std::string x = "x" + std::to_string(i) + "_";
+  return "const F " + x + " = " + (rhs.empty() ? "F(0)" : rhs) + "; " + out + "[" + std::to_string(i) + "] = " + x + ";";
+}
+
 // One product's kernels, per pair of grade parts (r, s): its terms in the
 // basis where they cost less (the orthogonal basis when its terms plus the
 // changes of basis of the two parts and of the result grades are fewer than
@@ -378,16 +399,10 @@ std::string emit_product(const Algebra& alg, const char* name, Product p) {
            "  unsigned gu_ = 0u;\n";
       for (int t = 0; t <= n; ++t) {
         if (!(pk.terms.grades & (1u << t))) continue;
-        std::string locals;
+        const GradeRange gr = grade_range(alg, t);
         o << "  if ((want_ >> " << t << ") & 1u) {\n";
-        for (size_t i = 0; i < order.size(); ++i) {
-          if (grade_of(order[i]) != t) continue;
-          std::string rhs = coordinate_terms(pk.terms, int(i), "a_", "b_");
-          std::string x = "x" + std::to_string(i) + "_";
-          o << "    const F " << x << " = " << (rhs.empty() ? "F(0)" : rhs) << ";\n    r_[" << i << "] = " << x << ";\n";
-          locals += (locals.empty() ? "" : ", ") + x;
-        }
-        o << "    if (nonzero_values_(" << locals << ")) gu_ |= " << (1u << t) << "u;\n  }\n";
+        for (int i = gr.begin; i < gr.end; ++i) o << "    " << stored_local("r_", i, coordinate_terms(pk.terms, i, "a_", "b_")) << "\n";
+        o << "    if (nonzero_values_(" << locals_of(gr) << ")) gu_ |= " << (1u << t) << "u;\n  }\n";
       }
       o << "  return gu_;\n}\n";
     }
@@ -555,21 +570,6 @@ std::string emit_scalar_products(const Algebra& alg) {
 
 namespace {
 
-// The grades of an algebra's coordinates, each grade's grade-major range.
-struct GradeRange {
-  int begin, end;
-};
-GradeRange grade_range(const Algebra& alg, int g) {
-  int s = grade_start_of(alg, g);
-  return {s, s + int(alg.blades_of_grade(g).size())};
-}
-// The locals x<i>_ that hold a grade's new coordinates, as arguments.
-std::string locals_of(const GradeRange& gr) {
-  std::string t;
-  for (int i = gr.begin; i < gr.end; ++i) t += (t.empty() ? "x" : ", x") + std::to_string(i) + "_";
-  return t;
-}
-
 // c x as one term of a sum: signed, with " + " or " - " unless it is the first.
 std::string scaled_term(const Rational& c, const std::string& x, bool first) {
   bool negative = c < Rational(0);
@@ -607,7 +607,7 @@ std::string emit_pseudoscalar_contraction(const Algebra& alg, const std::string&
       if (terms.count(i))
         for (const auto& [j, c] : terms[i])
           if (!c.is_zero()) rhs += scaled_term(c, "a.c[" + std::to_string(j) + "]", rhs.empty());
-      o << " const F x" << i << "_ = " << (rhs.empty() ? "F(0)" : rhs) << "; r_.c[" << i << "] = x" << i << "_;";
+      o << " " << stored_local("r_.c", i, rhs);
     }
     o << "\n    if (nonzero_values_(" << locals_of(out) << ")) r_.gu |= " << (1u << (n - g)) << "u;\n  }\n";
   }
@@ -629,8 +629,7 @@ std::string emit_sum(const Algebra& alg, const std::string& name, bool minus) {
       std::string t;
       for (int i = gr.begin; i < gr.end; ++i) {
         std::string k = std::to_string(i);
-        t += local ? " const F x" + k + "_ = " + replace_all(f, "#", k) + "; r_.c[" + k + "] = x" + k + "_;"
-                   : " r_.c[" + k + "] = " + replace_all(f, "#", k) + ";";
+        t += " " + (local ? stored_local("r_.c", i, replace_all(f, "#", k)) : "r_.c[" + k + "] = " + replace_all(f, "#", k) + ";");
       }
       return t;
     };
@@ -667,8 +666,7 @@ std::string emit_grade_map(const Algebra& alg, const std::string& signature, con
 // apply_versor and apply_unit_versor, V X W on the grades of X with W = ~V /
 // <V ~V>_0 or ~V. Where V and X are one grade part each (r and s) and every
 // kernel on the way is in the user basis, the sandwich kernel sandwich_r_s_:
-// V X into locals, then (V X) W accumulated kernel by kernel into grade s
-// (with W_r = k V_r, k the sign of the reverse over <V ~V>_0, or the sign),
+// V X into locals, then (V X) W accumulated kernel by kernel into grade s,
 // with no intermediate multivector, dispatch or grade test between the two
 // products. Elsewhere, the two generic products.
 std::string emit_versor_applications(const Algebra& alg, const char* linkage) {
