@@ -57,6 +57,11 @@ endif()
 # CORE (default rt_core, see rt_core_library), EXE and UNLISTED (in neither
 # raytrace nor bench/) make an extra executable, such as the tests' one with
 # fewer features.
+# Extra compile options of each configuration's instantiation (its rtm_
+# library) and of the model tests (tests/models): empty, the build type's;
+# scripts/sanitize.sh: -O0, where these hold most of the sanitized build's
+# compile time (the ga4d render test 10 s against 89 s at -O1).
+set(RT_MODELS_COMPILE_OPTIONS "" CACHE STRING "Extra compile options of the configurations' instantiations and the model tests")
 function(rt_add_model)
   cmake_parse_arguments(A "UNLISTED" "MODEL;IMPL;PRECISION;TYPE;HEADER;CORE;EXE" "LIBRARIES" ${ARGN})
   foreach(req MODEL PRECISION TYPE HEADER)
@@ -100,6 +105,7 @@ std::unique_ptr<ModelRender> make_${RT_ID}(std::shared_ptr<const LoadedScene> sc
   configure_file(${RT_SOURCE_DIR}/app/model_main.cpp.in ${gen}/${RT_ID}_main.cpp @ONLY)
   add_library(rtm_${RT_ID} STATIC ${gen}/${RT_ID}_entry.cpp)
   target_link_libraries(rtm_${RT_ID} PUBLIC ${A_CORE} ${A_LIBRARIES})
+  target_compile_options(rtm_${RT_ID} PRIVATE ${RT_MODELS_COMPILE_OPTIONS})
   add_executable(${exe} ${gen}/${RT_ID}_main.cpp)
   target_link_libraries(${exe} PRIVATE rtm_${RT_ID})
   add_dependencies(${exe} rt_textures)

@@ -5,16 +5,18 @@
 #   scripts/sanitize.sh
 # Any sanitizer report aborts the program that made it (abort_on_error), which
 # fails its test or render, and the script exits 1. CI runs it after ./test.sh
-# (.ci/run). A fresh build-sanitize/ takes about 19 minutes of CPU (user+sys;
-# the build 85% of it), so about 10 minutes on 2 idle cores; an existing one
-# rebuilds only what changed.
+# (.ci/run). A fresh build-sanitize/ takes about 14 minutes of CPU (user+sys;
+# the build two thirds of it), so about 7.5 minutes on 2 idle cores; an
+# existing one rebuilds only what changed.
 #
 # Targets: only what the tests run (TARGETS below), never bench_products,
-# bench_models or figure4. For time, the generated algebras' sources and
-# gaigen_tests compile at -O0 (GAIGEN_TESTS_COMPILE_OPTIONS and
+# bench_models or figure4. For time, these compile at -O0: the generated
+# algebras' sources and gaigen_tests (GAIGEN_TESTS_COMPILE_OPTIONS and
 # GAIGEN_ALGEBRAS_COMPILE_OPTIONS; their straight-line code takes three to
-# fifteen times as long at -O1, c3ga.cpp 64 s against 4 s, and runs in
-# seconds either way), and these are left out:
+# fifteen times as long at -O1, c3ga.cpp 64 s against 4 s), and each
+# configuration's instantiation and the model tests (RT_MODELS_COMPILE_OPTIONS;
+# 740 of the build's 1190 CPU seconds at -O1, the ga4d render test 89 s against
+# 10 s). All of them run in seconds either way; the rest stays at -O1. Left out:
 #  - the 8D algebras rand8 and cl44 (GAIGEN_TESTS_8D=OFF): 18 MB of generated
 #    code, minutes to compile even at -O0, whose checks run the same generated
 #    code paths (dense metrics, products in the orthogonal basis) as dense6
@@ -50,7 +52,7 @@ mkdir -p "$dir"
 log=$dir/build.log
 flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all"
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_COMPILER=clang++-14 \
-  -DCMAKE_CXX_FLAGS="$flags" -DGAIGEN_TESTS_8D=OFF -DGAIGEN_TESTS_COMPILE_OPTIONS=-O0 -DGAIGEN_ALGEBRAS_COMPILE_OPTIONS=-O0 > "$log" 2>&1 || { cat "$log"; exit 1; }
+  -DCMAKE_CXX_FLAGS="$flags" -DGAIGEN_TESTS_8D=OFF -DGAIGEN_TESTS_COMPILE_OPTIONS=-O0 -DGAIGEN_ALGEBRAS_COMPILE_OPTIONS=-O0 -DRT_MODELS_COMPILE_OPTIONS=-O0 > "$log" 2>&1 || { cat "$log"; exit 1; }
 TARGETS=(
   gaigen gaigen_tests gaigen_reference_selftest
   raytrace rt-3dla-double rt-3dla-float rt-5dga-generic-float imgdiff rt_textures

@@ -37,6 +37,14 @@ constexpr bool kAddressSanitizer = false;
 constexpr bool kAddressSanitizer = false;
 #endif
 
+// The child's peak RSS bound. Under AddressSanitizer the child also holds its
+// shadow memory (an eighth of what it maps) and up to 256 MiB of freed blocks
+// in quarantine (ASan's default quarantine_size_mb): the table's bound is the
+// Release build's, and holds there.
+long long peak_rss_bound_kib(long long memory_mib) {
+  return (kAddressSanitizer ? memory_mib * 9 / 8 + 256 : memory_mib) * 1024;
+}
+
 struct GeneratedFile {
   std::string kind, name;  // kind: text, png, png-header, sparse, dir, fifo
   std::string text;
@@ -285,7 +293,7 @@ TEST_P(BadInput, Row) {
   auto after = listing(dir);
   for (const std::string& o : outputs) after.erase(o);
   EXPECT_EQ(after, before) << "files appeared or changed in the output directory\n" << where;
-  EXPECT_LE(r.peak_rss_kib, c.memory_mib * 1024) << "peak memory of the child\n" << where;
+  EXPECT_LE(r.peak_rss_kib, peak_rss_bound_kib(c.memory_mib)) << "peak memory of the child\n" << where;
   if (!::testing::Test::HasFailure()) fs::remove_all(base);
 }
 
