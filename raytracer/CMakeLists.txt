@@ -47,6 +47,12 @@ if(NOT RT_FEATURES STREQUAL "all")
   message(STATUS "Ray tracer features: ${RT_FEATURES} (a per-scene build: tests/ is left out)")
 endif()
 
+# Extra compile options of each configuration's instantiation (its rtm_
+# library) and of the model tests (tests/models): empty, the build type's;
+# scripts/sanitize.sh: -O0, where these hold most of the sanitized build's
+# compile time (the ga4d render test 10 s against 89 s at -O1).
+set(RT_MODELS_COMPILE_OPTIONS "" CACHE STRING "Extra compile options of the configurations' instantiations and the model tests")
+
 # rt_add_model(MODEL <name> [IMPL <impl>] PRECISION double|float TYPE <C++ type>
 #              HEADER <header> [LIBRARIES <targets>...]
 #              [CORE <core library> EXE <executable> UNLISTED])
@@ -57,11 +63,6 @@ endif()
 # CORE (default rt_core, see rt_core_library), EXE and UNLISTED (in neither
 # raytrace nor bench/) make an extra executable, such as the tests' one with
 # fewer features.
-# Extra compile options of each configuration's instantiation (its rtm_
-# library) and of the model tests (tests/models): empty, the build type's;
-# scripts/sanitize.sh: -O0, where these hold most of the sanitized build's
-# compile time (the ga4d render test 10 s against 89 s at -O1).
-set(RT_MODELS_COMPILE_OPTIONS "" CACHE STRING "Extra compile options of the configurations' instantiations and the model tests")
 function(rt_add_model)
   cmake_parse_arguments(A "UNLISTED" "MODEL;IMPL;PRECISION;TYPE;HEADER;CORE;EXE" "LIBRARIES" ${ARGN})
   foreach(req MODEL PRECISION TYPE HEADER)
