@@ -42,6 +42,12 @@ target_link_libraries(five_models_command PRIVATE five_models_cli)
 enable_testing()
 include(GoogleTest)
 
+# The one list of models (raytracer/models/registry.cmake), read before the
+# algebras they are built on.
+include(cmake/ModelRegistry.cmake)
+include(raytracer/models/registry.cmake)
+rt_registry_check()
+
 add_subdirectory(gaigen)
 add_subdirectory(algebras)
 add_subdirectory(raytracer)

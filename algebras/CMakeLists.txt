@@ -1,4 +1,4 @@
-# The algebra specs of the paper's three GA models; generated code goes to
+# The algebra specs of the GA models (those the registry names, raytracer/models/registry.cmake); generated code goes to
 # build/generated/NAME/, never to git. For profile-guided builds
 # (scripts/pgo.sh), GAIGEN_SPEC_DIR chooses the specs (algebras/thin has no
 # functions at all) and GAIGEN_PROFILE_DIR the profiles read back: every
@@ -9,7 +9,8 @@ set(GAIGEN_PROFILE_DIR "" CACHE PATH "Directory of profiles to read back (empty:
 # type's; scripts/sanitize.sh: -O0, where c3ga.cpp takes 4 s against 64 s at -O1).
 set(GAIGEN_ALGEBRAS_COMPILE_OPTIONS "" CACHE STRING "Extra compile options of the model algebras' generated sources")
 option(GAIGEN_ONLY_USED "Keep only the functions the profiles saw called" OFF)
-foreach(algebra e3ga h3ga c3ga)
+rt_registry_algebras(model_algebras)
+foreach(algebra IN LISTS model_algebras)
   set(profile_options)
   if(GAIGEN_PROFILE_DIR)
     file(GLOB profiles ${GAIGEN_PROFILE_DIR}/${algebra}*.profile)

@@ -29,11 +29,11 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "app/config.hpp"
 #include "assets/image.hpp"
 #include "command.hpp"
 #include "gnuplot.hpp"
@@ -43,8 +43,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Config {
-  std::string model, impl, precision;   // impl "none" for the LA models
+struct Run {
+  std::string model, impl, precision;   // as raytrace prints them (impl "none" for a model without implementations)
+  std::string paper_row;                // the model's row in the paper's Figure 4, if any
+  bool baseline = false;                // the model the ratios and image differences are taken against
   fs::path exe;
   std::vector<double> full, without_bsp;  // CPU seconds per render, one per round
   int renders_full = 0, renders_without_bsp = 0;
@@ -96,27 +98,24 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-// The configurations built, in the paper's row order, double before float.
-std::vector<Config> discover(const fs::path& bin) {
-  static const std::regex name("rt-(3dla|3dga|4dla|4dga|5dga)(-(specialized|generic))?-(double|float)");
-  std::vector<Config> out;
-  for (const auto& entry : fs::directory_iterator(bin)) {
-    std::smatch m;
-    std::string file = entry.path().filename().string();
-    if (!std::regex_match(file, m, name)) continue;
-    Config c;
-    c.model = m[1];
-    c.impl = m[3].matched ? m[3].str() : "none";
-    c.precision = m[4];
-    c.exe = entry.path();
-    out.push_back(std::move(c));
-  }
-  auto rank = [](const Config& c) {
-    static const std::vector<std::string> models = {"3dla", "3dga", "4dla", "4dga", "5dga"};
-    int model = int(std::find(models.begin(), models.end(), c.model) - models.begin());
-    return std::make_tuple(c.precision == "float", model, c.impl == "specialized" ? 0 : c.impl == "generic" ? 1 : 0);
-  };
-  std::sort(out.begin(), out.end(), [&](const Config& a, const Config& b) { return rank(a) < rank(b); });
+// Every configuration of the registry, double before float, models in the
+// registry's order, specialized before generic; each must be built in `bin`.
+std::vector<Run> discover(const fs::path& bin) {
+  std::vector<Run> out;
+  for (rt::Precision precision : {rt::Precision::f64, rt::Precision::f32})
+    for (const rt::ModelInfo& m : rt::models())
+      for (const rt::Config& config : rt::configs()) {
+        if (config.model != m.name || config.precision != precision) continue;
+        Run c;
+        c.model = m.name;
+        c.impl = rt::impl_name(config.impl);
+        c.precision = rt::precision_name(precision);
+        c.paper_row = m.paper_row;
+        c.baseline = m.baseline;
+        c.exe = bin / ("rt-" + config.name());
+        if (!fs::exists(c.exe)) usage("--bin: " + c.exe.string() + ": no such executable (build the tree first)");
+        out.push_back(std::move(c));
+      }
   return out;
 }
 
@@ -144,7 +143,7 @@ int run(const std::vector<std::string>& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-nlohmann::json render(const Options& o, const Config& c, bool prepass, const fs::path& png, const fs::path& stats) {
+nlohmann::json render(const Options& o, const Run& c, bool prepass, const fs::path& png, const fs::path& stats) {
   std::vector<std::string> args = {c.exe.string(), "--scene", o.scene, "--out", png.string(), "--size", o.size,
                                    "--threads", std::to_string(o.threads), "--stats-json", stats.string(), "--quiet",
                                    "--model", c.model, "--precision", c.precision};
@@ -177,12 +176,17 @@ struct PaperRow {
   double full_ratio, without_ratio;
 };
 const std::map<std::string, PaperRow> paper = {
-    {"3dla", {"1.00 (23.3 s)", "1.00 (0.99 s)", "52 KB", "6.2 MB", 1.00, 1.00}},
-    {"3dga", {"2.56", "1.86", "64 KB", "6.7 MB", 2.56, 1.86}},
-    {"4dla", {"1.05", "1.22", "56 KB", "6.4 MB", 1.05, 1.22}},
-    {"4dga", {"2.97", "2.62", "72 KB", "7.7 MB", 2.97, 2.62}},
-    {"5dga", {"5.71", "4.58", "100 KB", "9.9 MB", 5.71, 4.58}},
+    {"3D LA", {"1.00 (23.3 s)", "1.00 (0.99 s)", "52 KB", "6.2 MB", 1.00, 1.00}},
+    {"3D GA", {"2.56", "1.86", "64 KB", "6.7 MB", 2.56, 1.86}},
+    {"4D LA", {"1.05", "1.22", "56 KB", "6.4 MB", 1.05, 1.22}},
+    {"4D GA", {"2.97", "2.62", "72 KB", "7.7 MB", 2.97, 2.62}},
+    {"5D GA", {"5.71", "4.58", "100 KB", "9.9 MB", 5.71, 4.58}},
 };
+// A configuration's row of the paper's Figure 4 (its model's), or null.
+const PaperRow* paper_of(const Run& c) {
+  auto it = paper.find(c.paper_row);
+  return it == paper.end() ? nullptr : &it->second;
+}
 
 double spread(const std::vector<double>& v) {
   return *std::max_element(v.begin(), v.end()) / *std::min_element(v.begin(), v.end());
@@ -191,7 +195,7 @@ constexpr double kNoisy = 1.05;  // max/min over rounds above this: the row is f
 
 // The plot: ratios to 3dla for both columns, ours in double and float beside
 // the paper's, one group per GA or 4D model and implementation.
-void write_plot(const std::vector<Config>& configs, const std::map<std::string, double>& ratio_full,
+void write_plot(const std::vector<Run>& configs, const std::map<std::string, double>& ratio_full,
                 const std::map<std::string, double>& ratio_without, const Options& o) {
   fs::path dir = fs::temp_directory_path() / ("figure4-plot-" + std::to_string(getpid()));
   fs::create_directories(dir);
@@ -199,22 +203,23 @@ void write_plot(const std::vector<Config>& configs, const std::map<std::string, 
     std::ofstream data(dir / "ratios.dat");
     data << "# label full_double full_float full_2003 without_double without_float without_2003\n";
     std::vector<std::string> seen;
-    for (const Config& c : configs) {
+    for (const Run& c : configs) {
       std::string key = c.model + "/" + c.impl + "/", label = c.model + (c.impl == "none" ? "" : " " + c.impl);
-      if (c.model == "3dla" || std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
+      if (c.baseline || std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
       seen.push_back(key);
       auto get = [](const std::map<std::string, double>& m, const std::string& k) {
         auto it = m.find(k);
         return it == m.end() ? std::string("NaN") : fixed(it->second, 4);
       };
-      const PaperRow& p = paper.at(c.model);
+      const PaperRow* p = paper_of(c);
+      auto paper_ratio = [&](double PaperRow::*r) { return p ? fixed(p->*r, 2) : std::string("NaN"); };
       data << '"' << label << "\" " << get(ratio_full, key + "double") << ' ' << get(ratio_full, key + "float") << ' '
-           << p.full_ratio << ' ' << get(ratio_without, key + "double") << ' ' << get(ratio_without, key + "float")
-           << ' ' << p.without_ratio << "\n";
+           << paper_ratio(&PaperRow::full_ratio) << ' ' << get(ratio_without, key + "double") << ' '
+           << get(ratio_without, key + "float") << ' ' << paper_ratio(&PaperRow::without_ratio) << "\n";
     }
     // A precision not built has no bars (gnuplot refuses a column of NaN).
     auto built = [&](const char* precision) {
-      return std::any_of(configs.begin(), configs.end(), [&](const Config& c) { return c.precision == precision; });
+      return std::any_of(configs.begin(), configs.end(), [&](const Run& c) { return c.precision == precision; });
     };
     auto plot_line = [&](int column) {
       std::string data = "'" + (dir / "ratios.dat").string() + "'", line = "plot ";
@@ -252,7 +257,7 @@ void write_plot(const std::vector<Config>& configs, const std::map<std::string, 
 
 int main(int argc, char** argv) {
   Options o = parse(argc, argv);
-  std::vector<Config> configs = discover(o.bin);
+  std::vector<Run> configs = discover(o.bin);
   if (configs.empty()) usage("no rt-* executables in " + o.bin.string());
   fs::path work = fs::temp_directory_path() / ("figure4-" + std::to_string(getpid()));
   fs::create_directories(work);
@@ -260,7 +265,7 @@ int main(int argc, char** argv) {
     int total = o.runs * int(configs.size()), done = 0;
     const bool tty = isatty(2);  // a progress line on a terminal; in a log, one plain line per configuration
     for (int round = 0; round < o.runs; ++round) {
-      for (Config& c : configs) {
+      for (Run& c : configs) {
         ++done;
         if (tty)
           std::cerr << "\rfigure4: round " << round + 1 << "/" << o.runs << ", " << c.exe.filename().string() << " ("
@@ -281,11 +286,11 @@ int main(int argc, char** argv) {
       }
     }
     if (tty) std::cerr << "\n";
-    for (Config& c : configs) {
+    for (Run& c : configs) {
       c.stripped_bytes = stripped_size(c.exe, work);
-      const Config* base = nullptr;
-      for (const Config& b : configs)
-        if (b.model == "3dla" && b.precision == c.precision) base = &b;
+      const Run* base = nullptr;
+      for (const Run& b : configs)
+        if (b.baseline && b.precision == c.precision) base = &b;
       if (base) c.diff = rt::compare_images(rt::read_png((work / (base->exe.filename().string() + ".png")).string()),
                                             rt::read_png((work / (c.exe.filename().string() + ".png")).string()));
     }
@@ -308,10 +313,10 @@ int main(int argc, char** argv) {
      << " | 2003 w/o BSP | executable (stripped) | scene | ratio | 2003 memory | peak memory | pixels > 2/255"
      << " | mean diff (1/255) |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const Config& c : configs) {
-    const Config* base = nullptr;
-    for (const Config& b : configs)
-      if (b.model == "3dla" && b.precision == c.precision) base = &b;
+  for (const Run& c : configs) {
+    const Run* base = nullptr;
+    for (const Run& b : configs)
+      if (b.baseline && b.precision == c.precision) base = &b;
     double full = median(c.full), without = median(c.without_bsp);
     double ratio_full = base ? full / median(base->full) : 0, ratio_without = base ? without / median(base->without_bsp) : 0;
     double ratio_scene = base ? double(c.scene_total) / double(base->scene_total) : 0;
@@ -323,14 +328,13 @@ int main(int argc, char** argv) {
              fixed(*std::max_element(v.begin(), v.end()), 4) + "]";
     };
     auto flagged = [](double s) { return s > kNoisy ? "**" + fixed(s, 3) + "**" : fixed(s, 3); };
-    const PaperRow& p = paper.at(c.model);
-    bool paper_row = c.precision == "double";
+    const PaperRow* p = c.precision == "double" ? paper_of(c) : nullptr;
     md << "| " << c.model << " | " << c.impl << " | " << c.precision << " | " << fixed(full, 4) << " s" << range(c.full)
        << " | " << fixed(ratio_full, 2) << " | " << flagged(spread_full) << " | " << fixed(without, 4) << " s"
        << range(c.without_bsp) << " | " << fixed(ratio_without, 2) << " | " << flagged(spread_without) << " | "
-       << (paper_row ? p.full : "") << " | " << (paper_row ? p.without : "") << " | " << c.stripped_bytes << " | "
+       << (p ? p->full : "") << " | " << (p ? p->without : "") << " | " << c.stripped_bytes << " | "
        << fixed(double(c.scene_total) / 1024, 1) << " KiB | " << fixed(ratio_scene, 2) << " | "
-       << (paper_row ? p.memory : "") << " | " << fixed(double(c.peak_rss) / (1024 * 1024), 1) << " MiB | "
+       << (p ? p->memory : "") << " | " << fixed(double(c.peak_rss) / (1024 * 1024), 1) << " MiB | "
        << c.diff.pixels_over_2_of_255 << " | " << fixed(c.diff.mean_abs_diff, 3) << " |\n";
     nlohmann::json row = {{"model", c.model}, {"impl", c.impl}, {"precision", c.precision}};
     // One column's keys: its median, min, max and rounds, renders per round, spread.

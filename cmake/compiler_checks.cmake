@@ -7,7 +7,7 @@
 # float_round_trip.cpp reproduces it; where it fails, every target is built
 # with -fno-tree-slp-vectorize (measured on the paper scene: full-render
 # times within 2% of the vectorized build for 3dla and the specialized
-# models, 4dga generic 5% and 5dga generic about 15% slower). CTest runs the
+# models, the 4D and 5D GA generic ones 5% and about 15% slower). CTest runs the
 # probe again as a test, with the build's flags.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
 separate_arguments(probe_flags UNIX_COMMAND "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}}")

@@ -14,9 +14,10 @@ set(RT_FEATURES all CACHE STRING
     "Ray tracer features: all, or a list of ${RT_ALL_FEATURES} (raytrace --print-features SCENE)")
 
 # rt_core_library(NAME FEATURES): the model-neutral part of the core (scene
-# format, loading) and the command line, built with FEATURES (all, none or a
-# list). Its compile definition is PUBLIC, so that the models linking it
-# instantiate the core with the same features.
+# format, loading), built with FEATURES (all, none or a list), and NAME_app:
+# the command line of the programs on it. The features' compile definition is
+# PUBLIC, so that the models linking it instantiate the core with the same
+# features.
 function(rt_core_library name features)
   if(NOT features STREQUAL "all")
     foreach(f IN LISTS features)
@@ -30,17 +31,19 @@ function(rt_core_library name features)
   endif()
   set(src ${RT_SOURCE_DIR})
   get_target_property(texture_dir rt_assets RT_TEXTURE_DIR)
-  add_library(${name} STATIC ${src}/core/scene.cpp ${src}/core/features.cpp ${src}/core/workers.cpp ${src}/app/options.cpp)
+  add_library(${name} STATIC ${src}/core/scene.cpp ${src}/core/features.cpp ${src}/core/workers.cpp)
   target_include_directories(${name} PUBLIC ${src})
-  target_link_libraries(${name} PUBLIC rt_assets Threads::Threads nlohmann_json::nlohmann_json PRIVATE five_models_command)
+  target_link_libraries(${name} PUBLIC rt_assets Threads::Threads nlohmann_json::nlohmann_json)
   list(JOIN RT_ALL_FEATURES "," known)
-  target_compile_definitions(${name} PRIVATE RT_TEXTURE_DIR="${texture_dir}" GAIGEN_PROFILED=$<BOOL:${GAIGEN_PROFILE}>
-                                             RT_FEATURES_KNOWN="${known}")
+  target_compile_definitions(${name} PRIVATE RT_TEXTURE_DIR="${texture_dir}" RT_FEATURES_KNOWN="${known}")
   if(NOT features STREQUAL "all")
     list(JOIN features "," built)
     target_compile_definitions(${name} PUBLIC RT_FEATURES_BUILT="${built}")
   endif()
   target_compile_features(${name} PUBLIC cxx_std_20)
+  add_library(${name}_app STATIC ${src}/app/options.cpp)
+  target_link_libraries(${name}_app PUBLIC ${name} rt_config PRIVATE five_models_command)
+  target_compile_definitions(${name}_app PRIVATE GAIGEN_PROFILED=$<BOOL:${GAIGEN_PROFILE}>)
 endfunction()
 rt_core_library(rt_core "${RT_FEATURES}")
 if(NOT RT_FEATURES STREQUAL "all")
@@ -59,7 +62,7 @@ set(RT_MODELS_COMPILE_OPTIONS "" CACHE STRING "Extra compile options of the conf
 # Adds one configuration of the ray tracer: a static library rtm_<id> with the
 # instantiation run_model<TYPE>, the executable rt-<model>[-<impl>]-<precision>
 # that contains only it, and an entry in `raytrace`'s registry. IMPL is
-# "specialized" or "generic" for the GA models and omitted for 3dla and 4dla.
+# "specialized" or "generic" for a model on a generated algebra, omitted for the others.
 # CORE (default rt_core, see rt_core_library), EXE and UNLISTED (in neither
 # raytrace nor bench/) make an extra executable, such as the tests' one with
 # fewer features.
@@ -70,12 +73,17 @@ function(rt_add_model)
       message(FATAL_ERROR "rt_add_model: ${req} is required")
     endif()
   endforeach()
+  rt_config_name(RT_NAME ${A_MODEL} "${A_IMPL}" ${A_PRECISION})
+  set(exe rt-${RT_NAME})
   if(A_IMPL)
-    set(exe rt-${A_MODEL}-${A_IMPL}-${A_PRECISION})
-    set(RT_IMPL ${A_IMPL})
+    set(RT_IMPL_EXPR rt::Impl::${A_IMPL})
   else()
-    set(exe rt-${A_MODEL}-${A_PRECISION})
-    set(RT_IMPL none)
+    set(RT_IMPL_EXPR std::nullopt)
+  endif()
+  if(A_PRECISION STREQUAL "double")
+    set(RT_PRECISION_EXPR rt::Precision::f64)
+  else()
+    set(RT_PRECISION_EXPR rt::Precision::f32)
   endif()
   if(A_EXE)
     set(exe ${A_EXE})
@@ -85,27 +93,20 @@ function(rt_add_model)
   endif()
   string(MAKE_C_IDENTIFIER "m${exe}" RT_ID)
   set(RT_MODEL ${A_MODEL})
-  set(RT_PRECISION ${A_PRECISION})
   set(RT_TYPE ${A_TYPE})
   set(RT_HEADER ${A_HEADER})
+  string(REPLACE "-" " " RT_LABEL "${RT_NAME}")
   set(gen ${CMAKE_BINARY_DIR}/raytracer/generated)
-  # A listed configuration's entry also holds its viewer engine (rtview).
-  set(RT_VIEWER_INCLUDE "")
-  set(RT_VIEWER_FACTORY "")
-  if(NOT A_UNLISTED)
-    set(RT_VIEWER_INCLUDE "#include \"viewer/model_render_of.hpp\"\n")
-    set(RT_VIEWER_FACTORY "
-namespace rt::viewer {
-std::unique_ptr<ModelRender> make_${RT_ID}(std::shared_ptr<const LoadedScene> scene, RenderSettings s) {
-  return std::make_unique<ModelRenderOf<${A_TYPE}>>(std::move(scene), s, \"${exe}\");
-}
-}  // namespace rt::viewer
-")
-  endif()
   configure_file(${RT_SOURCE_DIR}/app/model_entry.cpp.in ${gen}/${RT_ID}_entry.cpp @ONLY)
   configure_file(${RT_SOURCE_DIR}/app/model_main.cpp.in ${gen}/${RT_ID}_main.cpp @ONLY)
-  add_library(rtm_${RT_ID} STATIC ${gen}/${RT_ID}_entry.cpp)
-  target_link_libraries(rtm_${RT_ID} PUBLIC ${A_CORE} ${A_LIBRARIES})
+  set(sources ${gen}/${RT_ID}_entry.cpp)
+  if(NOT A_UNLISTED)
+    # A listed configuration's library also holds its viewer engine (rtview).
+    configure_file(${RT_SOURCE_DIR}/app/viewer_entry.cpp.in ${gen}/${RT_ID}_viewer.cpp @ONLY)
+    list(APPEND sources ${gen}/${RT_ID}_viewer.cpp)
+  endif()
+  add_library(rtm_${RT_ID} STATIC ${sources})
+  target_link_libraries(rtm_${RT_ID} PUBLIC ${A_CORE}_app ${A_LIBRARIES})
   target_compile_options(rtm_${RT_ID} PRIVATE ${RT_MODELS_COMPILE_OPTIONS})
   add_executable(${exe} ${gen}/${RT_ID}_main.cpp)
   target_link_libraries(${exe} PRIVATE rtm_${RT_ID})
@@ -114,58 +115,76 @@ std::unique_ptr<ModelRender> make_${RT_ID}(std::shared_ptr<const LoadedScene> sc
     return()
   endif()
   set_property(GLOBAL APPEND PROPERTY RT_MODEL_IDS ${RT_ID})
-  # For the drivers in bench/ (read back with rt_model_configs below).
-  set_property(GLOBAL APPEND PROPERTY RT_MODEL_CONFIGS "${exe}|${A_TYPE}|${A_HEADER}|${A_MODEL}|${RT_IMPL}|${A_PRECISION}")
   set_property(GLOBAL APPEND PROPERTY RT_MODEL_LIBRARIES ${A_LIBRARIES})
-  set_property(GLOBAL APPEND PROPERTY RT_MODEL_ENTRIES "{\"${A_MODEL}\", \"${RT_IMPL}\", \"${A_PRECISION}\", &${RT_ID}_run}")
+  foreach(field MODEL TYPE HEADER IMPL_EXPR PRECISION_EXPR NAME LABEL)
+    set_property(GLOBAL PROPERTY RT_CONFIG_${RT_ID}_${field} "${RT_${field}}")
+  endforeach()
 endfunction()
 
-# rt_model_configs(CONFIGS LIBRARIES): every configuration rt_add_model
-# registered, and the libraries they need. rt_config_fields(config) sets, in the
-# caller's scope, rt_exe, rt_type, rt_header, rt_model, rt_impl ("none" for the
-# LA models), rt_precision and rt_id (rt_exe as a C identifier) from one of them.
-macro(rt_model_configs configs libraries)
-  get_property(${configs} GLOBAL PROPERTY RT_MODEL_CONFIGS)
-  get_property(${libraries} GLOBAL PROPERTY RT_MODEL_LIBRARIES)
-  list(REMOVE_DUPLICATES ${libraries})
-endmacro()
-macro(rt_config_fields config)
-  string(REPLACE "|" ";" rt_parts "${config}")
-  list(GET rt_parts 0 rt_exe)
-  list(GET rt_parts 1 rt_type)
-  list(GET rt_parts 2 rt_header)
-  list(GET rt_parts 3 rt_model)
-  list(GET rt_parts 4 rt_impl)
-  list(GET rt_parts 5 rt_precision)
-  string(MAKE_C_IDENTIFIER "${rt_exe}" rt_id)
-endmacro()
+# rt_config_sources(VAR TEMPLATE): TEMPLATE, a C++ file in which @RT_ID@ (the
+# configuration's C identifier), @RT_TYPE@, @RT_HEADER@, @RT_MODEL@,
+# @RT_IMPL_EXPR@, @RT_PRECISION_EXPR@ (its rt::Config's fields), @RT_NAME@
+# ("MODEL-specialized-double") and @RT_LABEL@ (the same with spaces) stand for
+# one configuration, configured once per configuration into the
+# caller's binary directory; VAR gets the files. A table over every
+# configuration includes rt_configs.inc instead (see app/config.cpp).
+function(rt_config_sources var template)
+  get_property(ids GLOBAL PROPERTY RT_MODEL_IDS)
+  get_filename_component(stem ${template} NAME_WE)
+  set(out "")
+  foreach(RT_ID IN LISTS ids)
+    foreach(field MODEL TYPE HEADER IMPL_EXPR PRECISION_EXPR NAME LABEL)
+      get_property(RT_${field} GLOBAL PROPERTY RT_CONFIG_${RT_ID}_${field})
+    endforeach()
+    configure_file(${template} ${CMAKE_CURRENT_BINARY_DIR}/generated/${stem}_${RT_ID}.cpp @ONLY)
+    list(APPEND out ${CMAKE_CURRENT_BINARY_DIR}/generated/${stem}_${RT_ID}.cpp)
+  endforeach()
+  set(${var} ${out} PARENT_SCOPE)
+endfunction()
 
-# The models: each line of raytracer/models/CMakeLists.txt is one configuration.
+# rt_config_libraries(VAR): the generated algebras the configurations link.
+function(rt_config_libraries var)
+  get_property(libraries GLOBAL PROPERTY RT_MODEL_LIBRARIES)
+  list(REMOVE_DUPLICATES libraries)
+  set(${var} ${libraries} PARENT_SCOPE)
+endfunction()
+
+# The models' configurations (models/CMakeLists.txt, from the registry).
 add_subdirectory(models)
 
-# raytrace: every configuration built above, chosen by --model/--impl/--precision.
-get_property(rt_ids GLOBAL PROPERTY RT_MODEL_IDS)
-get_property(rt_entries GLOBAL PROPERTY RT_MODEL_ENTRIES)
-set(rt_decls "")
-foreach(id IN LISTS rt_ids)
-  string(APPEND rt_decls "int ${id}_run(const Options& o);\n")
+# The registry as C++ data (app/config.cpp): rt_models.inc has one
+# RT_MODEL(name, header, type, algebra, paper_row, baseline) per model,
+# rt_configs.inc one RT_CONFIG(id, model, impl, precision) per configuration.
+set(rt_gen ${CMAKE_BINARY_DIR}/raytracer/generated)
+get_property(rt_models GLOBAL PROPERTY RT_MODELS)
+set(rt_models_inc "")
+foreach(model IN LISTS rt_models)
+  foreach(field HEADER TYPE ALGEBRA PAPER BASELINE)
+    rt_model_get(${field} ${model} ${field})
+  endforeach()
+  if(BASELINE)
+    set(BASELINE true)
+  else()
+    set(BASELINE false)
+  endif()
+  string(APPEND rt_models_inc "RT_MODEL(\"${model}\", \"${HEADER}\", \"${TYPE}\", \"${ALGEBRA}\", \"${PAPER}\", ${BASELINE})\n")
 endforeach()
-list(JOIN rt_entries ",\n    " rt_entry_list)
-file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/raytracer/generated/raytrace_main.cpp CONTENT
-"// Generated by raytracer/CMakeLists.txt: raytrace with every built model.
-#include \"app/options.hpp\"
+get_property(rt_ids GLOBAL PROPERTY RT_MODEL_IDS)
+set(rt_configs_inc "")
+foreach(id IN LISTS rt_ids)
+  foreach(field MODEL IMPL_EXPR PRECISION_EXPR)
+    get_property(${field} GLOBAL PROPERTY RT_CONFIG_${id}_${field})
+  endforeach()
+  string(APPEND rt_configs_inc "RT_CONFIG(${id}, \"${MODEL}\", ${IMPL_EXPR}, ${PRECISION_EXPR})\n")
+endforeach()
+file(CONFIGURE OUTPUT ${rt_gen}/rt_models.inc CONTENT "${rt_models_inc}" @ONLY)
+file(CONFIGURE OUTPUT ${rt_gen}/rt_configs.inc CONTENT "${rt_configs_inc}" @ONLY)
+add_library(rt_config STATIC app/config.cpp)
+target_include_directories(rt_config PUBLIC ${RT_SOURCE_DIR} ${rt_gen})
+target_compile_features(rt_config PUBLIC cxx_std_20)
 
-namespace rt::app {
-${rt_decls}}  // namespace rt::app
-
-int main(int argc, char** argv) {
-  using namespace rt::app;
-  static const ModelEntry entries[] = {
-    ${rt_entry_list}};
-  return main_with(argc, argv, entries);
-}
-" @ONLY)
-add_executable(raytrace ${CMAKE_BINARY_DIR}/raytracer/generated/raytrace_main.cpp)
+# raytrace: every configuration, chosen by --model/--impl/--precision.
+add_executable(raytrace app/raytrace_main.cpp)
 foreach(id IN LISTS rt_ids)
   target_link_libraries(raytrace PRIVATE rtm_${id})
 endforeach()

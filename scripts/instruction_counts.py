@@ -7,12 +7,12 @@ callgrind, counting only the render phase (the tile loop of
 Renderer::render: the same phase figure4 times, scene loading and the BSP
 build left out), with the BSP (full render) and without it (--prepass: the
 recorded candidates replayed), and writes each configuration's count beside
-3dla's, split by where the instructions go, and the model functions that are
-calls of their own, side by side with 3dla's.
+the baseline's (3D LA), split by where the instructions go, and the model
+functions that are calls of their own, side by side with the baseline's.
 
   scripts/instruction_counts.py [--bin build/bin] [--scene scenes/paper.scene]
       [--size 320x240] [--figure4 docs/results/figure4.json] [--jobs 2]
-      [--configs 3dla-double,4dga-generic-double,...] [--markdown FILE] [--json FILE]
+      [--configs NAME,...] [--markdown FILE] [--json FILE]
 
 Needs valgrind (callgrind, callgrind_annotate).
 """
@@ -26,14 +26,17 @@ import subprocess
 import sys
 import tempfile
 
-MODELS = ["3dla", "3dga", "4dla", "4dga", "5dga"]
-GA_MODELS = {"3dga", "4dga", "5dga"}
 # The render phase: the per-worker tile loop (a std::function) that
 # Renderer::for_tiles hands to run_workers for render(); the prepass has its
 # own, which is not counted.
 RENDER_PHASE = "std::_Function_handler<void (int), rt::Renderer<*>::for_tiles<*::render(*"
-MODEL_CLASS = re.compile(r"^rt::(LA3D|LA4D|GA3D|GA4D|GA5D)<[^>]*(<[^>]*>)?[^>]*>::(\w+)")
-ALGEBRA_FUNCTION = re.compile(r"^(e3ga|h3ga|c3ga)::(f32|f64)::(\w+)")
+# The registry's configurations (raytrace --list-configs --json), and from
+# them the baseline model, the model classes' and the algebras' function names;
+# set by load_registry.
+CONFIGS = []
+BASELINE = None
+MODEL_CLASS = None
+ALGEBRA_FUNCTION = None
 
 # Where instructions go, by function name (first match wins). Model
 # functions the compiler inlined count where they were inlined.
@@ -60,15 +63,27 @@ def load_figure4(path):
         sys.exit(f"instruction_counts.py: {path}: not figure4's JSON ({type(e).__name__}: {e})")
 
 
+def load_registry(bin_dir):
+    """Reads the registry from BIN/raytrace --list-configs --json."""
+    global CONFIGS, BASELINE, MODEL_CLASS, ALGEBRA_FUNCTION
+    exe = os.path.join(bin_dir, "raytrace")
+    if not os.access(exe, os.X_OK):
+        sys.exit(f"instruction_counts.py: {exe} is missing; run ./build.sh first")
+    CONFIGS = json.loads(subprocess.run([exe, "--list-configs", "--json"], check=True, capture_output=True,
+                                        text=True).stdout)
+    BASELINE = next(c["model"] for c in CONFIGS if c["baseline"])
+    classes = sorted({re.escape(c["type"]) for c in CONFIGS})
+    algebras = sorted({re.escape(c["algebra"]) for c in CONFIGS if c["algebra"]})
+    MODEL_CLASS = re.compile(r"^(" + "|".join(classes) + r")<[^>]*(<[^>]*>)?[^>]*>::(\w+)")
+    ALGEBRA_FUNCTION = re.compile(r"^(" + "|".join(algebras) + r")::(f32|f64)::(\w+)")
+
+
 def configurations(figure4):
+    """figure4's configurations, or else the registry's: double before float, in the registry's order."""
     if figure4:
         return list(figure4)
-    out = []
-    for precision in ("double", "float"):
-        for m in MODELS:
-            for impl in (["specialized", "generic"] if m in GA_MODELS else ["none"]):
-                out.append((m, impl, precision))
-    return out
+    return [(c["model"], c["impl"], c["precision"]) for p in ("double", "float") for c in CONFIGS
+            if c["precision"] == p]
 
 
 def exe_name(model, impl, precision):
@@ -173,7 +188,7 @@ def markdown(results, configs, times, args):
     lines = []
     lines.append(f"Scene {args.scene} at {args.size}, one thread, the render phase only (as figure4 times it), "
                  "counted by callgrind (`scripts/instruction_counts.py`): millions of instructions executed, "
-                 "and the ratio to 3dla in the same precision" + (f", beside the time ratio of {args.figure4}. "
+                 f"and the ratio to {BASELINE} in the same precision" + (f", beside the time ratio of {args.figure4}. "
                                                                    if times else ". ") +
                  "Instructions are not cycles (a division or a cache miss costs more than an addition), "
                  "but they do not move with the machine's load.")
@@ -186,7 +201,7 @@ def markdown(results, configs, times, args):
     lines.append("|---|---|---|" + "---:|" * (6 if timed else 4))
     for c in configs:
         m, impl, p = c
-        base = results[("3dla", "none", p)]
+        base = results[(BASELINE, "none", p)]
         r = results[c]
         t = times.get(c, {})
         def ratio(mode):
@@ -201,14 +216,14 @@ def markdown(results, configs, times, args):
     for mode, title in (("full", "full render"), ("prepass", "without BSP")):
         lines.append(f"### Where the instructions go, {title}")
         lines.append("")
-        lines.append(f"{shown.capitalize()}, millions, and the difference to 3dla. Leaf tests are the shared four-at-a-time "
+        lines.append(f"{shown.capitalize()}, millions, and the difference to {BASELINE}. Leaf tests are the shared four-at-a-time "
                      "triangle tests (core/lanes.hpp); traversal is the BSP walk with the model's inlined crossing "
                      "and bounding-sphere tests; shading is Renderer::trace with what it inlined; model and "
                      "generated functions are those the compiler left as calls.")
         lines.append("")
         lines.append("| configuration | " + " | ".join(cats) + " | total |")
         lines.append("|---|" + "---:|" * (len(cats) + 1))
-        base = results[("3dla", "none", shown)][mode]
+        base = results[(BASELINE, "none", shown)][mode]
         for c in configs:
             if c[2] != shown:
                 continue
@@ -216,9 +231,9 @@ def markdown(results, configs, times, args):
             cells = []
             for cat in cats:
                 v, b = r["categories"][cat], base["categories"][cat]
-                cells.append(mega(v) if c[0] == "3dla" else f"{mega(v)} ({'+' if v >= b else ''}{mega(v - b)})")
+                cells.append(mega(v) if c[0] == BASELINE else f"{mega(v)} ({'+' if v >= b else ''}{mega(v - b)})")
             tot = r["total"]
-            cells.append(mega(tot) if c[0] == "3dla" else f"{mega(tot)} (+{mega(tot - base['total'])})")
+            cells.append(mega(tot) if c[0] == BASELINE else f"{mega(tot)} (+{mega(tot - base['total'])})")
             lines.append(f"| {exe_name(*c)[3:]} | " + " | ".join(cells) + " |")
         lines.append("")
     lines.append("### The model functions that are calls of their own")
@@ -249,8 +264,8 @@ def main():
                     help="figure4's JSON of the same scene and size, for its configurations and time ratios "
                          "('' for none: every configuration, no time ratios)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
-    ap.add_argument("--configs", help="comma-separated, as the executables' names without rt- "
-                    "(3dla-double,4dga-generic-double); 3dla of each precision is always measured")
+    ap.add_argument("--configs", help="comma-separated names, as `raytrace --list-configs` prints them; "
+                    "the baseline of each precision is always measured")
     ap.add_argument("--markdown")
     ap.add_argument("--json")
     args = ap.parse_args()
@@ -259,6 +274,7 @@ def main():
             sys.exit(f"instruction_counts.py: {tool} not found (Debian package valgrind)")
     if not os.path.exists(args.scene):
         sys.exit(f"instruction_counts.py: {args.scene}: no such scene")
+    load_registry(args.bin)
     times = load_figure4(args.figure4) or {}
     configs = configurations(times)
     if args.configs:
@@ -267,7 +283,7 @@ def main():
         if unknown:
             sys.exit(f"instruction_counts.py: --configs: unknown configuration(s) {', '.join(sorted(unknown))}")
         precisions = {c[2] for c in configs if exe_name(*c)[3:] in wanted}
-        configs = [c for c in configs if exe_name(*c)[3:] in wanted or (c[0] == "3dla" and c[2] in precisions)]
+        configs = [c for c in configs if exe_name(*c)[3:] in wanted or (c[0] == BASELINE and c[2] in precisions)]
     for c in configs:
         if not os.access(os.path.join(args.bin, exe_name(*c)), os.X_OK):
             sys.exit(f"instruction_counts.py: {os.path.join(args.bin, exe_name(*c))} is missing; run ./build.sh first")

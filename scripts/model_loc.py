@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Lines of code of each of the paper's computations in each of the five models.
+"""Lines of code of each of the paper's computations in each model of the registry.
 
     scripts/model_loc.py                  print the tables (markdown)
     scripts/model_loc.py --write FILE     replace the tables in FILE (between the markers)
@@ -25,17 +25,25 @@ silently dropping out of the table.
 import argparse
 import os
 import re
+import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
-MODELS = [  # column, header, spec
-    ("3dla", "raytracer/models/la3d.hpp", None),
-    ("3dga", "raytracer/models/ga3d.hpp", "algebras/e3ga.gaspec"),
-    ("4dla", "raytracer/models/la4d.hpp", None),
-    ("4dga", "raytracer/models/ga4d.hpp", "algebras/h3ga.gaspec"),
-    ("5dga", "raytracer/models/ga5d.hpp", "algebras/c3ga.gaspec"),
-]
+
+def registry():
+    """The registry's models (cmake/list_registry.cmake): (name, header, spec or None, class)."""
+    out = subprocess.run(["cmake", "-P", os.path.join(ROOT, "cmake", "list_registry.cmake")], check=True,
+                         capture_output=True, text=True).stdout
+    models = []
+    for line in out.splitlines():
+        name, algebra, _, stem, klass = line.split()
+        models.append((name, f"raytracer/models/{stem}.hpp", None if algebra == "-" else f"algebras/{algebra}.gaspec",
+                       klass))
+    return models
+
+
+MODELS = registry()  # column, header, spec, class
 
 
 def fn(name, params=None):
@@ -43,70 +51,42 @@ def fn(name, params=None):
     return ("fn", name, params)
 
 
-def struct(name):
-    return ("struct", name, None)
+def type_(name):
+    """A member type, a struct or an alias."""
+    return ("type", name, None)
 
 
-def using(name):
-    return ("using", name, None)
-
-
-ALL = object()  # the same entities in every model
-
-# (group, computation, paper section, {model: [entities]} or ALL: [entities])
+# (group, computation, paper section, [entities]), the same entities in every
+# model (the Model concept's); what else the class holds, the model's own
+# algebra and helpers, is "the rest of the model class".
 ROWS = [
-    ("ray tracer", "point and direction from coordinates", "3", {ALL: [fn("point"), fn("direction")]}),
-    ("ray tracer", "line through two points", "3", {ALL: [fn("line", r"Point& \w+, const Point&")]}),
-    ("ray tracer", "plane through a point, with a normal", "3", {ALL: [fn("plane", r"Point&.*Direction&")]}),
-    ("ray tracer", "sphere from centre and radius", "3", {ALL: [fn("sphere")]}),
-    ("ray tracer", "triangle set-up (once per triangle)", "3", {ALL: [fn("triangle"), fn("plane_of")]}),
-    ("paper", "rotation/translation operator from a motion", "x.1", {ALL: [fn("transform")]}),
-    ("paper", "rotation/translation of a point", "x.1", {
-        "3dla": [fn("apply", r"Point&")], "3dga": [fn("apply", r"Point&")], "4dla": [fn("apply", r"Point&")],
-        "4dga": [fn("apply", r"const X&")], "5dga": [fn("apply", r"Point&")]}),
-    ("paper", "rotation of a direction", "x.1", {ALL: [fn("rotate")]}),
-    ("paper", "rotation/translation of a line", "x.1", {ALL: [fn("apply", r"Line&")]}),
-    ("paper", "rotation/translation of a plane", "x.1", {
-        "3dla": [fn("apply", r"Plane&")], "3dga": [fn("apply", r"Plane&")], "4dla": [fn("apply", r"Plane&")],
-        "4dga": [fn("apply", r"const X&")], "5dga": [fn("apply", r"Plane&")]}),
-    ("paper", "line-plane intersection (BSP crossing)", "x.2", {ALL: [fn("cross", r"Line&")]}),
-    ("ray tracer", "traversal form and axis-plane crossing (BSP)", "x.2",
-     {ALL: [fn("axis_line"), fn("cross", r"AxisLine")]}),
-    ("ray tracer", "triangle form for the four-at-a-time filter (BSP leaves)", "x.2", {ALL: [fn("triangle_form")]}),
-    ("paper", "line-triangle intersection", "x.2", {ALL: [fn("intersect", r"Triangle&")]}),
-    ("paper", "line-sphere intersection", "x.3", {ALL: [fn("intersect", r"Sphere&")]}),
-    ("paper", "reflection of a directed line", "x.4", {ALL: [fn("reflect")]}),
-    ("paper", "refraction (Snell's law)", "x.5", {ALL: [fn("refract")]}),
-    ("paper", "angle between a line and a plane's normal", "3", {ALL: [fn("cos_angle", r"Plane&")]}),
-    ("paper", "angle between two lines", "3", {ALL: [fn("cos_angle", r"Line& \w+, const Line&")]}),
-    ("paper", "distance between two points", "3", {ALL: [fn("distance")]}),
-    ("paper", "signed distance of a point to a plane", "3", {ALL: [fn("signed_distance")]}),
-    ("shading", "blend of shading normals", "-", {ALL: [fn("blend")]}),
-    ("shading", "coordinates out (BSP build, bounds)", "-", {ALL: [fn("coordinates")]}),
-    ("shading", "chains of motions: compose, renormalize (issue 12)", "-", {
-        "3dla": [fn("compose"), fn("renormalize")], "3dga": [fn("compose"), fn("renormalize")],
-        "4dla": [fn("compose"), fn("renormalize"), fn("rigid")],
-        "4dga": [fn("compose"), fn("renormalize"), struct("Matrix"), fn("matrix_of")],
-        "5dga": [fn("compose"), fn("renormalize")]}),
-    ("model", "representations (the seven Model types)", "x", {
-        "3dla": [using("Point"), using("Direction"), struct("Line"), struct("Plane"), struct("Sphere"),
-                 struct("Transform"), struct("Triangle")],
-        "3dga": [using("Point"), using("Direction"), struct("Line"), struct("Plane"), struct("Sphere"),
-                 struct("Transform"), struct("Triangle")],
-        "4dla": [using("Point"), using("Direction"), struct("Plucker"), struct("Line"), struct("Plane"),
-                 struct("Sphere"), struct("Transform"), struct("Triangle")],
-        "4dga": [using("Point"), using("Direction"), struct("Line"), using("Plane"), struct("Sphere"),
-                 using("Transform"), struct("Triangle")],
-        "5dga": [using("Point"), using("Direction"), struct("Line"), struct("Plane"), using("Sphere"),
-                 using("Transform"), struct("Triangle")]}),
-    ("model", "the model's own algebra and helpers", "-", {
-        "3dla": [struct("Vec"), fn("add"), fn("sub"), fn("mul"), fn("madd"), fn("dot"), fn("cross_product"),
-                 fn("unit")],
-        "3dga": [fn("scalar"), fn("sandwich")],
-        "4dla": [struct("Vec3"), fn("add"), fn("sub"), fn("mul", r"F s"), fn("madd"), fn("dot"),
-                 fn("cross_product"), struct("Vec4"), fn("side"), fn("line_through"), fn("mul", r"\[4\]\[4\]")],
-        "4dga": [fn("dir")],
-        "5dga": [fn("direction_of"), fn("as_point")]}),
+    ("ray tracer", "point and direction from coordinates", "3", [fn("point"), fn("direction")]),
+    ("ray tracer", "line through two points", "3", [fn("line", r"Point& \w+, const Point&")]),
+    ("ray tracer", "plane through a point, with a normal", "3", [fn("plane", r"Point&.*Direction&")]),
+    ("ray tracer", "sphere from centre and radius", "3", [fn("sphere")]),
+    ("ray tracer", "triangle set-up (once per triangle)", "3", [fn("triangle"), fn("plane_of")]),
+    ("paper", "rotation/translation operator from a motion", "x.1", [fn("transform")]),
+    # A model may move every kind of element with one template (const X&).
+    ("paper", "rotation/translation of a point", "x.1", [fn("apply", r"Point&|const X&")]),
+    ("paper", "rotation of a direction", "x.1", [fn("rotate")]),
+    ("paper", "rotation/translation of a line", "x.1", [fn("apply", r"Line&")]),
+    ("paper", "rotation/translation of a plane", "x.1", [fn("apply", r"Plane&|const X&")]),
+    ("paper", "line-plane intersection (BSP crossing)", "x.2", [fn("cross", r"Line&")]),
+    ("ray tracer", "traversal form and axis-plane crossing (BSP)", "x.2", [fn("axis_line"), fn("cross", r"AxisLine")]),
+    ("ray tracer", "triangle form for the four-at-a-time filter (BSP leaves)", "x.2", [fn("triangle_form")]),
+    ("paper", "line-triangle intersection", "x.2", [fn("intersect", r"Triangle&")]),
+    ("paper", "line-sphere intersection", "x.3", [fn("intersect", r"Sphere&")]),
+    ("paper", "reflection of a directed line", "x.4", [fn("reflect")]),
+    ("paper", "refraction (Snell's law)", "x.5", [fn("refract")]),
+    ("paper", "angle between a line and a plane's normal", "3", [fn("cos_angle", r"Plane&")]),
+    ("paper", "angle between two lines", "3", [fn("cos_angle", r"Line& \w+, const Line&")]),
+    ("paper", "distance between two points", "3", [fn("distance")]),
+    ("paper", "signed distance of a point to a plane", "3", [fn("signed_distance")]),
+    ("shading", "blend of shading normals", "-", [fn("blend")]),
+    ("shading", "coordinates out (BSP build, bounds)", "-", [fn("coordinates")]),
+    ("shading", "chains of motions: compose, renormalize", "-", [fn("compose"), fn("renormalize")]),
+    ("model", "representations (the seven Model types)", "x",
+     [type_(t) for t in ("Point", "Direction", "Line", "Plane", "Sphere", "Transform", "Triangle")]),
 ]
 
 MARK = ("<!-- model_loc.py: begin (generated; run scripts/model_loc.py --write docs/models.md) -->",
@@ -129,12 +109,12 @@ def is_code(line):
 
 
 class Header:
-    def __init__(self, path):
+    def __init__(self, path, klass):
         self.path = path
         with open(os.path.join(ROOT, path), encoding="utf-8") as f:
             self.lines = f.read().split("\n")
         self.code = [code_part(l) for l in self.lines]
-        self.klass = self._class_range()
+        self.klass = self._class_range(klass)
 
     def _match_brace(self, i, open_ch="{", close_ch="}"):
         """From line i, the line of the brace closing the first `open_ch` at or after line i."""
@@ -149,9 +129,9 @@ class Header:
                         return j
         raise SystemExit(f"{self.path}:{i + 1}: unbalanced braces")
 
-    def _class_range(self):
+    def _class_range(self, klass):
         for i, c in enumerate(self.code):
-            if re.match(r"\s*struct (LA3D|LA4D|GA3D|GA4D|GA5D)\s*\{", c):
+            if re.match(r"\s*struct " + re.escape(klass) + r"\s*\{", c):
                 return (i, self._match_brace(i))
         raise SystemExit(f"{self.path}: no model class")
 
@@ -191,11 +171,10 @@ class Header:
                     first -= 1
                 # a declaration ends at ';' before any '{'
                 hits.append((first, self._match_brace(i)))
-            elif kind == "struct":
+            elif kind == "type":
                 if re.match(r"\s*struct " + re.escape(name) + r"\s*\{", c):
                     hits.append((i, self._match_brace(i)))
-            elif kind == "using":
-                if re.match(r"\s*using " + re.escape(name) + r"\s*=", c):
+                elif re.match(r"\s*using " + re.escape(name) + r"\s*=", c):
                     j = i
                     while ";" not in self.code[j]:
                         j += 1
@@ -257,15 +236,14 @@ def spec_counts(path):
 
 
 def measure():
-    headers = {m: Header(h) for m, h, _ in MODELS}
+    headers = {m: Header(h, k) for m, h, _, k in MODELS}
     rows = []  # (group, label, section, {model: (lines, shared, eqs)})
-    used = {m: {} for m, _, _ in MODELS}  # line index -> the rows counting it
+    used = {m: {} for m, _, _, _ in MODELS}  # line index -> the rows counting it
     found = []
-    for r, (group, label, section, sel) in enumerate(ROWS):
+    for r, (group, label, section, ents) in enumerate(ROWS):
         cells = {}
-        for m, _, _ in MODELS:
+        for m, _, _, _ in MODELS:
             h = headers[m]
-            ents = sel.get(m, sel.get(ALL))
             lines, texts = set(), []
             for e in ents:
                 first, last = h.find(e)
@@ -279,7 +257,7 @@ def measure():
         rows.append((group, label, section,
                      {m: (len(ls), any(len(used[m][i]) > 1 for i in ls), eqs) for m, (ls, eqs) in cells.items()}))
     totals = {}
-    for m, hpath, spec in MODELS:
+    for m, hpath, spec, _ in MODELS:
         h = headers[m]
         lo, hi = h.klass
         klass = h.code_lines(lo, hi)
@@ -299,7 +277,7 @@ def measure():
 
 
 def table(rows, totals):
-    names = [m for m, _, _ in MODELS]
+    names = [m for m, _, _, _ in MODELS]
     out = []
     sec = {"x": "4.x", "x.1": "4.x.1", "x.2": "4.x.2", "x.3": "4.x.3", "x.4": "4.x.4", "x.5": "4.x.5", "3": "3",
            "-": ""}
@@ -319,7 +297,7 @@ def table(rows, totals):
                 continue
             lab = f"*{label}*" if g == "paper" else label
             out.append(f"| {lab} | {sec[section]} | " + " | ".join(cell(cells[m]) for m in names) + " |")
-    out.append("| the rest of the model class (aliases, name, access) | | " +
+    out.append("| the rest of the model class (the model's own algebra and helpers, aliases, name, access) | | " +
                " | ".join(str(totals[m]["rest"]) for m in names) + " |")
     out.append("| **the model class** | | " + " | ".join(f"**{totals[m]['class']}**" for m in names) + " |")
     out.append("| the whole header, code lines | | " + " | ".join(str(totals[m]["whole"]) for m in names) + " |")
@@ -337,7 +315,7 @@ def table(rows, totals):
     out.append("| algebra spec: `function` statements | | " + " | ".join(spec(m, "function") for m in names) + " |")
     out.append("| algebra spec: all statements | | " + " | ".join(spec(m, "all") for m in names) + " |")
     out.append("")
-    out.append("`*` the function also serves another row (4dga's one `apply` template moves points and planes); "
+    out.append("`*` the function also serves another row (one `apply` template that moves points and planes); "
                "the totals count each line once. In parentheses: of the spec's functions, those in the spec's "
                "section \"for benchmarks and tests\" (not for the model).")
     out.append("")

@@ -1,22 +1,24 @@
 #!/usr/bin/env bash
 # The profile-guided loop of the paper's section 5.2, as one command:
-#   scripts/pgo.sh [--scene FILE ...] [--model 3dga|4dga|5dga ...] [--from-thin]
+#   scripts/pgo.sh [--scene FILE ...] [--model M ...] [--from-thin]
 #                  [--only-used] [--runs N] [--size WxH] [--markdown FILE]
-# Round 0 builds the GA models' specialized double executables from the specs
+# Round 0 builds the specialized double executables of the models on a
+# generated algebra (the registry's, default: all of them) from the specs
 # (algebras/, or algebras/thin with --from-thin: types and constants, no
 # functions) and renders every scene with each, profiled. Each later round
 # regenerates from all the profiles so far (gaigen --profile, and --only-used
 # with --only-used), rebuilds and renders again, until no fallback is left
 # (at most 3 rounds). Then every round's unprofiled executables, the full
-# specs' (build/bin, from ./build.sh) and 3dla are timed in alternation (in an
+# specs' (build/bin, from ./build.sh) and the baseline (3D LA) are timed in alternation (in an
 # order that rotates each run), and
 # the table is printed (and written to FILE with --markdown): per model and
-# round, fallbacks, generated functions, the full-render ratio to 3dla (render
+# round, fallbacks, generated functions, the full-render ratio to the baseline (render
 # phase, medians of N runs, one thread, at 640x480 unless --size says), generated code, the stripped
-# executable and the image difference against 3dla.
+# executable and the image difference against the baseline.
 # Work goes to build-pgo/: profiled/ and plain/ trees, profiles/, exes/rK/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/registry.sh
 
 scenes=() models=() from_thin=0 only_used=0 runs=5 size=640x480 markdown=""
 usage() { sed -n '2,4p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
@@ -35,14 +37,17 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ ${#scenes[@]} -gt 0 ] || scenes=("$PWD/scenes/paper.scene")
-[ ${#models[@]} -gt 0 ] || models=(3dga 4dga 5dga)
+ga=$(ga_models | tr '\n' ' ')
+[ ${#models[@]} -gt 0 ] || read -r -a models <<<"$ga"
 [[ "$runs" =~ ^[1-9][0-9]*$ ]] || { echo "pgo.sh: --runs needs a positive number" >&2; exit 2; }
-declare -A algebra_of=([3dga]=e3ga [4dga]=h3ga [5dga]=c3ga)
+declare -A algebra_of
 for m in "${models[@]}"; do
-  [ -n "${algebra_of[$m]:-}" ] || { echo "pgo.sh: --model $m: only the GA models (3dga, 4dga, 5dga) are generated" >&2; exit 2; }
+  [[ " $ga " =~ " $m " ]] || { echo "pgo.sh: --model $m: only the models on a generated algebra (${ga% }) are generated" >&2; exit 2; }
+  algebra_of[$m]=$(algebra_of "$m")
 done
+baseline=$(baseline_model)
 for s in "${scenes[@]}"; do [ -f "$s" ] || { echo "pgo.sh: no scene $s" >&2; exit 2; }; done
-for exe in gaigen imgdiff rt-3dla-double; do
+for exe in gaigen imgdiff "rt-$baseline-double"; do
   [ -x build/bin/$exe ] || { echo "pgo.sh: build/bin/$exe is missing; run ./build.sh first" >&2; exit 1; }
 done
 specs=$PWD/algebras
@@ -107,7 +112,7 @@ for round in 0 1 2 3; do
 done
 [ $left = 0 ] || log "fallbacks are left after round $last (see $work/profiles)"
 
-# Timing: rounds of 3dla, the full specs' executables and every round's, in
+# Timing: rounds of the baseline, the full specs' executables and every round's, in
 # alternation; the render phase of each run, one thread.
 render_seconds() {  # EXE SCENE OUT.png
   "$1" --scene "$2" --out "$3" --size "$size" --threads 1 --quiet --stats-json "$work/stats.json" > /dev/null &&
@@ -119,7 +124,7 @@ for s in "${scenes[@]}"; do
   log "timing on $sn: $runs runs"
   # key|executable, in an order that rotates by one each run, so that no
   # configuration always runs right after the same one.
-  configs=("3dla|build/bin/rt-3dla-double")
+  configs=("$baseline|build/bin/rt-$baseline-double")
   for m in "${models[@]}"; do
     configs+=("$m.full|build/bin/$(exe_of "$m")")
     for ((k = 0; k <= last; ++k)); do configs+=("$m.$k|$work/exes/r$k/$(exe_of "$m")"); done
@@ -135,7 +140,7 @@ for s in "${scenes[@]}"; do
 done
 median() { tr ' ' '\n' | grep . | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 spread() { tr ' ' '\n' | grep . | sort -g | awk 'NR == 1 { lo = $1 } { hi = $1 } END { printf "%.3f-%.3f", lo, hi }'; }
-over() { build/bin/imgdiff "$work/images/3dla.$2.png" "$1" | awk '$1 == "pixels_over_2_of_255" { print $2 }'; }
+over() { build/bin/imgdiff "$work/images/$baseline.$2.png" "$1" | awk '$1 == "pixels_over_2_of_255" { print $2 }'; }
 
 table=$work/pgo.md
 {
@@ -149,10 +154,10 @@ table=$work/pgo.md
   echo
   for s in "${scenes[@]}"; do
     sn=$(basename "$s" .scene)
-    t3=$(echo "${times[3dla.$sn]}" | median)
-    echo "### $sn (3dla: $(printf '%.3f' "$t3") s)"
+    t3=$(echo "${times[$baseline.$sn]}" | median)
+    echo "### $sn ($baseline: $(printf '%.3f' "$t3") s)"
     echo
-    echo "| model | build | fallbacks | functions | ratio to 3dla | render s (min-max) | generated lines | generated bytes | stripped exe bytes | px > 2/255 vs 3dla |"
+    echo "| model | build | fallbacks | functions | ratio to $baseline | render s (min-max) | generated lines | generated bytes | stripped exe bytes | px > 2/255 vs $baseline |"
     echo "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"
     for m in "${models[@]}"; do
       tf=$(echo "${times[$m.full.$sn]}" | median)

@@ -15,7 +15,7 @@
 # GAIGEN_ALGEBRAS_COMPILE_OPTIONS; their straight-line code takes three to
 # fifteen times as long at -O1, c3ga.cpp 64 s against 4 s), and each
 # configuration's instantiation and the model tests (RT_MODELS_COMPILE_OPTIONS;
-# 740 of the build's 1190 CPU seconds at -O1, the ga4d render test 89 s against
+# 740 of the build's 1190 CPU seconds at -O1, one model's render test 89 s against
 # 10 s). All of them run in seconds either way; the rest stays at -O1. Left out:
 #  - the 8D algebras rand8 and cl44 (GAIGEN_TESTS_8D=OFF): 18 MB of generated
 #    code, minutes to compile even at -O0, whose checks run the same generated
@@ -39,11 +39,11 @@
 #    rtview, gaigen-ui and stability, which are not built here (the cli.*
 #    checks of the programs built here run), and figure4.quick (tests/bench),
 #    a benchmark's output, not memory;
-# The renders: tests/raytracer/data/small.scene at its 64x48 with every model,
-# implementation and precision through build-sanitize/bin/raytrace, each
-# compared with 3dla double by imgdiff under the model tests' bound (no NaN or
-# black pixel where 3dla has colour, under 0.05% of pixels over 2/255, mean
-# under 0.1/255).
+# The renders: tests/raytracer/data/small.scene at its 64x48 with every
+# configuration of the registry (scripts/registry.sh) through
+# build-sanitize/bin/raytrace, each compared with the baseline's (3D LA) double
+# by imgdiff under the model tests' bound (no NaN or black pixel where the
+# baseline has colour, under 0.05% of pixels over 2/255, mean under 0.1/255).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ $# -eq 0 ] || { echo "usage: scripts/sanitize.sh" >&2; exit 2; }
@@ -53,11 +53,19 @@ log=$dir/build.log
 flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all"
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_COMPILER=clang++-14 \
   -DCMAKE_CXX_FLAGS="$flags" -DGAIGEN_TESTS_8D=OFF -DGAIGEN_TESTS_COMPILE_OPTIONS=-O0 -DGAIGEN_ALGEBRAS_COMPILE_OPTIONS=-O0 -DRT_MODELS_COMPILE_OPTIONS=-O0 > "$log" 2>&1 || { cat "$log"; exit 1; }
+source scripts/registry.sh
+baseline=$(baseline_model)
+# Every model's tests (tests/models/STEM/, target STEM_tests), and every
+# configuration's executable (the raytrace_cli tests run some of them).
+model_tests=() && while read -r name algebra is_baseline stem class; do
+  [ "$is_baseline" = 1 ] || model_tests+=("${stem}_tests")
+done < <(registry_models)
+config_exes=() && while read -r name rest; do config_exes+=("rt-$name"); done < <(registry_configs)
 TARGETS=(
   gaigen gaigen_tests gaigen_reference_selftest
-  raytrace rt-3dla-double rt-3dla-float rt-5dga-generic-float imgdiff rt_textures
+  raytrace "${config_exes[@]}" imgdiff rt_textures
   raytracer_tests raytracer_bad_inputs assets_tests image_compare_tests
-  ga3d_tests la4d_tests ga4d_tests ga5d_tests float_round_trip
+  "${model_tests[@]}" float_round_trip
 )
 # The test executables not built: ctest lists each as NAME_NOT_BUILT. Any other
 # NOT_BUILT test (a new test target missing from TARGETS) fails the run.
@@ -78,30 +86,28 @@ echo "== tests: $((SECONDS - start)) s (log: $dir/ctest.log)"
 start=$SECONDS
 renders=$dir/renders
 rm -rf "$renders" && mkdir -p "$renders"
-configs=(3dla "3dga specialized" "3dga generic" 4dla "4dga specialized" "4dga generic" "5dga specialized" "5dga generic")
-for precision in double float; do
-  for c in "${configs[@]}"; do
-    read -r model impl <<<"$c"
-    name=$model${impl:+-$impl}-$precision
-    if ! "$dir/bin/raytrace" --scene tests/raytracer/data/small.scene --model "$model" ${impl:+--impl "$impl"} \
-         --precision "$precision" --out "$renders/$name.png" --quiet > "$renders/$name.log" 2>&1; then
-      echo "== render $name: FAILED"; tail -40 "$renders/$name.log"; status=1; continue
-    fi
-    [ "$name" = 3dla-double ] && continue
-    if ! "$dir/bin/imgdiff" "$renders/3dla-double.png" "$renders/$name.png" > "$renders/$name.diff" 2>&1; then
-      echo "== render $name: imgdiff FAILED"; cat "$renders/$name.diff"; status=1; continue
-    fi
-    awk -v name="$name" '
-      /^pixels / { n = $2 } /^nan_or_black_where_reference_is_not/ { bad = $2 }
-      /^pixels_over_2_of_255/ { over = $2 } /^mean_abs_diff/ { mean = $2 }
-      END {
-        ok = n > 0 && bad == 0 && over < 0.0005 * n && mean < 0.1
-        printf "== render %-24s against 3dla-double: %d of %d over 2/255, mean %s/255, NaN or black %d%s\n",
-               name, over, n, mean, bad, ok ? "" : "  FAILED"
-        exit !ok
-      }' "$renders/$name.diff" || status=1
-  done
-done
+reference=$baseline-double
+# The baseline double first: every other configuration is compared with it.
+while read -r name model impl precision; do
+  if ! "$dir/bin/raytrace" --scene tests/raytracer/data/small.scene --model "$model" \
+       $([ "$impl" = none ] || echo --impl "$impl") --precision "$precision" \
+       --out "$renders/$name.png" --quiet > "$renders/$name.log" 2>&1; then
+    echo "== render $name: FAILED"; tail -40 "$renders/$name.log"; status=1; continue
+  fi
+  [ "$name" = "$reference" ] && continue
+  if ! "$dir/bin/imgdiff" "$renders/$reference.png" "$renders/$name.png" > "$renders/$name.diff" 2>&1; then
+    echo "== render $name: imgdiff FAILED"; cat "$renders/$name.diff"; status=1; continue
+  fi
+  awk -v name="$name" -v reference="$reference" '
+    /^pixels / { n = $2 } /^nan_or_black_where_reference_is_not/ { bad = $2 }
+    /^pixels_over_2_of_255/ { over = $2 } /^mean_abs_diff/ { mean = $2 }
+    END {
+      ok = n > 0 && bad == 0 && over < 0.0005 * n && mean < 0.1
+      printf "== render %-24s against %s: %d of %d over 2/255, mean %s/255, NaN or black %d%s\n",
+             name, reference, over, n, mean, bad, ok ? "" : "  FAILED"
+      exit !ok
+    }' "$renders/$name.diff" || status=1
+done < <(registry_configs | awk -v r="$baseline-double" '$1 == r { print; next } { rest = rest $0 "\n" } END { printf "%s", rest }')
 echo "== renders: $((SECONDS - start)) s (in $renders/)"
 [ $status -eq 0 ] && echo "== sanitize: no finding" || echo "== sanitize: FAILED"
 exit $status

@@ -2,7 +2,8 @@
 # A per-scene build (docs/raytracer.md, "Per-scene builds"): configures
 # BUILD_DIR with the ray tracer features SCENE needs, as
 # `raytrace --print-features SCENE` of the full build prints them, and builds
-# the TARGETs (default: the five models' specialized double executables).
+# the TARGETs (default: each model's specialized double executable, or its
+# only double one; scripts/registry.sh).
 # Arguments after `--` go to cmake's configure step (e.g. gaigen's profile
 # options). Needs the full build first (./build.sh), or RT_FEATURES_TOOL set
 # to any ray tracer executable; JOBS sets the build's parallelism.
@@ -18,8 +19,10 @@ shift 2
 targets=() cmake_args=()
 while [ $# -gt 0 ] && [ "$1" != "--" ]; do targets+=("$1"); shift; done
 [ $# -gt 0 ] && shift && cmake_args=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(rt-3dla-double rt-3dga-specialized-double rt-4dla-double
-                                     rt-4dga-specialized-double rt-5dga-specialized-double)
+if [ ${#targets[@]} -eq 0 ]; then
+  source "$root/scripts/registry.sh"
+  while read -r c; do targets+=("rt-$c"); done < <(fast_double_configs)
+fi
 tool=${RT_FEATURES_TOOL:-$root/build/bin/raytrace}
 if [ ! -x "$tool" ]; then
   echo "$0: $tool is not built: run ./build.sh first, or set RT_FEATURES_TOOL" >&2

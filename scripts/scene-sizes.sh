@@ -14,21 +14,27 @@ cd "$(dirname "$0")/.."
 dir=build-scene
 if [ "${1:-}" = "--dir" ]; then dir=$2; shift 2; fi
 [ $# -gt 0 ] || { echo "usage: $0 [--dir DIR] SCENE ..." >&2; exit 2; }
-models=(3dla-double 3dga-specialized-double 4dla-double 4dga-specialized-double 5dga-specialized-double)
+source scripts/registry.sh
+# Each model's fastest double configuration, and the algebra of those on one.
+models=() && while read -r c; do models+=("$c"); done < <(fast_double_configs)
 targets=("${models[@]/#/rt-}")
+declare -A algebra_of
+while read -r name model impl precision; do
+  a=$(algebra_of "$model")
+  [ "$a" = - ] || [[ ! " ${models[*]} " =~ " $name " ]] || algebra_of[$name]=$a
+done < <(registry_configs)
 for m in "${models[@]}"; do
   [ -x "build/bin/rt-$m" ] || { echo "$0: build/bin/rt-$m is missing; run ./build.sh first" >&2; exit 1; }
 done
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 size() { strip -o "$tmp/x" "$1" && stat -c %s "$tmp/x"; }
-declare -A algebra_of=([3dga-specialized-double]=e3ga [4dga-specialized-double]=h3ga [5dga-specialized-double]=c3ga)
 code() { cat "$1/generated/$2/$2.hpp" "$1/generated/$2/$2.cpp" | wc -c; }
 # The profiles: each GA model renders each scene in a profiled build of the full specs.
 cmake -S . -B "$dir-profiled" -G Ninja -DCMAKE_BUILD_TYPE=Release -DGAIGEN_PROFILE=ON \
   -DGAIGEN_EXECUTABLE="$PWD/build/bin/gaigen" > "$tmp/configure.log" 2>&1 || { cat "$tmp/configure.log" >&2; exit 1; }
-cmake --build "$dir-profiled" --parallel "$(nproc)" --target rt-3dga-specialized-double rt-4dga-specialized-double \
-  rt-5dga-specialized-double >&2
+profiled_targets=() && for m in "${!algebra_of[@]}"; do profiled_targets+=("rt-$m"); done
+cmake --build "$dir-profiled" --parallel "$(nproc)" --target "${profiled_targets[@]}" >&2
 profiles=$PWD/$dir-profiles
 rm -rf "$profiles"
 for scene in "$@"; do

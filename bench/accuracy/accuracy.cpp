@@ -15,11 +15,12 @@ namespace {
 
 // figure4's order: the reference, then double before float, models as in
 // the paper, specialized before generic.
-auto rank(const ConfigInfo& c) {
-  static const std::vector<std::string> models = {"3dla", "3dga", "4dla", "4dga", "5dga"};
-  int precision = c.precision == "long double" ? 0 : c.precision == "double" ? 1 : 2;
-  int model = int(std::find(models.begin(), models.end(), c.model) - models.begin());
-  return std::make_tuple(precision, model, c.impl == "generic" ? 1 : 0);
+auto rank(const rt::Config& c) {
+  int precision = c.precision == rt::Precision::long_double ? 0 : c.precision == rt::Precision::f64 ? 1 : 2;
+  auto models = rt::models();
+  int model = int(std::find_if(models.begin(), models.end(), [&](const rt::ModelInfo& m) { return m.name == c.model; }) -
+                  models.begin());
+  return std::make_tuple(precision, model, c.impl == rt::Impl::generic ? 1 : 0);
 }
 
 double median(std::vector<double> v) { return summarize(std::move(v)).median; }
@@ -31,17 +32,17 @@ std::vector<std::unique_ptr<Config>> sorted_configs(const std::vector<std::strin
   std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return rank(a->info()) < rank(b->info()); });
   if (only.empty()) return all;
   for (const std::string& id : only)
-    if (std::none_of(all.begin(), all.end(), [&](const auto& c) { return c->info().id() == id; }))
+    if (std::none_of(all.begin(), all.end(), [&](const auto& c) { return config_id(c->info()) == id; }))
       throw std::invalid_argument("unknown configuration '" + id + "'");
   std::vector<std::unique_ptr<Config>> kept;
   for (auto& c : all)
-    if (std::find(only.begin(), only.end(), c->info().id()) != only.end()) kept.push_back(std::move(c));
+    if (std::find(only.begin(), only.end(), config_id(c->info())) != only.end()) kept.push_back(std::move(c));
   return kept;
 }
 
 std::vector<std::string> configuration_ids() {
   std::vector<std::string> ids;
-  for (const auto& c : sorted_configs()) ids.push_back(c->info().id());
+  for (const auto& c : sorted_configs()) ids.push_back(config_id(c->info()));
   return ids;
 }
 
@@ -69,8 +70,8 @@ Results run_accuracy(const Options& o) {
   if (!o.times_json.empty()) {
     figure4 = read_figure4_times(o.times_json);
     for (const auto& c : configs) {
-      const ConfigInfo& i = c->info();
-      if (i.precision != "long double" && !figure4.count(i.model + "/" + i.impl + "/" + i.precision))
+      const rt::Config& i = c->info();
+      if (i.precision != rt::Precision::long_double && !figure4.count(figure4_key(i)))
         throw std::runtime_error(o.times_json + ": no row for " + i.label());
     }
   }
@@ -131,9 +132,8 @@ Results run_accuracy(const Options& o) {
   }
   for (std::size_t k = 0; k < configs.size(); ++k) {
     Row& row = res.rows[k];
-    const ConfigInfo& i = row.info;
-    if (res.times_from_figure4 && i.precision != "long double")
-      row.seconds = {figure4.at(i.model + "/" + i.impl + "/" + i.precision)};
+    const rt::Config& i = row.info;
+    if (res.times_from_figure4 && i.precision != rt::Precision::long_double) row.seconds = {figure4.at(figure4_key(i))};
     row.seconds_median = row.seconds.empty() ? 0 : median(row.seconds);
     configs[k]->release();
   }

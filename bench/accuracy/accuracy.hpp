@@ -26,7 +26,7 @@ struct Options {
 };
 
 struct Row {
-  ConfigInfo info;
+  rt::Config info;
   GeometricError geometry;
   ImageError image;
   std::vector<double> seconds;  // the timed runs (one value, figure4's median, with times_json)

@@ -3,6 +3,7 @@
 // implementation and precision): replay rays through it, and render with it.
 // Type-erased so that each configuration is compiled in its own generated
 // source (bench/accuracy/CMakeLists.txt) and the tool holds them in one list.
+#include "app/config.hpp"
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -47,20 +48,21 @@ struct SphereAnswer {
   double t0 = 0, t1 = 0;  // when hit
 };
 
-struct ConfigInfo {
-  std::string model, impl, precision;  // impl "none" for 3dla, 4dla; precision "long double" for the reference
-  std::string label() const { return impl == "none" ? model + " " + precision : model + " " + impl + " " + precision; }
-  // As in the executables' names without "rt-", e.g. "3dga-generic-float"; the reference is "reference".
-  std::string id() const {
-    if (precision == "long double") return "reference";
-    return impl == "none" ? model + "-" + precision : model + "-" + impl + "-" + precision;
-  }
-};
+// A configuration's name on the command line and in the JSON: its name
+// (as Config::name()), or "reference" for the long double reference.
+inline std::string config_id(const rt::Config& c) {
+  return c.precision == rt::Precision::long_double ? "reference" : c.name();
+}
+// "MODEL/IMPL/PRECISION": the key of figure4's JSON rows.
+inline std::string figure4_key(const rt::Config& c) {
+  return std::string(c.model) + "/" + std::string(rt::impl_name(c.impl)) + "/" +
+         std::string(rt::precision_name(c.precision));
+}
 
 class Config {
  public:
   virtual ~Config() = default;
-  virtual const ConfigInfo& info() const = 0;
+  virtual const rt::Config& info() const = 0;
   // Builds the model's world (BSP included) for `scene`, which must outlive
   // the configuration or the next build.
   virtual void build(const LoadedScene& scene, const RenderSettings& rs) = 0;

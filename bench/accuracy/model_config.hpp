@@ -29,9 +29,9 @@ template <Model M>
 class ModelConfig final : public Config {
  public:
   using F = typename M::Scalar;
-  explicit ModelConfig(ConfigInfo info) : info_(std::move(info)) {}
+  explicit ModelConfig(rt::Config info) : info_(info) {}
 
-  const ConfigInfo& info() const override { return info_; }
+  const rt::Config& info() const override { return info_; }
   void build(const LoadedScene& scene, const RenderSettings& rs) override {
     scene_ = &scene;
     renderer_.reset();
@@ -114,7 +114,7 @@ class ModelConfig final : public Config {
     }
   }
 
-  ConfigInfo info_;
+  rt::Config info_;
   const LoadedScene* scene_ = nullptr;
   std::optional<Renderer<M>> renderer_;
 };

@@ -16,7 +16,7 @@ namespace rt::accuracy {
 // LA3D<long double> with one change: its rotation matrix is computed from
 // the Motion's quaternion in long double. LA3D::transform takes Motion's
 // matrix(), computed in double; that would leave the reference's vertices
-// with double's rounding (shared with 3dla and 4dla double, which use the
+// with double's rounding (shared with 3dla and the other LA model in double, which use the
 // same matrix, and not with the GA models, which build their rotors from the
 // axis and angle). The quaternion itself, as parsed and composed in double,
 // is the common input of every configuration.

@@ -134,7 +134,7 @@ void write_plot(const Results& r, const std::string& png, const std::string& gnu
   };
   std::vector<Point> pts;
   for (const Row& row : r.rows)
-    if (row.info.precision != "long double" && row.geometry.point.median > 0 && row.seconds_median > 0)
+    if (row.info.precision != rt::Precision::long_double && row.geometry.point.median > 0 && row.seconds_median > 0)
       pts.push_back({row.info.label(), row.seconds_median, row.geometry.point.median});
   if (pts.empty()) throw std::runtime_error("plot: no configuration with a non-zero error and a time");
   // Labels beside their points, pushed up (in log units) just enough not to

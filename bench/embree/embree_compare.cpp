@@ -29,11 +29,6 @@
 #include "replay.hpp"
 #include "traversal_stats.hpp"
 
-namespace rt::embree_bench {
-extern const ModelConfig kConfigs[];
-extern const std::size_t kConfigCount;
-}  // namespace rt::embree_bench
-
 namespace {
 
 using namespace rt::embree_bench;
@@ -95,8 +90,6 @@ std::string fmt(const char* f, double v) {
   return b;
 }
 
-std::string display_name(const std::string& exe) { return exe.rfind("rt-", 0) == 0 ? exe.substr(3) : exe; }
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -112,7 +105,7 @@ int main(int argc, char** argv) {
   cmd.option("--scene", scene_file, "the scene the rays were recorded in").type_name("FILE").required();
   cmd.option("--passes", passes, "timed passes per engine (N >= 1)").capture_default().type_name("N").at_least(1);
   cmd.option("--models", filters,
-             "comma-separated substrings of configuration names (e.g. 3dla,5dga-specialized-double)")
+             "comma-separated substrings of configuration names (e.g. 3dla,specialized-double)")
       .type_name("A,B,...")
       .delimiter(',')
       .default_str("all");
@@ -146,9 +139,8 @@ int main(int argc, char** argv) {
     EmbreeDevice device("threads=1");
     std::vector<Answer> recorded = recorded_answers(rf.rays);
     std::vector<Row> rows;
-    for (std::size_t c = 0; c < kConfigCount; ++c) {
-      const ModelConfig& cfg = kConfigs[c];
-      std::string name = display_name(cfg.name);
+    for (const ModelConfig& cfg : model_configs()) {
+      std::string name = cfg.config.name();
       if (!filters.empty() &&
           std::none_of(filters.begin(), filters.end(), [&](const std::string& f) { return name.find(f) != std::string::npos; }))
         continue;
@@ -282,30 +274,32 @@ int main(int argc, char** argv) {
            << ts.mesh_nodes[k] << " nodes) " << per(ts.triangles_by_mesh[k], ts.all.rays);
       md << ".\n";
     }
-    // Targets (issue 10): Embree / 3dla-double <= 2, and every GA model's
-    // specialized traversal within 1.10x of 3dla's time in the same precision.
+    // Targets: Embree / baseline double <= 2, and every model's specialized
+    // traversal within 1.10x of the baseline's time in the same precision.
     auto find = [&](const std::string& name) -> const Row* {
       for (const Row& r : rows)
         if (r.name == name && r.error.empty()) return &r;
       return nullptr;
     };
-    if (const Row* la = find("3dla-double")) {
+    const std::string_view baseline = rt::baseline_model().name;
+    if (const Row* la = find(rt::Config{baseline, std::nullopt, rt::Precision::f64}.name())) {
       double ratio = la->model_s / la->embree_s;
-      md << "\nTarget (issue 10): Embree ÷ 3dla-double ≤ 2.0: " << fmt("%.2f", ratio) << ", "
+      md << "\nTarget: Embree ÷ " << la->name << " ≤ 2.0: " << fmt("%.2f", ratio) << ", "
          << (ratio <= 2 ? "met" : "missed") << ".";
       std::string slow;
       int checked = 0;
-      for (const char* precision : {"double", "float"})
-        for (const char* model : {"3dga", "4dga", "5dga"}) {
-          const Row* ga = find(std::string(model) + "-specialized-" + precision);
-          const Row* base = find(std::string("3dla-") + precision);
+      for (rt::Precision precision : {rt::Precision::f64, rt::Precision::f32})
+        for (const rt::ModelInfo& model : rt::models()) {
+          if (!model.has_impls()) continue;
+          const Row* ga = find(rt::Config{model.name, rt::Impl::specialized, precision}.name());
+          const Row* base = find(rt::Config{baseline, std::nullopt, precision}.name());
           if (!ga || !base) continue;
           ++checked;
           double x = ga->model_s / base->model_s;
           if (x > 1.10) slow += (slow.empty() ? "" : ", ") + ga->name + " " + fmt("%.2f", x);
         }
       if (checked)
-        md << " GA specialized within 1.10× of 3dla's time (same precision): "
+        md << " GA specialized within 1.10× of " << baseline << "'s time (same precision): "
            << (slow.empty() ? "met" : "missed (" + slow + ")") << ".";
       md << "\n";
     }

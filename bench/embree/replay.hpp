@@ -5,6 +5,9 @@
 // nearest hit with tmin < t < tmax, skipping its skip face (the bounded
 // World::nearest). No shading, no recursion: the BSP traversal and the
 // model's line-sphere, line-plane and line-triangle tests only.
+#include <span>
+
+#include "app/config.hpp"
 #include <memory>
 #include <string>
 #include <vector>
@@ -79,8 +82,11 @@ class ModelReplayT final : public ModelReplay {
 };
 
 struct ModelConfig {
-  const char* name;  // the configuration's executable name, e.g. "rt-3dla-double"
+  Config config;
   std::unique_ptr<ModelReplay> (*make)(const LoadedScene&);
 };
+
+// Every configuration of the registry (configs.cpp).
+std::span<const ModelConfig> model_configs();
 
 }  // namespace rt::embree_bench

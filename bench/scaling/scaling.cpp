@@ -38,11 +38,6 @@
 #include "replay.hpp"
 #include "traversal_stats.hpp"
 
-namespace rt::embree_bench {
-extern const ModelConfig kConfigs[];
-extern const std::size_t kConfigCount;
-}  // namespace rt::embree_bench
-
 namespace {
 
 using namespace rt;
@@ -173,11 +168,10 @@ int run(int argc, char** argv) {
   if (int status = cmd.parse(argc, argv); status >= 0) return status;
 
   std::vector<Engine> engines;
-  for (std::size_t i = 0; i < kConfigCount; ++i) {
-    std::string n = kConfigs[i].name;
-    n = n.substr(n.find('-') + 1);  // "rt-3dla-double" -> "3dla-double"
-    if (n == "3dla-double" || n.find("-specialized-double") != std::string::npos) engines.push_back({n, &kConfigs[i]});
-  }
+  const std::string baseline = rt::Config{rt::baseline_model().name, std::nullopt, rt::Precision::f64}.name();
+  for (const ModelConfig& c : model_configs())
+    if (c.config.precision == rt::Precision::f64 && (c.config.impl == rt::Impl::specialized || c.config.name() == baseline))
+      engines.push_back({c.config.name(), &c});
   engines.push_back({"embree", nullptr});
   EmbreeDevice device;
 
@@ -200,7 +194,7 @@ int run(int argc, char** argv) {
         if (rays.empty()) rays = view_rays(replay->vertices(), 320, 240);
         row.mrays.push_back(mrays(rays, 320, 1, [&](const auto& r, auto& o) { replay->trace(r, o); }));
         if (verts.empty()) verts = replay->vertices();
-        if (e.name == "3dla-double") {
+        if (e.name == baseline) {
           TraversalStats ts = traversal_stats(scene, rays);
           row.tests_per_ray = double(ts.all.triangles) / double(ts.all.rays);
           row.crossings_per_ray = double(ts.all.crossings) / double(ts.all.rays);

@@ -21,7 +21,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-bool is_double(const Config& c) { return c.info().precision != "float"; }
+bool is_double(const Config& c) { return c.info().precision != rt::Precision::f32; }
 
 Vec3d add(const Vec3d& a, const Vec3d& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 Vec3d sub(const Vec3d& a, const Vec3d& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
@@ -391,12 +391,12 @@ CaseResult degenerate_triangles(Configs& configs) {
 
 // Case 5: the model's own sphere test (M::intersect(line, sphere), the
 // bounding spheres of the core): tangent lines, origins on the surface and
-// inside. In 5dga a tangent line is the point pair of radius^2 ~ 0.
+// inside. In the conformal model a tangent line is the point pair of radius^2 ~ 0.
 CaseResult spheres(Configs& configs) {
   CaseResult res{"spheres",
                  "A sphere of radius 1.7 at (0.3, -0.2, 0.1) (seed 5): lines "
                  "tangent to it moved inwards or "
-                 "outwards by 1e-12 and 1e-6 of the radius (in 5dga, point "
+                 "outwards by 1e-12 and 1e-6 of the radius (in the conformal model, point "
                  "pairs with r.r ~ 0), origins on the "
                  "surface and halfway inside. Inward tangents must hit; "
                  "origins inside and on the surface must "
@@ -659,8 +659,8 @@ CaseResult motion_chains(Configs& configs, std::size_t steps) {
     row.values = {double(steps),       raw.orthogonality,    raw.length, raw.position, renormalized.orthogonality,
                   renormalized.length, renormalized.position};
     if (!raw.finite || !renormalized.finite) row.violations.push_back("a composed motion moved a point to NaN or Inf");
-    const double bound = 16 * (c->info().precision == "float"    ? 0x1p-23
-                               : c->info().precision == "double" ? 0x1p-52
+    const double bound = 16 * (c->info().precision == rt::Precision::f32   ? 0x1p-23
+                               : c->info().precision == rt::Precision::f64 ? 0x1p-52
                                                                  : 0x1p-63);
     if (renormalized.orthogonality > bound || renormalized.length > bound)
       row.violations.push_back("renormalized, the motion is not rigid: orthogonality " +

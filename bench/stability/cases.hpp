@@ -17,7 +17,7 @@
 namespace rt::stability {
 
 struct CaseRow {
-  accuracy::ConfigInfo info;
+  rt::Config info;
   std::vector<double> values;           // one per column
   std::vector<std::string> violations;  // broken invariants, each a sentence
 };

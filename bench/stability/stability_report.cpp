@@ -226,9 +226,9 @@ void write_plot(const std::vector<Sweep>& sweeps, AtomicFile& png, const std::st
         if (r.cells[p].measured) pts.push_back({s->points[p], std::max(0.005, 100 * r.cells[p].bad_fraction)});
       std::sort(pts.begin(), pts.end());
       for (auto [x, y] : pts) d << format("%.17g", x) << ' ' << format("%.17g", y) << "\n";
-      bool dbl = r.info.precision != "float";
+      bool dbl = r.info.precision != rt::Precision::f32;
       script << (k ? ", \\\n     " : "") << "'" << data.string() << "' using 1:2 with linespoints pt " << (dbl ? 7 : 5)
-             << " ps 0.5 dt " << (r.info.impl == "generic" ? 2 : 1) << " title '" << r.info.label() << "'";
+             << " ps 0.5 dt " << (r.info.impl == rt::Impl::generic ? 2 : 1) << " title '" << r.info.label() << "'";
     }
     script << "\n";
   }

@@ -131,7 +131,7 @@ Sweep sweep_axis(const std::string& file, const LoadedScene& scene, const Render
   std::vector<std::size_t> order(configs.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return (configs[a]->info().impl == "generic") > (configs[b]->info().impl == "generic");
+    return (configs[a]->info().impl == rt::Impl::generic) > (configs[b]->info().impl == rt::Impl::generic);
   });
   done = 0;
   in_parallel(order.size(), o.threads, [&](std::size_t i) {
@@ -146,7 +146,7 @@ Sweep sweep_axis(const std::string& file, const LoadedScene& scene, const Render
       double v = s.points[p];
       if (axis == Axis::Scale && p > 0 && s.points[p - 1] < 1 && v > 1) broken_run = 0;
       bool decade = is_decade(v);
-      if (broken_run >= 2 || (o.generic_every_decade_only && c.info().impl == "generic" && !decade)) continue;
+      if (broken_run >= 2 || (o.generic_every_decade_only && c.info().impl == rt::Impl::generic && !decade)) continue;
       LoadedScene m = moved_to(scene, axis, v);
       c.build(m, rs);
       std::vector<RayAnswer> got;

@@ -44,7 +44,7 @@ struct Cell {
 };
 
 struct Row {
-  accuracy::ConfigInfo info;  // the reference row first
+  rt::Config info;  // the reference row first
   std::vector<Cell> cells;    // one per point
 };
 

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <limits>
+#include <nlohmann/json.hpp>
 
 #include "assets/error.hpp"
 #include "assets/limits.hpp"
@@ -15,7 +16,15 @@
 
 namespace rt::app {
 
-bool is_ga_model(std::string_view m) { return m == "3dga" || m == "4dga" || m == "5dga"; }
+namespace {
+// The models with implementations to choose from, comma-separated.
+std::string ga_model_names() {
+  std::string s;
+  for (const ModelInfo& m : models())
+    if (m.has_impls()) s += (s.empty() ? "" : ", ") + std::string(m.name);
+  return s;
+}
+}  // namespace
 
 namespace {
 int to_int(const std::string& flag, const std::string& v, int lo, int hi = std::numeric_limits<int>::max()) {
@@ -37,7 +46,7 @@ struct Words {
 // each option's type name, the defaults in its help.
 void add_options(five_models::cli::Command& cmd, Options& o, Words& w, std::string_view fixed) {
   cmd.option("--scene", o.scene, "the scene to render (docs/scene-format.md)").type_name("FILE");
-  auto model = cmd.option("--model", o.model, "the model of 3D geometry").type_name("3dla|3dga|4dla|4dga|5dga");
+  auto model = cmd.option("--model", o.model, "the model of 3D geometry").type_name(model_names("|", "|"));
   if (!fixed.empty()) model.default_str(std::string(fixed) + " (this executable's only model)");
   cmd.option("--out", o.out, "the image to write").type_name("FILE.png");
   cmd.option("--size", w.size, "the image size").type_name("WxH").default_str("the scene's");
@@ -48,7 +57,7 @@ void add_options(five_models::cli::Command& cmd, Options& o, Words& w, std::stri
   cmd.option("--precision", o.precision, "the float type")
       .type_name("double|float")
       .default_str("double, or the only one built");
-  cmd.option("--impl", o.impl, "the GA models' implementation (3dga, 4dga, 5dga)")
+  cmd.option("--impl", o.impl, "the GA models' implementation (" + ga_model_names() + ")")
       .type_name("specialized|generic")
       .default_str("specialized, or the only one built");
   cmd.flag("--prepass", o.prepass, "trace the primary rays once before timing the render");
@@ -62,6 +71,8 @@ void add_options(five_models::cli::Command& cmd, Options& o, Words& w, std::stri
   cmd.option("--profile-out", o.profile_out, "profiling builds: where the algebra's profile goes")
       .type_name("FILE")
       .default_str("NAME.profile");
+  cmd.flag("--list-configs", o.list_configs, "print the configurations this program holds, and render nothing");
+  cmd.flag("--json", o.json, "with --list-configs: as JSON, with each model's registry fields");
   cmd.option("--print-features", o.print_features,
              "print the RT_FEATURES a build for SCENE needs, and render nothing (no other option)")
       .type_name("SCENE");
@@ -89,13 +100,17 @@ void check_options(const five_models::cli::Command& cmd, Options& o, const Words
     if (o.model != fixed_model)
       throw UsageError("--model: this executable contains only model " + std::string(fixed_model) + ", not '" + o.model + "'");
   }
-  if (!o.print_features.empty()) {
+  if (o.json && !o.list_configs) throw UsageError("--json: only with --list-configs");
+  if (!o.print_features.empty() || o.list_configs) {
+    const std::string flag = o.list_configs ? "--list-configs" : "--print-features";
     for (const std::string& name : cmd.given())
-      if (name != "--print-features") throw UsageError("--print-features SCENE takes no other option");
+      if (name != flag && !(o.list_configs && name == "--json"))
+        throw UsageError(o.list_configs ? "--list-configs takes no other option but --json"
+                                        : "--print-features SCENE takes no other option");
     return;
   }
   if (o.scene.empty()) throw UsageError("--scene FILE is required");
-  if (o.model.empty()) throw UsageError("--model is required (3dla, 3dga, 4dla, 4dga, 5dga)");
+  if (o.model.empty()) throw UsageError("--model is required (" + model_names(", ", ", ") + ")");
   if (o.out.empty()) throw UsageError("--out FILE.png is required");
   if (!o.precision.empty() && o.precision != "double" && o.precision != "float")
     throw UsageError("--precision: expected double or float, got '" + o.precision + "'");
@@ -103,39 +118,43 @@ void check_options(const five_models::cli::Command& cmd, Options& o, const Words
 }  // namespace
 
 const ModelEntry& select_model(const Options& o, std::span<const ModelEntry> built) {
-  if (std::find(std::begin(kModelNames), std::end(kModelNames), o.model) == std::end(kModelNames))
-    throw UsageError("--model: unknown model '" + o.model + "' (expected 3dla, 3dga, 4dla, 4dga or 5dga)");
+  const ModelInfo* model = find_model(o.model);
+  if (!model)
+    throw UsageError("--model: unknown model '" + o.model + "' (expected " + model_names(", ", " or ") + ")");
   // Unstated impl and precision: specialized and double, unless the program
-  // holds only one of them for this model (rt-5dga-generic-float).
-  auto only = [&](auto field, const std::string& fallback) {
-    std::string value;
+  // holds only one of them for this model (a single-configuration executable).
+  auto only = [&](auto field, auto fallback) {
+    std::optional<decltype(fallback)> value;
     for (const ModelEntry& e : built)
-      if (o.model == e.model) {
-        if (!value.empty() && value != field(e)) return fallback;
-        value = field(e);
+      if (e.config.model == o.model) {
+        if (value && *value != field(e.config)) return fallback;
+        value = field(e.config);
       }
-    return value.empty() ? fallback : value;
+    return value.value_or(fallback);
   };
-  std::string impl = o.impl, precision = o.precision;
-  if (precision.empty()) precision = only([](const ModelEntry& e) { return std::string(e.precision); }, "double");
-  if (is_ga_model(o.model)) {
-    if (impl.empty()) impl = only([](const ModelEntry& e) { return std::string(e.impl); }, "specialized");
-    if (impl != "specialized" && impl != "generic")
-      throw UsageError("--impl: expected specialized or generic, got '" + impl + "'");
-  } else {
-    if (!impl.empty() && impl != "none")
-      throw UsageError("--impl: model " + o.model + " has no implementations to choose from (--impl is for 3dga, 4dga, 5dga)");
-    impl = "none";
+  std::optional<Precision> precision = o.precision.empty()
+                                           ? only([](const Config& c) { return c.precision; }, Precision::f64)
+                                           : parse_precision(o.precision);
+  if (!precision) throw UsageError("--precision: expected double or float, got '" + o.precision + "'");
+  std::optional<Impl> impl;
+  if (model->has_impls()) {
+    impl = o.impl.empty() ? only([](const Config& c) { return c.impl.value_or(Impl::specialized); }, Impl::specialized)
+                          : parse_impl(o.impl);
+    if (!impl) throw UsageError("--impl: expected specialized or generic, got '" + o.impl + "'");
+  } else if (!o.impl.empty() && o.impl != "none") {
+    throw UsageError("--impl: model " + o.model + " has no implementations to choose from (--impl is for " +
+                     ga_model_names() + ")");
   }
+  Config wanted{model->name, impl, *precision};
   bool any = false;
   for (const ModelEntry& e : built) {
-    if (o.model != e.model) continue;
+    if (e.config.model != o.model) continue;
     any = true;
-    if (impl == e.impl && precision == e.precision) return e;
+    if (e.config == wanted) return e;
   }
-  if (!any) throw UsageError("--model: model " + o.model + " is not built yet");
-  throw UsageError("--model: model " + o.model + (impl == "none" ? "" : " --impl " + impl) + " --precision " +
-                   precision + " is not built");
+  if (!any) throw UsageError("--model: model " + o.model + " is not built in this program");
+  throw UsageError("--model: model " + o.model + (impl ? " --impl " + std::string(impl_name(impl)) : "") +
+                   " --precision " + std::string(precision_name(*precision)) + " is not built");
 }
 
 namespace {
@@ -149,6 +168,31 @@ int print_features(const std::string& scene) {
     return 1;
   }
 }
+
+// --list-configs: one configuration a line, its name (Config::name());
+// with --json, an array of its fields and its model's registry fields.
+int list_configs(std::span<const ModelEntry> built, bool json) {
+  if (!json) {
+    for (const ModelEntry& e : built) std::cout << e.config.name() << "\n";
+    return 0;
+  }
+  nlohmann::json out = nlohmann::json::array();
+  for (const ModelEntry& e : built) {
+    const ModelInfo& m = *find_model(e.config.model);
+    out.push_back({{"name", e.config.name()},
+                   {"exe", "rt-" + e.config.name()},
+                   {"model", m.name},
+                   {"impl", impl_name(e.config.impl)},
+                   {"precision", precision_name(e.config.precision)},
+                   {"header", m.header},
+                   {"type", m.type},
+                   {"algebra", m.algebra},
+                   {"paper_row", m.paper_row},
+                   {"baseline", m.baseline}});
+  }
+  std::cout << out.dump(2) << "\n";
+  return 0;
+}
 }  // namespace
 
 int main_with(int argc, char** argv, std::span<const ModelEntry> built, std::string_view fixed_model) {
@@ -157,7 +201,7 @@ int main_with(int argc, char** argv, std::span<const ModelEntry> built, std::str
   Options o;
   Words w;
   five_models::cli::Command cmd(program, fixed_model.empty()
-                                             ? "Renders a scene with one of the five models of 3D geometry."
+                                             ? "Renders a scene with one of the models of 3D geometry."
                                              : "Renders a scene with model " + std::string(fixed_model) + ".");
   add_options(cmd, o, w, fixed_model);
   if (int status = cmd.parse(argc, argv); status >= 0) return status;
@@ -165,13 +209,14 @@ int main_with(int argc, char** argv, std::span<const ModelEntry> built, std::str
   try {
     check_options(cmd, o, w, fixed_model);
     if (!o.print_features.empty()) return print_features(o.print_features);
+    if (o.list_configs) return list_configs(built, o.json);
     e = &select_model(o, built);
-    o.impl = e->impl;
-    o.precision = e->precision;
+    o.impl = impl_name(e->config.impl);
+    o.precision = precision_name(e->config.precision);
     if (!o.profile_out.empty()) {
       // The instrumented algebra writes its profile at exit, where this says.
       if (!GAIGEN_PROFILED) throw UsageError("--profile-out: this build is not profiled (configure with -DGAIGEN_PROFILE=ON)");
-      if (!is_ga_model(o.model)) throw UsageError("--profile-out: model " + o.model + " has no generated algebra to profile");
+      if (!find_model(o.model)->has_impls()) throw UsageError("--profile-out: model " + o.model + " has no generated algebra to profile");
       setenv("GAIGEN_PROFILE_OUT", o.profile_out.c_str(), 1);
     }
   } catch (const UsageError& err) {

@@ -6,6 +6,8 @@
 #include <string>
 #include <string_view>
 
+#include "app/config.hpp"
+
 namespace rt::app {
 
 struct Options {
@@ -20,6 +22,8 @@ struct Options {
   double min_seconds = 0;        // repeat the render phase until its CPU time reaches this (0: render once)
   bool prepass = false;
   bool quiet = false;            // no progress bar
+  bool list_configs = false;     // --list-configs: print the configurations, render nothing
+  bool json = false;             // --json: the list as JSON
 };
 
 // A bad command line: the message says what is wrong; exit code 2.
@@ -27,25 +31,19 @@ struct UsageError : std::runtime_error {
   using runtime_error::runtime_error;
 };
 
-// The five models' names, in the paper's order.
-inline constexpr std::string_view kModelNames[] = {"3dla", "3dga", "4dla", "4dga", "5dga"};
-// GA models take --impl specialized|generic; LA models have no implementations.
-bool is_ga_model(std::string_view model);
-
+// A configuration this program holds, and its run.
 struct ModelEntry {
-  const char* model;      // "3dla"
-  const char* impl;       // "none" for LA models, else "specialized" / "generic"
-  const char* precision;  // "double" / "float"
+  Config config;
   int (*run)(const Options&);
 };
 
 // Finds the entry for the options' model/impl/precision among `built`;
-// throws UsageError: unknown model, "model X is not built yet", a bad
-// --impl for the model, or a configuration not built.
+// throws UsageError: a model the registry does not list, a model not built
+// here, a bad --impl for the model, or a configuration not built.
 const ModelEntry& select_model(const Options& o, std::span<const ModelEntry> built);
 
 // Runs the program: parse (CLI11, cli/cli.hpp: --help, --version), select,
-// run (or --print-features); prints errors as "program: error: ..." and
+// run (or --print-features, --list-configs); prints errors as "program: error: ..." and
 // returns the exit code (0 ok, 1 bad input/failure, 2 bad command line).
 // `fixed_model` (non-empty for single-model executables) makes --model
 // optional and, when given, required to be that model.

@@ -23,12 +23,6 @@
 
 namespace rt::app {
 
-struct ModelInfo {
-  const char* model;
-  const char* impl;
-  const char* precision;
-};
-
 inline long long peak_rss_bytes() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -60,7 +54,7 @@ class Progress {
 };
 
 template <Model M>
-int run_model(const Options& o, ModelInfo info) {
+int run_model(const Options& o, const Config& config) {
   using clock = std::chrono::steady_clock;
   auto seconds = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
   check_output_path("--out", o.out);
@@ -121,7 +115,9 @@ int run_model(const Options& o, ModelInfo info) {
   double s_render = seconds(t_r0, t_r1) / renders, s_render_cpu = cpu_render / renders;  // per render
   double s_total = seconds(t_start, t_end);
   long long rss = peak_rss_bytes();
-  std::printf("model       %s  impl %s  precision %s  threads %d\n", info.model, info.impl, info.precision, threads);
+  const std::string model(config.model), impl(impl_name(config.impl)), precision(precision_name(config.precision));
+  std::printf("model       %s  impl %s  precision %s  threads %d\n", model.c_str(), impl.c_str(), precision.c_str(),
+              threads);
   std::printf("image       %dx%d  depth %d  -> %s\n", rs.width, rs.height, rs.max_depth, o.out.c_str());
   std::printf("triangles   %zu  (degenerate dropped: %zu)  meshes %zu\n", scene.triangles(), scene.dropped_total(),
               scene.meshes.size());
@@ -142,9 +138,9 @@ int run_model(const Options& o, ModelInfo info) {
       o.prepass ? ("  prepass record " + std::to_string(renderer.prepass_bytes() / 1024) + " KiB").c_str() : "");
   if (!o.stats_json.empty()) {
     nlohmann::json j;
-    j["model"] = info.model;
-    j["impl"] = info.impl;
-    j["precision"] = info.precision;
+    j["model"] = model;
+    j["impl"] = impl;
+    j["precision"] = precision;
     j["width"] = rs.width;
     j["height"] = rs.height;
     j["triangles"] = scene.triangles();

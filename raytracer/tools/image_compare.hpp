@@ -5,7 +5,7 @@
 // back from a PNG this is exactly its stored bytes.
 //
 // The comparison is not symmetric: `reference` is the image the other is
-// measured against (3dla's), e.g. `imgdiff 3dla.png 4dla.png`.
+// measured against (3dla's), e.g. `imgdiff 3dla.png other.png`.
 #include <cstddef>
 
 #include "assets/image.hpp"

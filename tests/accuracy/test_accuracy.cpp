@@ -38,13 +38,13 @@ const Results& results() {
 
 const Row& row(const std::string& id) {
   for (const Row& r : results().rows)
-    if (r.info.id() == id) return r;
+    if (config_id(r.info) == id) return r;
   throw std::runtime_error("no row " + id);
 }
 
 TEST(Accuracy, ReferenceAgainstItselfIsExact) {
   const Row& ref = results().rows.at(0);
-  ASSERT_EQ(ref.info.id(), "reference");
+  ASSERT_EQ(config_id(ref.info), "reference");
   const GeometricError& g = ref.geometry;
   EXPECT_GT(g.point.n, 100u);  // hits were compared
   EXPECT_GT(g.refracted.n, 10u);
@@ -59,14 +59,10 @@ TEST(Accuracy, ReferenceAgainstItselfIsExact) {
 TEST(Accuracy, OneRowPerConfiguration) {
   std::vector<std::string> ids = configuration_ids();
   ASSERT_EQ(results().rows.size(), ids.size() + 1);  // and the reference
-  for (const char* id : {"3dla-double", "3dla-float", "4dla-double", "4dla-float"}) EXPECT_EQ(std::count(ids.begin(), ids.end(), id), 1) << id;
-  for (const char* model : {"3dga", "4dga", "5dga"})
-    for (const char* impl : {"specialized", "generic"})
-      for (const char* precision : {"double", "float"}) {
-        std::string id = std::string(model) + "-" + impl + "-" + precision;
-        EXPECT_EQ(std::count(ids.begin(), ids.end(), id), 1) << id;
-      }
-  for (std::size_t k = 1; k < results().rows.size(); ++k) EXPECT_EQ(results().rows[k].info.id(), ids[k - 1]);
+  // One row per configuration of the registry, each once.
+  for (const rt::Config& c : rt::configs()) EXPECT_EQ(std::count(ids.begin(), ids.end(), c.name()), 1) << c.name();
+  EXPECT_EQ(ids.size(), rt::configs().size());
+  for (std::size_t k = 1; k < results().rows.size(); ++k) EXPECT_EQ(config_id(results().rows[k].info), ids[k - 1]);
   // The markdown table: a header, a rule, then one line per row.
   std::istringstream table(markdown_table(results()));
   std::size_t lines = 0;
@@ -82,8 +78,8 @@ TEST(Accuracy, DoubleIsCloseAndFloatIsFurther) {
   EXPECT_LT(d.reflected.max, 1e-12);
   EXPECT_LT(d.refracted.max, 1e-12);
   for (const Row& r : results().rows) {
-    if (r.info.precision != "float") continue;
-    std::string id = r.info.id();
+    if (r.info.precision != rt::Precision::f32) continue;
+    std::string id = config_id(r.info);
     const Row& dbl = row(id.substr(0, id.size() - 5) + "double");
     EXPECT_GT(r.geometry.point.median, 100 * dbl.geometry.point.median) << id;
     EXPECT_GT(r.geometry.reflected.median, 100 * dbl.geometry.reflected.median) << id;

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
-"""scripts/instruction_counts.py on the small scene, for two configurations
-and the 3dla of their precisions: every count read (the split sums to the
-total), the render phase alone counted (no leaf test without the BSP), the
-generic implementation counted above 3dla, the report's sections, and the
+"""scripts/instruction_counts.py on the small scene, for two configurations of
+the registry (a generic double and a specialized float, of the first and last
+models on a generated algebra) and the baseline of their precisions: every
+count read (the split sums to the total), the render phase alone counted (no
+leaf test without the BSP), the generic implementation counted above the
+baseline, with model functions as calls of their own, the report's sections, and the
 errors for an unknown configuration, for a JSON that is not figure4's and
 for a render that fails.
 
@@ -26,13 +28,18 @@ def check(ok, what):
         failures.append(what)
 
 
+registry = json.loads(subprocess.run([os.path.join(bin_dir, "raytrace"), "--list-configs", "--json"], check=True,
+                                     capture_output=True, text=True).stdout)
+baseline = next(c["model"] for c in registry if c["baseline"])
+ga = [c["model"] for c in registry if c["impl"] != "none"]
+generic, specialized = f"{ga[0]}-generic-double", f"{ga[-1]}-specialized-float"
 run = subprocess.run([sys.executable, script, "--bin", bin_dir, "--scene", scene, "--size", "32x24", "--figure4", "",
-                      "--configs", "4dga-generic-double,5dga-specialized-float", "--markdown", md, "--json", js],
+                      "--configs", f"{generic},{specialized}", "--markdown", md, "--json", js],
                      capture_output=True, text=True)
 if run.returncode != 0:
     sys.exit(f"instruction_counts.py failed ({run.returncode}):\n{run.stderr}")
-rows = {f"{r['model']}-{r['impl']}-{r['precision']}": r for r in json.load(open(js))}
-check(sorted(rows) == ["3dla-none-double", "3dla-none-float", "4dga-generic-double", "5dga-specialized-float"],
+rows = {f"{r['model']}-{r['impl']}-{r['precision']}".replace("-none", ""): r for r in json.load(open(js))}
+check(sorted(rows) == sorted([f"{baseline}-double", f"{baseline}-float", generic, specialized]),
       f"configurations: {sorted(rows)}")
 for name, r in rows.items():
     for mode in ("full", "prepass"):
@@ -42,10 +49,10 @@ for name, r in rows.items():
         check(m["categories"]["shading"] > 0, f"{name} {mode}: no shading counted")
     check(r["full"]["categories"]["leaf tests"] > 0, f"{name}: the full render has no leaf tests")
     check(r["prepass"]["categories"]["leaf tests"] == 0, f"{name}: leaf tests counted without the BSP")
-g, la = rows.get("4dga-generic-double"), rows.get("3dla-none-double")
+g, la = rows.get(generic), rows.get(f"{baseline}-double")
 if g and la:
-    check(g["prepass"]["total"] > la["prepass"]["total"], "4dga generic counted at or below 3dla without BSP")
-    check(any(k.startswith("reflect(") for k in g["prepass"]["functions"]), "4dga generic: no call of reflect counted")
+    check(g["prepass"]["total"] > la["prepass"]["total"], f"{generic} counted at or below {baseline} without BSP")
+    check(len(g["prepass"]["functions"]) > 0, f"{generic}: no model function counted as a call of its own")
 text = open(md).read()
 for section in ("### The render phase", "### Where the instructions go, full render",
                 "### Where the instructions go, without BSP", "### The model functions that are calls of their own"):

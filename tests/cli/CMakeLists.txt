@@ -35,7 +35,16 @@ cli_test(raytrace equals_form 0 "model +3dla" --scene=${cli_data}/small.scene --
          --out=${cli_out}/equals.png --quiet)
 cli_test(raytrace depth_malformed 2 "raytrace: error: --depth: malformed number 'x'" --scene=${cli_data}/small.scene
          --model 3dla --out ${cli_out}/x.png --depth=x)
-cli_test(rt-3dla-double help_values 0 "--model 3dla\\|3dga\\|4dla\\|4dga\\|5dga=3dla \\(this executable's only model\\)" --help)
+# The registry's model names, as the programs list them.
+get_property(cli_models GLOBAL PROPERTY RT_MODELS)
+list(JOIN cli_models "\\|" cli_models_bar)
+list(JOIN cli_models "," cli_models_comma)
+cli_test(rt-3dla-double help_values 0 "--model ${cli_models_bar}=3dla \\(this executable's only model\\)" --help)
+cli_test(raytrace list_configs 0 "^3dla-double\n3dla-float\n" --list-configs)
+cli_test(raytrace list_configs_json 0 "\"name\": \"3dla-double\"" --list-configs --json)
+cli_test(raytrace list_configs_alone 2 "raytrace: error: --list-configs takes no other option but --json" --list-configs
+         --model 3dla)
+cli_test(raytrace json_alone 2 "raytrace: error: --json: only with --list-configs" --json)
 cli_test(imgdiff help_values 0 "--gain K=16 .*K > 0" --help)
 cli_test(imgdiff one_image 2 "imgdiff: error: A.png B.png: " a.png)
 cli_test(imgdiff gain_bad 2 "imgdiff: error: --gain: must be a number > 0, got '-1'" a.png b.png --diff d.png --gain=-1)
@@ -47,9 +56,9 @@ cli_test(record_rays depth_bad 2 "record_rays: error: --depth: must be an intege
 cli_test(record_rays size_bad 2 "record_rays: error: --size: expected WxH, got '3'" --scene s --out x.rays --size=3)
 cli_test(embree_compare passes_zero 2 "embree_compare: error: --passes: must be an integer >= 1, got '0'" --rays r --scene s --passes 0)
 cli_test(embree_compare models_equals 2 "embree_compare: error: --examples: must be an integer >= 0, got '-1'" --rays=r --scene=s
-         --models=3dla,4dla --examples=-1)
-cli_test(rtview help_values 0 "--model M:\\{3dla,3dga,4dla,4dga,5dga\\}=the window's" --help)
-cli_test(rtview model_bad 2 "rtview: error: --model: 5dla not in \\{3dla,3dga,4dla,4dga,5dga\\}" --model=5dla)
+         --models=3dla --examples=-1)
+cli_test(rtview help_values 0 "--model M:\\{${cli_models_comma}\\}=the window's" --help)
+cli_test(rtview model_bad 2 "rtview: error: --model: 5dla not in \\{${cli_models_comma}\\}" --model=5dla)
 cli_test(rtview depth_bad 2 "rtview: error: --depth: must be an integer in 0..64, got '65'" --depth 65)
 cli_test(rtview size_bad 2 "rtview: error: --size: expected WxH, got '3'" --size=3)
 cli_test(rtview two_scenes 2 "rtview: error: unexpected argument 'b.scene'" a.scene b.scene)

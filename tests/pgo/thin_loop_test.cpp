@@ -1,9 +1,10 @@
-// The profile-guided loop on each GA model, from its thin spec
+// The profile-guided loop on each model on a generated algebra (the
+// registry's, RT_GA_MODELS), from its thin spec
 // (algebras/thin: types and constants, no functions): the profiled build
 // renders tests/raytracer/data/small.scene and the paper scene (small) by
 // fallbacks alone, gaigen --profile with both profiles (merged) specializes
 // everything they called, and the regenerated build renders both with no
-// fallback left, to the same images, which match 3dla's. For 3dga also: the
+// fallback left, to the same images, which match the baseline's. For the first also: the
 // regenerated build unprofiled (no trace of the instrumentation, the same
 // images), and --only-used on the full spec (fewer functions, the same image).
 // The builds are at -O0: they take seconds, and the renders are tiny.
@@ -14,6 +15,7 @@
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "assets/image.hpp"
 #include "run_command.hpp"
@@ -24,10 +26,19 @@ namespace fs = std::filesystem;
 namespace {
 
 struct Model {
-  const char* name;     // 3dga
-  const char* algebra;  // e3ga
+  std::string name;     // the configuration's model
+  std::string algebra;  // its generated algebra
 };
 void PrintTo(const Model& m, std::ostream* os) { *os << m.name; }
+
+// RT_GA_MODELS: "model=algebra,..." from the registry (tests/pgo/CMakeLists.txt).
+std::vector<Model> ga_models() {
+  std::vector<Model> out;
+  std::stringstream list(RT_GA_MODELS);
+  for (std::string item; std::getline(list, item, ',');)
+    out.push_back({item.substr(0, item.find('=')), item.substr(item.find('=') + 1)});
+  return out;
+}
 
 std::string read(const fs::path& p) {
   std::ifstream in(p);
@@ -59,7 +70,7 @@ class ThinLoop : public ::testing::TestWithParam<Model> {
   }
   // The model's specialized double executable, built against dir/gen.
   fs::path build(const std::string& gen) {
-    const std::string id = std::string("mrt_") + GetParam().name + "_specialized_double";
+    const std::string id = "mrt_" + GetParam().name + "_specialized_double";
     const fs::path exe = dir / gen / "rt";
     Outcome c = run_command(std::string(CXX_COMPILER) + " -std=c++20 -O0 -DNDEBUG -I" RT_SOURCE_DIR " -I" + (dir / gen).string() + " " +
                             RT_ENTRY_DIR "/" + id + "_entry.cpp " RT_ENTRY_DIR "/" + id + "_main.cpp " +
@@ -79,8 +90,8 @@ class ThinLoop : public ::testing::TestWithParam<Model> {
 
 TEST_P(ThinLoop, RegenerationFromProfilesLeavesNoFallbackAndTheSameImages) {
   for (int k = 0; k < 2; ++k) {
-    Outcome r = run_command(std::string(RT_3DLA_EXE) + " --scene " + scenes[k] + " --size " + size + " --quiet --out " +
-                            (dir / scene_names[k]).string() + "-3dla.png");
+    Outcome r = run_command(std::string(RT_BASELINE_EXE) + " --scene " + scenes[k] + " --size " + size + " --quiet --out " +
+                            (dir / scene_names[k]).string() + "-baseline.png");
     ASSERT_EQ(r.status, 0) << r.output;
   }
   generate("thin", true, "--instrument");
@@ -104,15 +115,16 @@ TEST_P(ThinLoop, RegenerationFromProfilesLeavesNoFallbackAndTheSameImages) {
     EXPECT_EQ(profile.find("\nfallback "), std::string::npos) << profile;
     EXPECT_NE(profile.find("\ncalled "), std::string::npos) << profile;
     EXPECT_EQ(diff(dir / "thin" / png, dir / "regenerated" / png).max_abs_diff, 0);
-    EXPECT_EQ(diff(dir / (std::string(scene_names[k]) + "-3dla.png"), dir / "regenerated" / png).pixels_over_2_of_255, 0u);
+    EXPECT_EQ(diff(dir / (std::string(scene_names[k]) + "-baseline.png"), dir / "regenerated" / png).pixels_over_2_of_255,
+              0u);
   }
-  if (std::string(GetParam().name) != "3dga") return;
+  if (GetParam().name != ga_models().front().name) return;
 
   // Unprofiled, the same regeneration holds no trace of the instrumentation and renders the same.
   generate("plain", true, profiles.substr(1));
   for (const char* file : {".hpp", ".cpp"})
     for (const char* trace : {"profile_", "traced_mv", "observe_", "GAIGEN_PROFILE_OUT"})
-      EXPECT_EQ(read(dir / "plain" / (std::string(GetParam().algebra) + file)).find(trace), std::string::npos) << trace;
+      EXPECT_EQ(read(dir / "plain" / (GetParam().algebra + file)).find(trace), std::string::npos) << trace;
   const fs::path plain = build("plain");
   for (int k = 0; k < 2; ++k) {
     render(plain, "plain", k);
@@ -136,7 +148,7 @@ TEST_P(ThinLoop, RegenerationFromProfilesLeavesNoFallbackAndTheSameImages) {
   EXPECT_EQ(diff(dir / "full" / "small.png", dir / "used" / "small.png").max_abs_diff, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, ThinLoop, ::testing::Values(Model{"3dga", "e3ga"}, Model{"4dga", "h3ga"}, Model{"5dga", "c3ga"}),
-                         [](const auto& info) { return std::string("m") + info.param.name; });
+INSTANTIATE_TEST_SUITE_P(Models, ThinLoop, ::testing::ValuesIn(ga_models()),
+                         [](const auto& info) { return "m" + info.param.name; });
 
 }  // namespace

@@ -31,8 +31,17 @@ endfunction()
 set(small --scene @DATA@/small.scene --out @OUT@ --quiet)
 rt_cli_test(ok_stats_json 0 "triangles +[0-9]+" raytrace ${small} --model 3dla --stats-json ${rt_out}/ok.json --prepass)
 rt_cli_test(ok_single_model 0 "model +3dla +impl none +precision float" rt-3dla-float ${small} --precision float)
-rt_cli_test(single_model_defaults 0 "model +5dga +impl generic +precision float" rt-5dga-generic-float ${small})
-rt_cli_test(ok_ga_model_generic 0 "model +5dga +impl generic +precision double" raytrace ${small} --model 5dga --impl generic)
+# A model on a generated algebra (the registry's last): its implementations.
+get_property(rt_models GLOBAL PROPERTY RT_MODELS)
+foreach(m IN LISTS rt_models)
+  rt_model_get(a ${m} ALGEBRA)
+  if(a)
+    set(rt_ga ${m})
+  endif()
+endforeach()
+rt_cli_test(single_model_defaults 0 "model +${rt_ga} +impl generic +precision float" rt-${rt_ga}-generic-float ${small})
+rt_cli_test(ok_ga_model_generic 0 "model +${rt_ga} +impl generic +precision double" raytrace ${small} --model ${rt_ga}
+            --impl generic)
 
 # A per-scene build in miniature (docs/raytracer.md, "Per-scene builds"): the
 # core with the features of scenes/spheres.scene and one model on it, built in

@@ -89,7 +89,7 @@ TEST(Stability, NoNanOrInfFarAwayOrAtExtremeScales) {
 TEST(Stability, OneImageAtScalesOneMillionthOneAndOneMillion) {
   LoadedScene base = small_scene();
   for (auto& c : configs()) {
-    if (c->info().precision == "float") continue;
+    if (c->info().precision == rt::Precision::f32) continue;
     Image one = render(*c, base);
     for (double scale : {1e-6, 1e6}) {
       Image other = render(*c, moved(base, scale, {0, 0, 0}));
