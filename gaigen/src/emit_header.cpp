@@ -375,9 +375,8 @@ std::string emit_testing(const Spec& spec, const Expansion& e) {
     o << "\ninline constexpr entry entries[] = {\n";
     for (size_t i = 0; i < e.functions.size(); ++i) {
       const auto& f = e.functions[i];
-      int grade = f.kind == FunctionKind::grade ? std::stoi(f.name.substr(5)) : -1;
       std::string b0 = types + f.argument_types[0], b1 = types + (f.argument_types.size() > 1 ? f.argument_types[1] : f.argument_types[0]);
-      o << "    {\"" << info(f.kind).name << "\", " << grade << ", \"" << signature(f) << "\", " << f.argument_types.size() << ", "
+      o << "    {\"" << info(f.kind).name << "\", " << f.grade << ", \"" << signature(f) << "\", " << f.argument_types.size() << ", "
         << (f.scalar_argument ? "true" : "false") << ", {" << b0 << "::blades, " << b1 << "::blades}, {int(std::size(" << b0
         << "::blades)), int(std::size(" << b1 << "::blades))}, call_" << i << "},\n";
     }

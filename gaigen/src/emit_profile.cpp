@@ -13,7 +13,7 @@ namespace gaigen {
 std::string function_spec_line(const ExpandedFunction& f) {
   std::string s = info(f.kind).name;
   for (const auto& t : f.argument_types) s += " " + t;
-  if (f.kind == FunctionKind::grade) s += " " + f.name.substr(5);
+  if (f.grade >= 0) s += " " + std::to_string(f.grade);
   return s;
 }
 

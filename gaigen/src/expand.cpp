@@ -123,7 +123,8 @@ private:
     vars_ = Variables();
     ExpandedFunction f;
     f.kind = fs.kind;
-    f.name = fs.kind == FunctionKind::grade ? "grade" + std::to_string(fs.grade) : info(fs.kind).name;
+    f.grade = fs.kind == FunctionKind::grade ? fs.grade : -1;
+    f.name = fs.kind == FunctionKind::grade ? "grade" + std::to_string(f.grade) : info(fs.kind).name;
     f.argument_types = fs.argument_types;
     std::vector<SymMV> args;
     const char* prefixes[] = {"a_", "b_"};   // the generated code's own names end in '_'; no user name does

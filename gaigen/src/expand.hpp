@@ -13,6 +13,7 @@ namespace gaigen {
 struct ExpandedFunction {
   FunctionKind kind;
   std::string name;                        // C++ name: gp, dual, grade2, ...
+  int grade = -1;                          // grade selection's grade, else -1
   std::vector<std::string> argument_types; // specialized type names
   bool scalar_argument = false;            // scale(x, s)
   bool om_argument = false;                // apply_om(M, x): an outermorphism first

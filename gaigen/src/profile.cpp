@@ -271,7 +271,7 @@ FunctionKey key_of(const FunctionSpec& f) { return {f.kind, f.argument_types, f.
 const ExpandedFunction* find_expanded(const Expansion& e, const FunctionKey& key) {
   const auto& [kind, types, grade] = key;
   for (const auto& f : e.functions)
-    if (f.kind == kind && f.argument_types == types && (grade < 0 || f.name == "grade" + std::to_string(grade))) return &f;
+    if (f.kind == kind && f.argument_types == types && f.grade == grade) return &f;
   return nullptr;
 }
 
