@@ -1,6 +1,6 @@
 # The generator: spec -> algebra -> symbolic expansion -> C++.
 add_library(gaigen_core STATIC
-  src/rational.cpp src/algebra.cpp src/congruence.cpp src/spec_parser.cpp src/names.cpp src/symbolic.cpp
+  src/rational.cpp src/algebra.cpp src/function_kinds.cpp src/congruence.cpp src/spec_parser.cpp src/names.cpp src/symbolic.cpp
   src/expand.cpp src/orthogonal_product.cpp src/emit_generic.cpp src/emit_header.cpp src/emit_profile.cpp
   src/summary.cpp src/output.cpp src/profile.cpp src/generate.cpp src/term_order.cpp)
 target_include_directories(gaigen_core PUBLIC src)

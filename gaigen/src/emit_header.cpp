@@ -90,6 +90,42 @@ void emit_conversions(std::ostringstream& o, const TypeSpec& t) {
   o << "  return r_;\n}\n\n";
 }
 
+// A statement as C++ lines.
+std::vector<std::string> statement_lines(const Statement& s, const Variables& v) {
+  switch (s.kind) {
+    case Statement::Kind::define:
+      return {"const F " + v.name(s.local) + " = " + (s.op == Op::reciprocal ? "F(1) / " : "") + to_cpp(s.values[0], v) + ";"};
+    case Statement::Kind::array: {
+      std::string line = "F " + s.name + "[" + std::to_string(s.values.size()) + "] = {";
+      for (size_t i = 0; i < s.values.size(); ++i) line += (i ? ", " : "") + to_cpp(s.values[i], v);
+      return {line + "};"};
+    }
+    case Statement::Kind::declare_array: return {"F " + s.name + "[" + std::to_string(s.size) + "];"};
+    case Statement::Kind::change_basis: return {s.name + "(" + s.arguments[0] + ", " + s.arguments[1] + ");"};
+    case Statement::Kind::exp_of_square: {
+      const std::string s2 = to_cpp(s.values[0], v);
+      std::vector<std::string> lines = {
+          "F c_, sn_;",
+          "if (" + s2 + " < F(0)) { const F alpha_ = std::sqrt(-(" + s2 + ")); c_ = std::cos(alpha_); sn_ = std::sin(alpha_) / alpha_; }",
+          "else if (" + s2 + " > F(0)) { const F alpha_ = std::sqrt(" + s2 + "); c_ = std::cosh(alpha_); sn_ = std::sinh(alpha_) / alpha_; }",
+          "else { c_ = F(1); sn_ = F(1); }"};
+      if (s.values.size() > 1) {
+        lines.push_back("const F e_ = std::exp(" + to_cpp(s.values[1], v) + ");");
+        lines.push_back("c_ *= e_;");
+        lines.push_back("sn_ *= e_;");
+      }
+      return lines;
+    }
+  }
+  throw std::logic_error("unknown statement kind");
+}
+
+// Result field i as a C++ expression.
+std::string result_field(const ExpandedFunction& f, size_t i) {
+  const std::string value = to_cpp(f.result_fields[i], f.vars);
+  return f.result_op == Op::sqrt_abs ? "std::sqrt(std::abs(" + value + "))" : value;
+}
+
 // With 'profiled' (gaigen --instrument), the function counts its call as
 // number 'index' and shows its arguments and result to the profile.
 void emit_function(std::ostringstream& o, const ExpandedFunction& f, size_t index, bool profiled) {
@@ -104,15 +140,16 @@ void emit_function(std::ostringstream& o, const ExpandedFunction& f, size_t inde
     o << "  profile_::call(" << index << ");\n";
     for (size_t i = 0; i < f.argument_types.size(); ++i) o << "  observe_(" << names[i] << ");\n";
   }
-  for (const auto& line : f.body) o << "  " << line << "\n";
+  for (const Statement& s : f.body)
+    for (const std::string& line : statement_lines(s, f.vars)) o << "  " << line << "\n";
   if (f.result_type == "F") {
-    o << "  return " << f.result_fields[0] << ";\n";
+    o << "  return " << result_field(f, 0) << ";\n";
   } else {
     o << (profiled ? "  const " + f.result_type + " r_" : "  return " + f.result_type) << "{";
     for (size_t i = 0; i < f.result_fields.size(); ++i) {
       o << (i ? ",\n      " : "");
-      if (f.result_factor.empty()) o << f.result_fields[i];
-      else o << "(" << f.result_fields[i] << ")*" << f.result_factor;
+      if (!f.result_factor) o << result_field(f, i);
+      else o << "(" << result_field(f, i) << ")*" << to_cpp(*f.result_factor, f.vars);
     }
     o << "};\n";
     if (profiled) o << "  observe_(r_);\n  return r_;\n";
@@ -135,13 +172,6 @@ void emit_fallbacks(std::ostringstream& o, int dimension, const std::string& fty
   o << "// Fallbacks: any combination of types without a specialization converts to\n"
        "// the generic multivector, correctly, and is counted (see fallback_report).\n"
        "template <class T> concept algebra_type = is_algebra_type<T>::value;\n";
-  struct Family { const char* name; const char* result; };
-  const Family binary[] = {{"gp", "mv"}, {"op", "mv"}, {"lc", "mv"}, {"rc", "mv"}, {"sp", "F"},
-                           {"hip", "mv"}, {"add", "mv"}, {"sub", "mv"}, {"apply_versor", "mv"},
-                           {"apply_unit_versor", "mv"}};
-  const Family unary[] = {{"neg", "mv"}, {"reverse", "mv"}, {"involution", "mv"}, {"conjugate", "mv"},
-                          {"dual", "mv"}, {"undual", "mv"}, {"norm", "F"}, {"norm2", "F"},
-                          {"inverse", "mv"}, {"versor_inverse", "mv"}, {"exp", "mv"}};
   int id = 0;
   auto emit_one = [&](const char* name, const char* result, bool binary, const std::string& params, const std::string& call) {
     std::string b = body(name, result, call, binary ? "a_, b_" : "a_");
@@ -149,15 +179,24 @@ void emit_fallbacks(std::ostringstream& o, int dimension, const std::string& fty
     o << (binary ? "template <algebra_type A_, algebra_type B_> " : "template <algebra_type A_> ")
       << (std::string(result) == "F" ? "F" : mv_result) << " " << name << "(" << params << ") { " << b << " }\n";
   };
-  for (const Family& f : binary)
-    emit_one(f.name, f.result, true, "const A_& a_, const B_& b_", std::string(f.name) + "(to_mv(a_), to_mv(b_))");
-  for (const Family& f : unary) emit_one(f.name, f.result, false, "const A_& a_", std::string(f.name) + "(to_mv(a_))");
-  emit_one("apply_om", "mv", false, "const om& M_, const A_& a_", "apply_om(M_, to_mv(a_))");
-  emit_one("scale", "mv", false, "const A_& a_, F s_", "scale(to_mv(a_), s_)");
-  for (int g = 0; g <= dimension; ++g) {
-    const std::string name = "grade" + std::to_string(g);
-    emit_one(name.c_str(), "mv", false, "const A_& a_", "grade(to_mv(a_), " + std::to_string(g) + ")");
-  }
+  // The plain signatures, binary then unary, then the others by signature.
+  for (int arity : {2, 1})
+    for (const FunctionInfo& k : function_table())
+      if (k.signature == Signature::plain && k.type_arguments == arity) {
+        const char* result = k.returns_scalar ? "F" : "mv";
+        if (arity == 2) emit_one(k.name, result, true, "const A_& a_, const B_& b_", std::string(k.name) + "(to_mv(a_), to_mv(b_))");
+        else emit_one(k.name, result, false, "const A_& a_", std::string(k.name) + "(to_mv(a_))");
+      }
+  for (Signature signature : {Signature::outermorphism, Signature::scalar, Signature::grade})
+    for (const FunctionInfo& k : function_table()) {
+      if (k.signature != signature) continue;
+      const std::string name = k.name;
+      if (signature == Signature::outermorphism) emit_one(k.name, "mv", false, "const om& M_, const A_& a_", name + "(M_, to_mv(a_))");
+      if (signature == Signature::scalar) emit_one(k.name, "mv", false, "const A_& a_, F s_", name + "(to_mv(a_), s_)");
+      if (signature == Signature::grade)
+        for (int g = 0; g <= dimension; ++g)
+          emit_one((name + std::to_string(g)).c_str(), "mv", false, "const A_& a_", name + "(to_mv(a_), " + std::to_string(g) + ")");
+    }
   o << "\n";
 }
 

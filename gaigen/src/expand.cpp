@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
-#include <regex>
+#include <set>
 
 #include "orthogonal_product.hpp"
 #include "term_order.hpp"
@@ -34,7 +34,18 @@ SymMV symbolic_argument(const TypeSpec& type, const std::string& prefix, Variabl
   return out;
 }
 
+std::vector<int> reads(const Statement& s) {
+  std::vector<int> ids;
+  for (const Poly& p : s.values)
+    for (const auto& [m, c] : p) ids.insert(ids.end(), m.begin(), m.end());
+  return ids;
+}
+
 namespace {
+
+Statement define(int local, Poly value, Op op = Op::value) {
+  return Statement{Statement::Kind::define, local, op, "", 0, {}, {std::move(value)}};
+}
 
 int count_multiplications(const Poly& p) {
   int n = 0;
@@ -73,19 +84,20 @@ private:
                      (p.size() == 1 && p.begin()->first.size() == 1 &&
                       (p.begin()->second == Rational(1) || p.begin()->second == Rational(-1)));
       if (trivial) { out[blade] = p; continue; }
-      std::string name = prefix + "_" + alg_.blade_identifier(blade) + "_";
-      f.body.push_back("const F " + name + " = " + to_cpp(p, vars_) + ";");
+      const int local = vars_.add(prefix + "_" + alg_.blade_identifier(blade) + "_");
+      f.body.push_back(define(local, p));
       f.multiplications += count_multiplications(p);
-      out[blade] = variable_poly(vars_.add(name));
+      out[blade] = variable_poly(local);
     }
     return out;
   }
 
   Poly scalar_statement(const std::string& name, const Poly& p, ExpandedFunction& f) {
     if (is_constant(p)) return p;
-    f.body.push_back("const F " + name + " = " + to_cpp(p, vars_) + ";");
+    const int local = vars_.add(name);
+    f.body.push_back(define(local, p));
     f.multiplications += count_multiplications(p);
-    return variable_poly(vars_.add(name));
+    return variable_poly(local);
   }
 
   // Multiplies the result by 1 / <V ~V>_0: folded when that is a constant,
@@ -93,7 +105,7 @@ private:
   SymMV divide_by_norm2(const SymMV& r, const SymMV& v, ExpandedFunction& f, const FunctionSpec& at) {
     Poly inv = inverse_norm2(v, f, at);
     if (is_constant(inv)) return times(r, inv);
-    f.result_factor = to_cpp(inv, vars_);
+    f.result_factor = inv;
     return r;
   }
 
@@ -105,8 +117,9 @@ private:
     if (n2.empty()) throw SpecError(at.where, "the argument of '" + std::string(info(at.kind).name) + "' has <X ~X> identically zero: it has no inverse");
     if (is_constant(n2)) return constant_poly(Rational(1) / constant_value(n2));
     Poly named = scalar_statement("n2_", n2, f);
-    f.body.push_back("const F inv_n2_ = F(1) / " + to_cpp(named, vars_) + ";");
-    return variable_poly(vars_.add("inv_n2_"));
+    const int local = vars_.add("inv_n2_");
+    f.body.push_back(define(local, named, Op::reciprocal));
+    return variable_poly(local);
   }
 
   void function(const FunctionSpec& fs) {
@@ -123,8 +136,11 @@ private:
     vars_ = Variables();
     ExpandedFunction f;
     f.kind = fs.kind;
-    f.grade = fs.kind == FunctionKind::grade ? fs.grade : -1;
-    f.name = fs.kind == FunctionKind::grade ? "grade" + std::to_string(f.grade) : info(fs.kind).name;
+    const FunctionInfo& kind = info(fs.kind);
+    f.grade = kind.signature == Signature::grade ? fs.grade : -1;
+    f.name = kind.signature == Signature::grade ? kind.name + std::to_string(f.grade) : kind.name;
+    f.scalar_argument = kind.signature == Signature::scalar;
+    f.om_argument = kind.signature == Signature::outermorphism;
     f.argument_types = fs.argument_types;
     std::vector<SymMV> args;
     const char* prefixes[] = {"a_", "b_"};   // the generated code's own names end in '_'; no user name does
@@ -149,19 +165,16 @@ private:
       return constant_mv(value);
     };
     switch (fs.kind) {
-      case FunctionKind::gp: r = shortest_product(alg_, Product::geometric, a, args[1], vars_, f.body, f.multiplications); break;
-      case FunctionKind::op: r = shortest_product(alg_, Product::outer, a, args[1], vars_, f.body, f.multiplications); break;
-      case FunctionKind::lc: r = shortest_product(alg_, Product::left_contraction, a, args[1], vars_, f.body, f.multiplications); break;
-      case FunctionKind::rc: r = shortest_product(alg_, Product::right_contraction, a, args[1], vars_, f.body, f.multiplications); break;
-      case FunctionKind::sp: r = shortest_product(alg_, Product::scalar, a, args[1], vars_, f.body, f.multiplications); break;
-      case FunctionKind::hip: r = shortest_product(alg_, Product::hestenes_inner, a, args[1], vars_, f.body, f.multiplications); break;
+      case FunctionKind::gp:
+      case FunctionKind::op:
+      case FunctionKind::lc:
+      case FunctionKind::rc:
+      case FunctionKind::sp:
+      case FunctionKind::hip: r = shortest_product(alg_, *kind.product, a, args[1], vars_, f.body, f.multiplications); break;
       case FunctionKind::add: r = linear_combination(a, 1, args[1], 1); break;
       case FunctionKind::sub: r = linear_combination(a, 1, args[1], -1); break;
       case FunctionKind::neg: r = times(a, constant_poly(-1)); break;
-      case FunctionKind::scale:
-        f.scalar_argument = true;
-        r = times(a, variable_poly(vars_.add("s_")));
-        break;
+      case FunctionKind::scale: r = times(a, variable_poly(vars_.add("s_"))); break;
       case FunctionKind::reverse: r = sign_by_grade(a, reverse_sign); break;
       case FunctionKind::involution: r = sign_by_grade(a, involution_sign); break;
       case FunctionKind::conjugate: r = sign_by_grade(a, conjugate_sign); break;
@@ -224,16 +237,9 @@ private:
           return;
         }
         Poly s2 = scalar_statement("s2_", square.count(0) ? square[0] : Poly{}, f);
-        const std::string v = to_cpp(s2, vars_);
-        f.body.push_back("F c_, sn_;");
-        f.body.push_back("if (" + v + " < F(0)) { const F alpha_ = std::sqrt(-(" + v + ")); c_ = std::cos(alpha_); sn_ = std::sin(alpha_) / alpha_; }");
-        f.body.push_back("else if (" + v + " > F(0)) { const F alpha_ = std::sqrt(" + v + "); c_ = std::cosh(alpha_); sn_ = std::sinh(alpha_) / alpha_; }");
-        f.body.push_back("else { c_ = F(1); sn_ = F(1); }");
-        if (!a0.empty()) {
-          f.body.push_back("const F e_ = std::exp(" + to_cpp(a0, vars_) + ");");
-          f.body.push_back("c_ *= e_;");
-          f.body.push_back("sn_ *= e_;");
-        }
+        Statement e{Statement::Kind::exp_of_square, -1, Op::value, "", 0, {}, {s2}};
+        if (!a0.empty()) e.values.push_back(a0);
+        f.body.push_back(std::move(e));
         r = times(A, variable_poly(vars_.add("sn_")));
         r[0] = variable_poly(vars_.add("c_"));
         break;
@@ -242,7 +248,6 @@ private:
     if (fs.kind == FunctionKind::apply_om) {
       // f(X) = Σ x_B f(B): each coordinate times the column of B in the
       // matrix of its grade (M.g<k>[row][column], blades in bitmap order).
-      f.om_argument = true;
       r.clear();
       for (const auto& [blade, x] : a) {
         int g = grade_of(blade);
@@ -258,13 +263,13 @@ private:
     }
     if (scalar) {
       f.result_type = "F";
-      std::string value = to_cpp(*scalar, vars_);
       f.multiplications += count_multiplications(*scalar);
-      f.result_fields = {fs.kind == FunctionKind::norm ? "std::sqrt(std::abs(" + value + "))" : value};
+      f.result_fields = {Terms(scalar->begin(), scalar->end())};
+      if (fs.kind == FunctionKind::norm) f.result_op = Op::sqrt_abs;
     } else {
       f.result_type = fit_type(r, true);
       if (f.result_type == "F") {
-        f.result_fields = {to_cpp(r.count(0) ? r[0] : Poly{}, vars_)};
+        f.result_fields = {r.count(0) ? Terms(r[0].begin(), r[0].end()) : Terms{}};
         if (r.count(0)) f.multiplications += count_multiplications(r[0]);
       } else {
         std::vector<Poly> fields;
@@ -275,25 +280,30 @@ private:
           f.multiplications += count_multiplications(p);
           fields.push_back(std::move(p));
         }
-        for (const auto& terms : order_terms(fields, where)) f.result_fields.push_back(to_cpp(terms, vars_));
+        f.result_fields = order_terms(fields, where);
       }
     }
-    drop_unused_statements(f);
+    f.vars = std::move(vars_);
+    drop_unread_locals(f);
     out_.functions.push_back(std::move(f));
   }
 
-  // Removes intermediates that no later statement or result field reads (for
-  // example staged blades that the final grade projection does not need).
-  static void drop_unused_statements(ExpandedFunction& f) {
+  // Removes the locals that no later statement and no result field reads (for
+  // example staged blades that the final grade projection does not need),
+  // last first, so that what only a dropped local read goes too.
+  static void drop_unread_locals(ExpandedFunction& f) {
+    std::set<int> read;
+    for (const Terms& field : f.result_fields)
+      for (const auto& [m, c] : field) read.insert(m.begin(), m.end());
+    if (f.result_factor)
+      for (const auto& [m, c] : *f.result_factor) read.insert(m.begin(), m.end());
     for (size_t i = f.body.size(); i-- > 0;) {
-      const std::string& line = f.body[i];
-      if (line.rfind("const F ", 0) != 0) continue;
-      std::string name = line.substr(8, line.find(' ', 8) - 8);
-      std::regex word("\\b" + name + "\\b");
-      bool used = std::regex_search(f.result_factor, word);
-      for (size_t j = i + 1; j < f.body.size() && !used; ++j) used = std::regex_search(f.body[j], word);
-      for (const auto& field : f.result_fields) used = used || std::regex_search(field, word);
-      if (!used) f.body.erase(f.body.begin() + long(i));
+      const Statement& s = f.body[i];
+      if (s.kind == Statement::Kind::define && !read.count(s.local)) {
+        f.body.erase(f.body.begin() + long(i));
+        continue;
+      }
+      for (int id : reads(s)) read.insert(id);
     }
   }
 

@@ -18,14 +18,18 @@ int multiplications_of(const Poly& p) {
   return k;
 }
 
-std::string array(const std::string& name, const std::vector<std::string>& values) {
-  std::string s = "F " + name + "[" + std::to_string(values.size()) + "] = {";
-  for (size_t i = 0; i < values.size(); ++i) s += (i ? ", " : "") + values[i];
-  return s + "};";
+// F name[values.size()] = {values...}, F to[size] and function(name, to): a
+// grade's coordinates, changed to the other basis.
+void change_basis(std::vector<Statement>& body, const std::string& function, const std::string& name, std::vector<Poly> values,
+                  const std::string& to) {
+  size_t size = values.size();
+  body.push_back(Statement{Statement::Kind::array, -1, Op::value, name, 0, {}, std::move(values)});
+  body.push_back(Statement{Statement::Kind::declare_array, -1, Op::value, to, size, {}, {}});
+  body.push_back(Statement{Statement::Kind::change_basis, -1, Op::value, function, 0, {name, to}, {}});
 }
 
 struct Staged {
-  std::vector<std::string> body;
+  std::vector<Statement> body;
   SymMV result;
   size_t terms = 0;    // of every expression, the changes of basis included
   int multiplications = 0;
@@ -40,12 +44,10 @@ SymMV to_orthogonal(const Algebra& alg, const OrthogonalBasis& o, const SymMV& x
     if (!(grade_mask(x) & (1u << g))) continue;
     if (g == 0) { y[0] = x.at(0); continue; }
     std::vector<Blade> blades = alg.blades_of_grade(g);
-    std::vector<std::string> values;
-    for (Blade b : blades) values.push_back(x.count(b) ? to_cpp(x.at(b), vars) : "F(0)");
+    std::vector<Poly> values;
+    for (Blade b : blades) values.push_back(x.count(b) ? x.at(b) : Poly{});
     std::string user = name + "_u" + std::to_string(g), orthogonal = name + "_o" + std::to_string(g);
-    out.body.push_back(array(user, values));
-    out.body.push_back("F " + orthogonal + "[" + std::to_string(blades.size()) + "];");
-    out.body.push_back("to_orthogonal_" + std::to_string(g) + "(" + user + ", " + orthogonal + ");");
+    change_basis(out.body, "to_orthogonal_" + std::to_string(g), user, std::move(values), orthogonal);
     out.terms += nonzeros(o.to_orthogonal[g]);
     for (size_t i = 0; i < blades.size(); ++i) y[blades[i]] = variable_poly(vars.add(orthogonal + "[" + std::to_string(i) + "]"));
   }
@@ -83,19 +85,17 @@ Staged staged_product(const Algebra& alg, const OrthogonalBasis& o, Product p, c
     if (!(grade_mask(product_o) & (1u << g))) continue;
     if (g == 0) { out.result[0] = product_o.at(0); continue; }
     std::vector<Blade> blades = alg.blades_of_grade(g);
-    std::vector<std::string> values;
+    std::vector<Poly> values;
     std::vector<bool> reached(blades.size(), false);   // user-basis blades the result can have
     for (size_t j = 0; j < blades.size(); ++j) {
       auto it = product_o.find(blades[j]);
-      values.push_back(it == product_o.end() ? "F(0)" : to_cpp(it->second, vars));
+      values.push_back(it == product_o.end() ? Poly{} : it->second);
       if (it == product_o.end()) continue;
       out.multiplications += multiplications_of(it->second);
       for (size_t i = 0; i < blades.size(); ++i) reached[i] = reached[i] || !o.to_user[g][i][j].is_zero();
     }
     std::string orthogonal = "r_o" + std::to_string(g), user = "r_u" + std::to_string(g);
-    out.body.push_back(array(orthogonal, values));
-    out.body.push_back("F " + user + "[" + std::to_string(blades.size()) + "];");
-    out.body.push_back("to_user_" + std::to_string(g) + "(" + orthogonal + ", " + user + ");");
+    change_basis(out.body, "to_user_" + std::to_string(g), orthogonal, std::move(values), user);
     out.terms += nonzeros(o.to_user[g]);
     for (size_t i = 0; i < blades.size(); ++i)
       if (reached[i]) out.result[blades[i]] = variable_poly(vars.add(user + "[" + std::to_string(i) + "]"));
@@ -120,7 +120,7 @@ bool within(const Algebra& alg, Product p, const SymMV& a, const SymMV& b, size_
 }  // namespace
 
 SymMV shortest_product(const Algebra& alg, Product p, const SymMV& a, const SymMV& b, Variables& vars,
-                       std::vector<std::string>& body, int& multiplications) {
+                       std::vector<Statement>& body, int& multiplications) {
   const OrthogonalBasis* o = alg.orthogonal();
   if (!o || p == Product::outer) return product(alg, p, a, b);   // the outer product needs no metric
   Variables user_vars = vars;

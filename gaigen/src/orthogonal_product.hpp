@@ -2,7 +2,7 @@
 // the user basis (the symbolic product, as for a diagonal metric) or the
 // orthogonal basis of a non-diagonal metric (congruence.hpp).
 #pragma once
-#include "symbolic.hpp"
+#include "expand.hpp"
 
 namespace gaigen {
 
@@ -12,6 +12,6 @@ namespace gaigen {
 // convert the result back (to_user_<g>); the value returned is then the
 // user-basis coordinates as those statements' array elements.
 SymMV shortest_product(const Algebra& alg, Product p, const SymMV& a, const SymMV& b, Variables& vars,
-                       std::vector<std::string>& body, int& multiplications);
+                       std::vector<Statement>& body, int& multiplications);
 
 }  // namespace gaigen

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "algebra.hpp"
+#include "function_kinds.hpp"
 
 namespace gaigen {
 
@@ -45,24 +46,6 @@ struct ConstantSpec {
   BladeSum value;
   Location where;
 };
-
-// Function kinds, one per emitted function family.
-enum class FunctionKind {
-  gp, op, lc, rc, sp, hip,                              // products
-  add, sub, neg, scale,                                 // linear
-  reverse, involution, conjugate, grade,                // sign flips and grade selection
-  dual, undual, norm, norm2, inverse, versor_inverse,   // metric
-  apply_versor, apply_unit_versor, exp, apply_om,
-};
-
-struct FunctionInfo {
-  FunctionKind kind;
-  const char* name;
-  int type_arguments;   // specialized-type arguments
-  const char* meaning;
-};
-const std::vector<FunctionInfo>& function_table();
-const FunctionInfo& info(FunctionKind);
 
 struct FunctionSpec {
   FunctionKind kind;

@@ -13,42 +13,6 @@
 
 namespace gaigen {
 
-const std::vector<FunctionInfo>& function_table() {
-  static const std::vector<FunctionInfo> table = {
-      {FunctionKind::gp, "gp", 2, "geometric product"},
-      {FunctionKind::op, "op", 2, "outer product"},
-      {FunctionKind::lc, "lc", 2, "left contraction (the paper's inner product)"},
-      {FunctionKind::rc, "rc", 2, "right contraction"},
-      {FunctionKind::sp, "sp", 2, "scalar product"},
-      {FunctionKind::hip, "hip", 2, "Hestenes inner product"},
-      {FunctionKind::add, "add", 2, "addition"},
-      {FunctionKind::sub, "sub", 2, "subtraction"},
-      {FunctionKind::neg, "neg", 1, "negation"},
-      {FunctionKind::scale, "scale", 1, "multiplication by a scalar"},
-      {FunctionKind::reverse, "reverse", 1, "reverse"},
-      {FunctionKind::involution, "involution", 1, "grade involution"},
-      {FunctionKind::conjugate, "conjugate", 1, "Clifford conjugate"},
-      {FunctionKind::grade, "grade", 1, "grade selection"},
-      {FunctionKind::dual, "dual", 1, "dual, X I^-1"},
-      {FunctionKind::undual, "undual", 1, "undual, X I"},
-      {FunctionKind::norm, "norm", 1, "norm, sqrt|<X ~X>_0|"},
-      {FunctionKind::norm2, "norm2", 1, "squared norm, <X ~X>_0"},
-      {FunctionKind::inverse, "inverse", 1, "inverse"},
-      {FunctionKind::versor_inverse, "versor_inverse", 1, "versor inverse, ~X / <X ~X>_0"},
-      {FunctionKind::apply_versor, "apply_versor", 2, "versor application, V X V^-1"},
-      {FunctionKind::apply_unit_versor, "apply_unit_versor", 2, "unit versor application, V X ~V (= V X V^-1 when V ~V = 1)"},
-      {FunctionKind::exp, "exp", 1, "exponential of a 2-blade"},
-      {FunctionKind::apply_om, "apply_om", 1, "outermorphism application, f(X)"},
-  };
-  return table;
-}
-
-const FunctionInfo& info(FunctionKind k) {
-  for (const auto& f : function_table())
-    if (f.kind == k) return f;
-  throw std::logic_error("unknown function kind");
-}
-
 namespace {
 
 struct Token {

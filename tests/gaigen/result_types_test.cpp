@@ -55,8 +55,8 @@ TEST(ResultTypes, SyntheticTypesAreExactlyTheResultsBlades) {
     auto t = std::find_if(e.types.begin(), e.types.end(),
                           [&](const gaigen::TypeSpec& t) { return t.name == f.result_type; });
     if (t == e.types.end() || !t->synthetic) continue;
-    for (const std::string& field : f.result_fields)
-      EXPECT_NE(field, "F(0)") << f.name << "(" << f.argument_types[0] << ", " << f.argument_types[1] << ") -> "
+    for (const gaigen::Terms& field : f.result_fields)
+      EXPECT_FALSE(field.empty()) << f.name << "(" << f.argument_types[0] << ", " << f.argument_types[1] << ") -> "
                                << f.result_type;
   }
 }
