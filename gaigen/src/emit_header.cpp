@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "emit.hpp"
+#include "runtime_text.hpp"
 
 namespace gaigen {
 
@@ -317,75 +318,6 @@ std::string emit_tables(const Algebra& alg) {
   return o.str();
 }
 
-const char* runtime_support = R"(// N/D rounded to nearest (ties to even) in F, at compile time: the exact
-// rational constants that no decimal or hexadecimal literal holds exactly.
-// Long division gives F's digits plus a guard bit and a sticky bit.
-template <class F, long long N, long long D> inline constexpr F ratio_ = [] {
-  static_assert(D > 0, "ratio_ needs a positive denominator");
-  if (N == 0) return F(0);
-  constexpr int digits = std::numeric_limits<F>::digits;
-  const unsigned long long d = D;
-  unsigned long long m = (N < 0 ? 0ull - static_cast<unsigned long long>(N) : static_cast<unsigned long long>(N)) / d;
-  unsigned long long r = (N < 0 ? 0ull - static_cast<unsigned long long>(N) : static_cast<unsigned long long>(N)) % d;
-  int exponent = 0;   // |N/D| = (m + r/d) 2^exponent
-  bool sticky = false;
-  while (m >= (1ull << (digits + 1))) { sticky |= (m & 1) != 0; m >>= 1; ++exponent; }
-  while (m < (1ull << digits)) { m = 2 * m + (r >= d - r ? 1 : 0); r = r >= d - r ? r - (d - r) : 2 * r; --exponent; }
-  sticky |= r != 0;
-  const bool guard = (m & 1) != 0;
-  m >>= 1;
-  ++exponent;
-  if (guard && (sticky || (m & 1) != 0)) ++m;
-  F value = F(m);
-  for (; exponent > 0; --exponent) value *= F(2);
-  for (; exponent < 0; ++exponent) value /= F(2);
-  return N < 0 ? -value : value;
-}();
-
-// Fallback counting: every generic fallback is a site with a counter, linked
-// into one list at its first use, so a profile can list what to specialize.
-struct fallback_site {
-  const char* function;
-  const char* float_type;
-  std::string arguments;   // "normalizedPoint, line"
-  std::string spec_line;   // the spec's words for it: "gp normalizedPoint line", "grade rotor 2"
-  std::atomic<std::uint64_t> count{0};
-  const fallback_site* next = nullptr;
-  fallback_site(const char* f, const char* ftype, const std::vector<std::string>& types);
-};
-inline std::atomic<const fallback_site*> fallback_head{nullptr};
-inline fallback_site::fallback_site(const char* f, const char* ftype, const std::vector<std::string>& types)
-    : function(f), float_type(ftype) {
-  std::string kind = f;
-  const bool grade = kind.size() > 5 && kind.compare(0, 5, "grade") == 0;
-  spec_line = grade ? "grade" : kind;
-  for (const auto& t : types) {
-    arguments += (arguments.empty() ? "" : ", ") + t;
-    spec_line += " " + t;
-  }
-  if (grade) spec_line += " " + kind.substr(5);
-  const fallback_site* head = fallback_head.load();
-  do { next = head; } while (!fallback_head.compare_exchange_weak(head, this));
-}
-template <int Function, class... A> void count_fallback(const char* function, const char* float_type) {
-  // Never destroyed: a profile written at exit still reads every site.
-  static fallback_site& site = *new fallback_site(function, float_type, {std::string(A::name)...});
-  site.count.fetch_add(1, std::memory_order_relaxed);
-}
-struct fallback_record { std::string function, arguments; std::uint64_t count; std::string float_type, spec_line; };
-// The fallbacks taken so far, in any float type, with their counts.
-inline std::vector<fallback_record> fallback_report() {
-  std::vector<fallback_record> out;
-  for (const fallback_site* s = fallback_head.load(); s; s = s->next)
-    out.push_back({s->function, s->arguments, s->count.load(), s->float_type, s->spec_line});
-  return out;
-}
-inline std::uint64_t fallback_total() { std::uint64_t n = 0; for (const auto& r : fallback_report()) n += r.count; return n; }
-inline void reset_fallbacks() { for (const fallback_site* s = fallback_head.load(); s; s = s->next) const_cast<fallback_site*>(s)->count = 0; }
-
-struct function_entry { const char* signature; const char* result; };
-
-)";
 
 std::string emit_testing(const Spec& spec, const Expansion& e) {
   std::ostringstream o;
@@ -438,7 +370,7 @@ GeneratedCode emit(const Spec& spec, const Algebra& alg, const Expansion& e, con
       if (!alg.metric(i, j).is_zero()) h << " " << spec.basis[i] << "." << spec.basis[j] << "=" << alg.metric(i, j).to_string();
   h << "\n#pragma once\n#include <algorithm>\n#include <atomic>\n#include <cmath>\n#include <cstdint>\n#include <limits>\n#include <stdexcept>\n#include <string>\n#include <type_traits>\n#include <vector>\n";
   if (options.instrument) h << "#include <array>\n#include <cstdio>\n#include <cstdlib>\n#include <fstream>\n#include <map>\n#include <mutex>\n#include <ostream>\n";
-  h << "\nnamespace " << spec.name << " {\n\n" << emit_tables(alg) << runtime_support;
+  h << "\nnamespace " << spec.name << " {\n\n" << emit_tables(alg) << runtime_text::ratio << runtime_text::fallbacks;
   if (options.instrument) h << emit_profile_runtime(spec);
   for (const auto& ftype : spec.float_types) h << emit_float_namespace(spec, alg, e, ftype, options.instrument);
   if (options.instrument) h << emit_profile_file_writer(spec);
