@@ -10,9 +10,6 @@
 
 namespace gaigen {
 
-std::string emit_generic_interface(const Algebra& alg);
-std::string emit_generic_source(const Algebra& alg);
-
 namespace {
 
 const TypeSpec& find_type(const Expansion& e, const std::string& name) {
@@ -95,7 +92,8 @@ void emit_conversions(std::ostringstream& o, const TypeSpec& t) {
 std::vector<std::string> statement_lines(const Statement& s, const Variables& v) {
   switch (s.kind) {
     case Statement::Kind::define:
-      return {"const F " + v.name(s.local) + " = " + (s.op == Op::reciprocal ? "F(1) / " : "") + to_cpp(s.values[0], v) + ";"};
+      return {"const F " + v.name(s.local) + " = " + (s.op == Op::reciprocal ? "F(1) / " : "") + to_cpp(s.values[0], v) +
+              ";"};
     case Statement::Kind::array: {
       std::string line = "F " + s.name + "[" + std::to_string(s.values.size()) + "] = {";
       for (size_t i = 0; i < s.values.size(); ++i) line += (i ? ", " : "") + to_cpp(s.values[i], v);
@@ -185,18 +183,21 @@ void emit_fallbacks(std::ostringstream& o, int dimension, const std::string& fty
     for (const FunctionInfo& k : function_table())
       if (k.signature == Signature::plain && k.type_arguments == arity) {
         const char* result = k.returns_scalar ? "F" : "mv";
-        if (arity == 2) emit_one(k.name, result, true, "const A_& a_, const B_& b_", std::string(k.name) + "(to_mv(a_), to_mv(b_))");
-        else emit_one(k.name, result, false, "const A_& a_", std::string(k.name) + "(to_mv(a_))");
+        const std::string name = k.name;
+        if (arity == 2) emit_one(k.name, result, true, "const A_& a_, const B_& b_", name + "(to_mv(a_), to_mv(b_))");
+        else emit_one(k.name, result, false, "const A_& a_", name + "(to_mv(a_))");
       }
   for (Signature signature : {Signature::outermorphism, Signature::scalar, Signature::grade})
     for (const FunctionInfo& k : function_table()) {
       if (k.signature != signature) continue;
       const std::string name = k.name;
-      if (signature == Signature::outermorphism) emit_one(k.name, "mv", false, "const om& M_, const A_& a_", name + "(M_, to_mv(a_))");
+      if (signature == Signature::outermorphism)
+        emit_one(k.name, "mv", false, "const om& M_, const A_& a_", name + "(M_, to_mv(a_))");
       if (signature == Signature::scalar) emit_one(k.name, "mv", false, "const A_& a_, F s_", name + "(to_mv(a_), s_)");
       if (signature == Signature::grade)
         for (int g = 0; g <= dimension; ++g)
-          emit_one((name + std::to_string(g)).c_str(), "mv", false, "const A_& a_", name + "(to_mv(a_), " + std::to_string(g) + ")");
+          emit_one((name + std::to_string(g)).c_str(), "mv", false, "const A_& a_",
+                   name + "(to_mv(a_), " + std::to_string(g) + ")");
     }
   o << "\n";
 }

@@ -170,7 +170,9 @@ private:
       case FunctionKind::lc:
       case FunctionKind::rc:
       case FunctionKind::sp:
-      case FunctionKind::hip: r = shortest_product(alg_, *kind.product, a, args[1], vars_, f.body, f.multiplications); break;
+      case FunctionKind::hip:
+        r = shortest_product(alg_, *kind.product, a, args[1], vars_, f.body, f.multiplications);
+        break;
       case FunctionKind::add: r = linear_combination(a, 1, args[1], 1); break;
       case FunctionKind::sub: r = linear_combination(a, 1, args[1], -1); break;
       case FunctionKind::neg: r = times(a, constant_poly(-1)); break;

@@ -9,7 +9,8 @@ const std::vector<FunctionInfo>& function_table() {
   static const std::vector<FunctionInfo> table = {
       {FunctionKind::gp, "gp", 2, "geometric product", S::plain, false, Product::geometric},
       {FunctionKind::op, "op", 2, "outer product", S::plain, false, Product::outer},
-      {FunctionKind::lc, "lc", 2, "left contraction (the paper's inner product)", S::plain, false, Product::left_contraction},
+      {FunctionKind::lc, "lc", 2, "left contraction (the paper's inner product)", S::plain, false,
+       Product::left_contraction},
       {FunctionKind::rc, "rc", 2, "right contraction", S::plain, false, Product::right_contraction},
       {FunctionKind::sp, "sp", 2, "scalar product", S::plain, true, Product::scalar},
       {FunctionKind::hip, "hip", 2, "Hestenes inner product", S::plain, false, Product::hestenes_inner},

@@ -20,8 +20,8 @@ int multiplications_of(const Poly& p) {
 
 // F name[values.size()] = {values...}, F to[size] and function(name, to): a
 // grade's coordinates, changed to the other basis.
-void change_basis(std::vector<Statement>& body, const std::string& function, const std::string& name, std::vector<Poly> values,
-                  const std::string& to) {
+void change_basis(std::vector<Statement>& body, const std::string& function, const std::string& name,
+                  std::vector<Poly> values, const std::string& to) {
   size_t size = values.size();
   body.push_back(Statement{Statement::Kind::array, -1, Op::value, name, 0, {}, std::move(values)});
   body.push_back(Statement{Statement::Kind::declare_array, -1, Op::value, to, size, {}, {}});
