@@ -6,11 +6,9 @@
 #include <utility>
 
 #include "emit.hpp"
+#include "runtime_text.hpp"
 
 namespace gaigen {
-
-std::string emit_generic_interface(const Algebra& alg);
-std::string emit_generic_source(const Algebra& alg);
 
 namespace {
 
@@ -90,6 +88,43 @@ void emit_conversions(std::ostringstream& o, const TypeSpec& t) {
   o << "  return r_;\n}\n\n";
 }
 
+// A statement as C++ lines.
+std::vector<std::string> statement_lines(const Statement& s, const Variables& v) {
+  switch (s.kind) {
+    case Statement::Kind::define:
+      return {"const F " + v.name(s.local) + " = " + (s.op == Op::reciprocal ? "F(1) / " : "") + to_cpp(s.values[0], v) +
+              ";"};
+    case Statement::Kind::array: {
+      std::string line = "F " + s.name + "[" + std::to_string(s.values.size()) + "] = {";
+      for (size_t i = 0; i < s.values.size(); ++i) line += (i ? ", " : "") + to_cpp(s.values[i], v);
+      return {line + "};"};
+    }
+    case Statement::Kind::declare_array: return {"F " + s.name + "[" + std::to_string(s.size) + "];"};
+    case Statement::Kind::change_basis: return {s.name + "(" + s.arguments[0] + ", " + s.arguments[1] + ");"};
+    case Statement::Kind::exp_of_square: {
+      const std::string s2 = to_cpp(s.values[0], v);
+      std::vector<std::string> lines = {
+          "F c_, sn_;",
+          "if (" + s2 + " < F(0)) { const F alpha_ = std::sqrt(-(" + s2 + ")); c_ = std::cos(alpha_); sn_ = std::sin(alpha_) / alpha_; }",
+          "else if (" + s2 + " > F(0)) { const F alpha_ = std::sqrt(" + s2 + "); c_ = std::cosh(alpha_); sn_ = std::sinh(alpha_) / alpha_; }",
+          "else { c_ = F(1); sn_ = F(1); }"};
+      if (s.values.size() > 1) {
+        lines.push_back("const F e_ = std::exp(" + to_cpp(s.values[1], v) + ");");
+        lines.push_back("c_ *= e_;");
+        lines.push_back("sn_ *= e_;");
+      }
+      return lines;
+    }
+  }
+  throw std::logic_error("unknown statement kind");
+}
+
+// Result field i as a C++ expression.
+std::string result_field(const ExpandedFunction& f, size_t i) {
+  const std::string value = to_cpp(f.result_fields[i], f.vars);
+  return f.result_op == Op::sqrt_abs ? "std::sqrt(std::abs(" + value + "))" : value;
+}
+
 // With 'profiled' (gaigen --instrument), the function counts its call as
 // number 'index' and shows its arguments and result to the profile.
 void emit_function(std::ostringstream& o, const ExpandedFunction& f, size_t index, bool profiled) {
@@ -104,15 +139,16 @@ void emit_function(std::ostringstream& o, const ExpandedFunction& f, size_t inde
     o << "  profile_::call(" << index << ");\n";
     for (size_t i = 0; i < f.argument_types.size(); ++i) o << "  observe_(" << names[i] << ");\n";
   }
-  for (const auto& line : f.body) o << "  " << line << "\n";
+  for (const Statement& s : f.body)
+    for (const std::string& line : statement_lines(s, f.vars)) o << "  " << line << "\n";
   if (f.result_type == "F") {
-    o << "  return " << f.result_fields[0] << ";\n";
+    o << "  return " << result_field(f, 0) << ";\n";
   } else {
     o << (profiled ? "  const " + f.result_type + " r_" : "  return " + f.result_type) << "{";
     for (size_t i = 0; i < f.result_fields.size(); ++i) {
       o << (i ? ",\n      " : "");
-      if (f.result_factor.empty()) o << f.result_fields[i];
-      else o << "(" << f.result_fields[i] << ")*" << f.result_factor;
+      if (!f.result_factor) o << result_field(f, i);
+      else o << "(" << result_field(f, i) << ")*" << to_cpp(*f.result_factor, f.vars);
     }
     o << "};\n";
     if (profiled) o << "  observe_(r_);\n  return r_;\n";
@@ -135,13 +171,6 @@ void emit_fallbacks(std::ostringstream& o, int dimension, const std::string& fty
   o << "// Fallbacks: any combination of types without a specialization converts to\n"
        "// the generic multivector, correctly, and is counted (see fallback_report).\n"
        "template <class T> concept algebra_type = is_algebra_type<T>::value;\n";
-  struct Family { const char* name; const char* result; };
-  const Family binary[] = {{"gp", "mv"}, {"op", "mv"}, {"lc", "mv"}, {"rc", "mv"}, {"sp", "F"},
-                           {"hip", "mv"}, {"add", "mv"}, {"sub", "mv"}, {"apply_versor", "mv"},
-                           {"apply_unit_versor", "mv"}};
-  const Family unary[] = {{"neg", "mv"}, {"reverse", "mv"}, {"involution", "mv"}, {"conjugate", "mv"},
-                          {"dual", "mv"}, {"undual", "mv"}, {"norm", "F"}, {"norm2", "F"},
-                          {"inverse", "mv"}, {"versor_inverse", "mv"}, {"exp", "mv"}};
   int id = 0;
   auto emit_one = [&](const char* name, const char* result, bool binary, const std::string& params, const std::string& call) {
     std::string b = body(name, result, call, binary ? "a_, b_" : "a_");
@@ -149,15 +178,27 @@ void emit_fallbacks(std::ostringstream& o, int dimension, const std::string& fty
     o << (binary ? "template <algebra_type A_, algebra_type B_> " : "template <algebra_type A_> ")
       << (std::string(result) == "F" ? "F" : mv_result) << " " << name << "(" << params << ") { " << b << " }\n";
   };
-  for (const Family& f : binary)
-    emit_one(f.name, f.result, true, "const A_& a_, const B_& b_", std::string(f.name) + "(to_mv(a_), to_mv(b_))");
-  for (const Family& f : unary) emit_one(f.name, f.result, false, "const A_& a_", std::string(f.name) + "(to_mv(a_))");
-  emit_one("apply_om", "mv", false, "const om& M_, const A_& a_", "apply_om(M_, to_mv(a_))");
-  emit_one("scale", "mv", false, "const A_& a_, F s_", "scale(to_mv(a_), s_)");
-  for (int g = 0; g <= dimension; ++g) {
-    const std::string name = "grade" + std::to_string(g);
-    emit_one(name.c_str(), "mv", false, "const A_& a_", "grade(to_mv(a_), " + std::to_string(g) + ")");
-  }
+  // The plain signatures, binary then unary, then the others by signature.
+  for (int arity : {2, 1})
+    for (const FunctionInfo& k : function_table())
+      if (k.signature == Signature::plain && k.type_arguments == arity) {
+        const char* result = k.returns_scalar ? "F" : "mv";
+        const std::string name = k.name;
+        if (arity == 2) emit_one(k.name, result, true, "const A_& a_, const B_& b_", name + "(to_mv(a_), to_mv(b_))");
+        else emit_one(k.name, result, false, "const A_& a_", name + "(to_mv(a_))");
+      }
+  for (Signature signature : {Signature::outermorphism, Signature::scalar, Signature::grade})
+    for (const FunctionInfo& k : function_table()) {
+      if (k.signature != signature) continue;
+      const std::string name = k.name;
+      if (signature == Signature::outermorphism)
+        emit_one(k.name, "mv", false, "const om& M_, const A_& a_", name + "(M_, to_mv(a_))");
+      if (signature == Signature::scalar) emit_one(k.name, "mv", false, "const A_& a_, F s_", name + "(to_mv(a_), s_)");
+      if (signature == Signature::grade)
+        for (int g = 0; g <= dimension; ++g)
+          emit_one((name + std::to_string(g)).c_str(), "mv", false, "const A_& a_",
+                   name + "(to_mv(a_), " + std::to_string(g) + ")");
+    }
   o << "\n";
 }
 
@@ -278,75 +319,6 @@ std::string emit_tables(const Algebra& alg) {
   return o.str();
 }
 
-const char* runtime_support = R"(// N/D rounded to nearest (ties to even) in F, at compile time: the exact
-// rational constants that no decimal or hexadecimal literal holds exactly.
-// Long division gives F's digits plus a guard bit and a sticky bit.
-template <class F, long long N, long long D> inline constexpr F ratio_ = [] {
-  static_assert(D > 0, "ratio_ needs a positive denominator");
-  if (N == 0) return F(0);
-  constexpr int digits = std::numeric_limits<F>::digits;
-  const unsigned long long d = D;
-  unsigned long long m = (N < 0 ? 0ull - static_cast<unsigned long long>(N) : static_cast<unsigned long long>(N)) / d;
-  unsigned long long r = (N < 0 ? 0ull - static_cast<unsigned long long>(N) : static_cast<unsigned long long>(N)) % d;
-  int exponent = 0;   // |N/D| = (m + r/d) 2^exponent
-  bool sticky = false;
-  while (m >= (1ull << (digits + 1))) { sticky |= (m & 1) != 0; m >>= 1; ++exponent; }
-  while (m < (1ull << digits)) { m = 2 * m + (r >= d - r ? 1 : 0); r = r >= d - r ? r - (d - r) : 2 * r; --exponent; }
-  sticky |= r != 0;
-  const bool guard = (m & 1) != 0;
-  m >>= 1;
-  ++exponent;
-  if (guard && (sticky || (m & 1) != 0)) ++m;
-  F value = F(m);
-  for (; exponent > 0; --exponent) value *= F(2);
-  for (; exponent < 0; ++exponent) value /= F(2);
-  return N < 0 ? -value : value;
-}();
-
-// Fallback counting: every generic fallback is a site with a counter, linked
-// into one list at its first use, so a profile can list what to specialize.
-struct fallback_site {
-  const char* function;
-  const char* float_type;
-  std::string arguments;   // "normalizedPoint, line"
-  std::string spec_line;   // the spec's words for it: "gp normalizedPoint line", "grade rotor 2"
-  std::atomic<std::uint64_t> count{0};
-  const fallback_site* next = nullptr;
-  fallback_site(const char* f, const char* ftype, const std::vector<std::string>& types);
-};
-inline std::atomic<const fallback_site*> fallback_head{nullptr};
-inline fallback_site::fallback_site(const char* f, const char* ftype, const std::vector<std::string>& types)
-    : function(f), float_type(ftype) {
-  std::string kind = f;
-  const bool grade = kind.size() > 5 && kind.compare(0, 5, "grade") == 0;
-  spec_line = grade ? "grade" : kind;
-  for (const auto& t : types) {
-    arguments += (arguments.empty() ? "" : ", ") + t;
-    spec_line += " " + t;
-  }
-  if (grade) spec_line += " " + kind.substr(5);
-  const fallback_site* head = fallback_head.load();
-  do { next = head; } while (!fallback_head.compare_exchange_weak(head, this));
-}
-template <int Function, class... A> void count_fallback(const char* function, const char* float_type) {
-  // Never destroyed: a profile written at exit still reads every site.
-  static fallback_site& site = *new fallback_site(function, float_type, {std::string(A::name)...});
-  site.count.fetch_add(1, std::memory_order_relaxed);
-}
-struct fallback_record { std::string function, arguments; std::uint64_t count; std::string float_type, spec_line; };
-// The fallbacks taken so far, in any float type, with their counts.
-inline std::vector<fallback_record> fallback_report() {
-  std::vector<fallback_record> out;
-  for (const fallback_site* s = fallback_head.load(); s; s = s->next)
-    out.push_back({s->function, s->arguments, s->count.load(), s->float_type, s->spec_line});
-  return out;
-}
-inline std::uint64_t fallback_total() { std::uint64_t n = 0; for (const auto& r : fallback_report()) n += r.count; return n; }
-inline void reset_fallbacks() { for (const fallback_site* s = fallback_head.load(); s; s = s->next) const_cast<fallback_site*>(s)->count = 0; }
-
-struct function_entry { const char* signature; const char* result; };
-
-)";
 
 std::string emit_testing(const Spec& spec, const Expansion& e) {
   std::ostringstream o;
@@ -375,9 +347,8 @@ std::string emit_testing(const Spec& spec, const Expansion& e) {
     o << "\ninline constexpr entry entries[] = {\n";
     for (size_t i = 0; i < e.functions.size(); ++i) {
       const auto& f = e.functions[i];
-      int grade = f.kind == FunctionKind::grade ? std::stoi(f.name.substr(5)) : -1;
       std::string b0 = types + f.argument_types[0], b1 = types + (f.argument_types.size() > 1 ? f.argument_types[1] : f.argument_types[0]);
-      o << "    {\"" << info(f.kind).name << "\", " << grade << ", \"" << signature(f) << "\", " << f.argument_types.size() << ", "
+      o << "    {\"" << info(f.kind).name << "\", " << f.grade << ", \"" << signature(f) << "\", " << f.argument_types.size() << ", "
         << (f.scalar_argument ? "true" : "false") << ", {" << b0 << "::blades, " << b1 << "::blades}, {int(std::size(" << b0
         << "::blades)), int(std::size(" << b1 << "::blades))}, call_" << i << "},\n";
     }
@@ -400,7 +371,7 @@ GeneratedCode emit(const Spec& spec, const Algebra& alg, const Expansion& e, con
       if (!alg.metric(i, j).is_zero()) h << " " << spec.basis[i] << "." << spec.basis[j] << "=" << alg.metric(i, j).to_string();
   h << "\n#pragma once\n#include <algorithm>\n#include <atomic>\n#include <cmath>\n#include <cstdint>\n#include <limits>\n#include <stdexcept>\n#include <string>\n#include <type_traits>\n#include <vector>\n";
   if (options.instrument) h << "#include <array>\n#include <cstdio>\n#include <cstdlib>\n#include <fstream>\n#include <map>\n#include <mutex>\n#include <ostream>\n";
-  h << "\nnamespace " << spec.name << " {\n\n" << emit_tables(alg) << runtime_support;
+  h << "\nnamespace " << spec.name << " {\n\n" << emit_tables(alg) << runtime_text::ratio << runtime_text::fallbacks;
   if (options.instrument) h << emit_profile_runtime(spec);
   for (const auto& ftype : spec.float_types) h << emit_float_namespace(spec, alg, e, ftype, options.instrument);
   if (options.instrument) h << emit_profile_file_writer(spec);
