@@ -14,6 +14,23 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
 }  // namespace
 
+bool parse_int(const std::string& s, int lo, int& out) {
+  std::size_t used = 0;
+  try {
+    long v = std::stol(s, &used);
+    if (used != s.size() || v < lo || v > (1 << 16)) return false;
+    out = int(v);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+bool parse_int_pair(const std::string& s, char sep, int lo, int& a, int& b) {
+  auto at = s.find(sep);
+  return at != std::string::npos && parse_int(s.substr(0, at), lo, a) && parse_int(s.substr(at + 1), lo, b);
+}
+
 bool is_ga(const std::string& model) { return model == "3dga" || model == "4dga" || model == "5dga"; }
 
 const EngineEntry* find_engine(const std::string& model, const std::string& impl, const std::string& precision) {
@@ -67,9 +84,9 @@ RenderSession::~RenderSession() {
 void RenderSession::request_ray_paths(int x, int y) {
   if (path_thread_.joinable()) path_thread_.join();
   path_thread_ = std::thread([this, x, y] {
-    PathResult r{x, y, {}, {}};
+    PathResult r{x, y, 0, {}, {}};
     try {
-      r.paths = ray_paths(x, y);
+      r.paths = ray_paths(x, y, &r.generation);
     } catch (const std::exception& e) {
       r.error = e.what();
     }
@@ -132,8 +149,46 @@ std::shared_ptr<const LoadedScene> RenderSession::scene_for(const RenderRequest&
   return loaded;
 }
 
+bool RenderSession::render_tiles(ModelRender& render, int threads, Image& work,
+                                 const std::function<void(const Tile&)>& on_tile, Totals& totals) {
+  const std::vector<Tile>& tiles = render.tiles();
+  std::atomic<int> next{0};
+  std::vector<RayCounts> counts(threads), replay_counts(threads);
+  std::vector<double> trace_s(threads, 0), replay_s(threads, 0);
+  run_workers(threads, cancel_, [&](int w) {
+    for (int i; !cancel_ && (i = next.fetch_add(1)) < int(tiles.size());) {
+      const Tile& t = tiles[i];
+      auto a = Clock::now();
+      if (!render.trace_tile(t, &cancel_, counts[w])) return;
+      auto b = Clock::now();
+      if (!render.replay_tile(t, work, &cancel_, replay_counts[w])) return;
+      trace_s[w] += std::chrono::duration<double>(b - a).count();
+      replay_s[w] += seconds_since(b);
+      std::lock_guard<std::mutex> lock(m_);
+      on_tile(t);
+    }
+  });
+  if (cancel_) return false;
+  for (int w = 0; w < threads; ++w) {
+    totals.rays += counts[w];
+    totals.seconds_trace += trace_s[w];
+    totals.seconds_replay += replay_s[w];
+  }
+  return true;
+}
+
 void RenderSession::run(RenderRequest r, std::uint64_t generation) {
+  struct Over {
+    std::atomic<bool>& busy;
+    ~Over() { busy = false; }
+  } over{busy_};
   auto t0 = Clock::now();
+  auto cancelled = [&] {
+    std::lock_guard<std::mutex> lock(m_);
+    status_.seconds_wall = seconds_since(t0);
+    status_.rendering_reference = false;
+    status_.state = RenderState::Cancelled;
+  };
   try {
     if (r.scene.empty()) throw std::runtime_error("no scene: open one with File > Open");
     const EngineEntry* engine = find_engine(r.model, r.impl, r.precision);
@@ -146,8 +201,7 @@ void RenderSession::run(RenderRequest r, std::uint64_t generation) {
     auto tb = Clock::now();
     std::unique_ptr<ModelRender> render = engine->make(scene, s);
     double bsp = seconds_since(tb);
-    const std::vector<Tile>& tiles = render->tiles();
-    int threads = worker_count(r.threads, int(tiles.size()));
+    int threads = worker_count(r.threads, int(render->tiles().size()));
     {
       std::lock_guard<std::mutex> lock(m_);
       settings_ = s;
@@ -155,49 +209,60 @@ void RenderSession::run(RenderRequest r, std::uint64_t generation) {
       ++version_;
       status_.state = RenderState::Rendering;
       status_.width = s.width, status_.height = s.height, status_.depth = s.max_depth, status_.threads = threads;
-      status_.tiles_total = int(tiles.size());
+      status_.tiles_total = int(render->tiles().size());
       status_.seconds_bsp_build = bsp;
     }
     Image work = make_image(s.width, s.height);
-    std::atomic<int> next{0};
-    std::vector<RayCounts> counts(threads), replay_counts(threads);
-    std::vector<double> trace_s(threads, 0), replay_s(threads, 0);
-    run_workers(threads, cancel_, [&](int w) {
-      for (int i; !cancel_ && (i = next.fetch_add(1)) < int(tiles.size());) {
-        const Tile& t = tiles[i];
-        auto a = Clock::now();
-        if (!render->trace_tile(t, &cancel_, counts[w])) return;
-        auto b = Clock::now();
-        if (!render->replay_tile(t, work, &cancel_, replay_counts[w])) return;
-        trace_s[w] += std::chrono::duration<double>(b - a).count();
-        replay_s[w] += seconds_since(b);
+    Totals totals;
+    bool done = render_tiles(
+        *render, threads, work,
+        [&](const Tile& t) {
+          for (int y = t.y0; y < t.y1; ++y) std::copy_n(work.at(t.x0, y), 3 * (t.x1 - t.x0), shown_.at(t.x0, y));
+          ++version_;
+          ++status_.tiles_done;
+        },
+        totals);
+    if (!done) return cancelled();
+    SettingsKey key{r.scene, r.precision, s.width, s.height, s.max_depth, threads};
+    bool need_reference;
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      status_.rays = totals.rays;
+      status_.seconds_trace = totals.seconds_trace;
+      status_.seconds_replay = totals.seconds_replay;
+      if (r.model == "3dla") last_3dla_[key] = {totals.seconds_trace, shown_};
+      need_reference = r.compare && !last_3dla_.count(key);
+      status_.rendering_reference = need_reference;
+    }
+    if (need_reference) {
+      // The compare view's 3dla at the same settings, on as many threads (its
+      // time is the ratio's denominator), cancelled with the image's render.
+      const EngineEntry* reference = find_engine("3dla", "none", r.precision);
+      if (!reference) throw std::runtime_error("model " + config_name("3dla", "none", r.precision) + " is not built");
+      std::unique_ptr<ModelRender> reference_render = reference->make(scene, s);
+      {
         std::lock_guard<std::mutex> lock(m_);
-        for (int y = t.y0; y < t.y1; ++y) std::copy_n(work.at(t.x0, y), 3 * (t.x1 - t.x0), shown_.at(t.x0, y));
-        ++version_;
-        ++status_.tiles_done;
+        status_.reference_tiles_total = int(reference_render->tiles().size());
       }
-    });
+      Image reference_image = make_image(s.width, s.height);
+      Totals reference_totals;
+      if (!render_tiles(
+              *reference_render, threads, reference_image, [&](const Tile&) { ++status_.reference_tiles_done; },
+              reference_totals))
+        return cancelled();
+      std::lock_guard<std::mutex> lock(m_);
+      last_3dla_[key] = {reference_totals.seconds_trace, std::move(reference_image)};
+      status_.rendering_reference = false;
+    }
     std::lock_guard<std::mutex> lock(m_);
     status_.seconds_wall = seconds_since(t0);
-    if (cancel_) {
-      status_.state = RenderState::Cancelled;
-    } else {
-      for (int w = 0; w < threads; ++w) {
-        status_.rays += counts[w];
-        status_.seconds_trace += trace_s[w];
-        status_.seconds_replay += replay_s[w];
-      }
-      SettingsKey key{r.scene, r.precision, s.width, s.height, s.max_depth, threads};
-      if (r.model == "3dla") last_3dla_[key] = {status_.seconds_trace, shown_};
-      if (auto it = last_3dla_.find(key); it != last_3dla_.end() && it->second.first > 0)
-        status_.ratio_to_3dla = status_.seconds_trace / it->second.first;
-      status_.state = RenderState::Done;
-    }
+    if (auto it = last_3dla_.find(key); it != last_3dla_.end() && it->second.first > 0)
+      status_.ratio_to_3dla = status_.seconds_trace / it->second.first;
+    status_.state = RenderState::Done;
   } catch (const std::exception& e) {
     fail(e.what());
   }
   (void)generation;
-  busy_ = false;
 }
 
 std::optional<Comparison> RenderSession::comparison() const {
@@ -215,12 +280,14 @@ std::optional<Comparison> RenderSession::comparison() const {
   return c;
 }
 
-std::vector<RayPath> RenderSession::ray_paths(int x, int y) {
+std::vector<RayPath> RenderSession::ray_paths(int x, int y, std::uint64_t* generation) {
   std::shared_ptr<const LoadedScene> scene;
   RenderSettings s;
   RenderRequest r;
   {
     std::lock_guard<std::mutex> lock(m_);
+    // While a scene loads, settings_ are still the last render's.
+    if (generation) *generation = status_.state == RenderState::Loading ? 0 : status_.generation;
     if (!scene_ || settings_.width == 0) throw std::runtime_error("no scene rendered yet");
     scene = scene_;
     s = settings_;

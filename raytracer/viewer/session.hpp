@@ -2,10 +2,12 @@
 // The viewer's logic, without a widget: a render session renders a scene with
 // one model configuration off the calling thread, tile by tile, publishes the
 // finished tiles, can be cancelled at any time, and remembers the last 3dla
-// render of each setting for the ratio and the compare view. The window
+// render of each setting for the ratio and the compare view (with Compare on,
+// it renders that 3dla reference itself when it has none). The window
 // (window.hpp) polls it; the tests drive it directly.
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -30,7 +32,13 @@ struct RenderRequest {
   int depth = -1;             // -1: the scene's depth
   int threads = 0;            // 0: all cores
   bool reload = false;        // read the scene file again even if it is the one loaded
+  bool compare = false;       // then render 3dla at the same settings too, unless one is kept
 };
+
+// An integer in lo..65536, all of `s`.
+bool parse_int(const std::string& s, int lo, int& out);
+// "AsepB" (as "640x480" or "12,30") with A and B integers in lo..65536.
+bool parse_int_pair(const std::string& s, char sep, int lo, int& a, int& b);
 
 enum class RenderState { Idle, Loading, Rendering, Done, Cancelled, Failed };
 
@@ -40,6 +48,8 @@ struct RenderStatus {
   std::string config;            // "5dga specialized double"
   int width = 0, height = 0, depth = 0, threads = 0;
   int tiles_done = 0, tiles_total = 0;
+  bool rendering_reference = false;  // the image is done; the 3dla reference of the compare view is under way
+  int reference_tiles_done = 0, reference_tiles_total = 0;
   RayCounts rays;                       // of the full trace
   double seconds_bsp_build = 0;         // the model's world (meshes moved, trees built)
   double seconds_trace = 0;             // the full trace: BSP traversal, every ray (thread-seconds)
@@ -88,12 +98,14 @@ class RenderSession {
   // models (the request's impl and precision for the GA models), side by
   // side. Builds each model's world the first time (cached until the scene or
   // settings change). Throws std::runtime_error when no scene is loaded.
-  std::vector<RayPath> ray_paths(int x, int y);
+  // `generation`, when given, is set to the render whose settings they are.
+  std::vector<RayPath> ray_paths(int x, int y, std::uint64_t* generation = nullptr);
   // The same on a thread of its own (a request under way is waited for
   // first), for the window: take_ray_paths() hands over the result once.
   // Do not call ray_paths() while a request is under way.
   struct PathResult {
     int x = 0, y = 0;
+    std::uint64_t generation = 0;  // of the render whose settings they are
     std::vector<RayPath> paths;
     std::string error;  // ray_paths()'s exception, if any
   };
@@ -105,7 +117,15 @@ class RenderSession {
  private:
   using SettingsKey =
       std::tuple<std::string, std::string, int, int, int, int>;  // scene, precision, w, h, depth, threads
+  struct Totals {
+    RayCounts rays;
+    double seconds_trace = 0, seconds_replay = 0;  // thread-seconds
+  };
   void run(RenderRequest request, std::uint64_t generation);
+  // Renders every tile of `render` into `work` on `threads` threads, calling
+  // `on_tile` under m_ after each; false when cancelled.
+  bool render_tiles(ModelRender& render, int threads, Image& work, const std::function<void(const Tile&)>& on_tile,
+                    Totals& totals);
   void fail(const std::string& message);
   std::shared_ptr<const LoadedScene> scene_for(const RenderRequest& r);
 

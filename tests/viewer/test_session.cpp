@@ -99,11 +99,79 @@ TEST(Session, RatioAndComparisonAgainstTheLast3dlaRender) {
   EXPECT_FALSE(s.status().ratio_to_3dla);
 }
 
+TEST(Session, WithCompareOnItRendersItsOwnReference) {
+  RenderSession s;
+  // A change of precision, then of implementation, with Compare on: each
+  // render brings 3dla's at its own settings, the command line's image.
+  for (auto [impl, precision] : {std::pair{"specialized", "double"}, {"specialized", "float"}, {"generic", "float"}}) {
+    RenderRequest r = small("5dga", impl, precision);
+    r.compare = true;
+    s.start(r);
+    s.wait();
+    RenderStatus st = s.status();
+    ASSERT_EQ(st.state, RenderState::Done) << st.error;
+    EXPECT_FALSE(st.rendering_reference);
+    ASSERT_TRUE(st.ratio_to_3dla) << impl << " " << precision;
+    EXPECT_GT(*st.ratio_to_3dla, 0);
+    auto c = s.comparison();
+    ASSERT_TRUE(c) << impl << " " << precision;
+    EXPECT_EQ(c->reference_config, std::string("3dla ") + precision);
+    expect_equal_to_png(c->reference,
+                        command_line_render(kSmallScene, std::string("--model 3dla --precision ") + precision,
+                                            std::string("session_reference_") + precision));
+    expect_equal_to_png(
+        c->current,
+        command_line_render(kSmallScene, std::string("--model 5dga --impl ") + impl + " --precision " + precision,
+                            "session_current"));
+    rt::Image diff = rt::difference_image(c->reference, c->current, 16);
+    EXPECT_EQ(c->difference.rgb, diff.rgb);
+    EXPECT_EQ(c->pixels_over_2, rt::compare_images(c->reference, c->current).pixels_over_2_of_255);
+  }
+  // The reference of each setting is kept: Compare off, the ratio is still there.
+  RenderRequest r = small("4dla", "none", "float");
+  s.start(r);
+  s.wait();
+  EXPECT_TRUE(s.status().ratio_to_3dla);
+  EXPECT_EQ(s.comparison()->reference_config, "3dla float");
+}
+
+TEST(Session, CancelStopsTheReferenceToo) {
+  int before = thread_count();
+  RenderSession s;
+  RenderRequest r = small("4dla");
+  r.width = 640, r.height = 480;
+  r.compare = true;
+  s.start(r);
+  auto until = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!(s.status().rendering_reference && s.status().reference_tiles_done >= 2) &&
+         s.status().state != RenderState::Failed && s.status().state != RenderState::Done &&
+         std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  RenderStatus st = s.status();
+  ASSERT_TRUE(st.rendering_reference) << rt::viewer::state_name(st.state) << " " << st.error;
+  EXPECT_EQ(st.tiles_done, st.tiles_total);  // the image is done
+  s.cancel();
+  st = s.status();
+  EXPECT_EQ(st.state, RenderState::Cancelled);
+  EXPECT_FALSE(st.rendering_reference);
+  EXPECT_LT(st.reference_tiles_done, st.reference_tiles_total);
+  EXPECT_FALSE(s.busy());
+  EXPECT_EQ(thread_count(), before);
+  EXPECT_FALSE(s.comparison());
+  // Nothing of the cancelled reference is kept.
+  r.compare = false;
+  r.width = 32, r.height = 24;
+  s.start(r);
+  s.wait();
+  EXPECT_FALSE(s.status().ratio_to_3dla);
+}
+
 TEST(Session, CancelStopsEveryThread) {
   int before = thread_count();
   RenderSession s;
   RenderRequest r = small("5dga", "generic", "double");
   r.width = 640, r.height = 480;  // long enough to cancel in the middle
+  r.compare = true;               // and the reference is not started
   s.start(r);
   auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (s.status().tiles_done < 2 && s.status().state != RenderState::Failed &&
@@ -115,6 +183,7 @@ TEST(Session, CancelStopsEveryThread) {
   RenderStatus st = s.status();
   EXPECT_EQ(st.state, RenderState::Cancelled);
   EXPECT_LT(st.tiles_done, st.tiles_total);
+  EXPECT_EQ(st.reference_tiles_done, 0);
   EXPECT_FALSE(s.busy());
   EXPECT_EQ(thread_count(), before);
 }
@@ -152,6 +221,19 @@ TEST(Session, SceneErrorsAreAStatusWithTheirLine) {
   s.start(small("3dla"));
   s.wait();
   EXPECT_EQ(s.status().state, RenderState::Done);
+}
+
+TEST(Session, IntegerFieldsParseWholly) {
+  int a = 0, b = 0;
+  EXPECT_TRUE(parse_int_pair("640x480", 'x', 1, a, b));
+  EXPECT_EQ(std::pair(a, b), std::pair(640, 480));
+  for (const char* bad : {"640", "640x", "x480", "0x10", "64x48x2", "6a0x480", "640x480 ", "99999x2"})
+    EXPECT_FALSE(parse_int_pair(bad, 'x', 1, a, b)) << bad;
+  EXPECT_TRUE(parse_int_pair("0,7", ',', 0, a, b));
+  EXPECT_TRUE(parse_int("12", 0, a));
+  EXPECT_EQ(a, 12);
+  EXPECT_FALSE(parse_int("", 0, a));
+  EXPECT_FALSE(parse_int("-1", 0, a));
 }
 
 TEST(Session, BadSettingsAreAStatus) {
