@@ -46,14 +46,9 @@ add_subdirectory(gaigen)
 add_subdirectory(algebras)
 add_subdirectory(raytracer)
 add_subdirectory(bench)
-# The interactive windows (FLTK): rtview and gaigen-ui (docs/viewer.md). They
-# link libfltk.so itself: Debian's fltk_SHARED target also names the X
-# libraries' development links (libXinerama.so, ...), which no package
-# libfltk1.3-dev depends on provides, and libfltk.so brings its own.
-find_library(FLTK_SHARED_LIBRARY fltk REQUIRED)
-add_library(fltk_plain INTERFACE)
-target_link_libraries(fltk_plain INTERFACE ${FLTK_SHARED_LIBRARY})
-target_include_directories(fltk_plain SYSTEM INTERFACE ${FLTK_INCLUDE_DIRS})
+# The interactive windows (FLTK): rtview and gaigen-ui (docs/viewer.md), and
+# what both use of FLTK (fltk/).
+add_subdirectory(fltk)
 add_subdirectory(raytracer/viewer)
 add_subdirectory(gaigen/ui)
 # The tests need every feature of the ray tracer; a per-scene build has fewer.

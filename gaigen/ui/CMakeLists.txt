@@ -6,6 +6,4 @@ target_link_libraries(gaigen_ui_doc PUBLIC gaigen_core)
 add_library(gaigen_ui_window STATIC window.cpp)
 target_link_libraries(gaigen_ui_window PUBLIC gaigen_ui_doc fltk_plain)
 add_executable(gaigen-ui main.cpp)
-target_link_libraries(gaigen-ui PRIVATE gaigen_ui_window five_models_command)
-# The display check shared with rtview (raytracer/viewer/display.hpp).
-target_include_directories(gaigen-ui PRIVATE ${PROJECT_SOURCE_DIR}/raytracer)
+target_link_libraries(gaigen-ui PRIVATE gaigen_ui_window five_models_fltk five_models_command)

@@ -1,13 +1,12 @@
 // gaigen-ui [SPEC] [--out DIR] [--generate] [--profile FILE] [--help] [--version]:
 // the generator's window (docs/viewer.md).
 #include <FL/Fl.H>
-#include <FL/x.H>
 
 #include <cstdio>
 #include <string>
 
 #include "command.hpp"
-#include "viewer/display.hpp"
+#include "fltk/display.hpp"
 #include "window.hpp"
 
 int main(int argc, char** argv) {
@@ -21,7 +20,7 @@ int main(int argc, char** argv) {
   cmd.flag("--generate", generate,
            "press Generate once SPEC is open and print the X window's id ('gaigen-ui: window 0x...', for xwd -id)");
   if (int status = cmd.parse(argc, argv); status >= 0) return status;
-  rt::viewer::open_display_or_exit("gaigen-ui");
+  five_models::fltk::open_display_or_exit("gaigen-ui");
   auto* win = new gaigen::ui::GaigenWindow(1100, 780);
   win->out_dir_->value(out.c_str());
   win->show();
@@ -33,8 +32,7 @@ int main(int argc, char** argv) {
   if (generate) {
     Fl::wait(0.2);
     win->generate();
-    std::printf("gaigen-ui: window 0x%lx\n", (unsigned long)fl_xid(win));
-    std::fflush(stdout);
+    five_models::fltk::print_window_id("gaigen-ui", win);
   }
   return Fl::run();
 }

@@ -37,7 +37,7 @@ target_link_libraries(rtview_session PUBLIC rtview_engines rt_image_compare)
 
 # The window (FLTK) and the program.
 add_library(rtview_window STATIC window.cpp)
-target_link_libraries(rtview_window PUBLIC rtview_session fltk_plain)
+target_link_libraries(rtview_window PUBLIC rtview_session five_models_fltk)
 add_executable(rtview main.cpp)
 target_link_libraries(rtview PRIVATE rtview_window five_models_command)
 add_dependencies(rtview rt_textures)

@@ -9,7 +9,7 @@
 #include <utility>
 
 #include "command.hpp"
-#include "viewer/display.hpp"
+#include "fltk/display.hpp"
 #include "viewer/window.hpp"
 
 namespace {
@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
     return cmd.usage_error("--size: expected WxH, got '" + size + "'");
   if (!inspect.empty() && !rt::viewer::parse_int_pair(inspect, ',', 0, x, y))
     return cmd.usage_error("--inspect: expected X,Y, got '" + inspect + "'");
-  rt::viewer::open_display_or_exit("rtview");
+  five_models::fltk::open_display_or_exit("rtview");
 
   auto* win = new rt::viewer::ViewerWindow(1100, 780);
   for (auto [choice, value] : {std::pair{win->model_, model}, {win->impl_, impl}, {win->precision_, precision}})

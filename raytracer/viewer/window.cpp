@@ -3,7 +3,6 @@
 #include <FL/Fl.H>
 #include <FL/Fl_File_Chooser.H>
 #include <FL/fl_draw.H>
-#include <FL/x.H>
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +10,7 @@
 #include <exception>
 
 #include "assets/image.hpp"
+#include "fltk/display.hpp"
 
 namespace rt::viewer {
 
@@ -572,8 +572,10 @@ void ViewerWindow::poll() {
       !path_pending_) {
     std::string path = save_when_done;
     save_when_done.clear();
-    if (save(path)) std::printf("rtview: saved %s\nrtview: window 0x%lx\n", path.c_str(), (unsigned long)fl_xid(this));
-    std::fflush(stdout);
+    if (save(path)) {
+      std::printf("rtview: saved %s\n", path.c_str());
+      five_models::fltk::print_window_id("rtview", this);
+    }
   }
 }
 
