@@ -22,6 +22,15 @@ constexpr double kPollSeconds = 0.05;
 constexpr int kMinWidth = 980, kMinHeight = 560;
 const char* const kClickText = "Click a pixel to see its rays in every model.";
 
+// The scale one step up (direction 1) or down (-1) from `s` among 1/16 ..
+// 1/2, 1, 2 .. 32.
+double next_scale(double s, int direction) {
+  constexpr double e = 1e-9;
+  if (direction > 0)
+    return s >= 1 - e ? std::min(32.0, std::floor(s + e) + 1) : 1 / std::max(1.0, std::ceil(1 / s - e) - 1);
+  return s > 1 + e ? std::ceil(s - e) - 1 : 1 / std::min(16.0, std::floor(1 / s + e) + 1);
+}
+
 void poll_cb(void* w) {
   static_cast<ViewerWindow*>(w)->poll();
   Fl::repeat_timeout(kPollSeconds, poll_cb, w);
@@ -93,29 +102,23 @@ void ImageView::fit() {
   redraw();
 }
 
-void ImageView::set_scale(double scale) {
-  double s = this->scale(), cx = (w() - 4) / 2.0, cy = (h() - 4) / 2.0;
-  double ix = (cx - origin_x()) / s, iy = (cy - origin_y()) / s;  // the image point at the centre stays there
+// The image point at (px, py) from the pane's inner top-left stays there.
+void ImageView::scale_about(double scale, double px, double py) {
+  double s = this->scale(), ix = (px - origin_x()) / s, iy = (py - origin_y()) / s;
   fit_ = false;
   scale_ = scale;
-  ox_ = std::round(cx - ix * scale), oy_ = std::round(cy - iy * scale);
+  ox_ = std::round(px - ix * scale), oy_ = std::round(py - iy * scale);
   clamp();
   redraw();
 }
 
+void ImageView::set_scale(double scale) { scale_about(scale, (w() - 4) / 2.0, (h() - 4) / 2.0); }
+
 void ImageView::zoom(int steps, int sx, int sy) {
   double s = scale();
-  for (; steps > 0; --steps)
-    s = s >= 1 ? std::min(32.0, std::floor(s + 1e-9) + 1) : 1 / std::max(1.0, std::ceil(1 / s - 1e-9) - 1);
-  for (; steps < 0; ++steps)
-    s = s > 1 + 1e-9 ? std::ceil(s - 1e-9) - 1 : 1 / std::min(16.0, std::floor(1 / s + 1e-9) + 1);
-  double px = sx - x() - 2, py = sy - y() - 2, old = scale();
-  double ix = (px - origin_x()) / old, iy = (py - origin_y()) / old;
-  fit_ = false;
-  scale_ = s;
-  ox_ = std::round(px - ix * s), oy_ = std::round(py - iy * s);
-  clamp();
-  redraw();
+  for (; steps > 0; --steps) s = next_scale(s, 1);
+  for (; steps < 0; ++steps) s = next_scale(s, -1);
+  scale_about(s, sx - x() - 2, sy - y() - 2);
 }
 
 void ImageView::copy_view(const ImageView& other) {

@@ -61,6 +61,7 @@ class ImageView : public Fl_Widget {
   void draw() override;
 
  private:
+  void scale_about(double scale, double px, double py);
   double origin_x() const;
   double origin_y() const;
   void clamp();
