@@ -231,7 +231,7 @@ void RenderSession::run(RenderRequest r, std::uint64_t generation) {
       status_.seconds_trace = totals.seconds_trace;
       status_.seconds_replay = totals.seconds_replay;
       if (r.model == "3dla") last_3dla_[key] = {totals.seconds_trace, shown_};
-      need_reference = r.compare && !last_3dla_.count(key);
+      need_reference = compare_ && !last_3dla_.count(key);
       status_.rendering_reference = need_reference;
     }
     if (need_reference) {

@@ -32,7 +32,6 @@ struct RenderRequest {
   int depth = -1;             // -1: the scene's depth
   int threads = 0;            // 0: all cores
   bool reload = false;        // read the scene file again even if it is the one loaded
-  bool compare = false;       // then render 3dla at the same settings too, unless one is kept
 };
 
 // An integer in lo..65536, all of `s`.
@@ -114,6 +113,12 @@ class RenderSession {
 
   const RenderRequest& request() const { return request_; }
 
+  // The compare view: while on, a render is followed by 3dla's at the same
+  // settings unless one is kept (read when the image is done, so turning it
+  // on during a render counts).
+  void set_compare(bool on) { compare_ = on; }
+  bool compare() const { return compare_.load(); }
+
  private:
   using SettingsKey =
       std::tuple<std::string, std::string, int, int, int, int>;  // scene, precision, w, h, depth, threads
@@ -131,7 +136,7 @@ class RenderSession {
 
   mutable std::mutex m_;
   std::thread thread_;
-  std::atomic<bool> cancel_{false}, busy_{false};
+  std::atomic<bool> cancel_{false}, busy_{false}, compare_{false};
   RenderRequest request_;
   RenderStatus status_;
   Image shown_;

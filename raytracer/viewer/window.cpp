@@ -377,6 +377,7 @@ void ViewerWindow::zoom_views(int steps) {
 
 void ViewerWindow::set_compare(bool on) {
   compare_->value(on);
+  session_.set_compare(on);  // a render under way renders the reference after its image
   compared_generation_ = 0;  // fill the views on the next poll
   layout();
   // The compare view renders its own 3dla reference: render again for it.
@@ -404,7 +405,6 @@ void ViewerWindow::rerender() {
     return show_error("depth: expected a number (0..64), or empty for the scene's; got '" + depth + "'");
   if (!threads.empty() && (!parse_int(threads, 1, r.threads) || r.threads > 256))
     return show_error("threads: expected a number (1..256), or empty for all cores; got '" + threads + "'");
-  r.compare = compare_->value() != 0;
   r.reload = reload_ || session_.status().state == RenderState::Failed;
   reload_ = false;
   if (is_ga(r.model))
@@ -417,7 +417,7 @@ void ViewerWindow::rerender() {
                         "): traced again at the new settings once the render is done")
                            .c_str());
   }
-  if (r.compare) {
+  if (compare_->value()) {
     reference_->clear(), difference_->clear();
     reference_line_ = "3dla " + r.precision + ": after the image";
     compare_line_.clear();

@@ -101,12 +101,11 @@ TEST(Session, RatioAndComparisonAgainstTheLast3dlaRender) {
 
 TEST(Session, WithCompareOnItRendersItsOwnReference) {
   RenderSession s;
+  s.set_compare(true);
   // A change of precision, then of implementation, with Compare on: each
   // render brings 3dla's at its own settings, the command line's image.
   for (auto [impl, precision] : {std::pair{"specialized", "double"}, {"specialized", "float"}, {"generic", "float"}}) {
-    RenderRequest r = small("5dga", impl, precision);
-    r.compare = true;
-    s.start(r);
+    s.start(small("5dga", impl, precision));
     s.wait();
     RenderStatus st = s.status();
     ASSERT_EQ(st.state, RenderState::Done) << st.error;
@@ -128,11 +127,28 @@ TEST(Session, WithCompareOnItRendersItsOwnReference) {
     EXPECT_EQ(c->pixels_over_2, rt::compare_images(c->reference, c->current).pixels_over_2_of_255);
   }
   // The reference of each setting is kept: Compare off, the ratio is still there.
-  RenderRequest r = small("4dla", "none", "float");
-  s.start(r);
+  s.set_compare(false);
+  s.start(small("4dla", "none", "float"));
   s.wait();
   EXPECT_TRUE(s.status().ratio_to_3dla);
   EXPECT_EQ(s.comparison()->reference_config, "3dla float");
+}
+
+TEST(Session, CompareTurnedOnDuringARenderBringsTheReference) {
+  RenderSession s;
+  RenderRequest r = small("4dla");
+  r.width = 320, r.height = 240;
+  s.start(r);
+  while (s.status().tiles_done < 1 && s.busy()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  s.set_compare(true);
+  RenderStatus st = s.status();
+  ASSERT_LT(st.tiles_done, st.tiles_total) << "the image was done before Compare was turned on";
+  s.wait();
+  ASSERT_EQ(s.status().state, RenderState::Done) << s.status().error;
+  auto c = s.comparison();
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->reference_config, "3dla double");
+  EXPECT_EQ(c->pixels_over_2, rt::compare_images(c->reference, c->current).pixels_over_2_of_255);
 }
 
 TEST(Session, CancelStopsTheReferenceToo) {
@@ -140,7 +156,7 @@ TEST(Session, CancelStopsTheReferenceToo) {
   RenderSession s;
   RenderRequest r = small("4dla");
   r.width = 640, r.height = 480;
-  r.compare = true;
+  s.set_compare(true);
   s.start(r);
   auto until = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (!(s.status().rendering_reference && s.status().reference_tiles_done >= 2) &&
@@ -159,7 +175,7 @@ TEST(Session, CancelStopsTheReferenceToo) {
   EXPECT_EQ(thread_count(), before);
   EXPECT_FALSE(s.comparison());
   // Nothing of the cancelled reference is kept.
-  r.compare = false;
+  s.set_compare(false);
   r.width = 32, r.height = 24;
   s.start(r);
   s.wait();
@@ -171,7 +187,7 @@ TEST(Session, CancelStopsEveryThread) {
   RenderSession s;
   RenderRequest r = small("5dga", "generic", "double");
   r.width = 640, r.height = 480;  // long enough to cancel in the middle
-  r.compare = true;               // and the reference is not started
+  s.set_compare(true);            // and the reference is not started
   s.start(r);
   auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (s.status().tiles_done < 2 && s.status().state != RenderState::Failed &&
