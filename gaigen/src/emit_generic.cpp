@@ -17,10 +17,8 @@ const char* const kernel_inline_definition =
     "#if defined(__GNUC__) && defined(__OPTIMIZE__)\n#define kernel_inline_ [[gnu::always_inline]] inline\n#else\n#define kernel_inline_ inline\n#endif\n";
 
 // Whether an mv copies only its used grades. Above 16 coordinates a whole
-// copy of c is a block move ('rep movs', 264 bytes for c3ga) that cost more
-// than the grade tests: measured on the paper's scene without BSP, the
-// graded copy made 5dga generic 8% faster, and 3dga and 4dga (8 and 16
-// coordinates, copied by a few vector moves) 3% slower.
+// copy of c is a block move ('rep movs') that costs more than testing each
+// grade; up to 16, a few vector moves copy it faster than the tests.
 bool graded_copy(const Algebra& alg) { return alg.size() > 16; }
 
 // The mv class and the generic functions: inline, or their declarations

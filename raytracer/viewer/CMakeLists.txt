@@ -6,7 +6,7 @@
 get_property(rtv_ids GLOBAL PROPERTY RT_MODEL_IDS)
 list(TRANSFORM rtv_ids PREPEND rtm_ OUTPUT_VARIABLE rtv_models)
 add_library(rtview_engines STATIC engines.cpp)
-target_link_libraries(rtview_engines PUBLIC rt_core ${rtv_models})
+target_link_libraries(rtview_engines PUBLIC rt_core rt_config ${rtv_models})
 
 # The viewer's logic, without FLTK (tested by tests/viewer).
 add_library(rtview_session STATIC session.cpp ray_path.cpp)

@@ -12,7 +12,7 @@ namespace rt::viewer {
 std::span<const EngineEntry> engines() {
   static const EngineEntry table[] = {
 #define RT_CONFIG(id, model, impl, precision) \
-  {model, impl_name(impl).data(), precision_name(precision).data(), &make_##id},
+  {Config{model, impl, precision}, &make_##id},
 #include "rt_configs.inc"
 #undef RT_CONFIG
   };

@@ -7,13 +7,21 @@
 #include <initializer_list>
 #include <string>
 #include <utility>
+#include <vector>
 
+#include "app/config.hpp"
 #include "command.hpp"
 #include "fltk/display.hpp"
 #include "viewer/window.hpp"
 
 namespace {
 int pick(Fl_Choice* c, const std::string& value) { return c->find_index(value.c_str()); }
+// The registry's models, for --model.
+std::vector<std::string> model_names() {
+  std::vector<std::string> out;
+  for (const rt::ModelInfo& m : rt::models()) out.emplace_back(m.name);
+  return out;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -21,12 +29,12 @@ int main(int argc, char** argv) {
   int depth = -1, threads = 0;
   bool compare = false;
   five_models::cli::Command cmd("rtview",
-                                "The interactive viewer of the five models: renders SCENE in a window, tile by tile "
+                                "The interactive viewer of the models: renders SCENE in a window, tile by tile "
                                 "(docs/viewer.md).");
   cmd.option("SCENE", scene, "the scene to open").type_name("FILE");
   cmd.option("--model", model, "the model")
       .type_name("M")
-      .one_of({"3dla", "3dga", "4dla", "4dga", "5dga"})
+      .one_of(model_names())
       .default_str("the window's");
   cmd.option("--impl", impl, "the implementation")
       .type_name("I")

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "app/config.hpp"
 #include "assets/image.hpp"
 #include "core/ray_record.hpp"
 #include "core/render.hpp"
@@ -37,7 +38,7 @@ struct RayStep {
 
 // The path of one pixel's rays in one configuration, and its colour.
 struct RayPath {
-  std::string config;  // "5dga specialized double"
+  std::string config;  // the configuration's label, Config::label()
   std::vector<RayStep> steps;
   std::array<float, 3> color{};
 };
@@ -58,9 +59,7 @@ class ModelRender {
 using ModelRenderFactory = std::unique_ptr<ModelRender> (*)(std::shared_ptr<const LoadedScene>, RenderSettings);
 
 struct EngineEntry {
-  const char* model;      // "3dla"
-  const char* impl;       // "none", "specialized", "generic"
-  const char* precision;  // "double", "float"
+  Config config;
   ModelRenderFactory make;
 };
 

@@ -31,17 +31,35 @@ bool parse_int_pair(const std::string& s, char sep, int lo, int& a, int& b) {
   return at != std::string::npos && parse_int(s.substr(0, at), lo, a) && parse_int(s.substr(at + 1), lo, b);
 }
 
-bool is_ga(const std::string& model) { return model == "3dga" || model == "4dga" || model == "5dga"; }
+bool is_ga(const std::string& model) {
+  const ModelInfo* m = find_model(model);
+  return m && m->has_impls();
+}
+
+std::optional<Config> config_of(const std::string& model, const std::string& impl, const std::string& precision) {
+  const ModelInfo* m = find_model(model);
+  std::optional<Precision> p = parse_precision(precision);
+  if (!m || !p) return std::nullopt;
+  if (!m->has_impls()) return Config{m->name, std::nullopt, *p};
+  std::optional<Impl> i = parse_impl(impl);
+  if (!i) return std::nullopt;
+  return Config{m->name, i, *p};
+}
 
 const EngineEntry* find_engine(const std::string& model, const std::string& impl, const std::string& precision) {
-  for (const EngineEntry& e : engines())
-    if (model == e.model && precision == e.precision && (!is_ga(model) || impl == e.impl)) return &e;
+  std::optional<Config> c = config_of(model, impl, precision);
+  if (c)
+    for (const EngineEntry& e : engines())
+      if (e.config == *c) return &e;
   return nullptr;
 }
 
 std::string config_name(const std::string& model, const std::string& impl, const std::string& precision) {
-  return is_ga(model) ? model + " " + impl + " " + precision : model + " " + precision;
+  std::optional<Config> c = config_of(model, impl, precision);
+  return c ? c->label() : model + " " + impl + " " + precision;
 }
+
+std::string baseline() { return std::string(baseline_model().name); }
 
 std::string state_name(RenderState s) {
   switch (s) {
@@ -230,15 +248,15 @@ void RenderSession::run(RenderRequest r, std::uint64_t generation) {
       status_.rays = totals.rays;
       status_.seconds_trace = totals.seconds_trace;
       status_.seconds_replay = totals.seconds_replay;
-      if (r.model == "3dla") last_3dla_[key] = {totals.seconds_trace, shown_};
+      if (r.model == baseline()) last_3dla_[key] = {totals.seconds_trace, shown_};
       need_reference = compare_ && !last_3dla_.count(key);
       status_.rendering_reference = need_reference;
     }
     if (need_reference) {
       // The compare view's 3dla at the same settings, on as many threads (its
       // time is the ratio's denominator), cancelled with the image's render.
-      const EngineEntry* reference = find_engine("3dla", "none", r.precision);
-      if (!reference) throw std::runtime_error("model " + config_name("3dla", "none", r.precision) + " is not built");
+      const EngineEntry* reference = find_engine(baseline(), "", r.precision);
+      if (!reference) throw std::runtime_error("model " + config_name(baseline(), "", r.precision) + " is not built");
       std::unique_ptr<ModelRender> reference_render = reference->make(scene, s);
       {
         std::lock_guard<std::mutex> lock(m_);
@@ -274,7 +292,7 @@ std::optional<Comparison> RenderSession::comparison() const {
   Comparison c;
   c.current = shown_;
   c.reference = it->second.second;
-  c.reference_config = config_name("3dla", "none", request_.precision);
+  c.reference_config = config_name(baseline(), "", request_.precision);
   c.difference = difference_image(c.reference, c.current, 16);
   c.pixels_over_2 = compare_images(c.reference, c.current).pixels_over_2_of_255;
   return c;
@@ -302,7 +320,8 @@ std::vector<RayPath> RenderSession::ray_paths(int x, int y, std::uint64_t* gener
   if (key != path_key_) path_renders_.clear();
   path_key_ = key;
   std::vector<RayPath> out;
-  for (const char* model : {"3dla", "3dga", "4dla", "4dga", "5dga"}) {
+  for (const ModelInfo& m : models()) {
+    const std::string model(m.name);
     const EngineEntry* e = find_engine(model, r.impl, r.precision);
     if (!e) continue;
     std::string name = config_name(model, r.impl, r.precision);

@@ -44,7 +44,7 @@ enum class RenderState { Idle, Loading, Rendering, Done, Cancelled, Failed };
 struct RenderStatus {
   RenderState state = RenderState::Idle;
   std::uint64_t generation = 0;  // one per start()
-  std::string config;            // "5dga specialized double"
+  std::string config;            // the configuration's label, Config::label()
   int width = 0, height = 0, depth = 0, threads = 0;
   int tiles_done = 0, tiles_total = 0;
   bool rendering_reference = false;  // the image is done; the 3dla reference of the compare view is under way

@@ -15,7 +15,6 @@
 namespace rt::viewer {
 
 namespace {
-const char* const kModels[] = {"3dla", "3dga", "4dla", "4dga", "5dga"};
 const char* const kImpls[] = {"specialized", "generic"};
 const char* const kPrecisions[] = {"double", "float"};
 constexpr double kPollSeconds = 0.05;
@@ -246,7 +245,7 @@ ViewerWindow::ViewerWindow(int w, int h) : Fl_Double_Window(w, h, "rtview") {
 
   int y = 32;
   model_ = new Fl_Choice(50, y, 70, 24, "model");
-  for (const char* m : kModels) model_->add(m);
+  for (const ModelInfo& m : models()) model_->add(std::string(m.name).c_str());
   impl_ = new Fl_Choice(165, y, 110, 24, "impl");
   for (const char* i : kImpls) impl_->add(i);
   precision_ = new Fl_Choice(345, y, 75, 24, "precision");
@@ -394,7 +393,7 @@ void ViewerWindow::open(const std::string& scene) {
 void ViewerWindow::rerender() {
   RenderRequest r;
   r.scene = scene_;
-  r.model = kModels[std::max(0, model_->value())];
+  r.model = models()[std::max(0, model_->value())].name;
   r.impl = kImpls[std::max(0, impl_->value())];
   r.precision = kPrecisions[std::max(0, precision_->value())];
   // An empty field is the default (the scene's, or all cores).

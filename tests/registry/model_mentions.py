@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """The registry is the one list of models: for every model but the baseline
 (which every ratio and image difference is taken against), count the code
-files outside the model's own that name it, by its name (4dga), its header's
-stem (ga4d) or its class (GA4D). A model's own files are its header, its
+files outside the model's own that name it, by its name (NAME), its header's
+stem (STEM) or its class (CLASS). A model's own files are its header, its
 specs (algebras/ALGEBRA.gaspec, algebras/thin/ALGEBRA.gaspec) and its test
 folder (tests/models/STEM/); docs (docs/, *.md) are aside. At most two may
 name it: the registry, and one test that needs that model by name.

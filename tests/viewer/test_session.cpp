@@ -60,26 +60,27 @@ TEST(Session, RendersWhatTheCommandLineRenders) {
 
 TEST(Session, GaModelAtAnotherSizeAndDepthMatchesTheCommandLine) {
   RenderSession s;
-  RenderRequest r = small("5dga", "generic", "float");
+  RenderRequest r = small(ga_model(), "generic", "float");
   r.width = 40, r.height = 30, r.depth = 2;
   s.start(r);
   s.wait();
   ASSERT_EQ(s.status().state, RenderState::Done) << s.status().error;
-  expect_equal_to_png(s.image(), command_line_render(kSmallScene,
-                                                     "--model 5dga --impl generic --precision float --size 40x30 "
-                                                     "--depth 2",
-                                                     "session_5dga"));
+  expect_equal_to_png(s.image(),
+                      command_line_render(kSmallScene,
+                                          "--model " + ga_model() + " --impl generic --precision float --size 40x30 "
+                                          "--depth 2",
+                                          "session_ga"));
 }
 
 TEST(Session, RatioAndComparisonAgainstTheLast3dlaRender) {
   RenderSession s;
-  s.start(small("4dla"));
+  s.start(small(plain_model()));
   s.wait();
   EXPECT_FALSE(s.status().ratio_to_3dla);  // no 3dla render yet
   EXPECT_FALSE(s.comparison());
   s.start(small("3dla"));
   s.wait();
-  s.start(small("4dla"));
+  s.start(small(plain_model()));
   s.wait();
   RenderStatus st = s.status();
   ASSERT_EQ(st.state, RenderState::Done);
@@ -92,7 +93,7 @@ TEST(Session, RatioAndComparisonAgainstTheLast3dlaRender) {
   EXPECT_EQ(c->pixels_over_2, d.pixels_over_2_of_255);
   EXPECT_EQ(c->difference.width, 64);
   // Other settings have no 3dla render.
-  RenderRequest other = small("4dla");
+  RenderRequest other = small(plain_model());
   other.depth = 1;
   s.start(other);
   s.wait();
@@ -105,7 +106,7 @@ TEST(Session, WithCompareOnItRendersItsOwnReference) {
   // A change of precision, then of implementation, with Compare on: each
   // render brings 3dla's at its own settings, the command line's image.
   for (auto [impl, precision] : {std::pair{"specialized", "double"}, {"specialized", "float"}, {"generic", "float"}}) {
-    s.start(small("5dga", impl, precision));
+    s.start(small(ga_model(), impl, precision));
     s.wait();
     RenderStatus st = s.status();
     ASSERT_EQ(st.state, RenderState::Done) << st.error;
@@ -120,7 +121,7 @@ TEST(Session, WithCompareOnItRendersItsOwnReference) {
                                             std::string("session_reference_") + precision));
     expect_equal_to_png(
         c->current,
-        command_line_render(kSmallScene, std::string("--model 5dga --impl ") + impl + " --precision " + precision,
+        command_line_render(kSmallScene, "--model " + ga_model() + " --impl " + impl + " --precision " + precision,
                             "session_current"));
     rt::Image diff = rt::difference_image(c->reference, c->current, 16);
     EXPECT_EQ(c->difference.rgb, diff.rgb);
@@ -128,7 +129,7 @@ TEST(Session, WithCompareOnItRendersItsOwnReference) {
   }
   // The reference of each setting is kept: Compare off, the ratio is still there.
   s.set_compare(false);
-  s.start(small("4dla", "none", "float"));
+  s.start(small(plain_model(), "none", "float"));
   s.wait();
   EXPECT_TRUE(s.status().ratio_to_3dla);
   EXPECT_EQ(s.comparison()->reference_config, "3dla float");
@@ -136,7 +137,7 @@ TEST(Session, WithCompareOnItRendersItsOwnReference) {
 
 TEST(Session, CompareTurnedOnDuringARenderBringsTheReference) {
   RenderSession s;
-  RenderRequest r = small("4dla");
+  RenderRequest r = small(plain_model());
   r.width = 320, r.height = 240;
   s.start(r);
   while (s.status().tiles_done < 1 && s.busy()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -154,7 +155,7 @@ TEST(Session, CompareTurnedOnDuringARenderBringsTheReference) {
 TEST(Session, CancelStopsTheReferenceToo) {
   int before = thread_count();
   RenderSession s;
-  RenderRequest r = small("4dla");
+  RenderRequest r = small(plain_model());
   r.width = 640, r.height = 480;
   s.set_compare(true);
   s.start(r);
@@ -185,7 +186,7 @@ TEST(Session, CancelStopsTheReferenceToo) {
 TEST(Session, CancelStopsEveryThread) {
   int before = thread_count();
   RenderSession s;
-  RenderRequest r = small("5dga", "generic", "double");
+  RenderRequest r = small(ga_model(), "generic", "double");
   r.width = 640, r.height = 480;  // long enough to cancel in the middle
   s.set_compare(true);            // and the reference is not started
   s.start(r);
@@ -207,7 +208,7 @@ TEST(Session, CancelStopsEveryThread) {
 TEST(Session, ANewRenderCancelsTheOneUnderWay) {
   int before = thread_count();
   RenderSession s;
-  RenderRequest big = small("4dga", "generic");
+  RenderRequest big = small(ga_model(), "generic");
   big.width = 640, big.height = 480;
   std::uint64_t g1 = s.start(big);
   std::uint64_t g2 = s.start(small("3dla"));
@@ -268,11 +269,11 @@ TEST(Session, BadSettingsAreAStatus) {
 }
 
 TEST(Session, EveryConfigurationIsBuilt) {
-  for (const char* m : {"3dla", "4dla"})
-    for (const char* p : {"double", "float"}) EXPECT_TRUE(find_engine(m, "none", p)) << m << " " << p;
-  for (const char* m : {"3dga", "4dga", "5dga"})
-    for (const char* i : {"specialized", "generic"})
-      for (const char* p : {"double", "float"}) EXPECT_TRUE(find_engine(m, i, p)) << m << " " << i << " " << p;
+  for (const rt::Config& c : rt::configs())
+    EXPECT_TRUE(find_engine(std::string(c.model), std::string(rt::impl_name(c.impl)),
+                            std::string(rt::precision_name(c.precision))))
+        << c.label();
+  EXPECT_EQ(engines().size(), rt::configs().size());
 }
 
 TEST(RayPaths, ThePixelsRaysInEveryModel) {
@@ -283,9 +284,10 @@ TEST(RayPaths, ThePixelsRaysInEveryModel) {
   EXPECT_THROW(s.ray_paths(64, 0), std::out_of_range);
   // The centre of small.scene: the teapot, lit, with reflections.
   std::vector<RayPath> paths = s.ray_paths(32, 30);
-  ASSERT_EQ(paths.size(), 5u);
+  ASSERT_EQ(paths.size(), rt::models().size());
+  const std::string last = config_name(std::string(rt::models().back().name), "specialized", "double");
   EXPECT_EQ(paths[0].config, "3dla double");
-  EXPECT_EQ(paths[4].config, "5dga specialized double");
+  EXPECT_EQ(paths.back().config, last);
   rt::Image image = s.image();
   for (const RayPath& p : paths) {
     ASSERT_GE(p.steps.size(), 2u) << p.config;
@@ -304,7 +306,7 @@ TEST(RayPaths, ThePixelsRaysInEveryModel) {
   std::string text = format_paths(paths, 32, 30);
   EXPECT_NE(text.find("pixel (32, 30)"), std::string::npos);
   EXPECT_NE(text.find("ray 0: primary, depth 0"), std::string::npos) << text;
-  EXPECT_NE(text.find("5dga specialized double"), std::string::npos);
+  EXPECT_NE(text.find(last), std::string::npos);
 }
 
 TEST(RayPaths, RequestedOffTheCallingThread) {

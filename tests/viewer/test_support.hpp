@@ -11,8 +11,24 @@
 #include <string>
 
 #include "../gaigen/run_command.hpp"
+#include "app/config.hpp"
 
 namespace viewer_test {
+
+// The models the tests use, by role, from the registry: the last model on a
+// generated algebra, and the first model without one that is not the baseline
+// (or else the baseline).
+inline std::string ga_model() {
+  std::string out;
+  for (const rt::ModelInfo& m : rt::models())
+    if (m.has_impls()) out = m.name;
+  return out;
+}
+inline std::string plain_model() {
+  for (const rt::ModelInfo& m : rt::models())
+    if (!m.has_impls() && !m.baseline) return std::string(m.name);
+  return std::string(rt::baseline_model().name);
+}
 
 // A fresh folder under the build tree, removed first if it exists.
 inline std::filesystem::path fresh_dir(const std::string& name) {

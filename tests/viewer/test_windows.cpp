@@ -104,10 +104,10 @@ class RtviewWindow : public WindowTest<rt::viewer::ViewerWindow> {
     win->poll();
     return over && win->session().status().state == rt::viewer::RenderState::Done;
   }
-  // small.scene in 5dga with the compare view on.
-  bool render_5dga_compared() {
+  // small.scene in a model on a generated algebra with the compare view on.
+  bool render_ga_compared() {
     win->set_compare(true);
-    win->model_->value(win->model_->find_index("5dga"));
+    win->model_->value(win->model_->find_index(ga_model().c_str()));
     win->open(kSmallScene);
     return render_done();
   }
@@ -140,10 +140,10 @@ TEST_F(RtviewWindow, ControlsRerenderAndTheCompareViewCounts) {
   win->open(kSmallScene);
   ASSERT_TRUE(render_done());
   win->set_compare(true);
-  win->model_->value(win->model_->find_index("5dga"));
+  win->model_->value(win->model_->find_index(ga_model().c_str()));
   win->model_->do_callback();
   ASSERT_TRUE(render_done());
-  EXPECT_EQ(win->session().status().config, "5dga specialized double");
+  EXPECT_EQ(win->session().status().config, ga_model() + " specialized double");
   EXPECT_NE(win->status_text().find("x 3dla"), std::string::npos) << win->status_text();
   auto c = win->session().comparison();
   ASSERT_TRUE(c);
@@ -160,12 +160,12 @@ TEST_F(RtviewWindow, ControlsRerenderAndTheCompareViewCounts) {
 }
 
 TEST_F(RtviewWindow, TheCompareViewKeepsItsReferenceAcrossAPrecisionChange) {
-  ASSERT_TRUE(render_5dga_compared()) << win->session().status().error;
+  ASSERT_TRUE(render_ga_compared()) << win->session().status().error;
   EXPECT_EQ(win->reference_text(), "3dla double");
   win->precision_->value(win->precision_->find_index("float"));
   win->precision_->do_callback();
   ASSERT_TRUE(render_done());
-  EXPECT_EQ(win->session().status().config, "5dga specialized float");
+  EXPECT_EQ(win->session().status().config, ga_model() + " specialized float");
   EXPECT_EQ(win->reference_text(), "3dla float");
   // The reference pane shows 3dla float's render, the command line's.
   rt::Image ref = rt::read_png(command_line_render(kSmallScene, "--model 3dla --precision float", "window_ref_float"));
@@ -349,7 +349,7 @@ TEST_F(RtviewWindow, ThePixelsRaysFollowTheSettings) {
 }
 
 TEST_F(RtviewWindow, TheStatusLineFitsTheWindow) {
-  ASSERT_TRUE(render_5dga_compared()) << win->session().status().error;
+  ASSERT_TRUE(render_ga_compared()) << win->session().status().error;
   std::string text = win->status_text();
   EXPECT_NE(text.find("x 3dla"), std::string::npos) << text;
   Fl_Box* box = win->status_box();
@@ -375,9 +375,10 @@ TEST_F(RtviewWindow, ClickingAPixelShowsItsRaysInEveryModel) {
   ASSERT_TRUE(pump_until([&] { return win->path_text().find("ray 0:") != std::string::npos; })) << win->path_text();
   std::string t = win->path_text();
   EXPECT_NE(t.find("pixel (32, 30)"), std::string::npos) << t;
-  for (const char* m :
-       {"3dla double", "3dga specialized double", "4dla double", "4dga specialized double", "5dga specialized double"})
-    EXPECT_NE(t.find(m), std::string::npos) << m;
+  for (const rt::ModelInfo& m : rt::models()) {
+    const std::string label = rt::viewer::config_name(std::string(m.name), "specialized", "double");
+    EXPECT_NE(t.find(label), std::string::npos) << label;
+  }
   EXPECT_NE(t.find("largest distance between hit points"), std::string::npos);
 }
 
@@ -385,7 +386,7 @@ TEST_F(RtviewWindow, CancelLeavesNoThreadRunning) {
   int before = thread_count();
   win->open(kSmallScene);
   ASSERT_TRUE(render_done());
-  win->model_->value(win->model_->find_index("5dga"));
+  win->model_->value(win->model_->find_index(ga_model().c_str()));
   win->impl_->value(win->impl_->find_index("generic"));
   win->size_->set_typed("640x480");
   win->rerender();
