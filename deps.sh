@@ -9,7 +9,7 @@ packages=(
   nlohmann-json3-dev libtinyobjloader-dev libcli11-dev
   libembree-dev gnuplot-nox
   valgrind   # callgrind, for scripts/instruction_counts.py
-  clang-14 libclang-rt-14-dev
+  clang-14 libclang-rt-14-dev clang-format-14   # the sanitizer and fuzz builds; scripts/format.sh
   xvfb xauth x11-apps   # the viewer tests' X server, and xwd for their screenshots (tests/viewer)
 )
 missing=()
