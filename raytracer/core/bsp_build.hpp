@@ -1,0 +1,92 @@
+#pragma once
+// The BSP (kd) tree's build, model-neutral: from the triangles' corners in
+// plain numbers (Model::coordinates) to axis-aligned splitting planes and
+// leaves of triangle indices, by the surface-area heuristic over the
+// triangles' bounding boxes clipped to each cell. Deterministic: ties are
+// broken by position, edge kind and triangle index. The traversal, in the
+// model, is core/bsp.hpp's.
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace rt {
+
+struct Box3 {
+  std::array<double, 3> lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::infinity()};
+  std::array<double, 3> hi{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity()};
+  void add(const std::array<double, 3>& p) {
+    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+  }
+  double area() const {
+    double d[3];
+    for (int i = 0; i < 3; ++i) d[i] = std::max(0.0, hi[i] - lo[i]);
+    return 2 * (d[0] * d[1] + d[1] * d[2] + d[2] * d[0]);
+  }
+  int longest() const {
+    double d0 = hi[0] - lo[0], d1 = hi[1] - lo[1], d2 = hi[2] - lo[2];
+    return d0 >= d1 && d0 >= d2 ? 0 : (d1 >= d2 ? 1 : 2);
+  }
+};
+
+struct BspParams {
+  // Measured on the paper scene's recorded rays (embree_compare, 2026-12-22),
+  // Mrays/s of 3dla double / 4dga generic double / 5dga specialized double,
+  // with the leaves' four-at-a-time filter (core/lanes.hpp):
+  //   empty_bonus 0.1, max_leaf 12: 3.80 / 1.24 / 3.69
+  //   empty_bonus 0.1, max_leaf 16: 3.99 / 1.19 / 3.67
+  //   empty_bonus 0.1, max_leaf 20: 4.09 / 1.16 / 3.93
+  //   empty_bonus 0.1, max_leaf 24: 4.22 / 1.13 / 3.96 (kept)
+  //   empty_bonus 0.1, max_leaf 32: 3.96 / 1.02 / 3.82
+  //   empty_bonus 0.3, max_leaf 24: 3.88 / 1.13 / 3.66
+  // (before the filter, max_leaf 16 was best for 3dla, and empty_bonus 0.1
+  // against pbrt's 0.5 gave 3.46 against 3.20). Larger leaves trade
+  // crossings for triangle tests, which suits the filtered leaves and costs
+  // the generic models, whose triangle test is dearer; one tree serves every
+  // model, so that all do the same work.
+  double traversal_cost = 1, intersect_cost = 80, empty_bonus = 0.1;
+  int max_leaf = 24;   // nodes with at most this many triangles become leaves
+  int max_depth = -1;  // -1: 8 + 1.3 log2(n)
+};
+
+// The traversal's stack holds one entry per level: the tree's depth is below it.
+inline constexpr int kBspStackSize = 64;
+
+// Depth-first order: the below child of an interior node follows it. The
+// split plane's offset is stored in the model's float type F, and the tree
+// is built around that value, so that the plane the traversal crosses is the
+// plane the triangles were sorted by.
+template <class F>
+struct BspNode {
+  F split = 0;     // interior: the split plane x_axis = split
+  uint32_t a = 0;  // leaf: offset of its triangles in the leaf list, or the triangle when count == 1
+  uint32_t b = 0;  // (above child << 2) | axis for interior nodes; (count << 2) | 3 for leaves
+  bool leaf() const { return (b & 3) == 3; }
+  uint32_t count() const { return b >> 2; }
+  uint32_t above() const { return b >> 2; }
+};
+
+// The tree as built: its nodes, the leaves' triangles (`indices`, a leaf's
+// in increasing order; a leaf of one triangle holds it in its node), and the
+// triangles' bounding box.
+template <class F>
+struct BspTree {
+  std::vector<BspNode<F>> nodes;
+  std::vector<uint32_t> indices;
+  Box3 bounds;
+};
+
+// A triangle's corners in plain coordinates.
+using TriangleCorners = std::array<std::array<double, 3>, 3>;
+
+// The tree over `corners` (triangle i is corners[i]); F is float or double.
+template <class F>
+BspTree<F> build_bsp(const std::vector<TriangleCorners>& corners, const BspParams& params = {});
+
+extern template BspTree<float> build_bsp<float>(const std::vector<TriangleCorners>&, const BspParams&);
+extern template BspTree<double> build_bsp<double>(const std::vector<TriangleCorners>&, const BspParams&);
+
+}  // namespace rt
