@@ -1,12 +1,18 @@
 #include "core/bsp_build.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace rt {
 
 namespace {
 
-// pbrt's sweep over the edges of the triangles' boxes, sorted at each node.
+// Wald and Havran's sort-once SAH build (2006): the edges of the triangles'
+// boxes are sorted once per axis at the root; a node's sweep reads its
+// sorted edges, and its split hands each child its edges in order: those of
+// the triangles on one side unchanged, those of the triangles that straddle
+// the plane (whose boxes are clipped to the child's cell) sorted on their
+// own and merged in. O(n log n) in all.
 template <class F>
 class Builder {
  public:
@@ -15,17 +21,22 @@ class Builder {
 
   void build() {
     std::size_t n = corners_.size();
-    std::vector<Prim> prims(n);
+    Cell root;
+    root.prims.resize(n);
     out_.bounds = Box3{};
     for (std::size_t i = 0; i < n; ++i) {
-      prims[i].id = uint32_t(i);
-      for (const auto& c : corners_[i]) prims[i].box.add(c), out_.bounds.add(c);
+      root.prims[i].id = uint32_t(i);
+      for (const auto& c : corners_[i]) root.prims[i].box.add(c), out_.bounds.add(c);
+    }
+    root.box = out_.bounds;
+    for (int axis = 0; axis < 3; ++axis) {
+      add_edges(root.prims, 0, axis, root.edges[axis]);
+      std::sort(root.edges[axis].begin(), root.edges[axis].end());
     }
     int depth = params_.max_depth >= 0 ? params_.max_depth
                                        : int(std::lround(8 + 1.3 * std::log2(std::max<std::size_t>(n, 1))));
-    depth = std::min(depth, kBspStackSize - 1);
-    for (auto& e : edges_) e.resize(2 * n);
-    build_node(out_.bounds, prims, depth, 0);
+    root.depth = std::min(depth, kBspStackSize - 1);
+    build_node(root);
   }
 
  private:
@@ -56,6 +67,24 @@ class Builder {
     uint32_t id;
     Box3 box;
   };
+
+  // A node to build: its cell, its triangles in id order, their edges sorted
+  // on each axis, and the depth left.
+  struct Cell {
+    Box3 box;
+    std::vector<Prim> prims;
+    std::array<std::vector<Edge>, 3> edges;
+    int depth = 0, bad_refines = 0;
+  };
+
+  // The edges on `axis` of prims[from ..], unsorted.
+  static void add_edges(const std::vector<Prim>& prims, std::size_t from, int axis, std::vector<Edge>& e) {
+    e.reserve(e.size() + 2 * (prims.size() - from));
+    for (std::size_t i = from; i < prims.size(); ++i) {
+      e.push_back({prims[i].box.lo[axis], uint32_t(i), 1});
+      e.push_back({prims[i].box.hi[axis], uint32_t(i), 0});
+    }
+  }
 
   // The bounding box of triangle `id` clipped to `cell` (Sutherland-Hodgman
   // against the cell's six planes), within `within`. Conservative: when
@@ -105,27 +134,18 @@ class Builder {
     out_.nodes.push_back(nd);
   }
 
-  void sweep_edges(const std::vector<Prim>& prims, int axis) {
-    std::vector<Edge>& e = edges_[axis];
-    for (std::size_t i = 0; i < prims.size(); ++i) {
-      e[2 * i] = {prims[i].box.lo[axis], uint32_t(i), 1};
-      e[2 * i + 1] = {prims[i].box.hi[axis], uint32_t(i), 0};
-    }
-    std::sort(e.begin(), e.begin() + 2 * prims.size());
-  }
-
-  void build_node(const Box3& box, std::vector<Prim>& prims, int depth, int bad_refines) {
-    std::size_t n = prims.size();
-    if (n <= std::size_t(params_.max_leaf) || depth == 0) return make_leaf(prims);
+  // The cheapest split of `c` by the SAH along its longest axis (the others
+  // when that has no plane inside the cell): false when it has none.
+  bool best_split(const Cell& c, int& best_axis, double& best_t, double& best_cost) const {
+    const Box3& box = c.box;
+    std::size_t n = c.prims.size();
     double total = box.area(), inv_total = total > 0 ? 1 / total : 0;
-    double best_cost = std::numeric_limits<double>::infinity(), old_cost = params_.intersect_cost * double(n);
-    int best_axis = -1;
-    double best_t = 0;
+    best_cost = std::numeric_limits<double>::infinity();
+    best_axis = -1;
     double d[3] = {box.hi[0] - box.lo[0], box.hi[1] - box.lo[1], box.hi[2] - box.lo[2]};
     int axis = box.longest();
     for (int retries = 0; retries < 3 && best_axis == -1; ++retries, axis = (axis + 1) % 3) {
-      sweep_edges(prims, axis);
-      const std::vector<Edge>& e = edges_[axis];
+      const std::vector<Edge>& e = c.edges[axis];
       std::size_t below = 0, above = n;
       int o0 = (axis + 1) % 3, o1 = (axis + 2) % 3;
       for (std::size_t i = 0; i < 2 * n; ++i) {
@@ -143,44 +163,103 @@ class Builder {
         if (e[i].start == 1) ++below;
       }
     }
-    if (best_cost > old_cost) ++bad_refines;
-    if ((best_cost > 4 * old_cost && n < 16) || best_axis == -1 || bad_refines == 3) return make_leaf(prims);
+    return best_axis >= 0;
+  }
 
-    // The splitting plane x_axis = split, in the model's float type (the
-    // node stores it; the sweep above only proposes values inside the cell);
-    // the triangles are sorted to the children by that value, so that what
-    // the traversal crosses is the plane the tree was built on. Each
-    // triangle's box is clipped to the child cell it goes to.
-    const F split_f = F(best_t);  // exact: best_t is an Edge::plane()
-    const double split = split_f;
-    Box3 below_box = box, above_box = box;
-    below_box.hi[best_axis] = split;
-    above_box.lo[best_axis] = split;
-    std::vector<Prim> lo_prims, hi_prims;  // in id order, as prims are
-    for (const Prim& p : prims) {
-      double lo = p.box.lo[best_axis], hi = p.box.hi[best_axis];
+  // Splits c's triangles and edges into the children below and above the
+  // plane x_axis = split (c is emptied).
+  void split_cell(Cell& c, int axis, double split, Cell& lo, Cell& hi) const {
+    lo.box = c.box, hi.box = c.box;
+    lo.box.hi[axis] = split;
+    hi.box.lo[axis] = split;
+    // Each triangle's index in the children (kNone: not there); the
+    // straddling ones come last in each child's list of new edges.
+    constexpr uint32_t kNone = 0xffffffffu;
+    std::size_t n = c.prims.size();
+    std::vector<uint32_t> to_lo(n, kNone), to_hi(n, kNone);
+    std::vector<uint8_t> straddles(n, 0);
+    uint32_t below_count = 0, above_count = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Prim& p = c.prims[i];
+      double a = p.box.lo[axis], b = p.box.hi[axis];
       // A triangle that only touches the plane goes to its own side (a
       // neighbour through a shared vertex is not duplicated); one flat in
       // the plane goes below.
-      if (lo < split || (lo == split && hi == split)) lo_prims.push_back(p);
-      if (hi > split) hi_prims.push_back(p);
+      bool below = a < split || (a == split && b == split), above = b > split;
+      if (below) to_lo[i] = below_count++;
+      if (above) to_hi[i] = above_count++;
+      straddles[i] = below && above;
     }
-    for (Prim& p : lo_prims) p.box = clipped_box(p.id, below_box, p.box);
-    for (Prim& p : hi_prims) p.box = clipped_box(p.id, above_box, p.box);
-    std::vector<Prim>().swap(prims);
+    lo.prims.resize(below_count);
+    hi.prims.resize(above_count);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (to_lo[i] != kNone) lo.prims[to_lo[i]] = c.prims[i];
+      if (to_hi[i] != kNone) hi.prims[to_hi[i]] = c.prims[i];
+    }
+    // The straddling triangles' boxes clipped to the child cells.
+    for (std::size_t i = 0; i < n; ++i)
+      if (straddles[i]) {
+        Prim& l = lo.prims[to_lo[i]];
+        l.box = clipped_box(l.id, lo.box, l.box);
+        Prim& h = hi.prims[to_hi[i]];
+        h.box = clipped_box(h.id, hi.box, h.box);
+      }
+    for (int k = 0; k < 3; ++k) {
+      std::vector<Edge> lo_new, hi_new;
+      for (std::size_t i = 0; i < n; ++i)
+        if (straddles[i]) {
+          const Box3 &bl = lo.prims[to_lo[i]].box, &bh = hi.prims[to_hi[i]].box;
+          lo_new.push_back({bl.lo[k], to_lo[i], 1}), lo_new.push_back({bl.hi[k], to_lo[i], 0});
+          hi_new.push_back({bh.lo[k], to_hi[i], 1}), hi_new.push_back({bh.hi[k], to_hi[i], 0});
+        }
+      // The other triangles' edges, in order, then the new ones merged in.
+      lo.edges[k].reserve(2 * lo.prims.size());
+      hi.edges[k].reserve(2 * hi.prims.size());
+      for (const Edge& e : c.edges[k]) {
+        if (straddles[e.prim]) continue;
+        if (to_lo[e.prim] != kNone) lo.edges[k].push_back({e.t, to_lo[e.prim], e.start});
+        if (to_hi[e.prim] != kNone) hi.edges[k].push_back({e.t, to_hi[e.prim], e.start});
+      }
+      std::vector<Edge>().swap(c.edges[k]);
+      for (auto [child, added] : {std::pair{&lo, &lo_new}, std::pair{&hi, &hi_new}}) {
+        std::vector<Edge>& e = child->edges[k];
+        std::sort(added->begin(), added->end());
+        std::size_t kept = e.size();
+        e.insert(e.end(), added->begin(), added->end());
+        std::inplace_merge(e.begin(), e.begin() + std::ptrdiff_t(kept), e.end());
+      }
+    }
+    std::vector<Prim>().swap(c.prims);
+    lo.depth = hi.depth = c.depth - 1;
+    lo.bad_refines = hi.bad_refines = c.bad_refines;
+  }
 
+  void build_node(Cell& c) {
+    std::size_t n = c.prims.size();
+    if (n <= std::size_t(params_.max_leaf) || c.depth == 0) return make_leaf(c.prims);
+    int axis;
+    double t, cost, old_cost = params_.intersect_cost * double(n);
+    bool found = best_split(c, axis, t, cost);
+    if (cost > old_cost) ++c.bad_refines;
+    if ((cost > 4 * old_cost && n < 16) || !found || c.bad_refines == 3) return make_leaf(c.prims);
+
+    // The splitting plane x_axis = split, in the model's float type (the
+    // node stores it; the sweep only proposes values inside the cell); the
+    // triangles are sorted to the children by that value, so that what the
+    // traversal crosses is the plane the tree was built on.
+    const F split = F(t);  // exact: t is an Edge::plane()
+    Cell lo, hi;
+    split_cell(c, axis, double(split), lo, hi);
     uint32_t me = uint32_t(out_.nodes.size());
-    out_.nodes.push_back({split_f, 0, uint32_t(best_axis)});
-
-    build_node(below_box, lo_prims, depth - 1, bad_refines);
-    out_.nodes[me].b = (uint32_t(out_.nodes.size()) << 2) | uint32_t(best_axis);
-    build_node(above_box, hi_prims, depth - 1, bad_refines);
+    out_.nodes.push_back({split, 0, uint32_t(axis)});
+    build_node(lo);
+    out_.nodes[me].b = (uint32_t(out_.nodes.size()) << 2) | uint32_t(axis);
+    build_node(hi);
   }
 
   const std::vector<TriangleCorners>& corners_;
   const BspParams& params_;
   BspTree<F>& out_;
-  std::array<std::vector<Edge>, 3> edges_;
 };
 
 }  // namespace

@@ -2,7 +2,8 @@
 // The BSP (kd) tree's build, model-neutral: from the triangles' corners in
 // plain numbers (Model::coordinates) to axis-aligned splitting planes and
 // leaves of triangle indices, by the surface-area heuristic over the
-// triangles' bounding boxes clipped to each cell. Deterministic: ties are
+// triangles' bounding boxes clipped to each cell, in O(n log n) (Wald and
+// Havran's sort-once sweep, core/bsp_build.cpp). Deterministic: ties are
 // broken by position, edge kind and triangle index. The traversal, in the
 // model, is core/bsp.hpp's.
 #include <algorithm>
