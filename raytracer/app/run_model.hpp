@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -85,6 +86,7 @@ int run_model(const Options& o, ModelInfo info) {
   rs.width = scene.desc.width;
   rs.height = scene.desc.height;
   rs.max_depth = scene.desc.max_depth;
+  rs.build_threads = worker_count(o.threads, std::numeric_limits<int>::max());
   Renderer<M> renderer(scene, rs);
   auto t_built = clock::now();
 

@@ -35,9 +35,11 @@ class Bsp {
   Bsp() = default;
 
   // corners: the triangles' vertices' plain coordinates; tris: the same
-  // triangles in the model (their forms go into the leaves of a LaneModel).
-  void build(const std::vector<TriangleCorners>& corners, const Triangle* tris, BspParams params = {}) {
-    BspTree<F> tree = build_bsp<F>(corners, params);
+  // triangles in the model (their forms go into the leaves of a LaneModel);
+  // threads: the build's (the same tree on any number).
+  void build(const std::vector<TriangleCorners>& corners, const Triangle* tris, BspParams params = {},
+             int threads = 1) {
+    BspTree<F> tree = build_bsp<F>(corners, params, threads);
     bounds_ = tree.bounds;
     nodes_ = std::move(tree.nodes);
     indices_.clear();

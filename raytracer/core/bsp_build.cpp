@@ -1,7 +1,11 @@
 #include "core/bsp_build.hpp"
 
+#include <atomic>
 #include <cmath>
+#include <numeric>
 #include <utility>
+
+#include "core/workers.hpp"
 
 namespace rt {
 
@@ -12,14 +16,17 @@ namespace {
 // sorted edges, and its split hands each child its edges in order: those of
 // the triangles on one side unchanged, those of the triangles that straddle
 // the plane (whose boxes are clipped to the child's cell) sorted on their
-// own and merged in. O(n log n) in all.
+// own and merged in. O(n log n) in all. On several threads the top of the
+// tree is built first, down to cells of a few triangles per thread, then the
+// subtrees below on the threads, each into a tree of its own, spliced in
+// depth-first order: node for node the one-thread build's tree.
 template <class F>
 class Builder {
  public:
   Builder(const std::vector<TriangleCorners>& corners, const BspParams& params, BspTree<F>& out)
       : corners_(corners), params_(params), out_(out) {}
 
-  void build() {
+  void build(int threads) {
     std::size_t n = corners_.size();
     Cell root;
     root.prims.resize(n);
@@ -29,14 +36,22 @@ class Builder {
       for (const auto& c : corners_[i]) root.prims[i].box.add(c), out_.bounds.add(c);
     }
     root.box = out_.bounds;
-    for (int axis = 0; axis < 3; ++axis) {
-      add_edges(root.prims, 0, axis, root.edges[axis]);
-      std::sort(root.edges[axis].begin(), root.edges[axis].end());
-    }
+    threads = std::max(threads, 1);
+    std::atomic<bool> stop{false};
+    run_workers(std::min(threads, 3), stop, [&](int w) {
+      for (int axis = w; axis < 3; axis += std::min(threads, 3)) {
+        add_edges(root.prims, 0, axis, root.edges[axis]);
+        std::sort(root.edges[axis].begin(), root.edges[axis].end());
+      }
+    });
     int depth = params_.max_depth >= 0 ? params_.max_depth
                                        : int(std::lround(8 + 1.3 * std::log2(std::max<std::size_t>(n, 1))));
     root.depth = std::min(depth, kBspStackSize - 1);
+    if (threads == 1) return build_node(root);
+    // Cells of at most this many triangles become subtrees of their own.
+    task_size_ = std::max<std::size_t>(n / (4 * std::size_t(threads)), 1024);
     build_node(root);
+    build_tasks(threads);
   }
 
  private:
@@ -237,8 +252,14 @@ class Builder {
   void build_node(Cell& c) {
     std::size_t n = c.prims.size();
     if (n <= std::size_t(params_.max_leaf) || c.depth == 0) return make_leaf(c.prims);
+    if (n <= task_size_) {  // a subtree for the threads (build_tasks), its node a placeholder
+      task_at_.push_back(uint32_t(out_.nodes.size()));
+      out_.nodes.emplace_back();
+      tasks_.push_back(std::move(c));
+      return;
+    }
     int axis;
-    double t, cost, old_cost = params_.intersect_cost * double(n);
+    double t = 0, cost, old_cost = params_.intersect_cost * double(n);
     bool found = best_split(c, axis, t, cost);
     if (cost > old_cost) ++c.bad_refines;
     if ((cost > 4 * old_cost && n < 16) || !found || c.bad_refines == 3) return make_leaf(c.prims);
@@ -257,21 +278,83 @@ class Builder {
     build_node(hi);
   }
 
+  // The subtrees of tasks_ on `threads` threads, the largest first, then
+  // spliced into out_ at their placeholders.
+  void build_tasks(int threads) {
+    std::vector<BspTree<F>> sub(tasks_.size());
+    std::vector<std::size_t> order(tasks_.size());
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return tasks_[a].prims.size() > tasks_[b].prims.size(); });
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> stop{false};
+    run_workers(std::min<int>(threads, int(tasks_.size())), stop, [&](int) {
+      for (std::size_t i; !stop && (i = next++) < order.size();) {
+        Builder b(corners_, params_, sub[order[i]]);
+        b.build_node(tasks_[order[i]]);
+      }
+    });
+    std::vector<Cell>().swap(tasks_);
+    splice(sub);
+  }
+
+  // out_ with task k's tree in place of the placeholder at task_at_[k]:
+  // every node's children and leaf offsets moved to their place in the
+  // depth-first order.
+  void splice(std::vector<BspTree<F>>& sub) {
+    BspTree<F> top;
+    std::swap(top.nodes, out_.nodes);
+    std::swap(top.indices, out_.indices);
+    std::size_t total = top.nodes.size(), refs = top.indices.size();
+    for (const BspTree<F>& t : sub) total += t.nodes.size(), refs += t.indices.size();
+    out_.nodes.reserve(total);
+    out_.indices.reserve(refs);
+    std::vector<uint32_t> at(top.nodes.size());  // a top node's place in out_
+    auto move_leaf = [&](BspNode<F> nd, const std::vector<uint32_t>& indices) {
+      if (nd.leaf() && nd.count() != 1) {
+        uint32_t from = nd.a;
+        nd.a = uint32_t(out_.indices.size());
+        out_.indices.insert(out_.indices.end(), indices.begin() + from, indices.begin() + from + nd.count());
+      }
+      return nd;
+    };
+    for (std::size_t j = 0, k = 0; j < top.nodes.size(); ++j) {
+      at[j] = uint32_t(out_.nodes.size());
+      if (k < task_at_.size() && task_at_[k] == j) {
+        for (BspNode<F> nd : sub[k].nodes) {
+          if (!nd.leaf()) nd.b = ((nd.above() + at[j]) << 2) | (nd.b & 3);
+          out_.nodes.push_back(move_leaf(nd, sub[k].indices));
+        }
+        std::vector<BspNode<F>>().swap(sub[k].nodes);
+        std::vector<uint32_t>().swap(sub[k].indices);
+        ++k;
+      } else {
+        out_.nodes.push_back(move_leaf(top.nodes[j], top.indices));
+      }
+    }
+    for (std::size_t j = 0; j < top.nodes.size(); ++j)
+      if (const BspNode<F>& nd = top.nodes[j]; !nd.leaf() && !std::binary_search(task_at_.begin(), task_at_.end(), j))
+        out_.nodes[at[j]].b = (at[nd.above()] << 2) | (nd.b & 3);
+  }
+
   const std::vector<TriangleCorners>& corners_;
   const BspParams& params_;
   BspTree<F>& out_;
+  std::size_t task_size_ = 0;      // 0: no tasks (one thread)
+  std::vector<Cell> tasks_;        // the subtrees left for the threads
+  std::vector<uint32_t> task_at_;  // their placeholders in out_.nodes, increasing
 };
 
 }  // namespace
 
 template <class F>
-BspTree<F> build_bsp(const std::vector<TriangleCorners>& corners, const BspParams& params) {
+BspTree<F> build_bsp(const std::vector<TriangleCorners>& corners, const BspParams& params, int threads) {
   BspTree<F> tree;
-  Builder<F>(corners, params, tree).build();
+  Builder<F>(corners, params, tree).build(threads);
   return tree;
 }
 
-template BspTree<float> build_bsp<float>(const std::vector<TriangleCorners>&, const BspParams&);
-template BspTree<double> build_bsp<double>(const std::vector<TriangleCorners>&, const BspParams&);
+template BspTree<float> build_bsp<float>(const std::vector<TriangleCorners>&, const BspParams&, int);
+template BspTree<double> build_bsp<double>(const std::vector<TriangleCorners>&, const BspParams&, int);
 
 }  // namespace rt

@@ -83,11 +83,13 @@ struct BspTree {
 // A triangle's corners in plain coordinates.
 using TriangleCorners = std::array<std::array<double, 3>, 3>;
 
-// The tree over `corners` (triangle i is corners[i]); F is float or double.
+// The tree over `corners` (triangle i is corners[i]) on `threads` threads
+// (core/workers.hpp; the same tree on any number); F is float or double.
+// Throws std::runtime_error when a thread cannot be started.
 template <class F>
-BspTree<F> build_bsp(const std::vector<TriangleCorners>& corners, const BspParams& params = {});
+BspTree<F> build_bsp(const std::vector<TriangleCorners>& corners, const BspParams& params = {}, int threads = 1);
 
-extern template BspTree<float> build_bsp<float>(const std::vector<TriangleCorners>&, const BspParams&);
-extern template BspTree<double> build_bsp<double>(const std::vector<TriangleCorners>&, const BspParams&);
+extern template BspTree<float> build_bsp<float>(const std::vector<TriangleCorners>&, const BspParams&, int);
+extern template BspTree<double> build_bsp<double>(const std::vector<TriangleCorners>&, const BspParams&, int);
 
 }  // namespace rt

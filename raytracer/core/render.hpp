@@ -63,6 +63,7 @@ struct RenderSettings {
   int max_depth = 5;
   int tile_size = 16;
   bool local_frame = true;  // World's local frame (core/scene.hpp); false only to measure a model's own digits
+  int build_threads = 1;    // the trees' build's threads (World)
 };
 
 template <Model M>
@@ -75,7 +76,7 @@ class Renderer {
 
   // `scene` must outlive the renderer (materials and textures are used from it).
   // Throws std::invalid_argument for sizes or a depth over limits.hpp's.
-  Renderer(const LoadedScene& scene, RenderSettings s) : scene_(scene), world_(scene, s.local_frame), s_(s) {
+  Renderer(const LoadedScene& scene, RenderSettings s) : scene_(scene), world_(scene, s.local_frame, s.build_threads), s_(s) {
     if (std::string problem = limits::image_size_problem(s.width, s.height); !problem.empty())
       throw std::invalid_argument(problem);
     if (s.max_depth < 0 || s.max_depth > limits::kMaxDepth || s.tile_size < 1)

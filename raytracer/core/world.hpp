@@ -51,7 +51,8 @@ struct World {
 
   // `local_frame` false: the model computes in the scene's own coordinates
   // (stability --world-frame measures each model's own digits so).
-  explicit World(const LoadedScene& scene, bool local_frame = true) {
+  // build_threads: the trees' build's (core/bsp_build.hpp; the same trees on any number).
+  explicit World(const LoadedScene& scene, bool local_frame = true, int build_threads = 1) {
     if (local_frame) frame = rt::local_frame(scene);
     const double unit = frame.unit;
     const SceneDesc& d = scene.desc;
@@ -136,7 +137,7 @@ struct World {
       double r = std::sqrt(r2);
       r = r * (1 + 1e-5) + 1e-6 * (std::abs(centre[0]) + std::abs(centre[1]) + std::abs(centre[2]));
       md.bound = M::sphere(M::point(F(centre[0]), F(centre[1]), F(centre[2])), F(r));
-      md.bsp.build(corners, md.tris.data());
+      md.bsp.build(corners, md.tris.data(), {}, build_threads);
       triangles += nt;
     }
     for (const LightDesc& l : d.lights) {

@@ -211,6 +211,59 @@ TEST(Bsp, IsDeterministic) {
   EXPECT_EQ(a.memory_bytes(), b.memory_bytes());
 }
 
+// FNV-1a over the tree, node for node: each split's bits, children, counts,
+// and every leaf's triangles.
+template <class F>
+uint64_t tree_hash(const rt::BspTree<F>& t) {
+  uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const void* p, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<const unsigned char*>(p)[i]) * 1099511628211ull;
+  };
+  for (const rt::BspNode<F>& nd : t.nodes) {
+    mix(&nd.split, sizeof nd.split);
+    mix(&nd.a, sizeof nd.a);
+    mix(&nd.b, sizeof nd.b);
+    if (nd.leaf() && nd.count() > 1) mix(t.indices.data() + nd.a, sizeof(uint32_t) * nd.count());
+  }
+  return h;
+}
+
+// The build on several threads gives the one-thread build's tree, on random
+// soups of several sizes (the smallest one task, the largest many) and the teapot.
+template <class F>
+void expect_same_tree_on_threads(const std::vector<rt::TriangleCorners>& corners) {
+  rt::BspTree<F> one = rt::build_bsp<F>(corners, {}, 1);
+  ASSERT_GT(one.nodes.size(), 1u);
+  const uint64_t h = tree_hash(one);
+  for (int threads : {2, 8}) {
+    rt::BspTree<F> many = rt::build_bsp<F>(corners, {}, threads);
+    EXPECT_EQ(tree_hash(many), h) << threads << " threads, " << corners.size() << " triangles";
+    EXPECT_EQ(many.nodes.size(), one.nodes.size());
+    EXPECT_EQ(many.indices, one.indices);
+  }
+}
+TEST(Bsp, ParallelBuildGivesTheOneThreadTree) {
+  for (int n : {300, 5000, 20000}) {
+    auto soup = random_soup<double>(uint64_t(n), n);
+    expect_same_tree_on_threads<double>(soup.corners);
+    expect_same_tree_on_threads<float>(soup.corners);
+  }
+  auto teapot = teapot_soup<double>();
+  expect_same_tree_on_threads<double>(teapot.corners);
+  expect_same_tree_on_threads<float>(teapot.corners);
+}
+// The hash tells other trees apart: of smaller leaves, and with one
+// triangle moved out of the soup's box.
+TEST(Bsp, TreeHashTellsTreesApart) {
+  auto soup = random_soup<double>(5, 5000);
+  const uint64_t h = tree_hash(rt::build_bsp<double>(soup.corners, {}, 2));
+  rt::BspParams small;
+  small.max_leaf = 12;
+  EXPECT_NE(tree_hash(rt::build_bsp<double>(soup.corners, small, 2)), h);
+  for (auto& c : soup.corners[1234]) c[0] += 20;
+  EXPECT_NE(tree_hash(rt::build_bsp<double>(soup.corners, {}, 2)), h);
+}
+
 TEST(World, NearestMatchesBruteForceOverAllMeshes) {
   using M = rt::LA3D<double>;
   rt::LoadedScene scene = rt::load_scene(rt::parse_scene_file(std::string(RT_TEST_DATA_DIR) + "/small.scene"));
