@@ -28,8 +28,6 @@ class Bsp {
   using Line = typename M::Line;
   using Triangle = typename M::Triangle;
 
-  // A leaf's `a` is, in a LaneModel's tree, the offset of its triangles in
-  // the lanes when it has more than one (core/bsp_build.hpp).
   using Node = BspNode<F>;
 
   Bsp() = default;
@@ -42,24 +40,14 @@ class Bsp {
     BspTree<F> tree = build_bsp<F>(corners, params, threads);
     bounds_ = tree.bounds;
     nodes_ = std::move(tree.nodes);
-    indices_.clear();
-    lanes_.clear();
+    indices_ = std::move(tree.indices);
+    nodes_.shrink_to_fit();
+    indices_.shrink_to_fit();
+    // The leaves' triangles' forms, once per triangle (a leaf gathers them four at a time).
+    forms_.clear();
     if constexpr (LaneModel<M>) {
-      // The leaves' triangles four at a time, by their forms, in the nodes' order.
-      for (Node& nd : nodes_) {
-        uint32_t cnt = nd.count();
-        if (!nd.leaf() || cnt == 1) continue;
-        const uint32_t* ids = tree.indices.data() + nd.a;
-        nd.a = uint32_t(lanes_.size());
-        for (uint32_t i = 0; i < cnt; i += 4) {
-          TriangleForm<F> f[4];
-          int n = int(std::min<uint32_t>(4, cnt - i));
-          for (int j = 0; j < n; ++j) f[j] = M::triangle_form(tris[ids[i + j]]);
-          lanes_.push_back(make_lanes(f, ids + i, n));
-        }
-      }
-    } else {
-      indices_ = std::move(tree.indices);
+      forms_.resize(corners.size());
+      for (std::size_t i = 0; i < corners.size(); ++i) forms_[i] = unit_form(M::triangle_form(tris[i]));
     }
     // The box the traversal clips each line to, in the model's float type:
     // widened by 1e-4 of its diagonal, so that the rounding of the box to F
@@ -82,7 +70,7 @@ class Bsp {
   std::size_t node_count() const { return nodes_.size(); }
   std::size_t memory_bytes() const {
     return nodes_.capacity() * sizeof(Node) + indices_.capacity() * sizeof(uint32_t) +
-           lanes_.capacity() * sizeof(TriangleLanes<F>);
+           forms_.capacity() * sizeof(TriangleForm<F>);
   }
 
   // Nearest hit along `line` with tmin < t < best.t (best.t is the incoming
@@ -159,10 +147,13 @@ class Bsp {
       if (LaneModel<M> && cnt > 1) {
         // Four triangles at a time through the filter; the model's own test
         // decides on each triangle the filter keeps.
-        for (uint32_t k = nd.a, end = nd.a + (cnt + 3) / 4; k < end; ++k) {
-          const TriangleLanes<F>& l = lanes_[k];
-          for (unsigned keep = candidate_lanes(axes, l, window); keep; keep &= keep - 1) {
-            uint32_t f = l.face[std::countr_zero(keep)];
+        const uint32_t* ids = indices_.data() + nd.a;
+        for (uint32_t i = 0; i < cnt; i += 4) {
+          const TriangleForm<F>* four[4];
+          int n = int(std::min<uint32_t>(4, cnt - i));
+          for (int j = 0; j < n; ++j) four[j] = &forms_[ids[i + j]];
+          for (unsigned keep = candidate_lanes(axes, four, n, window); keep; keep &= keep - 1) {
+            uint32_t f = ids[i + std::countr_zero(keep)];
             if (f == skip || !M::intersect(line, tris[f], tmin, best.t, h)) continue;
             best = h;
             face = f;
@@ -172,7 +163,7 @@ class Bsp {
           }
         }
       } else {
-        // (An empty leaf's `a` indexes nothing: of a LaneModel's tree, lanes.)
+        // (An empty leaf's `a` indexes nothing.)
         const uint32_t* ids = cnt <= 1 ? &nd.a : indices_.data() + nd.a;
         for (uint32_t i = 0; i < cnt; ++i) {
           uint32_t f = ids[i];
@@ -202,7 +193,7 @@ class Bsp {
   F extent_ = 0;                       // the largest magnitude of a coordinate in bounds_
   std::vector<Node> nodes_;
   std::vector<uint32_t> indices_;
-  std::vector<TriangleLanes<F>> lanes_;  // LaneModel: each leaf's triangles, four to an entry
+  std::vector<TriangleForm<F>> forms_;  // LaneModel: each triangle's unit_form
 };
 
 }  // namespace rt

@@ -1,12 +1,13 @@
 #pragma once
-// A leaf's triangles four at a time (issue 10). A model that can state its
+// A leaf's triangles four at a time. A model that can state its
 // line-triangle test in coordinates gives, once per triangle at build time,
 // its TriangleForm: the triangle's plane and its two barycentric weights as
 // affine functions of a point's Euclidean coordinates, computed from the
-// model's own representation (M::triangle_form). The tree keeps a leaf's
-// forms four to a TriangleLanes, and the traversal evaluates them on the
-// line's traversal form (AxisLine: the reference point's coordinates s and
-// the direction's u, from M::axis_line) in four SIMD lanes. That is only a
+// model's own representation (M::triangle_form). The tree keeps each
+// triangle's form once, and the traversal gathers a leaf's four at a time
+// and evaluates them on the line's traversal form (AxisLine: the reference
+// point's coordinates s and the direction's u, from M::axis_line) in four
+// SIMD lanes. That is only a
 // filter: every lane it keeps is tested again by the model's own
 // M::intersect, which alone decides a hit, its t and its weights, so the
 // answers are the model's. The filter keeps a margin so that it never drops
@@ -37,31 +38,15 @@ struct TriangleForm {
   Affine<F> plane, b1, b2;
 };
 
-// Four triangles' forms, structure of arrays: c[function][coefficient][lane],
-// the plane's linear part made unit (so that its value on a unit direction is
-// a cosine), with their faces; bit j of `used` is set for a triangle in lane j.
+// The form as the filter takes it: the plane's linear part made unit (so
+// that its value on a unit direction is a cosine). A degenerate triangle's
+// zero plane stays zero.
 template <class F>
-struct TriangleLanes {
-  F c[3][4][4];
-  uint32_t face[4];
-  unsigned used;
-};
-
-template <class F>
-TriangleLanes<F> make_lanes(const TriangleForm<F>* forms, const uint32_t* faces, int n) {
-  TriangleLanes<F> l{};
-  l.used = (1u << n) - 1;
-  for (int j = 0; j < 4; ++j) {
-    TriangleForm<F> f = j < n ? forms[j] : TriangleForm<F>{};
-    F norm = std::sqrt(f.plane.c[0] * f.plane.c[0] + f.plane.c[1] * f.plane.c[1] + f.plane.c[2] * f.plane.c[2]);
-    if (norm > 0 && std::isfinite(norm))
-      for (F& c : f.plane.c) c /= norm;
-    const Affine<F>* fn[3] = {&f.plane, &f.b1, &f.b2};
-    for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 4; ++k) l.c[i][k][j] = fn[i]->c[k];
-    l.face[j] = j < n ? faces[j] : 0xffffffffu;
-  }
-  return l;
+TriangleForm<F> unit_form(TriangleForm<F> f) {
+  F norm = std::sqrt(f.plane.c[0] * f.plane.c[0] + f.plane.c[1] * f.plane.c[1] + f.plane.c[2] * f.plane.c[2]);
+  if (norm > 0 && std::isfinite(norm))
+    for (F& c : f.plane.c) c /= norm;
+  return f;
 }
 
 // The filter's margins over the rounding by which its t and weights differ
@@ -92,10 +77,11 @@ inline LaneWindow<F> lane_window(const AxisLine<F>& a, F extent, F tmin, F tmax)
   return {lo > 0 ? lo / (F(1) + m) : lo / (F(1) - m), hi > 0 ? hi / (F(1) - m) : hi / (F(1) + m)};
 }
 
-// The lanes (bit j for lane j) whose triangle the line may meet within the
-// window: t = -plane(s) / plane'(u), where plane' is the linear part, the
-// point x = s + t u, and b1(x), b2(x) inside the triangle within the margin.
-// The same steps as 3D LA's (6), in four lanes.
+// The lanes (bit j for lane j < n) whose triangle the line may meet within
+// the window, of the unit forms (unit_form) forms[0 .. n-1], n <= 4, each
+// gathered into its lane: t = -plane(s) / plane'(u), where plane' is the
+// linear part, the point x = s + t u, and b1(x), b2(x) inside the triangle
+// within the margin. The same steps as 3D LA's (6), in four lanes.
 // With the simd operations it calls inlined ([[gnu::flatten]]): in a large
 // translation unit GCC's inliner leaves them out of line, one call per
 // addition (a full render measured 1.8 times slower so). Not always_inline,
@@ -106,10 +92,14 @@ inline LaneWindow<F> lane_window(const AxisLine<F>& a, F extent, F tmin, F tmax)
 #define RT_LANES_INLINE inline
 #endif
 template <class F>
-RT_LANES_INLINE unsigned candidate_lanes(const AxisLine<F>& a, const TriangleLanes<F>& l, const LaneWindow<F>& w) {
+RT_LANES_INLINE unsigned candidate_lanes(const AxisLine<F>& a, const TriangleForm<F>* const* forms, int n,
+                                         const LaneWindow<F>& w) {
   namespace sx = std::experimental;
   using V = sx::fixed_size_simd<F, 4>;
-  auto c = [&](int i, int k) { return V(l.c[i][k], sx::element_aligned); };
+  const TriangleForm<F>* f[4];
+  for (int j = 0; j < 4; ++j) f[j] = forms[j < n ? j : 0];  // unused lanes repeat the first, masked off below
+  auto fn = [](const TriangleForm<F>& t, int i) -> const Affine<F>& { return i == 0 ? t.plane : i == 1 ? t.b1 : t.b2; };
+  auto c = [&](int i, int k) { return V([&](auto j) { return fn(*f[j], i).c[k]; }); };
   V p0 = c(0, 0), p1 = c(0, 1), p2 = c(0, 2);
   V un = a.u[0] * p0 + a.u[1] * p1 + a.u[2] * p2;  // the cosine with the plane's normal
   V t = -(a.s[0] * p0 + a.s[1] * p1 + a.s[2] * p2 + c(0, 3)) / un;
@@ -121,7 +111,7 @@ RT_LANES_INLINE unsigned candidate_lanes(const AxisLine<F>& a, const TriangleLan
               (sx::abs(un) < lane_grazing<F>);
   unsigned bits = 0;
   for (int j = 0; j < 4; ++j) bits |= unsigned(bool(keep[j])) << j;
-  return bits & l.used;
+  return bits & ((1u << n) - 1);
 }
 
 // A model whose triangles have a TriangleForm (every model, on either

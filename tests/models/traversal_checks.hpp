@@ -185,17 +185,17 @@ void expect_lanes_keep_every_hit(uint64_t seed, double tol) {
       AxisLine<F> xm = M::axis_line(lm), xl = LA::axis_line(ll);
       for (int k = 0; k < 3; ++k) ASSERT_NEAR(double(xm.u[k]), double(xl.u[k]), tol) << M::name << " case " << i;
       // The triangle in each of 1-4 used lanes: the filter keeps every one.
-      TriangleForm<F> four[4] = {fm, fm, fm, fm};
-      uint32_t faces[4] = {0, 1, 2, 3};
+      const TriangleForm<F> unit = unit_form(fm);
+      const TriangleForm<F>* four[4] = {&unit, &unit, &unit, &unit};
+      const int used = 1 + i % 4;
       const F tmin = F(1e-4), tmax = i % 3 == 0 ? std::numeric_limits<F>::infinity() : F(20);
       TriangleHit<M> h;
       if (!M::intersect(lm, tm, tmin, tmax, h)) continue;
       ++hits;
-      TriangleLanes<F> l = make_lanes(four, faces, 1 + i % 4);
       double extent = 0;  // of the triangle's box, as a tree holding it has
       for (const auto& v : c)
         for (double x : v) extent = std::max(extent, std::abs(x));
-      ASSERT_EQ(candidate_lanes(xm, l, lane_window(xm, F(extent), tmin, tmax)), l.used)
+      ASSERT_EQ(candidate_lanes(xm, four, used, lane_window(xm, F(extent), tmin, tmax)), (1u << used) - 1)
           << M::name << " case " << i << ": the filter drops a hit at t " << h.t << ", weights " << h.b1 << " " << h.b2;
     }
     EXPECT_GT(hits, 2000) << M::name;
