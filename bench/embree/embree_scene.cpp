@@ -36,6 +36,13 @@ EmbreeDevice::EmbreeDevice(const std::string& config) : config_(config) {
   device_ = reinterpret_cast<RTCDeviceTy*>(rtcNewDevice(config.c_str()));
   if (!device_) throw std::runtime_error("embree: rtcNewDevice(\"" + config + "\") failed");
   RTCDevice d = reinterpret_cast<RTCDevice>(device_);
+  rtcSetDeviceMemoryMonitorFunction(
+      d,
+      [](void* counter, ssize_t bytes, bool) {
+        *static_cast<std::atomic<long long>*>(counter) += bytes;
+        return true;
+      },
+      allocated_.get());
   if (!rtcGetDeviceProperty(d, RTC_DEVICE_PROPERTY_FILTER_FUNCTION_SUPPORTED))
     throw std::runtime_error("embree: this build has no filter functions (needed to skip a ray's own face)");
 }
@@ -58,6 +65,7 @@ std::string EmbreeDevice::describe() const {
 EmbreeScene::EmbreeScene(const EmbreeDevice& device, const std::vector<MeshVertices>& meshes, bool robust) {
   RTCDevice d = reinterpret_cast<RTCDevice>(device.get());
   auto t0 = std::chrono::steady_clock::now();
+  const long long bytes_before = device.allocated_bytes();
   RTCScene scene = rtcNewScene(d);
   if (!scene) fail(d, "rtcNewScene");
   rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
@@ -83,6 +91,7 @@ EmbreeScene::EmbreeScene(const EmbreeDevice& device, const std::vector<MeshVerti
   rtcCommitScene(scene);
   if (rtcGetDeviceError(d) != RTC_ERROR_NONE) fail(d, "scene build");
   build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  bytes_ = device.allocated_bytes() - bytes_before;
   scene_ = reinterpret_cast<RTCSceneTy*>(scene);
 }
 

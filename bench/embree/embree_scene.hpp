@@ -7,7 +7,9 @@
 // (the face it leaves from) is rejected by a context filter function, as the
 // model's traversal skips it.
 #include <array>
+#include <atomic>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -39,12 +41,15 @@ class EmbreeDevice {
   EmbreeDevice(const EmbreeDevice&) = delete;
   EmbreeDevice& operator=(const EmbreeDevice&) = delete;
   RTCDeviceTy* get() const { return device_; }
+  // The bytes Embree holds now, as its memory monitor reports its allocations.
+  long long allocated_bytes() const { return *allocated_; }
   // "Embree 3.13.5 (threads=1, backface culling off, filter functions on, tasking: ...)"
   std::string describe() const;
 
  private:
   RTCDeviceTy* device_;
   std::string config_;
+  std::unique_ptr<std::atomic<long long>> allocated_ = std::make_unique<std::atomic<long long>>(0);
 };
 
 class EmbreeScene {
@@ -60,10 +65,14 @@ class EmbreeScene {
   // with tmin < t < tmax, skipping its skip face.
   void trace(const std::vector<RayRecord>& rays, std::vector<Answer>& out) const;
   double build_seconds() const { return build_seconds_; }
+  // What the scene (its copies of the vertices and indices, and its BVH)
+  // added to the device's allocations.
+  long long bytes() const { return bytes_; }
 
  private:
   RTCSceneTy* scene_;
   double build_seconds_ = 0;
+  long long bytes_ = 0;
 };
 
 }  // namespace rt::embree_bench

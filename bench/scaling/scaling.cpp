@@ -1,11 +1,12 @@
-// scaling: how the cost of finding the first hit grows with the work (issue
-// 10), for 3dla double, every GA model specialized double, and Embree 3:
+// scaling: how the cost of finding the first hit grows with the work, for 3dla double, every GA model specialized double, and Embree 3:
 //  * triangles: Newell's teapot tessellated at 4 .. 125 subdivisions per
 //    patch side (32 patches, 2 s^2 triangles each: 10^3 .. 10^6), the world
-//    and its trees built (seconds, the trees' bytes), primary rays of a
-//    320x240 view framing the teapot replayed (Mrays/s), and the line-triangle
-//    tests per ray (3dla's counted traversal; the trees are the same in every
-//    model up to rounding);
+//    and its trees built (seconds, the trees' bytes: per triangle, and
+//    Embree's as its memory monitor counts them), primary rays of a 320x240
+//    view framing the teapot replayed (Mrays/s), the line-triangle tests per
+//    ray (3dla's counted traversal; the trees are the same in every model up
+//    to rounding), and the tree build alone on 1 and 2 threads beside
+//    Embree's on 1 and 2;
 //  * pixels: the paper-sized teapot (8 subdivisions) at 160x120 .. 1280x960;
 //  * threads: 1 and 2, the rays split by alternate rows, at 640x480.
 // Rays per second by the thread's CPU time (one thread) or the wall clock
@@ -32,6 +33,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "core/bsp_build.hpp"
 #include "core/scene.hpp"
 #include "embree_scene.hpp"
 #include "ray_file.hpp"
@@ -142,8 +144,9 @@ struct SizeRow {
   int subdivisions = 0;
   std::size_t triangles = 0;
   double tests_per_ray = 0, crossings_per_ray = 0;
-  std::vector<double> build_s, mrays;
-  std::vector<std::size_t> bytes;
+  std::vector<double> build_s, mrays;  // per engine
+  std::vector<std::size_t> bytes;      // per engine: the trees' (models), the scene's (Embree)
+  double tree_s[2] = {}, embree_s[2] = {};  // the tree build alone (double) and Embree's, on 1 and 2 threads
 };
 
 std::string fmt(const char* f, double v) {
@@ -159,6 +162,209 @@ double spread(const std::vector<SizeRow>& rows, const std::function<double(const
   return hi / lo;
 }
 
+// The engines measured: 3dla double, every specialized GA model in double, Embree.
+std::vector<Engine> engines_measured() {
+  std::vector<Engine> engines;
+  for (std::size_t i = 0; i < kConfigCount; ++i) {
+    std::string n = kConfigs[i].name;
+    n = n.substr(n.find('-') + 1);  // "rt-3dla-double" -> "3dla-double"
+    if (n == "3dla-double" || n.find("-specialized-double") != std::string::npos) engines.push_back({n, &kConfigs[i]});
+  }
+  engines.push_back({"embree", nullptr});
+  return engines;
+}
+
+// The triangles' corners, in the world's frame, as the tree build takes them.
+std::vector<TriangleCorners> corners_of(const std::vector<MeshVertices>& meshes) {
+  std::vector<TriangleCorners> c;
+  for (const auto& m : meshes)
+    for (const auto& t : m.triangles) c.push_back({m.positions[t[0]], m.positions[t[1]], m.positions[t[2]]});
+  return c;
+}
+
+// Wall-clock seconds of the tree build alone on `threads` threads, and of
+// Embree's scene build on a device of `threads` threads, the median of 3.
+void build_alone(const std::vector<MeshVertices>& verts, int threads, double& tree_s, double& embree_s) {
+  std::vector<TriangleCorners> corners = corners_of(verts);
+  EmbreeDevice device("threads=" + std::to_string(threads));
+  std::vector<double> tree, embree;
+  for (int pass = 0; pass < 3; ++pass) {
+    double a = wall_now();
+    BspTree<double> t = build_bsp<double>(corners, {}, threads);
+    tree.push_back(wall_now() - a);
+    embree.push_back(EmbreeScene(device, verts).build_seconds());
+  }
+  tree_s = median(tree), embree_s = median(embree);
+}
+
+// One row of the triangles table: the teapot at `s` subdivisions, every engine.
+SizeRow size_row(int s, const std::vector<Engine>& engines, const EmbreeDevice& device) {
+  LoadedScene scene = teapot_scene(s);
+  SizeRow row;
+  row.subdivisions = s;
+  row.triangles = scene.triangles();
+  std::vector<RayRecord> rays;
+  std::vector<MeshVertices> verts;  // the first model's triangles, for Embree
+  for (const Engine& e : engines) {
+    double t0 = cpu_now();
+    if (e.config) {
+      std::unique_ptr<ModelReplay> replay = e.config->make(scene);
+      row.build_s.push_back(cpu_now() - t0);
+      row.bytes.push_back(replay->bsp_bytes());
+      if (rays.empty()) rays = view_rays(replay->vertices(), 320, 240);
+      row.mrays.push_back(mrays(rays, 320, 1, [&](const auto& r, auto& o) { replay->trace(r, o); }));
+      if (verts.empty()) verts = replay->vertices();
+      if (e.name == "3dla-double") {
+        TraversalStats ts = traversal_stats(scene, rays);
+        row.tests_per_ray = double(ts.all.triangles) / double(ts.all.rays);
+        row.crossings_per_ray = double(ts.all.crossings) / double(ts.all.rays);
+      }
+    } else {
+      EmbreeScene es(device, verts);  // a device of one thread: the build runs on this one
+      row.build_s.push_back(cpu_now() - t0);
+      row.bytes.push_back(std::size_t(es.bytes()));
+      row.mrays.push_back(mrays(rays, 320, 1, [&](const auto& r, auto& o) { es.trace(r, o); }));
+    }
+    std::fprintf(stderr, "scaling: %7zu triangles  %-26s build %.3f s  %.1f bytes/triangle  %.3f Mrays/s\n",
+                 row.triangles, e.name.c_str(), row.build_s.back(), double(row.bytes.back()) / double(row.triangles),
+                 row.mrays.back());
+  }
+  for (int threads : {1, 2}) build_alone(verts, threads, row.tree_s[threads - 1], row.embree_s[threads - 1]);
+  std::fprintf(stderr, "scaling: %7zu triangles  tree build alone %.3f / %.3f s, embree %.3f / %.3f s (1 / 2 threads)\n",
+               row.triangles, row.tree_s[0], row.tree_s[1], row.embree_s[0], row.embree_s[1]);
+  return row;
+}
+
+// Mrays/s per engine against the image size and the threads, on the paper-sized teapot.
+struct PixelsAndThreads {
+  std::size_t triangles = 0;
+  std::vector<std::vector<double>> by_res, by_threads;  // per engine
+};
+constexpr int kResolutions[][2] = {{160, 120}, {320, 240}, {640, 480}, {1280, 960}};
+
+PixelsAndThreads pixels_and_threads(const std::vector<Engine>& engines, const EmbreeDevice& device) {
+  LoadedScene scene = teapot_scene(8);
+  PixelsAndThreads p;
+  p.triangles = scene.triangles();
+  p.by_res.resize(engines.size());
+  p.by_threads.resize(engines.size());
+  for (std::size_t k = 0; k < engines.size(); ++k) {
+    std::unique_ptr<ModelReplay> replay = engines[engines[k].config ? k : 0].config->make(scene);
+    std::unique_ptr<EmbreeScene> es;
+    if (!engines[k].config) es = std::make_unique<EmbreeScene>(device, replay->vertices());
+    auto trace = [&](const std::vector<RayRecord>& r, std::vector<Answer>& o) {
+      if (es)
+        es->trace(r, o);
+      else
+        replay->trace(r, o);
+    };
+    for (const auto& wh : kResolutions)
+      p.by_res[k].push_back(mrays(view_rays(replay->vertices(), wh[0], wh[1]), wh[0], 1, trace));
+    auto rays = view_rays(replay->vertices(), 640, 480);
+    for (int threads : {1, 2}) p.by_threads[k].push_back(mrays(rays, 640, threads, trace, true));
+    std::fprintf(stderr, "scaling: pixels and threads  %s\n", engines[k].name.c_str());
+  }
+  return p;
+}
+
+std::string report(const std::vector<Engine>& engines, const std::vector<SizeRow>& sizes, const PixelsAndThreads& p) {
+  std::ostringstream md;
+  md << "# The cost curve: triangles, pixels, threads\n\n"
+     << "Made by `build/bin/scaling --markdown docs/results/scaling.md --plot docs/results/scaling.png` "
+        "(bench/scaling/scaling.cpp). Newell's teapot (`scenes/data/teapot.bpt`, 32 patches) tessellated at s "
+        "subdivisions per patch side (2 s² triangles a patch, degenerate ones dropped), one object; the models' "
+        "worlds (`World<M>`: triangles moved by the model, bounding sphere, SAH kd-tree) and Embree 3 "
+        "(RTC_BUILD_QUALITY_HIGH, device threads=1) on the same triangles; primary rays of a view framing the "
+        "teapot (its bounding sphere fills the view), nearest hit. Mrays/s: median of 3 passes, thread CPU time "
+        "(1 thread; the threads table: wall clock for 1 and 2 threads, on a machine shared with other work). Build: "
+        "thread CPU time of the world (models: triangles and trees, on one thread) or of "
+        "the scene (Embree, a device of one thread). B/tri: bytes per triangle of the models' trees (nodes, leaf indices, the "
+        "leaves' triangle forms; not the model's own triangles) and of Embree's scene as its memory monitor "
+        "counts it (its BVH and its copies of the vertices and indices). Tree build 1 / 2 thr: the tree alone "
+        "(`build_bsp<double>`, the same tree on both) and Embree's scene on a device of 1 and 2 threads, wall "
+        "clock, median of 3. Tests and crossings per ray: 3dla double's counted traversal.\n\n";
+  md << "## Triangles (320x240 rays)\n\n| s | triangles | tests/ray | crossings/ray |";
+  for (const auto& e : engines) md << " " << e.name << " build s | MB | B/tri | Mrays/s |";
+  md << " tree build 1 thr s | 2 thr s | embree build 1 thr s | 2 thr s |\n|---:|---:|---:|---:|";
+  for (std::size_t k = 0; k < engines.size(); ++k) md << "---:|---:|---:|---:|";
+  md << "---:|---:|---:|---:|\n";
+  for (const auto& r : sizes) {
+    md << "| " << r.subdivisions << " | " << r.triangles << " | " << fmt("%.1f", r.tests_per_ray) << " | "
+       << fmt("%.1f", r.crossings_per_ray) << " |";
+    for (std::size_t k = 0; k < engines.size(); ++k)
+      md << " " << fmt("%.3f", r.build_s[k]) << " | " << fmt("%.2f", double(r.bytes[k]) / 1e6) << " | "
+         << fmt("%.0f", double(r.bytes[k]) / double(r.triangles)) << " | " << fmt("%.3f", r.mrays[k]) << " |";
+    md << " " << fmt("%.3f", r.tree_s[0]) << " | " << fmt("%.3f", r.tree_s[1]) << " | " << fmt("%.3f", r.embree_s[0])
+       << " | " << fmt("%.3f", r.embree_s[1]) << " |\n";
+  }
+  // Growth: build / (n log2 n) and rays/s * log2 n over the sizes, for 3dla double and Embree.
+  md << "\nGrowth over the sizes (max ÷ min over the rows; 1 = exactly that law):\n\n"
+     << "| engine | build ÷ (n log n) | build ÷ n | Mrays/s × log n | Mrays/s |\n|---|---:|---:|---:|---:|\n";
+  for (std::size_t k = 0; k < engines.size(); ++k) {
+    auto lg = [](const SizeRow& r) { return std::log2(double(r.triangles)); };
+    md << "| " << engines[k].name << " | "
+       << fmt("%.2f", spread(sizes, [&](const SizeRow& r) { return r.build_s[k] / (r.triangles * lg(r)); })) << " | "
+       << fmt("%.2f", spread(sizes, [&](const SizeRow& r) { return r.build_s[k] / r.triangles; })) << " | "
+       << fmt("%.2f", spread(sizes, [&](const SizeRow& r) { return r.mrays[k] * lg(r); })) << " | "
+       << fmt("%.2f", spread(sizes, [&](const SizeRow& r) { return r.mrays[k]; })) << " |\n";
+  }
+  md << "\n## Pixels (s = 8, " << p.triangles << " triangles, 1 thread), Mrays/s\n\n| engine |";
+  for (const auto& wh : kResolutions) md << " " << wh[0] << "x" << wh[1] << " |";
+  md << "\n|---|---:|---:|---:|---:|\n";
+  for (std::size_t k = 0; k < engines.size(); ++k) {
+    md << "| " << engines[k].name << " |";
+    for (double v : p.by_res[k]) md << " " << fmt("%.3f", v) << " |";
+    md << "\n";
+  }
+  md << "\n## Threads (s = 8, 640x480), Mrays/s\n\n| engine | 1 thread | 2 threads | speed-up "
+        "|\n|---|---:|---:|---:|\n";
+  for (std::size_t k = 0; k < engines.size(); ++k)
+    md << "| " << engines[k].name << " | " << fmt("%.3f", p.by_threads[k][0]) << " | "
+       << fmt("%.3f", p.by_threads[k][1]) << " | " << fmt("%.2f", p.by_threads[k][1] / p.by_threads[k][0]) << " |\n";
+  return md.str();
+}
+
+// The log-log plot of build time and rays/s against triangles, by gnuplot.
+void plot_sizes(const std::string& plot, const std::string& gnuplot, const std::vector<Engine>& engines,
+                const std::vector<SizeRow>& sizes) {
+  fs::path dir = fs::temp_directory_path() / ("scaling_plot_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream d(dir / "data.txt");
+  for (const auto& r : sizes) {
+    d << r.triangles;
+    for (std::size_t k = 0; k < engines.size(); ++k) d << " " << r.build_s[k] << " " << r.mrays[k];
+    d << " " << r.tests_per_ray << "\n";
+  }
+  d.close();
+  std::ofstream g(dir / "plot.gp");
+  g << "set terminal pngcairo size 1200,480 font ',10'\nset output '" << plot << "'\nset logscale xy\n"
+    << "set multiplot layout 1,2\nset xlabel 'triangles'\nset key top left\nset grid\n"
+    << "set ylabel 'build seconds'\nset title 'Build time (n log n dashed, through 3dla at 10^4)'\n";
+  double n0 = double(sizes[std::min<std::size_t>(1, sizes.size() - 1)].triangles);
+  double b0 = sizes[std::min<std::size_t>(1, sizes.size() - 1)].build_s[0];
+  g << "plot ";
+  for (std::size_t k = 0; k < engines.size(); ++k)
+    g << "'" << (dir / "data.txt").string() << "' using 1:" << 2 + 2 * k << " with linespoints title '"
+      << engines[k].name << "', ";
+  g << b0 << " * x * log(x) / (" << n0 << " * log(" << n0 << ")) with lines dt 2 lc 'black' title 'n log n'\n";
+  g << "set ylabel 'Mrays/s'\nset title 'Rays per second (320x240; 1 / log n dashed) and tests per ray'\nset key "
+       "bottom left\n"
+    << "plot ";
+  double m0 = sizes[std::min<std::size_t>(1, sizes.size() - 1)].mrays[0];
+  for (std::size_t k = 0; k < engines.size(); ++k)
+    g << "'" << (dir / "data.txt").string() << "' using 1:" << 3 + 2 * k << " with linespoints title '"
+      << engines[k].name << "', ";
+  g << "'" << (dir / "data.txt").string() << "' using 1:" << 2 + 2 * engines.size()
+    << " with linespoints dt 3 lc 'gray' title 'tests/ray (3dla)', ";
+  g << m0 << " * log(" << n0 << ") / log(x) with lines dt 2 lc 'black' title '1 / log n'\nunset multiplot\n";
+  g.close();
+  // gnuplot on the script; both paths are ours (the temporary directory, the configured gnuplot).
+  std::string command = "'" + gnuplot + "' '" + (dir / "plot.gp").string() + "'";
+  int status = std::system(command.c_str());
+  fs::remove_all(dir);
+  if (status != 0) throw std::runtime_error("plot: " + gnuplot + " failed (status " + std::to_string(status) + ")");
+}
+
 int run(int argc, char** argv) {
   std::string markdown, plot, gnuplot = RT_GNUPLOT;
   int max_sub = 125;
@@ -172,166 +378,20 @@ int run(int argc, char** argv) {
       .at_least(4);
   if (int status = cmd.parse(argc, argv); status >= 0) return status;
 
-  std::vector<Engine> engines;
-  for (std::size_t i = 0; i < kConfigCount; ++i) {
-    std::string n = kConfigs[i].name;
-    n = n.substr(n.find('-') + 1);  // "rt-3dla-double" -> "3dla-double"
-    if (n == "3dla-double" || n.find("-specialized-double") != std::string::npos) engines.push_back({n, &kConfigs[i]});
-  }
-  engines.push_back({"embree", nullptr});
+  const std::vector<Engine> engines = engines_measured();
   EmbreeDevice device;
-
-  // Per size: build, memory, Mrays/s at 320x240, tests per ray.
   std::vector<SizeRow> sizes;
-  for (int s : {4, 8, 16, 32, 64, 125}) {
-    if (s > max_sub) break;
-    LoadedScene scene = teapot_scene(s);
-    SizeRow row;
-    row.subdivisions = s;
-    row.triangles = scene.triangles();
-    std::vector<RayRecord> rays;
-    std::vector<MeshVertices> verts;  // the first model's triangles, for Embree
-    for (const Engine& e : engines) {
-      double t0 = wall_now();
-      if (e.config) {
-        std::unique_ptr<ModelReplay> replay = e.config->make(scene);
-        row.build_s.push_back(wall_now() - t0);
-        row.bytes.push_back(replay->bsp_bytes());
-        if (rays.empty()) rays = view_rays(replay->vertices(), 320, 240);
-        row.mrays.push_back(mrays(rays, 320, 1, [&](const auto& r, auto& o) { replay->trace(r, o); }));
-        if (verts.empty()) verts = replay->vertices();
-        if (e.name == "3dla-double") {
-          TraversalStats ts = traversal_stats(scene, rays);
-          row.tests_per_ray = double(ts.all.triangles) / double(ts.all.rays);
-          row.crossings_per_ray = double(ts.all.crossings) / double(ts.all.rays);
-        }
-      } else {
-        EmbreeScene es(device, verts);
-        row.build_s.push_back(es.build_seconds());
-        row.bytes.push_back(0);
-        row.mrays.push_back(mrays(rays, 320, 1, [&](const auto& r, auto& o) { es.trace(r, o); }));
-      }
-      std::fprintf(stderr, "scaling: %7zu triangles  %-26s build %.3f s  %.3f Mrays/s\n", row.triangles, e.name.c_str(),
-                   row.build_s.back(), row.mrays.back());
-    }
-    sizes.push_back(row);
-  }
-
-  // Pixels and threads, on the paper-sized teapot.
-  LoadedScene scene = teapot_scene(8);
-  const int res[][2] = {{160, 120}, {320, 240}, {640, 480}, {1280, 960}};
-  std::vector<std::vector<double>> by_res(engines.size()), by_threads(engines.size());
-  for (std::size_t k = 0; k < engines.size(); ++k) {
-    std::unique_ptr<ModelReplay> replay = engines[engines[k].config ? k : 0].config->make(scene);
-    std::unique_ptr<EmbreeScene> es;
-    if (!engines[k].config) es = std::make_unique<EmbreeScene>(device, replay->vertices());
-    auto trace = [&](const std::vector<RayRecord>& r, std::vector<Answer>& o) {
-      if (es)
-        es->trace(r, o);
-      else
-        replay->trace(r, o);
-    };
-    for (const auto& wh : res) by_res[k].push_back(mrays(view_rays(replay->vertices(), wh[0], wh[1]), wh[0], 1, trace));
-    auto rays = view_rays(replay->vertices(), 640, 480);
-    for (int threads : {1, 2}) by_threads[k].push_back(mrays(rays, 640, threads, trace, true));
-    std::fprintf(stderr, "scaling: pixels and threads  %s\n", engines[k].name.c_str());
-  }
-
-  // The report.
-  std::ostringstream md;
-  md << "# The cost curve: triangles, pixels, threads\n\n"
-     << "Made by `build/bin/scaling --markdown docs/results/scaling.md --plot docs/results/scaling.png` "
-        "(bench/scaling/scaling.cpp). Newell's teapot (`scenes/data/teapot.bpt`, 32 patches) tessellated at s "
-        "subdivisions per patch side (2 s² triangles a patch, degenerate ones dropped), one object; the models' "
-        "worlds (`World<M>`: triangles moved by the model, bounding sphere, SAH kd-tree) and Embree 3 "
-        "(RTC_BUILD_QUALITY_HIGH, device threads=1) on the same triangles; primary rays of a view framing the "
-        "teapot (its bounding sphere fills the view), nearest hit. Mrays/s: median of 3 passes, thread CPU time "
-        "(1 thread; the threads table: wall clock for 1 and 2 threads, on a machine shared with other work). Build: "
-        "wall clock of the world (models: triangles and trees) or of "
-        "rtcCommitScene (Embree). Tests and crossings per ray: 3dla double's counted traversal.\n\n";
-  md << "## Triangles (320x240 rays)\n\n| s | triangles | tests/ray | crossings/ray |";
-  for (const auto& e : engines) md << " " << e.name << " build s | MB | Mrays/s |";
-  md << "\n|---:|---:|---:|---:|";
-  for (std::size_t k = 0; k < engines.size(); ++k) md << "---:|---:|---:|";
-  md << "\n";
-  for (const auto& r : sizes) {
-    md << "| " << r.subdivisions << " | " << r.triangles << " | " << fmt("%.1f", r.tests_per_ray) << " | "
-       << fmt("%.1f", r.crossings_per_ray) << " |";
-    for (std::size_t k = 0; k < engines.size(); ++k)
-      md << " " << fmt("%.3f", r.build_s[k]) << " | " << (engines[k].config ? fmt("%.2f", r.bytes[k] / 1e6) : "–")
-         << " | " << fmt("%.3f", r.mrays[k]) << " |";
-    md << "\n";
-  }
-  // Growth: build / (n log2 n) and rays/s * log2 n over the sizes, for 3dla double and Embree.
-  md << "\nGrowth over the sizes (max ÷ min over the rows; 1 = exactly that law):\n\n"
-     << "| engine | build ÷ (n log n) | build ÷ n | Mrays/s × log n | Mrays/s |\n|---|---:|---:|---:|---:|\n";
-  for (std::size_t k = 0; k < engines.size(); ++k) {
-    auto lg = [](const SizeRow& r) { return std::log2(double(r.triangles)); };
-    md << "| " << engines[k].name << " | "
-       << fmt("%.2f", spread(sizes, [&](const SizeRow& r) { return r.build_s[k] / (r.triangles * lg(r)); })) << " | "
-       << fmt("%.2f", spread(sizes, [&](const SizeRow& r) { return r.build_s[k] / r.triangles; })) << " | "
-       << fmt("%.2f", spread(sizes, [&](const SizeRow& r) { return r.mrays[k] * lg(r); })) << " | "
-       << fmt("%.2f", spread(sizes, [&](const SizeRow& r) { return r.mrays[k]; })) << " |\n";
-  }
-  md << "\n## Pixels (s = 8, " << scene.triangles() << " triangles, 1 thread), Mrays/s\n\n| engine |";
-  for (const auto& wh : res) md << " " << wh[0] << "x" << wh[1] << " |";
-  md << "\n|---|---:|---:|---:|---:|\n";
-  for (std::size_t k = 0; k < engines.size(); ++k) {
-    md << "| " << engines[k].name << " |";
-    for (double v : by_res[k]) md << " " << fmt("%.3f", v) << " |";
-    md << "\n";
-  }
-  md << "\n## Threads (s = 8, 640x480), Mrays/s\n\n| engine | 1 thread | 2 threads | speed-up "
-        "|\n|---|---:|---:|---:|\n";
-  for (std::size_t k = 0; k < engines.size(); ++k)
-    md << "| " << engines[k].name << " | " << fmt("%.3f", by_threads[k][0]) << " | " << fmt("%.3f", by_threads[k][1])
-       << " | " << fmt("%.2f", by_threads[k][1] / by_threads[k][0]) << " |\n";
-  std::string report = md.str();
+  for (int s : {4, 8, 16, 32, 64, 125})
+    if (s <= max_sub) sizes.push_back(size_row(s, engines, device));
+  const PixelsAndThreads p = pixels_and_threads(engines, device);
+  const std::string md = report(engines, sizes, p);
   if (!markdown.empty()) {
     std::ofstream f(markdown);
-    f << report;
+    f << md;
     if (!f) throw std::runtime_error(markdown + ": cannot write");
   }
-  std::fputs(report.c_str(), stdout);
-
-  if (!plot.empty()) {
-    fs::path dir = fs::temp_directory_path() / ("scaling_plot_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    std::ofstream d(dir / "data.txt");
-    for (const auto& r : sizes) {
-      d << r.triangles;
-      for (std::size_t k = 0; k < engines.size(); ++k) d << " " << r.build_s[k] << " " << r.mrays[k];
-      d << " " << r.tests_per_ray << "\n";
-    }
-    d.close();
-    std::ofstream g(dir / "plot.gp");
-    g << "set terminal pngcairo size 1200,480 font ',10'\nset output '" << plot << "'\nset logscale xy\n"
-      << "set multiplot layout 1,2\nset xlabel 'triangles'\nset key top left\nset grid\n"
-      << "set ylabel 'build seconds'\nset title 'Build time (n log n dashed, through 3dla at 10^4)'\n";
-    double n0 = double(sizes[std::min<std::size_t>(1, sizes.size() - 1)].triangles);
-    double b0 = sizes[std::min<std::size_t>(1, sizes.size() - 1)].build_s[0];
-    g << "plot ";
-    for (std::size_t k = 0; k < engines.size(); ++k)
-      g << "'" << (dir / "data.txt").string() << "' using 1:" << 2 + 2 * k << " with linespoints title '"
-        << engines[k].name << "', ";
-    g << b0 << " * x * log(x) / (" << n0 << " * log(" << n0 << ")) with lines dt 2 lc 'black' title 'n log n'\n";
-    g << "set ylabel 'Mrays/s'\nset title 'Rays per second (320x240; 1 / log n dashed) and tests per ray'\nset key "
-         "bottom left\n"
-      << "plot ";
-    double m0 = sizes[std::min<std::size_t>(1, sizes.size() - 1)].mrays[0];
-    for (std::size_t k = 0; k < engines.size(); ++k)
-      g << "'" << (dir / "data.txt").string() << "' using 1:" << 3 + 2 * k << " with linespoints title '"
-        << engines[k].name << "', ";
-    g << "'" << (dir / "data.txt").string() << "' using 1:" << 2 + 2 * engines.size()
-      << " with linespoints dt 3 lc 'gray' title 'tests/ray (3dla)', ";
-    g << m0 << " * log(" << n0 << ") / log(x) with lines dt 2 lc 'black' title '1 / log n'\nunset multiplot\n";
-    g.close();
-    // gnuplot on the script; both paths are ours (the temporary directory, the configured gnuplot).
-    std::string command = "'" + gnuplot + "' '" + (dir / "plot.gp").string() + "'";
-    int status = std::system(command.c_str());
-    fs::remove_all(dir);
-    if (status != 0) throw std::runtime_error("plot: " + gnuplot + " failed (status " + std::to_string(status) + ")");
-  }
+  std::fputs(md.c_str(), stdout);
+  if (!plot.empty()) plot_sizes(plot, gnuplot, engines, sizes);
   return 0;
 }
 
