@@ -356,5 +356,6 @@ BspTree<F> build_bsp(const std::vector<TriangleCorners>& corners, const BspParam
 
 template BspTree<float> build_bsp<float>(const std::vector<TriangleCorners>&, const BspParams&, int);
 template BspTree<double> build_bsp<double>(const std::vector<TriangleCorners>&, const BspParams&, int);
+template BspTree<long double> build_bsp<long double>(const std::vector<TriangleCorners>&, const BspParams&, int);
 
 }  // namespace rt

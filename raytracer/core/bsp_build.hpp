@@ -84,7 +84,8 @@ struct BspTree {
 using TriangleCorners = std::array<std::array<double, 3>, 3>;
 
 // The tree over `corners` (triangle i is corners[i]) on `threads` threads
-// (core/workers.hpp; the same tree on any number); F is float or double.
+// (core/workers.hpp; the same tree on any number); F is float, double or
+// long double (bench/accuracy's reference), instantiated in bsp_build.cpp.
 // Throws std::runtime_error when a thread cannot be started.
 template <class F>
 BspTree<F> build_bsp(const std::vector<TriangleCorners>& corners, const BspParams& params = {}, int threads = 1);
