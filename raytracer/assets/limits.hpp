@@ -31,6 +31,9 @@ inline constexpr std::int64_t kMaxInputFileBytes = std::int64_t(64) << 20;
 // Coordinates, lengths and translations: their squares and products stay
 // finite in float in every model (the conformal one squares them).
 inline constexpr double kMaxCoordinate = 1e6;
+inline std::string coordinate_limit_text() {
+  return "the limit of " + std::to_string(int(kMaxCoordinate)) + " from the origin";
+}
 // Render threads, at most: also never more than the tiles or the hardware's threads.
 inline constexpr int kMaxThreads = 256;
 

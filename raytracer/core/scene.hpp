@@ -1,6 +1,7 @@
 #pragma once
 // The model-neutral scene description (plain numbers), parsed from the text
-// format of docs/scene-format.md, and the loading of its meshes and textures.
+// format of docs/scene-format.md (scene_parser.cpp), the loading of its
+// meshes and textures (scene_load.cpp), and its frames (scene_frame.cpp).
 #include <array>
 #include <memory>
 #include <string>
