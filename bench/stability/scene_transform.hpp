@@ -3,8 +3,8 @@
 // (vertices, lights, the eye, look-at) becomes scale * p + offset, in plain
 // doubles, before any model sees it. This is how the stability sweeps place
 // the paper scene 10^12 away from the origin or shrink it to 10^-12, past the
-// scene format's own coordinate limit (limits::kMaxCoordinate), which only
-// guards parsed files.
+// limits on a loaded scene's place (limits::kMaxOffsetRatio), which only
+// guard scene files.
 #include "core/scene.hpp"
 
 namespace rt::stability {

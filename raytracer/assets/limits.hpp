@@ -4,6 +4,7 @@
 // past one is an InputError (or a usage error on the command line) that
 // names the value and the limit.
 #include <cstdint>
+#include <sstream>
 #include <string>
 
 #include "assets/error.hpp"
@@ -28,12 +29,30 @@ static_assert(kMaxTriangles <= (std::uint64_t(1) << 24));
 inline constexpr std::int64_t kMaxTexturePixels = std::int64_t(1) << 25;
 // Any file read (scene, OBJ, teapot patches, PNG).
 inline constexpr std::int64_t kMaxInputFileBytes = std::int64_t(64) << 20;
-// Coordinates, lengths and translations: their squares and products stay
-// finite in float in every model (the conformal one squares them).
-inline constexpr double kMaxCoordinate = 1e6;
-inline std::string coordinate_limit_text() {
-  return "the limit of " + std::to_string(int(kMaxCoordinate)) + " from the origin";
+// Where the scene is and how large (docs/limits.md, "Coordinates"). Every
+// model computes in the scene's local frame (core/scene.hpp: LocalFrame), so
+// these bound what that frame needs, not where the scene is:
+// - each coordinate, length and translation, and each object's reach, within
+//   kMaxMagnitude: the plain-double steps before the frame (motions, the
+//   bounding box and its diagonal) square them;
+// - the objects' half diagonal at least kMinExtent: the frame's unit and its
+//   squares stay normal doubles;
+// - the frame's origin within kMaxOffsetRatio half diagonals of the world
+//   origin: translating into the frame rounds by about 1.1e-16 of the offset,
+//   at most 1.1e-7 of the scene's size;
+// - the camera and the lights within kMaxViewRatio half diagonals of the
+//   frame's origin: float's rays from there still hit to within a pixel.
+inline constexpr double kMaxMagnitude = 1e100;
+inline constexpr double kMinExtent = 1e-100;
+inline constexpr double kMaxOffsetRatio = 1e9;
+inline constexpr double kMaxViewRatio = 1e4;
+// A number in messages, as "1e+100" or "9.5" (6 significant digits).
+inline std::string number_text(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
 }
+inline std::string magnitude_limit_text() { return "the limit of " + number_text(kMaxMagnitude) + " from the origin"; }
 // Render threads, at most: also never more than the tiles or the hardware's threads.
 inline constexpr int kMaxThreads = 256;
 

@@ -17,11 +17,13 @@ namespace rt {
 struct CameraDesc {
   Vec3d position{0, 0, 5}, look_at{0, 0, 0}, up{0, 1, 0};
   double fov_degrees = 45;  // vertical field of view
+  std::string where;        // "file:line" of the camera block, for messages
 };
 
 struct LightDesc {
   Vec3d position{0, 10, 0};
   Vec3d color{1, 1, 1};
+  std::string where;  // "file:line" of the light block, for messages
 };
 
 struct MaterialDesc {
@@ -96,7 +98,8 @@ struct LoadedScene {
   std::size_t dropped_total() const;
 };
 
-// Generates/loads every mesh and texture. Throws InputError.
+// Generates/loads every mesh and texture, and checks the scene's place and
+// size against the limits of its local frame (docs/limits.md). Throws InputError.
 LoadedScene load_scene(SceneDesc desc);
 
 // The frame every model computes in (docs/raytracer.md, "The local frame"):
@@ -110,6 +113,7 @@ LoadedScene load_scene(SceneDesc desc);
 struct LocalFrame {
   Vec3d origin{0, 0, 0};
   double unit = 1;
+  double half_diagonal = 0;  // of the bounding box, in scene units (0 without vertices)
   Vec3d point(const Vec3d& x) const {
     return {(x[0] - origin[0]) / unit, (x[1] - origin[1]) / unit, (x[2] - origin[2]) / unit};
   }

@@ -39,6 +39,7 @@ LocalFrame local_frame(const LoadedScene& scene) {
   if (!(lo[0] <= hi[0])) return f;
   f.origin = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
   double radius = length({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}) / 2;
+  f.half_diagonal = radius;
   if (radius > 0 && std::isfinite(radius)) f.unit = std::exp2(std::round(std::log2(radius)));
   return f;
 }

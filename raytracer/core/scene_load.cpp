@@ -14,6 +14,41 @@
 namespace rt {
 using detail::length;
 
+namespace {
+
+// The scene's place and size against what its local frame needs
+// (limits.hpp, docs/limits.md); each refusal names the line to change.
+void check_frame(const LoadedScene& scene) {
+  const SceneDesc& d = scene.desc;
+  if (d.objects.empty()) return;
+  const LocalFrame frame = local_frame(scene);
+  const double r = frame.half_diagonal;
+  const std::string size = "the objects' half diagonal (" + limits::number_text(r) + ")";
+  // The object placed farthest from the origin is the one to move.
+  const ObjectDesc* farthest = &d.objects.front();
+  for (const ObjectDesc& o : d.objects)
+    if (length(o.motion.t) > length(farthest->motion.t)) farthest = &o;
+  if (!(r >= limits::kMinExtent))
+    throw InputError(farthest->where + ": the objects are " + limits::number_text(2 * r) + " across, under the limit of " +
+                     limits::number_text(2 * limits::kMinExtent));
+  const double offset = length(frame.origin);
+  if (!(offset <= limits::kMaxOffsetRatio * r))
+    throw InputError(farthest->where + ": the objects' centre is " + limits::number_text(offset) +
+                     " from the origin, over the limit of " + limits::number_text(limits::kMaxOffsetRatio) + " times " +
+                     size + ": too far for double to place a scene of this size");
+  auto near = [&](const Vec3d& p, const std::string& where, const std::string& what) {
+    const double distance = length(detail::sub(p, frame.origin));
+    if (!(distance <= limits::kMaxViewRatio * r))
+      throw InputError(where + ": " + what + " is " + limits::number_text(distance) +
+                       " from the objects' centre, over the limit of " + limits::number_text(limits::kMaxViewRatio) +
+                       " times " + size);
+  };
+  near(d.camera.position, d.camera.where.empty() ? d.file : d.camera.where, "the camera position");
+  for (const LightDesc& l : d.lights) near(l.position, l.where.empty() ? d.file : l.where, "the light");
+}
+
+}  // namespace
+
 std::size_t LoadedScene::triangles() const {
   std::size_t n = 0;
   for (const Mesh& m : meshes) n += m.triangles.size();
@@ -28,9 +63,11 @@ std::size_t LoadedScene::dropped_total() const {
 LoadedScene load_scene(SceneDesc desc) {
   check_features(desc);  // before anything is loaded: a per-scene build refuses what it left out
   LoadedScene out;
+  out.desc = std::move(desc);
+  const SceneDesc& d = out.desc;
   std::uint64_t triangles = 0;
   std::int64_t texture_pixels = 0;  // all textures together, against limits::kMaxTexturePixels
-  for (const ObjectDesc& o : desc.objects) {
+  for (const ObjectDesc& o : d.objects) {
     Mesh m;
     try {
       // A mesh source left out is never called (check_features), so not linked.
@@ -62,8 +99,8 @@ LoadedScene load_scene(SceneDesc desc) {
     // A rotation keeps distances from the origin, the translation adds at most its length.
     double reach = 0;
     for (const Vec3d& p : m.positions) reach = std::max(reach, length(p));
-    if (!(reach + length(o.motion.t) <= limits::kMaxCoordinate))
-      throw InputError(o.where + ": object '" + o.name + "' reaches beyond " + limits::coordinate_limit_text());
+    if (!(reach + length(o.motion.t) <= limits::kMaxMagnitude))
+      throw InputError(o.where + ": object '" + o.name + "' reaches beyond " + limits::magnitude_limit_text());
     out.dropped.push_back(drop_degenerate_triangles(m));
     if (m.triangles.empty()) throw InputError(o.where + ": object '" + o.name + "' has no triangles");
     triangles += m.triangles.size();
@@ -74,6 +111,7 @@ LoadedScene load_scene(SceneDesc desc) {
     }
     out.meshes.push_back(std::move(m));
   }
+  check_frame(out);
   std::unordered_map<std::string, std::shared_ptr<const Texture>> cache;
   auto texture = [&](const std::string& path, const std::string& where) -> std::shared_ptr<const Texture> {
     if (path.empty()) return nullptr;
@@ -91,11 +129,10 @@ LoadedScene load_scene(SceneDesc desc) {
     cache[path] = t;
     return t;
   };
-  for (const MaterialDesc& m : desc.materials) {
+  for (const MaterialDesc& m : d.materials) {
     out.textures.push_back(built(Feature::Texture) ? texture(m.texture, m.texture_where) : nullptr);
     out.bumps.push_back(built(Feature::Bump) ? texture(m.bump, m.bump_where) : nullptr);
   }
-  out.desc = std::move(desc);
   return out;
 }
 

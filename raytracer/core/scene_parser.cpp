@@ -65,16 +65,16 @@ class Fields {
     return v;
   }
   Vec3d vec3(std::size_t i) const { return {number(i), number(i + 1), number(i + 2)}; }
-  // A position or translation: within limits::kMaxCoordinate of the origin.
+  // A position or translation: within limits::kMaxMagnitude of the origin.
   Vec3d point(std::size_t i) const {
     Vec3d p = vec3(i);
-    if (!(detail::length(p) <= limits::kMaxCoordinate)) fail("'" + word(0) + "' is beyond " + limits::coordinate_limit_text());
+    if (!(detail::length(p) <= limits::kMaxMagnitude)) fail("'" + word(0) + "' is beyond " + limits::magnitude_limit_text());
     return p;
   }
   double length(std::size_t i) const {
     double v = number(i);
-    if (!(std::abs(v) <= limits::kMaxCoordinate))
-      fail("'" + word(0) + "' value " + word(i) + " is beyond " + limits::coordinate_limit_text());
+    if (!(std::abs(v) <= limits::kMaxMagnitude))
+      fail("'" + word(0) + "' value " + word(i) + " is beyond " + limits::magnitude_limit_text());
     return v;
   }
   std::string path(std::size_t i) const { return resolve_path(word(i), file_); }
@@ -324,6 +324,7 @@ class Parser {
       f.fail("depth must be in 0.." + std::to_string(limits::kMaxDepth) + ", got " + f.word(1));
   }
   void camera(const Fields& f) {
+    scene_.camera.where = f.where();
     block(f, kCameraKeywords, scene_.camera, "camera");
     try {
       camera_frame(scene_.camera);
@@ -333,6 +334,7 @@ class Parser {
   }
   void light(const Fields& f) {
     LightDesc light;
+    light.where = f.where();
     block(f, kLightKeywords, light, "light");
     scene_.lights.push_back(light);
   }

@@ -67,3 +67,13 @@ target_compile_definitions(raytracer_bad_inputs PRIVATE
 add_dependencies(raytracer_bad_inputs raytrace rt-3dla-double rt-3dla-double-spheres rt-5dga-specialized-double rt_textures)
 gtest_discover_tests(raytracer_bad_inputs TEST_PREFIX "raytrace_bad_input." DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS raytracer TIMEOUT 120)
+
+# Scenes in real-world coordinates (scenes/paper-*.scene): each renders the
+# paper scene's image at the origin in every configuration (moved_check.cmake).
+foreach(moved IN ITEMS utm ecef 5e9)
+  add_test(NAME raytrace_moved.paper_${moved}
+           COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE_DIR:raytrace> -DIMGDIFF=$<TARGET_FILE:imgdiff>
+                   -DORIGIN=${PROJECT_SOURCE_DIR}/scenes/paper.scene -DMOVED=${PROJECT_SOURCE_DIR}/scenes/paper-${moved}.scene
+                   -DSIZE=64x48 -DOUT=${rt_out}/moved_${moved} -P ${CMAKE_CURRENT_SOURCE_DIR}/moved_check.cmake)
+  set_tests_properties(raytrace_moved.paper_${moved} PROPERTIES LABELS raytracer)
+endforeach()
