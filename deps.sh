@@ -7,6 +7,8 @@ packages=(
   libpng-dev zlib1g-dev libfltk1.3-dev fluid
   libbenchmark-dev libgtest-dev libgmock-dev
   nlohmann-json3-dev libtinyobjloader-dev libcli11-dev
+  libassimp-dev          # mesh files in every format but OBJ (raytracer/assets/mesh_file.cpp)
+  assimp-testmodels      # real mesh files for ctest -L assimp_models and scenes/engine.scene
   libembree-dev gnuplot-nox
   valgrind   # callgrind, for scripts/instruction_counts.py
   clang-14 libclang-rt-14-dev

@@ -7,6 +7,7 @@ add_library(rt_assets
   detail/revolve.cpp
   obj_loader.cpp
   obj_check.cpp
+  mesh_file.cpp
   input_file.cpp
   image.cpp
   atomic_file.cpp
@@ -14,7 +15,8 @@ add_library(rt_assets
   procedural.cpp
 )
 target_include_directories(rt_assets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(rt_assets PUBLIC PNG::PNG PRIVATE tinyobjloader::tinyobjloader)
+find_package(assimp 5 REQUIRED)  # Debian's libassimp-dev: every mesh format but OBJ
+target_link_libraries(rt_assets PUBLIC PNG::PNG PRIVATE tinyobjloader::tinyobjloader assimp::assimp)
 target_compile_features(rt_assets PUBLIC cxx_std_20)
 
 add_executable(make_textures make_textures.cpp)

@@ -33,17 +33,17 @@ inline constexpr std::int64_t kMaxInputFileBytes = std::int64_t(64) << 20;
 // model computes in the scene's local frame (core/scene.hpp: LocalFrame), so
 // these bound what that frame needs, not where the scene is:
 // - each coordinate, length and translation, and each object's reach, within
-//   kMaxMagnitude: the plain-double steps before the frame (motions, the
-//   bounding box and its diagonal) square them;
-// - the objects' half diagonal at least kMinExtent: the frame's unit and its
-//   squares stay normal doubles;
+//   kMaxMagnitude, and the objects' half diagonal at least kMinExtent: the
+//   plain-double steps before the frame raise sizes to the fourth power (the
+//   degenerate-triangle test squares an edge cross product), which stays
+//   within 1e-200 .. 1e200;
 // - the frame's origin within kMaxOffsetRatio half diagonals of the world
 //   origin: translating into the frame rounds by about 1.1e-16 of the offset,
 //   at most 1.1e-7 of the scene's size;
 // - the camera and the lights within kMaxViewRatio half diagonals of the
 //   frame's origin: float's rays from there still hit to within a pixel.
-inline constexpr double kMaxMagnitude = 1e100;
-inline constexpr double kMinExtent = 1e-100;
+inline constexpr double kMaxMagnitude = 1e50;
+inline constexpr double kMinExtent = 1e-50;
 inline constexpr double kMaxOffsetRatio = 1e9;
 inline constexpr double kMaxViewRatio = 1e4;
 // A number in messages, as "1e+100" or "9.5" (6 significant digits).

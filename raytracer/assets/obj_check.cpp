@@ -1,5 +1,6 @@
 #include "assets/obj_check.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -89,9 +90,12 @@ class ObjChecker {
   void numbers(int line, const std::vector<std::string_view>& w) const {
     for (std::size_t i = 1; i < w.size(); ++i) {
       const std::string word(w[i]);
+      // A leading '+' is valid in OBJ as in C; from_chars takes only '-'.
+      std::string_view digits = w[i];
+      if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-' && digits[1] != '+') digits.remove_prefix(1);
       double v = 0;
-      auto [p, ec] = std::from_chars(w[i].data(), w[i].data() + w[i].size(), v);
-      const bool whole = p == w[i].data() + w[i].size();
+      auto [p, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+      const bool whole = p == digits.data() + digits.size();
       if (ec == std::errc::result_out_of_range || (ec == std::errc() && whole && !(std::abs(v) <= kFloatMax)))
         fail(line, "'" + std::string(w[0]) + "' value '" + word + "' is not finite as a float");
       if (ec != std::errc() || !whole) fail(line, "'" + std::string(w[0]) + "' value '" + word + "' is not a number");
@@ -130,7 +134,28 @@ class ObjChecker {
 
 }  // namespace
 
+namespace {
+
+// UTF-16 and UTF-32 are refused by name: read as bytes they would be no OBJ lines at all.
+void check_obj_encoding(const std::string& text, const std::string& path) {
+  auto starts = [&](std::string_view bom) { return std::string_view(text).substr(0, bom.size()) == bom; };
+  const char* encoding = starts(std::string_view("\xFF\xFE\0\0", 4))   ? "UTF-32 (little-endian)"
+                         : starts(std::string_view("\0\0\xFE\xFF", 4)) ? "UTF-32 (big-endian)"
+                         : starts("\xFF\xFE")                          ? "UTF-16 (little-endian)"
+                         : starts("\xFE\xFF")                          ? "UTF-16 (big-endian)"
+                                                                        : nullptr;
+  if (encoding)
+    throw InputError(path + ": the file is encoded as " + encoding +
+                     " (its byte-order mark); the OBJ reader reads ASCII or UTF-8: convert it, e.g. with iconv -t UTF-8");
+  if (const auto nul = text.find('\0'); nul != std::string::npos)
+    throw InputError(path + ":" + std::to_string(1 + std::count(text.begin(), text.begin() + long(nul), '\n')) +
+                     ": the file has a NUL byte: not an OBJ text in ASCII or UTF-8 (UTF-16 without a byte-order mark?)");
+}
+
+}  // namespace
+
 std::uint64_t check_obj_text(const std::string& text, const std::string& path) {
+  check_obj_encoding(text, path);
   ObjChecker checker(path);
   for_each_line(text, [&](int line, const auto& words) { checker.vertex_line(line, words); });
   for_each_line(text, [&](int line, const auto& words) { checker.face_line(line, words); });

@@ -34,7 +34,8 @@ using CornerKey = std::tuple<int, int, int>;  // position, normal, uv index in t
 }  // namespace
 
 Mesh load_obj(const std::string& path) {
-  const std::string text = read_input_file(path);
+  std::string text = read_input_file(path);
+  if (text.starts_with("\xEF\xBB\xBF")) text.erase(0, 3);  // UTF-8's byte-order mark
   limits::check_triangle_count(path + ": the faces", check_obj_text(text, path));
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "assets/error.hpp"
+#include "assets/mesh_file.hpp"
 #include "core/scene.hpp"
 
 namespace rt {
@@ -43,7 +44,7 @@ std::vector<Use> uses(const SceneDesc& d) {
       case MeshDesc::Kind::Sphere: use(Feature::Sphere, "is a sphere"); break;
       case MeshDesc::Kind::Lathe: use(Feature::Lathe, "is a lathe"); break;
       case MeshDesc::Kind::Teapot: use(Feature::Teapot, "is a teapot"); break;
-      case MeshDesc::Kind::Obj: use(Feature::Obj, "is an OBJ file"); break;
+      case MeshDesc::Kind::Obj: use(Feature::Obj, is_obj_file(o.mesh.file) ? "is an OBJ file" : "is a mesh file"); break;
     }
     if (o.material < 0 || o.material >= int(d.materials.size())) continue;
     const MaterialDesc& m = d.materials[o.material];

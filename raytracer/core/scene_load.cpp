@@ -6,7 +6,7 @@
 #include "assets/detail/vec_ops.hpp"
 #include "assets/error.hpp"
 #include "assets/limits.hpp"
-#include "assets/obj_loader.hpp"
+#include "assets/mesh_file.hpp"
 #include "assets/primitives.hpp"
 #include "core/features.hpp"
 #include "core/scene.hpp"
@@ -85,7 +85,7 @@ LoadedScene load_scene(SceneDesc desc) {
           if constexpr (built(Feature::Lathe)) m = make_lathe(o.mesh.profile, o.mesh.segments, o.mesh.closed_profile);
           break;
         case MeshDesc::Kind::Obj:
-          if constexpr (built(Feature::Obj)) m = load_obj(o.mesh.file);
+          if constexpr (built(Feature::Obj)) m = load_mesh_file(o.mesh.file);
           break;
       }
     } catch (const InputError& e) {

@@ -179,6 +179,13 @@ struct ObjectState {
   }
 };
 
+// A mesh file in any format (assets/mesh_file.hpp).
+void mesh_file(const Fields& f, ObjectState& o) {
+  MeshDesc& m = o.mesh(f);
+  m.kind = MeshDesc::Kind::Obj;
+  m.file = f.existing(1);
+}
+
 const Keyword<ObjectState> kObjectKeywords[] = {
     {"teapot", 2,
      [](const Fields& f, ObjectState& o) {
@@ -222,12 +229,8 @@ const Keyword<ObjectState> kObjectKeywords[] = {
          m.profile.push_back({r, h});
        }
      }},
-    {"obj", 1,
-     [](const Fields& f, ObjectState& o) {
-       MeshDesc& m = o.mesh(f);
-       m.kind = MeshDesc::Kind::Obj;
-       m.file = f.existing(1);
-     }},
+    {"mesh", 1, mesh_file},
+    {"obj", 1, mesh_file},  // the older name of 'mesh'
     {"scale", 1,
      [](const Fields& f, ObjectState& o) {
        o.desc.mesh.scale = f.number(1);
@@ -359,7 +362,7 @@ class Parser {
     o.index = int(scene_.objects.size());
     o.refs = &refs_;
     block(f, kObjectKeywords, o, "object");
-    if (!o.have_mesh) f.fail("object '" + o.desc.name + "' has no mesh (teapot, sphere, box, lathe or obj)");
+    if (!o.have_mesh) f.fail("object '" + o.desc.name + "' has no mesh (teapot, sphere, box, lathe or mesh)");
     scene_.objects.push_back(std::move(o.desc));
   }
 

@@ -73,5 +73,33 @@ TEST(Obj, ErrorsNameTheFile) {
   EXPECT_THROW(load_obj(dir.write("empty.obj", "# nothing\n")), InputError);
 }
 
+TEST(Obj, ReadsSignedNumbersAndAUtf8ByteOrderMark) {
+  test::ScratchDir dir;
+  const Mesh tri = load_obj(dir.write("plus.obj", "\xEF\xBB\xBFv +1 +2. +3.0\nv -1 0 0\nv 0 +1e+1 0\nf 1 2 3\n"));
+  ASSERT_EQ(tri.positions.size(), 3u);
+  EXPECT_EQ(tri.positions[0], (Vec3d{1, 2, 3}));  // the first line too, after the mark
+  EXPECT_EQ(tri.positions[2], (Vec3d{0, 10, 0}));
+}
+
+TEST(Obj, RefusesUtf16ByName) {
+  test::ScratchDir dir;
+  std::string utf16 = "\xFE\xFF";
+  for (char c : std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")) utf16 += std::string(1, '\0') + c;
+  const std::string path = dir.write("utf16.obj", utf16);
+  try {
+    load_obj(path);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": the file is encoded as UTF-16 (big-endian)"), std::string::npos)
+        << e.what();
+  }
+  try {
+    load_obj(dir.write("nul.obj", std::string("v 0 0 0\nv 1 0 0\0\n", 17)));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("nul.obj:2: the file has a NUL byte"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace rt
