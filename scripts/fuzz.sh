@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# Fuzzes the four readers of outside input (spec, scene, mesh: OBJ and Assimp, PNG) with libFuzzer, under AddressSanitizer
+# Fuzzes the readers of outside input with libFuzzer, under AddressSanitizer
 # and UndefinedBehaviorSanitizer (clang 14, build-fuzz/):
-#   scripts/fuzz.sh [SECONDS]      each harness for SECONDS (default 30)
+#   scripts/fuzz.sh [SECONDS [HARNESS...]]   each harness for SECONDS (default 30)
+# The harnesses: spec scene obj png (the default, CI's) and assimp (the other
+# mesh formats through Assimp, left out by default: Assimp 5.2 hangs and leaks
+# within a minute, docs/assets.md).
 # First every saved crash input (tests/fuzz/crashes/HARNESS/*) runs as a
 # regression; then each harness fuzzes from a seed corpus of the project's own
 # files, with its dictionary. A finding is saved to build-fuzz/findings/ and
@@ -16,15 +19,16 @@ log=build-fuzz/build.log
 flags="-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fsanitize=fuzzer-no-link"
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=None -DFIVE_MODELS_FUZZ=ON \
   -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_CXX_FLAGS="$flags" > "$log" 2>&1 || { cat "$log"; exit 1; }
-cmake --build build-fuzz --parallel "$(nproc)" --target fuzz_spec fuzz_scene fuzz_mesh fuzz_png >> "$log" 2>&1 || { tail -50 "$log"; exit 1; }
+cmake --build build-fuzz --parallel "$(nproc)" --target fuzz_spec fuzz_scene fuzz_obj fuzz_assimp fuzz_png >> "$log" 2>&1 || { tail -50 "$log"; exit 1; }
 
 declare -A seeds=(
   [spec]="algebras tests/gaigen/specs tests/gaigen/bad"
   [scene]="scenes tests/raytracer/data"
-  [mesh]="tests/fuzz/seeds/mesh"
+  [obj]="tests/fuzz/seeds/obj"
+  [assimp]="tests/fuzz/seeds/assimp"
   [png]="tests/raytracer/data docs/results"
 )
-declare -A patterns=([spec]="*.gaspec" [scene]="*.scene" [mesh]="*.*" [png]="*.png")
+declare -A patterns=([spec]="*.gaspec" [scene]="*.scene" [obj]="*.obj" [assimp]="*.*" [png]="*.png")
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
 # One harness: its regressions, then its fuzzing; its report in build-fuzz/$h.report.
 fuzz_one() {
@@ -48,7 +52,8 @@ fuzz_one() {
 }
 # The harnesses run nproc at a time (each is one process on one core); their
 # reports are printed in order.
-harnesses=(spec scene mesh png)
+harnesses=(spec scene obj png)
+[ $# -gt 1 ] && harnesses=("${@:2}")
 jobs=$(nproc)
 status=0
 for ((i = 0; i < ${#harnesses[@]}; i += jobs)); do

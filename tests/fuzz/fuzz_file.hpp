@@ -1,4 +1,4 @@
-// The mesh and PNG readers take a path: each input is written to one file per
+// The OBJ, Assimp and PNG readers take a path: each input is written to one file per
 // fuzzing process and extension, then read back through the real reader.
 #pragma once
 #include <unistd.h>
