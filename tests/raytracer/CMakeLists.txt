@@ -77,3 +77,27 @@ foreach(moved IN ITEMS utm ecef 5e9)
                    -DSIZE=64x48 -DOUT=${rt_out}/moved_${moved} -P ${CMAKE_CURRENT_SOURCE_DIR}/moved_check.cmake)
   set_tests_properties(raytrace_moved.paper_${moved} PROPERTIES LABELS raytracer)
 endforeach()
+
+# Files nobody here wrote (ctest -L assimp_models, configured with
+# -DRT_ASSIMP_MODELS=sample or all, when assimp-testmodels is installed): mesh
+# files of that package, framed in a scene; each renders the same image in
+# every double configuration or is refused with the same located message in
+# all (assimp_models_check.cpp). sample: the smallest file of each format, in
+# the double configurations and 3dla float (about a minute); all: every file
+# in every configuration (hours). Off by default: the IFC house differs by one
+# pixel in 5dga generic double (docs/results/assimp-testmodels.md).
+set(rt_assimp_models /usr/share/assimp/models)
+set(RT_ASSIMP_MODELS off CACHE STRING "assimp-testmodels files for ctest -L assimp_models: off, sample or all")
+add_executable(assimp_models_check assimp_models_check.cpp)
+find_package(assimp 5 REQUIRED)
+target_link_libraries(assimp_models_check PRIVATE rt_assets assimp::assimp)
+if(EXISTS ${rt_assimp_models} AND RT_ASSIMP_MODELS MATCHES "^(sample|all)$")
+  set(rt_assimp_configs ".*-double|rt-3dla-float")
+  if(RT_ASSIMP_MODELS STREQUAL "all")
+    set(rt_assimp_configs ".*")
+  endif()
+  add_test(NAME raytrace_assimp_models
+           COMMAND assimp_models_check $<TARGET_FILE_DIR:raytrace> $<TARGET_FILE:imgdiff> ${rt_assimp_models}
+                   ${rt_out}/assimp_models 24x18 ${RT_ASSIMP_MODELS} ${rt_assimp_configs})
+  set_tests_properties(raytrace_assimp_models PROPERTIES LABELS assimp_models TIMEOUT 36000)
+endif()
