@@ -27,6 +27,7 @@ find_package(benchmark REQUIRED)
 find_package(GTest REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(assimp 5 REQUIRED)   # mesh files in every format but OBJ (raytracer/assets)
 find_package(CLI11 2 REQUIRED CONFIG)
 
 # Every program's command line: CLI11 and one convention (cli/cli.hpp).

@@ -15,7 +15,6 @@ add_library(rt_assets
   procedural.cpp
 )
 target_include_directories(rt_assets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-find_package(assimp 5 REQUIRED)  # Debian's libassimp-dev: every mesh format but OBJ
 target_link_libraries(rt_assets PUBLIC PNG::PNG PRIVATE tinyobjloader::tinyobjloader assimp::assimp)
 target_compile_features(rt_assets PUBLIC cxx_std_20)
 

@@ -20,7 +20,7 @@ enum class Feature : unsigned {
   Sphere = 1u << 1,      // UV-sphere meshes (assets/primitives)
   Lathe = 1u << 2,       // surfaces of revolution (assets/primitives)
   Teapot = 1u << 3,      // Bezier-patch teapots (assets/bezier_patches)
-  Obj = 1u << 4,         // Wavefront OBJ files (assets/obj_loader, tinyobjloader)
+  Obj = 1u << 4,         // mesh files: OBJ (tinyobjloader), other formats (Assimp); assets/mesh_file
   Specular = 1u << 5,    // Phong highlights (M::reflect for the highlight direction)
   Reflection = 1u << 6,  // reflected rays (M::reflect); also total internal reflection
   Refraction = 1u << 7,  // refracted rays (M::refract); needs reflection

@@ -4,7 +4,7 @@
 # from both profiles and renders again. The link line is the one the trees'
 # own executables use (rt_core, rt_assets and their libraries).
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/link.rsp CONTENT
-  "$<TARGET_FILE:rt_core> $<TARGET_FILE:five_models_command> $<TARGET_FILE:rt_assets> $<TARGET_FILE:tinyobjloader::tinyobjloader> $<TARGET_FILE:PNG::PNG> $<TARGET_FILE:ZLIB::ZLIB> -pthread\n")
+  "$<TARGET_FILE:rt_core> $<TARGET_FILE:five_models_command> $<TARGET_FILE:rt_assets> $<TARGET_FILE:tinyobjloader::tinyobjloader> $<TARGET_FILE:assimp::assimp> $<TARGET_FILE:PNG::PNG> $<TARGET_FILE:ZLIB::ZLIB> -pthread\n")
 add_executable(pgo_tests thin_loop_test.cpp)
 target_include_directories(pgo_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/gaigen)
 target_link_libraries(pgo_tests PRIVATE rt_image_compare GTest::gtest_main)
