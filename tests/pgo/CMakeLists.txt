@@ -4,7 +4,7 @@
 # from both profiles and renders again. The link line is the one the trees'
 # own executables use (rt_core, rt_assets and their libraries).
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/link.rsp CONTENT
-  "$<TARGET_FILE:rt_core_app> $<TARGET_FILE:rt_config> $<TARGET_FILE:rt_core> $<TARGET_FILE:five_models_command> $<TARGET_FILE:rt_assets> $<TARGET_FILE:tinyobjloader::tinyobjloader> $<TARGET_FILE:PNG::PNG> $<TARGET_FILE:ZLIB::ZLIB> -pthread\n")
+  "$<TARGET_FILE:rt_core_app> $<TARGET_FILE:rt_config> $<TARGET_FILE:rt_core> $<TARGET_FILE:five_models_command> $<TARGET_FILE:rt_assets> $<TARGET_FILE:tinyobjloader::tinyobjloader> $<TARGET_FILE:assimp::assimp> $<TARGET_FILE:PNG::PNG> $<TARGET_FILE:ZLIB::ZLIB> -pthread\n")
 # The models on a generated algebra, "model=algebra,...", from the registry.
 set(pgo_models "")
 get_property(models GLOBAL PROPERTY RT_MODELS)
