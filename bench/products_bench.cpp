@@ -1,6 +1,6 @@
 // Generic (2003 Gaigen, runtime grade dispatch) against specialized (typed
 // straight-line code) for a few c3ga products, in the same process, on
-// pre-generated seeded inputs: the products of issue 2, the flat point and
+// pre-generated seeded inputs: the products the paper names, the flat point and
 // point pair of the 5D GA model, and ga-benchmark's products of random
 // 1- and 2-blades (gp, op, lc for every pair of grades 1 and 2; a 2-blade is
 // the outer product of two random vectors, in a pointPair).

@@ -126,7 +126,7 @@ commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
   echo "\`build/bin/embree_compare --rays paper.rays --scene scenes/paper.scene --passes 3 --by-kind --markdown docs/results/embree.md\`."
   echo
   sed -n '/^| configuration | model Mrays/,/^$/p' "$out/embree.md"
-  grep '^Target (issue 10)' "$out/embree.md" || true
+  grep '^Target' "$out/embree.md" || true
   echo
   echo "## The cost curve: triangles, pixels, threads"
   echo

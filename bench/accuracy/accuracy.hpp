@@ -1,7 +1,6 @@
 #pragma once
 // The accuracy measurement: every configuration's error against the long
-// double reference, beside its full-render time (issue 5, section 3;
-// docs/results/accuracy.md).
+// double reference, beside its full-render time (docs/results/accuracy.md)..
 #include <cstddef>
 #include <functional>
 #include <map>

@@ -85,7 +85,7 @@ std::string markdown_document(const Results& r, const Machine& m, const std::str
   std::ostringstream md;
   md << "# Accuracy against run time\n\n"
      << "Every configuration's numerical error against a long double reference, beside its full-render time "
-        "(issue 5, section 3). Written by `build/bin/accuracy` (`bench/accuracy/`); regenerate with\n\n"
+        "(the error against run time). Written by `build/bin/accuracy` (`bench/accuracy/`); regenerate with\n\n"
      << "```\n" << command << "\n```\n\n"
      << "Machine: " << m.cpu << " (" << std::thread::hardware_concurrency() << " cores"
      << (m.load.empty() ? std::string() : ", load average " + m.load + " when the run started") << "); " << m.date

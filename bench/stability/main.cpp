@@ -1,5 +1,4 @@
-// stability: where each model's numbers break (issue 12,
-// docs/results/stability.md). Case 1, the translation and scale sweeps of
+// stability: where each model's numbers break (docs/results/stability.md). Case 1, the translation and scale sweeps of
 // the scenes (sweep.hpp), and cases 2-8, the stiff cases of each
 // computation and the long chains of motions (cases.hpp), through every
 // configuration against the long double 3dla reference. Exit status 0 ok, 1 failure, 2 bad command line.

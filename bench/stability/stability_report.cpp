@@ -60,7 +60,7 @@ std::string markdown_document(const std::vector<Sweep>& sweeps, const std::vecto
                               const accuracy::Machine& m, const std::string& command,
                               const std::vector<Earlier>& earlier, const std::string& plot_link) {
   std::ostringstream o;
-  o << "# Numerical stability: where each model breaks (issue 12)\n\n"
+  o << "# Numerical stability: where each model breaks\n\n"
     << "Made by `" << command << "` (`scripts/results.sh`), " << m.date << ", commit " << m.commit << ", " << m.cpu
     << ".\n\n"
     << "Every configuration renders each scene moved by `d (1, 1, 1)` and "

@@ -16,7 +16,7 @@ namespace rt::stability {
 
 // A configuration is broken at a point when more than 1% of the pixels
 // differ from the truth by more than 2/255, and past its onset over 0.1%
-// (the outside review's definitions, issue 12).
+// (the outside review's definitions).
 inline constexpr double kOnsetFraction = 0.001, kBrokenFraction = 0.01;
 
 enum class Axis { Translate, Scale };

@@ -4,8 +4,7 @@
 // doubles) when their expressions have the same operations term by term and
 // read neighbouring (or the same) coordinates; a field that opens with a
 // negated term, or whose terms line up with its neighbour's in another order,
-// costs shuffles or stays scalar. (Issue 11: c3ga vector ^ bivector in map
-// order took 101 instructions against 85 so, the scalar code 95.)
+// costs shuffles or stays scalar.
 #pragma once
 #include <functional>
 #include <utility>

@@ -21,7 +21,7 @@ inline constexpr int kMaxDepth = 64;
 inline constexpr double kMinRayWeight = 1.0 / 512;
 // Objects (a face is packed as 8 bits of object, 24 of triangle) and
 // triangles of the whole scene, counted before tessellation: 2^20 triangles
-// take about 0.6 GB in 3dla and 2.3 GB in 5dga generic.
+// take about 0.6 GB in 3dla and 2.3 GB in the largest generic configuration.
 inline constexpr int kMaxObjects = 255;
 inline constexpr std::uint64_t kMaxTriangles = std::uint64_t(1) << 20;
 static_assert(kMaxTriangles <= (std::uint64_t(1) << 24));

@@ -34,19 +34,9 @@ struct Box3 {
 };
 
 struct BspParams {
-  // Measured on the paper scene's recorded rays (embree_compare, 2026-12-22),
-  // Mrays/s of 3dla double / 4dga generic double / 5dga specialized double,
-  // with the leaves' four-at-a-time filter (core/lanes.hpp):
-  //   empty_bonus 0.1, max_leaf 12: 3.80 / 1.24 / 3.69
-  //   empty_bonus 0.1, max_leaf 16: 3.99 / 1.19 / 3.67
-  //   empty_bonus 0.1, max_leaf 20: 4.09 / 1.16 / 3.93
-  //   empty_bonus 0.1, max_leaf 24: 4.22 / 1.13 / 3.96 (kept)
-  //   empty_bonus 0.1, max_leaf 32: 3.96 / 1.02 / 3.82
-  //   empty_bonus 0.3, max_leaf 24: 3.88 / 1.13 / 3.66
-  // (before the filter, max_leaf 16 was best for 3dla, and empty_bonus 0.1
-  // against pbrt's 0.5 gave 3.46 against 3.20). Larger leaves trade
-  // crossings for triangle tests, which suits the filtered leaves and costs
-  // the generic models, whose triangle test is dearer; one tree serves every
+  // The SAH's costs and the leaf size, chosen on the paper scene's recorded
+  // rays (docs/results/bsp-parameters.md): large leaves trade crossings for
+  // the leaves' four-at-a-time filtered triangle tests. One tree serves every
   // model, so that all do the same work.
   double traversal_cost = 1, intersect_cost = 80, empty_bonus = 0.1;
   int max_leaf = 24;   // nodes with at most this many triangles become leaves

@@ -54,7 +54,7 @@
 //    done: building the BSP (bounding boxes) and the bounding spheres.
 //  * compose(A, B): the motion "A, then B" in the model's own operator, as
 //    Motion's then(a, b); renormalize(T): T made a rigid motion again after
-//    the rounding of long chains of compositions (issue 12, case 7).
+//    the rounding of long chains of compositions.
 #include <array>
 #include <concepts>
 #include <string_view>

@@ -1,6 +1,6 @@
 #pragma once
-// Comparing two renders of the same scene (issue 4's "identical images"
-// criteria), on the 8-bit values as written to PNG by write_png: each channel
+// Comparing two renders of the same scene (the "identical images"
+// criteria of docs/models.md), on the 8-bit values as written to PNG by write_png: each channel
 // v becomes round(clamp(v, 0, 1) * 255), NaN counting as 0. For an image read
 // back from a PNG this is exactly its stored bytes.
 //

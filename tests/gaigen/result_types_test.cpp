@@ -1,7 +1,7 @@
 // A synthetic result type is exactly the result's blades: with no trivector
 // type declared, op(vector, bivector) gets the 10 blades of grade 3, not a
 // synthetic grades_1_3 made for gp(vector, bivector) whose grade-1 fields
-// would always be zero (issue 11).
+// would always be zero.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 #pragma once
-// M::compose and M::renormalize (core/model.hpp, issue 12's case 7) on
+// M::compose and M::renormalize (core/model.hpp) on
 // seeded random motions, for any model M: against the plain Motion's
 // then(a, b) (quaternions, in double: independent of every model) and
 // against 3D LA's own compose and renormalize in the same float type L.

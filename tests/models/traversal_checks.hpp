@@ -1,5 +1,5 @@
 #pragma once
-// Checks of the traversal computations every model runs (issue 10), shared by
+// Checks of the traversal computations every model runs, shared by
 // the model test suites and tests/raytracer/test_bsp.cpp:
 //  * the traversal form and the axis-plane crossing (M::axis_line,
 //    M::cross(form, axis, delta)) against 3D LA's and against the model's

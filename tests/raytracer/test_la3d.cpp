@@ -210,7 +210,7 @@ TEST(LA3D, DegenerateTrianglesNeverHit) {
   }
 }
 
-// compose and renormalize (issue 12, case 7): R_B R_A, R_B t_A + t_B, and
+// compose and renormalize: R_B R_A, R_B t_A + t_B, and
 // Gram-Schmidt, against the plain Motion's quaternions (and itself).
 TEST(LA3D, ComposedAndRenormalizedMotions) {
   rt::test::expect_motion_chains<rt::LA3D<double>, rt::LA3D<double>>(1e-9);

@@ -1,4 +1,4 @@
-# Tests: the invariants of the stability suite (bench/stability, issue 12)
+# Tests: the invariants of the stability suite (bench/stability)
 # for every configuration: the stiff cases' invariants, no NaN or Inf far
 # away or at extreme scales, and one image at scales 1e-6, 1 and 1e6.
 add_executable(stability_tests test_stability.cpp)

@@ -1,4 +1,4 @@
-// The stability suite's invariants (issue 12), asserted for every
+// The stability suite's invariants, asserted for every
 // configuration: each stiff case of bench/stability/cases.hpp holds its
 // invariants (where a float model cannot, the case checks its stated
 // limit instead); no render has a NaN or Inf however far or however large

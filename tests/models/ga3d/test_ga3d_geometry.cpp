@@ -418,14 +418,14 @@ TYPED_TEST(GA3DvsLA3D, DegenerateTrianglesNeverHit) {
   }
 }
 
-// compose and renormalize (issue 12, case 7): R_B R_A and R / |R|.
+// compose and renormalize: R_B R_A and R / |R|.
 TYPED_TEST(GA3DvsLA3D, ComposedAndRenormalizedMotions) {
   rt::test::expect_motion_chains<typename TestFixture::GA, typename TestFixture::LA>(TestFixture::tol);
 }
 
 }  // namespace
 
-// The traversal form and the axis-plane crossing (issue 10) against 3D LA's,
+// The traversal form and the axis-plane crossing against 3D LA's,
 // and watertightness through shared edges and vertices (../traversal_checks.hpp).
 TYPED_TEST(GA3DvsLA3D, AxisCrossings) {
   rt::test::expect_axis_crossings_match_la3d<typename TestFixture::GA>(10, TestFixture::tol);

@@ -1,6 +1,6 @@
 // Whole renders of tests/raytracer/data/small.scene by the 3D GA model, in
-// both implementations, against 3D LA's (issue 4's "identical images"
-// criteria), and no generic fallback in the specialized implementation.
+// both implementations, against 3D LA's (the "identical images"
+// criteria of docs/models.md), and no generic fallback in the specialized implementation.
 //
 // small.scene has no coplanar faces: the glass and the teapot stand 1 mm off
 // the table top, so no first hit is an exact tie between two faces decided
@@ -77,7 +77,7 @@ Diff compare(const rt::Image& ref, const rt::Image& img) {
   return d;
 }
 
-// Issue 4's criteria: no pixel NaN or black where 3dla's is not, fewer than
+// The image criteria: no pixel NaN or black where 3dla's is not, fewer than
 // 0.05% of the pixels off by more than 2/255 in any channel, mean absolute
 // difference below 0.1/255.
 void expect_identical_images(const rt::Image& ref, const rt::Image& img) {

@@ -337,7 +337,7 @@ TYPED_TEST(Fixture, DegenerateTriangles) {
 
 }  // namespace
 
-// The traversal form and the axis-plane crossing (issue 10) against 3D LA's,
+// The traversal form and the axis-plane crossing against 3D LA's,
 // and watertightness through shared edges and vertices (../traversal_checks.hpp).
 TYPED_TEST(Fixture, AxisCrossings) { rt::test::expect_axis_crossings_match_la3d<TypeParam>(10, TestFixture::tol2); }
 TYPED_TEST(Fixture, Lanes) { rt::test::expect_lanes_keep_every_hit<TypeParam>(12, TestFixture::tol2); }

@@ -1,4 +1,4 @@
-// GA4D's compose and renormalize (issue 12, case 7): make_om of the
+// GA4D's compose and renormalize: make_om of the
 // composed images, and of the re-orthonormalized matrix, against 3D LA's.
 // In a file of its own: in test_ga4d_geometry.cpp's translation unit, its
 // instantiations made Primitives' exact point check fail for float

@@ -1,5 +1,5 @@
 // Whole renders of tests/raytracer/data/small.scene by the 4D GA model, in
-// both implementations, against 3D LA's (issue 4's "identical images"
+// both implementations, against 3D LA's (the "identical images"
 // criteria, measured by rt_image_compare), and no generic fallback in the
 // specialized implementation.
 #include <gtest/gtest.h>
@@ -42,7 +42,7 @@ const rt::Image& la_double() {
   return img;
 }
 
-// Issue 4's criteria: no pixel NaN or black where 3dla's is not, fewer than
+// The image criteria: no pixel NaN or black where 3dla's is not, fewer than
 // 0.05% of the pixels off by more than 2/255 in any channel, mean absolute
 // difference below 0.1/255.
 void expect_identical_images(const rt::Image& ref, const rt::Image& img) {

@@ -470,14 +470,14 @@ TYPED_TEST(GA5DvsLA3D, DegenerateTriangleNeverHitsNorMakesNaN) {
   }
 }
 
-// compose and renormalize (issue 12, case 7): V_B V_A and V / sqrt(<V ~V>_0).
+// compose and renormalize: V_B V_A and V / sqrt(<V ~V>_0).
 TYPED_TEST(GA5DvsLA3D, ComposedAndRenormalizedMotions) {
   rt::test::expect_motion_chains<typename TestFixture::GA, typename TestFixture::LA>(TestFixture::tol);
 }
 
 }  // namespace
 
-// The traversal form and the axis-plane crossing (issue 10) against 3D LA's,
+// The traversal form and the axis-plane crossing against 3D LA's,
 // and watertightness through shared edges and vertices (../traversal_checks.hpp).
 TYPED_TEST(GA5DvsLA3D, AxisCrossings) {
   rt::test::expect_axis_crossings_match_la3d<typename TestFixture::GA>(10, TestFixture::tol);

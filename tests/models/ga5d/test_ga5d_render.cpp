@@ -1,5 +1,5 @@
 // Whole renders of tests/raytracer/data/small.scene by the 5D conformal model,
-// in both implementations, against 3D LA's (issue 4's "identical images"
+// in both implementations, against 3D LA's (the "identical images"
 // criteria, by rt_image_compare), and no generic fallback in the specialized
 // implementation over a whole render (world building included).
 #include <gtest/gtest.h>

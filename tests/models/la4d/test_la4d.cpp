@@ -428,7 +428,7 @@ TYPED_TEST(LA4D, DegenerateTriangles) {
   }
 }
 
-// compose and renormalize (issue 12, case 7): M_B M_A, M_B^-T M_A^-T, and
+// compose and renormalize: M_B M_A, M_B^-T M_A^-T, and
 // Gram-Schmidt of the rotation block.
 TYPED_TEST(LA4D, ComposedAndRenormalizedMotions) {
   rt::test::expect_motion_chains<typename TestFixture::L4, typename TestFixture::L3>(TestFixture::tol);
@@ -436,7 +436,7 @@ TYPED_TEST(LA4D, ComposedAndRenormalizedMotions) {
 
 }  // namespace
 
-// The traversal form and the axis-plane crossing (issue 10) against 3D LA's,
+// The traversal form and the axis-plane crossing against 3D LA's,
 // and watertightness through shared edges and vertices (../traversal_checks.hpp).
 TYPED_TEST(LA4D, AxisCrossings) {
   rt::test::expect_axis_crossings_match_la3d<typename TestFixture::L4>(10, TestFixture::tol);

@@ -1,5 +1,5 @@
 // tests/raytracer/data/small.scene rendered by 4dla and by 3dla, compared by
-// rt_image_compare with issue 4's criteria: no pixel NaN or black where
+// rt_image_compare with the image criteria: no pixel NaN or black where
 // 3dla's is not, fewer than 0.05% of the pixels off by more than 2/255 in any
 // channel, mean absolute difference below 0.1/255.
 //
