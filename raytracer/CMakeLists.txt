@@ -54,7 +54,7 @@ endif()
 # Extra compile options of each configuration's instantiation (its rtm_
 # library) and of the model tests (tests/models): empty, the build type's;
 # scripts/sanitize.sh: -O0, where these hold most of the sanitized build's
-# compile time (the ga4d render test 10 s against 89 s at -O1).
+# compile time (one model's render test 10 s against 89 s at -O1).
 set(RT_MODELS_COMPILE_OPTIONS "" CACHE STRING "Extra compile options of the configurations' instantiations and the model tests")
 
 # rt_add_model(MODEL <name> [IMPL <impl>] PRECISION double|float TYPE <C++ type>

@@ -10,6 +10,7 @@ add_subdirectory(viewer)
 add_subdirectory(package)
 add_subdirectory(cli)
 add_subdirectory(compiler)
+add_subdirectory(registry)
 
 # The fuzz harnesses (tests/fuzz), only in a clang build for fuzzing.
 option(FIVE_MODELS_FUZZ "Build the libFuzzer harnesses (clang, see scripts/fuzz.sh)" OFF)

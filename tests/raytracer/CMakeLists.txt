@@ -66,14 +66,20 @@ rt_features_test(reduced_same_image -DEXE=$<TARGET_FILE:rt-3dla-double-spheres> 
 
 # Every bad input, one row each: bad_inputs.table, run by test_bad_inputs.cpp.
 add_executable(raytracer_bad_inputs test_bad_inputs.cpp)
-target_link_libraries(raytracer_bad_inputs PRIVATE GTest::gtest_main PNG::PNG)
+target_link_libraries(raytracer_bad_inputs PRIVATE rt_config GTest::gtest_main PNG::PNG)
 target_compile_features(raytracer_bad_inputs PRIVATE cxx_std_20)
 target_compile_definitions(raytracer_bad_inputs PRIVATE
   RT_BAD_INPUT_TABLE="${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.table"
   RT_TEST_DATA_DIR="${rt_data}"
   RT_BIN_DIR="$<TARGET_FILE_DIR:raytrace>")
 # Every executable a row of the table runs.
-add_dependencies(raytracer_bad_inputs raytrace rt-3dla-double rt-3dla-double-spheres rt-5dga-specialized-double rt_textures)
+get_property(rt_config_ids GLOBAL PROPERTY RT_MODEL_IDS)
+set(rt_config_exes "")
+foreach(id IN LISTS rt_config_ids)
+  get_property(name GLOBAL PROPERTY RT_CONFIG_${id}_NAME)
+  list(APPEND rt_config_exes rt-${name})
+endforeach()
+add_dependencies(raytracer_bad_inputs raytrace rt-3dla-double-spheres ${rt_config_exes} rt_textures)
 gtest_discover_tests(raytracer_bad_inputs TEST_PREFIX "raytrace_bad_input." DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS raytracer TIMEOUT 120)
 
@@ -94,7 +100,7 @@ endforeach()
 # all (assimp_models_check.cpp). sample: the smallest file of each format, in
 # the double configurations and 3dla float (about a minute); all: every file
 # in every configuration (hours). Off by default: the IFC house differs by one
-# pixel in 5dga generic double (docs/results/assimp-testmodels.md).
+# pixel in one generic double configuration (docs/results/assimp-testmodels.md).
 set(rt_assimp_models /usr/share/assimp/models)
 set(RT_ASSIMP_MODELS off CACHE STRING "assimp-testmodels files for ctest -L assimp_models: off, sample or all")
 add_executable(assimp_models_check assimp_models_check.cpp)

@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -20,6 +21,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "app/config.hpp"
 
 namespace {
 
@@ -71,6 +74,37 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
+// A case named with @CONFIG@: one case per configuration of the registry,
+// its name with the configuration's ('_' for '-'), @CONFIG@ in the run line
+// its options.
+std::vector<Case> per_configuration(const std::vector<Case>& cases) {
+  std::vector<Case> out;
+  for (const Case& k : cases) {
+    auto at = k.name.find("@CONFIG@");
+    if (at == std::string::npos) {
+      out.push_back(k);
+      continue;
+    }
+    for (const rt::Config& config : rt::configs()) {
+      Case c = k;
+      std::string id = config.name();
+      std::replace(id.begin(), id.end(), '-', '_');
+      c.name.replace(at, 8, id);
+      std::vector<std::string> options = {"--model", std::string(config.model)};
+      if (config.impl) options.insert(options.end(), {"--impl", std::string(rt::impl_name(config.impl))});
+      options.insert(options.end(), {"--precision", std::string(rt::precision_name(config.precision))});
+      c.args.clear();
+      for (const std::string& a : k.args)
+        if (a == "@CONFIG@")
+          c.args.insert(c.args.end(), options.begin(), options.end());
+        else
+          c.args.push_back(a);
+      out.push_back(std::move(c));
+    }
+  }
+  return out;
+}
+
 std::vector<Case> read_table(const std::string& path) {
   std::ifstream in(path);
   std::vector<Case> cases;
@@ -97,8 +131,10 @@ std::vector<Case> read_table(const std::string& path) {
       cases.push_back({});
       c = &cases.back();
       c->name = w[1];
-      if (c->name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") != std::string::npos)
-        bad(line, "a case name is letters, digits and '_'");
+      std::string plain = c->name;
+      if (auto at = plain.find("@CONFIG@"); at != std::string::npos) plain.erase(at, 8);
+      if (plain.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") != std::string::npos)
+        bad(line, "a case name is letters, digits and '_' (and at most one @CONFIG@)");
       c->line = line;
     } else if (!c) {
       bad(line, "expected 'case NAME'");
@@ -129,7 +165,7 @@ std::vector<Case> read_table(const std::string& path) {
   for (const Case& k : cases)
     if (k.exit_status < 0 || k.args.empty() || (k.exit_status != 0 && k.message.empty()))
       throw std::runtime_error(path + ":" + std::to_string(k.line) + ": case needs exit, message and run");
-  return cases;
+  return per_configuration(cases);
 }
 
 void put_u32(std::string& s, uint32_t v) {

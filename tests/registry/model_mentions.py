@@ -17,7 +17,7 @@ import sys
 REGISTRY = "raytracer/models/registry.cmake"
 ALLOWED = 2
 # Not code: documentation, and the figures and data that the results scripts write.
-TEXT = re.compile(r"(^docs/|\.md$|\.png$|\.json$|\.txt$|\.rays$)")
+TEXT = re.compile(r"(^docs/|\.md$|\.png$|\.json$|(?<!CMakeLists)\.txt$|\.rays$)")
 
 
 def tracked_files(source):
