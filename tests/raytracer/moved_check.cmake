@@ -1,6 +1,6 @@
 # A scene moved far from the origin renders the image of the scene at the
-# origin, in every configuration (each rt-MODEL[-IMPL]-PRECISION executable
-# built beside raytrace):
+# origin, in every configuration (raytrace --list-configs, each one's
+# executable rt-NAME beside raytrace):
 #   -DBIN=<dir> -DIMGDIFF=... -DORIGIN=a.scene -DMOVED=b.scene -DSIZE=WxH -DOUT=<dir>
 # Each configuration's image of MOVED against its own image of ORIGIN: double
 # none of the pixels over 2/255; float at most FLOAT_PERCENT of them (the
@@ -8,12 +8,13 @@
 set(FLOAT_PERCENT 0.1)
 file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")
-file(GLOB exes RELATIVE "${BIN}" "${BIN}/rt-*")
-list(FILTER exes INCLUDE REGEX "^rt-[0-9a-z]+(-[a-z]+)?-(double|float)$")
-list(LENGTH exes count)
-if(count LESS 2)
-  message(FATAL_ERROR "found ${count} rt-* executables in ${BIN}, expected every configuration")
+execute_process(COMMAND ${BIN}/raytrace --list-configs RESULT_VARIABLE rc OUTPUT_VARIABLE names ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR names STREQUAL "")
+  message(FATAL_ERROR "${BIN}/raytrace --list-configs: exit ${rc}\n${err}")
 endif()
+string(STRIP "${names}" names)
+string(REPLACE "\n" ";" names "${names}")
+list(TRANSFORM names PREPEND "rt-" OUTPUT_VARIABLE exes)
 set(report "")
 set(failed "")
 foreach(exe IN LISTS exes)
