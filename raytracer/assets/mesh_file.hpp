@@ -20,7 +20,9 @@ Mesh load_mesh_file(const std::string& path);
 // file Assimp opens goes through open_input_file's checks (regular, at most
 // limits::kMaxInputFileBytes); the triangles are counted against
 // limits::kMaxTriangles before they are copied; a position or normal that is
-// not finite is refused.
+// not finite is refused. Assimp runs in a child process under CPU-time and
+// address-space limits (docs/limits.md, "Mesh reader"); a reader stopped by
+// them, or by any signal, is an InputError saying so.
 Mesh load_assimp_mesh(const std::string& path);
 
 }  // namespace rt
