@@ -232,7 +232,8 @@ bool write_vector(int fd, const std::vector<T>& v) {
 [[noreturn]] void run_reader(const std::string& path, int fd, std::int64_t file_bytes) {
   const rlim_t seconds = reader_cpu_seconds(file_bytes);
   set_limit(RLIMIT_CPU, seconds, seconds + 1);  // SIGXCPU at the soft limit
-  if (!kAddressSanitizer) set_limit(RLIMIT_AS, address_space_bytes() + kReaderMemoryBytes, RLIM_INFINITY);
+  const rlim_t memory = address_space_bytes() + kReaderMemoryBytes;
+  if (!kAddressSanitizer) set_limit(RLIMIT_AS, memory, memory);
   Reply reply = Reply::Mesh;
   std::string message;
   Mesh mesh;
