@@ -18,8 +18,9 @@ namespace {
 auto rank(const rt::Config& c) {
   int precision = c.precision == rt::Precision::long_double ? 0 : c.precision == rt::Precision::f64 ? 1 : 2;
   auto models = rt::models();
-  int model = int(std::find_if(models.begin(), models.end(), [&](const rt::ModelInfo& m) { return m.name == c.model; }) -
-                  models.begin());
+  int model =
+      int(std::find_if(models.begin(), models.end(), [&](const rt::ModelInfo& m) { return m.name == c.model; }) -
+          models.begin());
   return std::make_tuple(precision, model, c.impl == rt::Impl::generic ? 1 : 0);
 }
 
@@ -122,8 +123,8 @@ Results run_accuracy(const Options& o) {
   int rounds = res.times_from_figure4 ? 1 : std::max(1, o.runs);
   for (int r = 0; r < rounds; ++r) {
     for (std::size_t k = 0; k < configs.size(); ++k) {
-      progress("render round " + std::to_string(r + 1) + "/" + std::to_string(rounds) + ", " +
-               std::to_string(k + 1) + "/" + std::to_string(configs.size()) + ": " + configs[k]->info().label());
+      progress("render round " + std::to_string(r + 1) + "/" + std::to_string(rounds) + ", " + std::to_string(k + 1) +
+               "/" + std::to_string(configs.size()) + ": " + configs[k]->info().label());
       Image image;
       double s = configs[k]->render(image);
       if (!res.times_from_figure4) res.rows[k].seconds.push_back(s);

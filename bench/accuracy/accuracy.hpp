@@ -15,12 +15,12 @@ namespace rt::accuracy {
 
 struct Options {
   std::string scene = "scenes/paper.scene";
-  int width = 0, height = 0;        // 0: the scene's own size
-  std::size_t max_rays = 100000;    // rays replayed, evenly sampled from the render's
-  int runs = 3;                     // timed renders per configuration, in alternating rounds
-  std::vector<std::string> only;    // configuration ids to measure (empty: all)
-  bool with_reference = false;      // also measure a second reference against the first (a self-check)
-  std::string times_json;           // figure4 --json output: its seconds_full instead of timing here
+  int width = 0, height = 0;                         // 0: the scene's own size
+  std::size_t max_rays = 100000;                     // rays replayed, evenly sampled from the render's
+  int runs = 3;                                      // timed renders per configuration, in alternating rounds
+  std::vector<std::string> only;                     // configuration ids to measure (empty: all)
+  bool with_reference = false;                       // also measure a second reference against the first (a self-check)
+  std::string times_json;                            // figure4 --json output: its seconds_full instead of timing here
   std::function<void(const std::string&)> progress;  // called with a line of progress, may be empty
 };
 

@@ -33,7 +33,8 @@ class Collector final : public RayObserver<Reference> {
 }  // namespace
 
 std::unique_ptr<Config> make_reference() {
-  return std::make_unique<ModelConfig<Reference>>(rt::Config{rt::baseline_model().name, std::nullopt, rt::Precision::long_double});
+  return std::make_unique<ModelConfig<Reference>>(
+      rt::Config{rt::baseline_model().name, std::nullopt, rt::Precision::long_double});
 }
 
 std::vector<std::size_t> even_sample(std::size_t n, std::size_t k) {

@@ -71,8 +71,8 @@ std::string markdown_table(const Results& r) {
       auto [lo, hi] = std::minmax_element(row.seconds.begin(), row.seconds.end());
       time += " [" + format("%.3f", *lo) + "-" + format("%.3f", *hi) + "]";
     }
-    md << "| " << row.info.label() << " | " << time << " | " << sci(g.point.median) << " | " << sci(g.point.max) << " | "
-       << sci(g.reflected.median) << " | " << sci(g.reflected.max) << " | " << sci(g.refracted.median) << " | "
+    md << "| " << row.info.label() << " | " << time << " | " << sci(g.point.median) << " | " << sci(g.point.max)
+       << " | " << sci(g.reflected.median) << " | " << sci(g.reflected.max) << " | " << sci(g.refracted.median) << " | "
        << sci(g.refracted.max) << " | " << g.face_differs << " (" << format("%.3f", 100 * g.face_differs_fraction())
        << " %) | " << (std::isinf(row.image.psnr_db) ? std::string("inf") : format("%.1f", row.image.psnr_db)) << " | "
        << row.image.pixels_over_2 << " |\n";
@@ -86,12 +86,14 @@ std::string markdown_document(const Results& r, const Machine& m, const std::str
   md << "# Accuracy against run time\n\n"
      << "Every configuration's numerical error against a long double reference, beside its full-render time "
         "(the error against run time). Written by `build/bin/accuracy` (`bench/accuracy/`); regenerate with\n\n"
-     << "```\n" << command << "\n```\n\n"
+     << "```\n"
+     << command << "\n```\n\n"
      << "Machine: " << m.cpu << " (" << std::thread::hardware_concurrency() << " cores"
      << (m.load.empty() ? std::string() : ", load average " + m.load + " when the run started") << "); " << m.date
      << "; commit " << m.commit << ".\n\n"
-     << "Scene `" << r.scene << "` at " << r.width << "x" << r.height << "; the reference render traced " << r.rays_traced
-     << " rays, of which " << r.rays_sampled << " (evenly spaced in render order) are replayed by every configuration. ";
+     << "Scene `" << r.scene << "` at " << r.width << "x" << r.height << "; the reference render traced "
+     << r.rays_traced << " rays, of which " << r.rays_sampled
+     << " (evenly spaced in render order) are replayed by every configuration. ";
   if (r.times_from_figure4)
     md << "Times: figure4's median full render (its `--json` output, which must be of the same scene and size).\n\n";
   else
@@ -100,8 +102,7 @@ std::string markdown_document(const Results& r, const Machine& m, const std::str
           "BSP build excluded, as figure4's \"full render\".\n\n";
   md << markdown_table(r) << "\n";
   if (!plot_link.empty()) md << "![median hit point error against full-render time](" << plot_link << ")\n\n";
-  md
-     << "## What is measured\n\n"
+  md << "## What is measured\n\n"
      << "- **Reference**: the 3dla model (`raytracer/models/la3d.hpp`, a template on its scalar) instantiated with "
         "`long double` inside this tool only. On x86-64 that is the x87 80-bit format: a 64-bit significand, 11 bits "
         "(about 2000 times) finer than double, in hardware. `__float128` would be finer still but is emulated in "
@@ -180,7 +181,8 @@ void write_plot(const Results& r, const std::string& png, const std::string& gnu
            << "set xrange [" << format("%.6g", tmin / 1.6) << ":" << format("%.6g", tmax * 3.5) << "]\n"
            << "set offsets 0, 0, graph 0.08, graph 0.08\n"
            << "set key top right\n"
-           << "plot '" << (dir / "points.dat").string() << "' using 2:($5==0?$3:1/0) with points pt 7 ps 1.3 lc rgb '#1f5fa8' title 'double', \\\n"
+           << "plot '" << (dir / "points.dat").string()
+           << "' using 2:($5==0?$3:1/0) with points pt 7 ps 1.3 lc rgb '#1f5fa8' title 'double', \\\n"
            << "     '' using 2:($5==1?$3:1/0) with points pt 5 ps 1.3 lc rgb '#c0392b' title 'float', \\\n"
            << "     '' using 2:3:($2*0.05):($4-$3) with vectors nohead lc rgb '#a0a0a0' notitle, \\\n"
            << "     '' using ($2*1.06):4:1 with labels left font ',8' notitle\n";

@@ -104,8 +104,7 @@ int main(int argc, char** argv) {
   cmd.option("--rays", rays_file, "the ray file (record_rays)").type_name("RAYS").required();
   cmd.option("--scene", scene_file, "the scene the rays were recorded in").type_name("FILE").required();
   cmd.option("--passes", passes, "timed passes per engine (N >= 1)").capture_default().type_name("N").at_least(1);
-  cmd.option("--models", filters,
-             "comma-separated substrings of configuration names (e.g. 3dla,specialized-double)")
+  cmd.option("--models", filters, "comma-separated substrings of configuration names (e.g. 3dla,specialized-double)")
       .type_name("A,B,...")
       .delimiter(',')
       .default_str("all");
@@ -141,8 +140,8 @@ int main(int argc, char** argv) {
     std::vector<Row> rows;
     for (const ModelConfig& cfg : model_configs()) {
       std::string name = cfg.config.name();
-      if (!filters.empty() &&
-          std::none_of(filters.begin(), filters.end(), [&](const std::string& f) { return name.find(f) != std::string::npos; }))
+      if (!filters.empty() && std::none_of(filters.begin(), filters.end(),
+                                           [&](const std::string& f) { return name.find(f) != std::string::npos; }))
         continue;
       Row row;
       row.name = name;
@@ -208,10 +207,14 @@ int main(int argc, char** argv) {
           "`M::axis_line` once, `M::cross(form, axis, offset)` per node, "
           "`M::intersect` per triangle), the ray made as `M::line(M::point(o), M::point(o + d))`. Embree: "
        << device.describe() << ", `rtcIntersect1`, RTC_BUILD_QUALITY_HIGH" << (robust ? ", RTC_SCENE_FLAG_ROBUST" : "")
-       << ", the same triangles in float, the skipped face rejected by a context filter. Rays per second: the median of "
-       << passes << " alternating passes, timed by " << (g_wall ? "the wall clock" : "the thread's CPU time (CLOCK_THREAD_CPUTIME_ID)") << ".\n\n";
-    md << "| configuration | model Mrays/s | Embree Mrays/s | Embree ÷ model | same first triangle | edge ties | bound ties "
-          "| coplanar ties | mismatches | same triangle, t off | max \\|Δt\\| (same triangle) | model vs recording: same, mismatches |\n";
+       << ", the same triangles in float, the skipped face rejected by a context filter. Rays per second: the median "
+          "of "
+       << passes << " alternating passes, timed by "
+       << (g_wall ? "the wall clock" : "the thread's CPU time (CLOCK_THREAD_CPUTIME_ID)") << ".\n\n";
+    md << "| configuration | model Mrays/s | Embree Mrays/s | Embree ÷ model | same first triangle | edge ties | bound "
+          "ties "
+          "| coplanar ties | mismatches | same triangle, t off | max \\|Δt\\| (same triangle) | model vs recording: "
+          "same, mismatches |\n";
     md << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const Row& r : rows) {
       if (!r.error.empty()) {
@@ -220,19 +223,21 @@ int main(int argc, char** argv) {
       }
       md << "| " << r.name << " | " << fmt("%.3f", n / r.model_s / 1e6) << " | " << fmt("%.3f", n / r.embree_s / 1e6)
          << " | " << fmt("%.2f", r.model_s / r.embree_s) << " | " << r.g.same << " (" << pct(r.g.same, r.g.rays) << ")"
-         << " | " << r.g.edge_ties << " | " << r.g.bound_ties << " | " << r.g.coplanar_ties << " | " << r.g.mismatches << " | " << r.g.same_t_off
-         << " | " << fmt("%.2g", r.g.max_dt) << " | " << pct(r.same_as_recording, r.g.rays) << ", " << r.vs_recording.mismatches << " |\n";
+         << " | " << r.g.edge_ties << " | " << r.g.bound_ties << " | " << r.g.coplanar_ties << " | " << r.g.mismatches
+         << " | " << r.g.same_t_off << " | " << fmt("%.2g", r.g.max_dt) << " | " << pct(r.same_as_recording, r.g.rays)
+         << ", " << r.vs_recording.mismatches << " |\n";
     }
     md << "\nTolerances (R = scene radius, half the diagonal of the scene's box): t within 1e-5 R, edge ties within "
           "1e-6 R of the triangle's boundary, for double models; 100x looser for float models.";
     if (!rows.empty() && rows[0].error.empty())
-      md << " For " << rows[0].name << ": R = " << fmt("%.4g", rows[0].tol.t / (rows[0].tol.t > 0 ? 1e-5 : 1)) << ", t tol "
-         << fmt("%.2g", rows[0].tol.t) << ", edge tol " << fmt("%.2g", rows[0].tol.edge) << ".";
+      md << " For " << rows[0].name << ": R = " << fmt("%.4g", rows[0].tol.t / (rows[0].tol.t > 0 ? 1e-5 : 1))
+         << ", t tol " << fmt("%.2g", rows[0].tol.t) << ", edge tol " << fmt("%.2g", rows[0].tol.edge) << ".";
     md << " A different first triangle is a tie only if both answers are real hits (recomputed in double against the "
           "triangle's own vertices, the ray meets it within the edge tolerance, at the reported t within the t "
           "tolerance): an *edge tie* when the nearer hit lies within the edge tolerance of its triangle's boundary "
           "(an edge or vertex), a *bound tie* when its t is within the t tolerance of tmin or tmax, a *coplanar tie* "
-          "when the other answer is a hit just as near (two surfaces in the same place); anything else is a *mismatch*. *model vs recording*: how often the replay's first triangle "
+          "when the other answer is a hit just as near (two surfaces in the same place); anything else is a "
+          "*mismatch*. *model vs recording*: how often the replay's first triangle "
           "equals the recorded one (3dla double's own render, from the renderer's own line rather than one rebuilt "
           "from plain numbers), and the mismatches among the rest, by the same rules.\n";
     for (const Row& r : rows) {
@@ -258,7 +263,8 @@ int main(int argc, char** argv) {
       TraversalStats ts = traversal_stats(scene, rf.rays);
       auto per = [](uint64_t a, uint64_t n) { return fmt("%.2f", n ? double(a) / double(n) : 0.0); };
       md << "\nThe models' traversal per ray (counted on 3dla double; the trees and decisions are the same in every "
-            "model up to rounding): bounding-sphere tests, node crossings (`M::cross(form, axis, offset)`), line-triangle tests "
+            "model up to rounding): bounding-sphere tests, node crossings (`M::cross(form, axis, offset)`), "
+            "line-triangle tests "
             "(`M::intersect`).\n\n| rays | count | sphere tests | node crossings | triangle tests |\n"
             "|---|---:|---:|---:|---:|\n";
       md << "| all | " << ts.all.rays << " | " << per(ts.all.spheres, ts.all.rays) << " | "
@@ -270,8 +276,8 @@ int main(int argc, char** argv) {
       }
       md << "\nTriangle tests per ray by mesh:";
       for (std::size_t k = 0; k < ts.triangles_by_mesh.size(); ++k)
-        md << (k ? "; " : " ") << ts.mesh_names[k] << " (" << ts.mesh_triangles[k] << " triangles, "
-           << ts.mesh_nodes[k] << " nodes) " << per(ts.triangles_by_mesh[k], ts.all.rays);
+        md << (k ? "; " : " ") << ts.mesh_names[k] << " (" << ts.mesh_triangles[k] << " triangles, " << ts.mesh_nodes[k]
+           << " nodes) " << per(ts.triangles_by_mesh[k], ts.all.rays);
       md << ".\n";
     }
     // Targets: Embree / baseline double <= 2, and every model's specialized
@@ -299,8 +305,8 @@ int main(int argc, char** argv) {
           if (x > 1.10) slow += (slow.empty() ? "" : ", ") + ga->name + " " + fmt("%.2f", x);
         }
       if (checked)
-        md << " GA specialized within 1.10× of " << baseline << "'s time (same precision): "
-           << (slow.empty() ? "met" : "missed (" + slow + ")") << ".";
+        md << " GA specialized within 1.10× of " << baseline
+           << "'s time (same precision): " << (slow.empty() ? "met" : "missed (" + slow + ")") << ".";
       md << "\n";
     }
     std::string text = md.str();
