@@ -44,9 +44,9 @@ namespace fs = std::filesystem;
 namespace {
 
 struct Run {
-  std::string model, impl, precision;   // as raytrace prints them (impl "none" for a model without implementations)
-  std::string paper_row;                // the model's row in the paper's Figure 4, if any
-  bool baseline = false;                // the model the ratios and image differences are taken against
+  std::string model, impl, precision;  // as raytrace prints them (impl "none" for a model without implementations)
+  std::string paper_row;               // the model's row in the paper's Figure 4, if any
+  bool baseline = false;               // the model the ratios and image differences are taken against
   fs::path exe;
   std::vector<double> full, without_bsp;  // CPU seconds per render, one per round
   int renders_full = 0, renders_without_bsp = 0;
@@ -144,20 +144,25 @@ int run(const std::vector<std::string>& args) {
 }
 
 nlohmann::json render(const Options& o, const Run& c, bool prepass, const fs::path& png, const fs::path& stats) {
-  std::vector<std::string> args = {c.exe.string(), "--scene", o.scene, "--out", png.string(), "--size", o.size,
-                                   "--threads", std::to_string(o.threads), "--stats-json", stats.string(), "--quiet",
-                                   "--model", c.model, "--precision", c.precision};
+  std::vector<std::string> args = {c.exe.string(), "--scene",      o.scene,
+                                   "--out",        png.string(),   "--size",
+                                   o.size,         "--threads",    std::to_string(o.threads),
+                                   "--stats-json", stats.string(), "--quiet",
+                                   "--model",      c.model,        "--precision",
+                                   c.precision};
   args.insert(args.end(), {"--min-seconds", fixed(o.min_seconds, 6)});
   if (c.impl != "none") args.insert(args.end(), {"--impl", c.impl});
   if (prepass) args.push_back("--prepass");
-  if (int rc = run(args); rc != 0) throw std::runtime_error(c.exe.filename().string() + " exited with status " + std::to_string(rc));
+  if (int rc = run(args); rc != 0)
+    throw std::runtime_error(c.exe.filename().string() + " exited with status " + std::to_string(rc));
   std::ifstream in(stats);
   return nlohmann::json::parse(in);
 }
 
 std::uintmax_t stripped_size(const fs::path& exe, const fs::path& work) {
   fs::path copy = work / (exe.filename().string() + ".stripped");
-  if (run({"/usr/bin/strip", "-o", copy.string(), exe.string()}) != 0) throw std::runtime_error("strip failed on " + exe.string());
+  if (run({"/usr/bin/strip", "-o", copy.string(), exe.string()}) != 0)
+    throw std::runtime_error("strip failed on " + exe.string());
   return fs::file_size(copy);
 }
 
@@ -291,8 +296,9 @@ int main(int argc, char** argv) {
       const Run* base = nullptr;
       for (const Run& b : configs)
         if (b.baseline && b.precision == c.precision) base = &b;
-      if (base) c.diff = rt::compare_images(rt::read_png((work / (base->exe.filename().string() + ".png")).string()),
-                                            rt::read_png((work / (c.exe.filename().string() + ".png")).string()));
+      if (base)
+        c.diff = rt::compare_images(rt::read_png((work / (base->exe.filename().string() + ".png")).string()),
+                                    rt::read_png((work / (c.exe.filename().string() + ".png")).string()));
     }
   } catch (const std::exception& e) {
     std::cerr << "\nfigure4: " << e.what() << "\n";
@@ -318,7 +324,8 @@ int main(int argc, char** argv) {
     for (const Run& b : configs)
       if (b.baseline && b.precision == c.precision) base = &b;
     double full = median(c.full), without = median(c.without_bsp);
-    double ratio_full = base ? full / median(base->full) : 0, ratio_without = base ? without / median(base->without_bsp) : 0;
+    double ratio_full = base ? full / median(base->full) : 0,
+           ratio_without = base ? without / median(base->without_bsp) : 0;
     double ratio_scene = base ? double(c.scene_total) / double(base->scene_total) : 0;
     ratio_full_of[c.key()] = ratio_full, ratio_without_of[c.key()] = ratio_without;
     double spread_full = spread(c.full), spread_without = spread(c.without_bsp);
@@ -333,9 +340,9 @@ int main(int argc, char** argv) {
        << " | " << fixed(ratio_full, 2) << " | " << flagged(spread_full) << " | " << fixed(without, 4) << " s"
        << range(c.without_bsp) << " | " << fixed(ratio_without, 2) << " | " << flagged(spread_without) << " | "
        << (p ? p->full : "") << " | " << (p ? p->without : "") << " | " << c.stripped_bytes << " | "
-       << fixed(double(c.scene_total) / 1024, 1) << " KiB | " << fixed(ratio_scene, 2) << " | "
-       << (p ? p->memory : "") << " | " << fixed(double(c.peak_rss) / (1024 * 1024), 1) << " MiB | "
-       << c.diff.pixels_over_2_of_255 << " | " << fixed(c.diff.mean_abs_diff, 3) << " |\n";
+       << fixed(double(c.scene_total) / 1024, 1) << " KiB | " << fixed(ratio_scene, 2) << " | " << (p ? p->memory : "")
+       << " | " << fixed(double(c.peak_rss) / (1024 * 1024), 1) << " MiB | " << c.diff.pixels_over_2_of_255 << " | "
+       << fixed(c.diff.mean_abs_diff, 3) << " |\n";
     nlohmann::json row = {{"model", c.model}, {"impl", c.impl}, {"precision", c.precision}};
     // One column's keys: its median, min, max and rounds, renders per round, spread.
     auto column = [&row](const std::string& name, const std::vector<double>& rounds, double median, int renders,

@@ -17,7 +17,7 @@
 
 namespace rt::bench {
 
-constexpr int input_count = 1024;   // cycled through, so no single value is folded
+constexpr int input_count = 1024;  // cycled through, so no single value is folded
 
 template <class M>
 struct Inputs {
@@ -38,20 +38,23 @@ struct Inputs {
       lines.push_back(M::line(a, b));
       planes.push_back(M::plane(point(), M::direction(F(u(rng)), F(u(rng)), F(u(rng) + 2))));
       spheres.push_back(M::sphere(point(), F(1 + std::abs(u(rng)))));
-      Motion m = then(Motion::rotation({u(rng), u(rng), u(rng)}, 3 * u(rng)), Motion::translation({u(rng), u(rng), u(rng)}));
+      Motion m =
+          then(Motion::rotation({u(rng), u(rng), u(rng)}, 3 * u(rng)), Motion::translation({u(rng), u(rng), u(rng)}));
       transforms.push_back(M::transform(m));
       hits.push_back(a);
     }
   }
 };
 
-template <class M> const Inputs<M>& inputs() {
+template <class M>
+const Inputs<M>& inputs() {
   static const Inputs<M> in;
   return in;
 }
 
 // Times op(i) over the inputs; op returns what DoNotOptimize keeps.
-template <class Op> void loop(benchmark::State& state, Op op) {
+template <class Op>
+void loop(benchmark::State& state, Op op) {
   int i = 0;
   for (auto _ : state) {
     auto r = op(i);
@@ -61,7 +64,8 @@ template <class Op> void loop(benchmark::State& state, Op op) {
   state.SetItemsProcessed(state.iterations());
 }
 
-template <class M> void register_model(const std::string& name) {
+template <class M>
+void register_model(const std::string& name) {
   using F = typename M::Scalar;
   auto add = [&](const char* op, auto fn) { benchmark::RegisterBenchmark((op + std::string("/") + name).c_str(), fn); };
   add("transform_point", [](benchmark::State& s) {

@@ -44,8 +44,7 @@ inline CLI::Validator positive_number() {
       [](std::string& v) -> std::string {
         char* end = nullptr;
         double x = std::strtod(v.c_str(), &end);
-        if (v.empty() || *end != '\0' || !std::isfinite(x) || !(x > 0))
-          return "must be a number > 0, got '" + v + "'";
+        if (v.empty() || *end != '\0' || !std::isfinite(x) || !(x > 0)) return "must be a number > 0, got '" + v + "'";
         return {};
       },
       "");

@@ -24,13 +24,13 @@ class Option {
   Option& default_str(const std::string& text);  // the default shown in --help
   Option& capture_default();                     // show the bound variable's value as the default
   Option& required();
-  Option& expected(int min, int max);  // number of values (max -1: any)
-  Option& one_per_occurrence();        // --opt A --opt B, not --opt A B
-  Option& delimiter(char c);           // --opt a,b,c
-  Option& at_least(long long min);     // an integer >= min
+  Option& expected(int min, int max);                      // number of values (max -1: any)
+  Option& one_per_occurrence();                            // --opt A --opt B, not --opt A B
+  Option& delimiter(char c);                               // --opt a,b,c
+  Option& at_least(long long min);                         // an integer >= min
   Option& between(long long min, long long max);           // an integer in min..max
   Option& one_of(const std::vector<std::string>& values);  // shown in --help as TYPE:{a,b}
-  Option& positive_number();           // a finite number > 0
+  Option& positive_number();                               // a finite number > 0
   Option& needs(const Option& other);
   std::size_t count() const;  // how often it was given
 

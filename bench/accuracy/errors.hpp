@@ -34,7 +34,7 @@ GeometricError compare_rays(const std::vector<RayAnswer>& ref, const std::vector
 Summary summarize(std::vector<double> values);
 
 struct ImageError {
-  double psnr_db = 0;  // +inf when identical
+  double psnr_db = 0;             // +inf when identical
   std::size_t pixels_over_2 = 0;  // pixels with any channel more than 2/255 off
 };
 

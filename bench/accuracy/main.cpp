@@ -152,7 +152,10 @@ int main(int argc, char** argv) {
     if (!c.markdown.empty()) {
       std::string link;
       if (!c.plot.empty())
-        link = fs::absolute(c.plot).lexically_normal().lexically_relative(fs::absolute(c.markdown).lexically_normal().parent_path()).string();
+        link = fs::absolute(c.plot)
+                   .lexically_normal()
+                   .lexically_relative(fs::absolute(c.markdown).lexically_normal().parent_path())
+                   .string();
       std::ofstream out(c.markdown);
       out << markdown_document(r, machine, c.command, link);
       if (!out) throw std::runtime_error(c.markdown + ": cannot write");

@@ -14,7 +14,9 @@ constexpr uint32_t kNone = 0xffffffffu;
 using V = std::array<double, 3>;
 V sub(const V& a, const V& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 double dot(const V& a, const V& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-V cross(const V& a, const V& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+V cross(const V& a, const V& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
 double norm(const V& a) { return std::sqrt(dot(a, a)); }
 
 // The ray against one triangle in double (no inside test): t and the signed
@@ -122,7 +124,9 @@ Agreement compare(const std::vector<RayRecord>& rays, const std::vector<Answer>&
                       "inside its triangle's boundary (tol %.3g), t-tmin %.3g, tmax-t %.3g; the other is %s",
                       i, kind_name(r.kind), int(r.depth), face_str(x.face).c_str(), x.t, face_str(y.face).c_str(), y.t,
                       n_real ? "real" : "not real", p.edge_distance, tol.edge, n.t - r.tmin, r.tmax - n.t,
-                      o.face == kNone ? "none" : o_real ? "real" : "not real");
+                      o.face == kNone ? "none"
+                      : o_real        ? "real"
+                                      : "not real");
         g.examples.push_back(buf);
       }
     }

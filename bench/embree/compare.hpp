@@ -39,7 +39,7 @@ struct Agreement {
   uint64_t same_t_off = 0;  // ... of which |dt| > tol.t
   uint64_t coplanar_ties = 0, edge_ties = 0, bound_ties = 0, mismatches = 0;
   uint64_t hits_a = 0, hits_b = 0;
-  double max_dt = 0;                 // over rays with the same triangle
+  double max_dt = 0;                  // over rays with the same triangle
   std::vector<std::string> examples;  // the first few mismatches, described
 };
 

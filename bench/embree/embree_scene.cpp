@@ -58,7 +58,11 @@ std::string EmbreeDevice::describe() const {
                   std::to_string(prop(RTC_DEVICE_PROPERTY_VERSION_PATCH));
   s += " (device \"" + config_ + "\"; backface culling " +
        std::string(prop(RTC_DEVICE_PROPERTY_BACKFACE_CULLING_ENABLED) ? "on" : "off") + "; tasking " +
-       (tasking == 0 ? "internal" : tasking == 1 ? "TBB" : tasking == 2 ? "PPL" : "?") + ")";
+       (tasking == 0   ? "internal"
+        : tasking == 1 ? "TBB"
+        : tasking == 2 ? "PPL"
+                       : "?") +
+       ")";
   return s;
 }
 
@@ -75,10 +79,10 @@ EmbreeScene::EmbreeScene(const EmbreeDevice& device, const std::vector<MeshVerti
     RTCGeometry g = rtcNewGeometry(d, RTC_GEOMETRY_TYPE_TRIANGLE);
     if (!g) fail(d, "rtcNewGeometry");
     rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_HIGH);
-    float* v = static_cast<float*>(
-        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.positions.size()));
-    unsigned* ix = static_cast<unsigned*>(
-        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.triangles.size()));
+    float* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                           3 * sizeof(float), m.positions.size()));
+    unsigned* ix = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                  3 * sizeof(unsigned), m.triangles.size()));
     if (!v || !ix) fail(d, "rtcSetNewGeometryBuffer");
     for (std::size_t i = 0; i < m.positions.size(); ++i)
       for (int j = 0; j < 3; ++j) v[3 * i + j] = float(m.positions[i][j]);

@@ -23,10 +23,14 @@ static_assert(sizeof(Header) == 32);
 
 const char* kind_name(int kind) {
   switch (kind) {
-    case kPrimary: return "primary";
-    case kShadow: return "shadow";
-    case kReflected: return "reflected";
-    case kRefracted: return "refracted";
+    case kPrimary:
+      return "primary";
+    case kShadow:
+      return "shadow";
+    case kReflected:
+      return "reflected";
+    case kRefracted:
+      return "refracted";
   }
   return "?";
 }

@@ -36,7 +36,8 @@ struct CountingLA3D : LA3D<double> {
     Counters& c = *g_counters;
     ++c.triangles;
     for (std::size_t k = 0; k < c.meshes; ++k)
-      if (static_cast<const void*>(&tri) >= c.mesh_lo[k] && static_cast<const void*>(&tri) < c.mesh_hi[k]) ++c.by_mesh[k];
+      if (static_cast<const void*>(&tri) >= c.mesh_lo[k] && static_cast<const void*>(&tri) < c.mesh_hi[k])
+        ++c.by_mesh[k];
     TriangleHit<B> h;
     if (!B::intersect(l, tri, tmin, tmax, h)) return false;
     hit.t = h.t, hit.b1 = h.b1, hit.b2 = h.b2, hit.point = h.point;
@@ -64,12 +65,13 @@ TraversalStats traversal_stats(const LoadedScene& scene, const std::vector<RayRe
   TraversalStats s;
   for (const RayRecord& r : rays) {
     uint64_t s0 = c.spheres, n0 = c.crossings, t0 = c.triangles;
-    M::Line line = M::line(M::point(r.origin[0], r.origin[1], r.origin[2]),
-                           M::point(r.origin[0] + r.direction[0], r.origin[1] + r.direction[1], r.origin[2] + r.direction[2]));
+    M::Line line =
+        M::line(M::point(r.origin[0], r.origin[1], r.origin[2]),
+                M::point(r.origin[0] + r.direction[0], r.origin[1] + r.direction[1], r.origin[2] + r.direction[2]));
     TriangleHit<M> hit;
     uint32_t face;
-    world.nearest(line, r.tmin, r.tmax, r.skip_mesh < 0 ? kNoFace : pack_face(uint32_t(r.skip_mesh), uint32_t(r.skip_tri)),
-                  hit, face);
+    world.nearest(line, r.tmin, r.tmax,
+                  r.skip_mesh < 0 ? kNoFace : pack_face(uint32_t(r.skip_mesh), uint32_t(r.skip_tri)), hit, face);
     TraversalStats::Counts& k = s.by_kind[r.kind & 3];
     ++k.rays;
     k.spheres += c.spheres - s0;

@@ -1,4 +1,5 @@
-// scaling: how the cost of finding the first hit grows with the work, for 3dla double, every GA model specialized double, and Embree 3:
+// scaling: how the cost of finding the first hit grows with the work, for 3dla double, every GA model specialized
+// double, and Embree 3:
 //  * triangles: Newell's teapot tessellated at 4 .. 125 subdivisions per
 //    patch side (32 patches, 2 s^2 triangles each: 10^3 .. 10^6), the world
 //    and its trees built (seconds, the trees' bytes: per triangle, and
@@ -139,8 +140,8 @@ struct SizeRow {
   int subdivisions = 0;
   std::size_t triangles = 0;
   double tests_per_ray = 0, crossings_per_ray = 0;
-  std::vector<double> build_s, mrays;  // per engine
-  std::vector<std::size_t> bytes;      // per engine: the trees' (models), the scene's (Embree)
+  std::vector<double> build_s, mrays;       // per engine
+  std::vector<std::size_t> bytes;           // per engine: the trees' (models), the scene's (Embree)
   double tree_s[2] = {}, embree_s[2] = {};  // the tree build alone (double) and Embree's, on 1 and 2 threads
 };
 
@@ -227,7 +228,8 @@ SizeRow size_row(int s, const std::vector<Engine>& engines, const EmbreeDevice& 
                  row.mrays.back());
   }
   for (int threads : {1, 2}) build_alone(verts, threads, row.tree_s[threads - 1], row.embree_s[threads - 1]);
-  std::fprintf(stderr, "scaling: %7zu triangles  tree build alone %.3f / %.3f s, embree %.3f / %.3f s (1 / 2 threads)\n",
+  std::fprintf(stderr,
+               "scaling: %7zu triangles  tree build alone %.3f / %.3f s, embree %.3f / %.3f s (1 / 2 threads)\n",
                row.triangles, row.tree_s[0], row.tree_s[1], row.embree_s[0], row.embree_s[1]);
   return row;
 }
@@ -275,7 +277,8 @@ std::string report(const std::vector<Engine>& engines, const std::vector<SizeRow
         "teapot (its bounding sphere fills the view), nearest hit. Mrays/s: median of 3 passes, thread CPU time "
         "(1 thread; the threads table: wall clock for 1 and 2 threads, on a machine shared with other work). Build: "
         "thread CPU time of the world (models: triangles and trees, on one thread) or of "
-        "the scene (Embree, a device of one thread). B/tri: bytes per triangle of the models' trees (nodes, leaf indices, the "
+        "the scene (Embree, a device of one thread). B/tri: bytes per triangle of the models' trees (nodes, leaf "
+        "indices, the "
         "leaves' triangle forms; not the model's own triangles) and of Embree's scene as its memory monitor "
         "counts it (its BVH and its copies of the vertices and indices). Tree build 1 / 2 thr: the tree alone "
         "(`build_bsp<double>`, the same tree on both) and Embree's scene on a device of 1 and 2 threads, wall "

@@ -661,7 +661,7 @@ CaseResult motion_chains(Configs& configs, std::size_t steps) {
     if (!raw.finite || !renormalized.finite) row.violations.push_back("a composed motion moved a point to NaN or Inf");
     const double bound = 16 * (c->info().precision == rt::Precision::f32   ? 0x1p-23
                                : c->info().precision == rt::Precision::f64 ? 0x1p-52
-                                                                 : 0x1p-63);
+                                                                           : 0x1p-63);
     if (renormalized.orthogonality > bound || renormalized.length > bound)
       row.violations.push_back("renormalized, the motion is not rigid: orthogonality " +
                                std::to_string(renormalized.orthogonality) + ", length " +

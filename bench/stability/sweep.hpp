@@ -44,8 +44,8 @@ struct Cell {
 };
 
 struct Row {
-  rt::Config info;  // the reference row first
-  std::vector<Cell> cells;    // one per point
+  rt::Config info;          // the reference row first
+  std::vector<Cell> cells;  // one per point
 };
 
 struct Sweep {

@@ -26,9 +26,9 @@ struct Config {
   friend bool operator==(const Config&, const Config&) = default;
 };
 
-std::string_view impl_name(std::optional<Impl> impl);  // "specialized", "generic", "none"
-std::string_view precision_name(Precision p);          // "double", "float", "long double"
-std::optional<Impl> parse_impl(std::string_view s);    // specialized|generic, else nullopt
+std::string_view impl_name(std::optional<Impl> impl);          // "specialized", "generic", "none"
+std::string_view precision_name(Precision p);                  // "double", "float", "long double"
+std::optional<Impl> parse_impl(std::string_view s);            // specialized|generic, else nullopt
 std::optional<Precision> parse_precision(std::string_view s);  // double|float, else nullopt
 
 // A model of the registry.

@@ -98,7 +98,8 @@ void check_options(const five_models::cli::Command& cmd, Options& o, const Words
   if (!fixed_model.empty()) {
     if (o.model.empty()) o.model = fixed_model;
     if (o.model != fixed_model)
-      throw UsageError("--model: this executable contains only model " + std::string(fixed_model) + ", not '" + o.model + "'");
+      throw UsageError("--model: this executable contains only model " + std::string(fixed_model) + ", not '" +
+                       o.model + "'");
   }
   if (o.json && !o.list_configs) throw UsageError("--json: only with --list-configs");
   if (!o.print_features.empty() || o.list_configs) {
@@ -119,8 +120,7 @@ void check_options(const five_models::cli::Command& cmd, Options& o, const Words
 
 const ModelEntry& select_model(const Options& o, std::span<const ModelEntry> built) {
   const ModelInfo* model = find_model(o.model);
-  if (!model)
-    throw UsageError("--model: unknown model '" + o.model + "' (expected " + model_names(", ", " or ") + ")");
+  if (!model) throw UsageError("--model: unknown model '" + o.model + "' (expected " + model_names(", ", " or ") + ")");
   // Unstated impl and precision: specialized and double, unless the program
   // holds only one of them for this model (a single-configuration executable).
   auto only = [&](auto field, auto fallback) {
@@ -215,8 +215,10 @@ int main_with(int argc, char** argv, std::span<const ModelEntry> built, std::str
     o.precision = precision_name(e->config.precision);
     if (!o.profile_out.empty()) {
       // The instrumented algebra writes its profile at exit, where this says.
-      if (!GAIGEN_PROFILED) throw UsageError("--profile-out: this build is not profiled (configure with -DGAIGEN_PROFILE=ON)");
-      if (!find_model(o.model)->has_impls()) throw UsageError("--profile-out: model " + o.model + " has no generated algebra to profile");
+      if (!GAIGEN_PROFILED)
+        throw UsageError("--profile-out: this build is not profiled (configure with -DGAIGEN_PROFILE=ON)");
+      if (!find_model(o.model)->has_impls())
+        throw UsageError("--profile-out: model " + o.model + " has no generated algebra to profile");
       setenv("GAIGEN_PROFILE_OUT", o.profile_out.c_str(), 1);
     }
   } catch (const UsageError& err) {

@@ -12,18 +12,18 @@ namespace rt::app {
 
 struct Options {
   std::string scene, model, out, stats_json;
-  std::string profile_out;       // a profiling build's profile (GAIGEN_PROFILE=ON); empty: NAME.profile
-  std::string print_features;    // --print-features SCENE: print the features it needs (RT_FEATURES), render nothing
-  std::string impl;              // empty: the model's default
-  std::string precision;         // empty: double, or the only precision built
-  int width = 0, height = 0;     // 0: the scene's size
-  int depth = -1;                // -1: the scene's depth
-  int threads = 0;               // 0: all cores
-  double min_seconds = 0;        // repeat the render phase until its CPU time reaches this (0: render once)
+  std::string profile_out;     // a profiling build's profile (GAIGEN_PROFILE=ON); empty: NAME.profile
+  std::string print_features;  // --print-features SCENE: print the features it needs (RT_FEATURES), render nothing
+  std::string impl;            // empty: the model's default
+  std::string precision;       // empty: double, or the only precision built
+  int width = 0, height = 0;   // 0: the scene's size
+  int depth = -1;              // -1: the scene's depth
+  int threads = 0;             // 0: all cores
+  double min_seconds = 0;      // repeat the render phase until its CPU time reaches this (0: render once)
   bool prepass = false;
-  bool quiet = false;            // no progress bar
-  bool list_configs = false;     // --list-configs: print the configurations, render nothing
-  bool json = false;             // --json: the list as JSON
+  bool quiet = false;         // no progress bar
+  bool list_configs = false;  // --list-configs: print the configurations, render nothing
+  bool json = false;          // --json: the list as JSON
 };
 
 // A bad command line: the message says what is wrong; exit code 2.

@@ -31,7 +31,8 @@ inline void check_output_path(const std::string& flag, const std::string& out) {
   if (!fs::is_directory(dir, ec)) throw UsageError(flag + ": directory '" + dir.string() + "' does not exist");
   const fs::file_status st = fs::symlink_status(p, ec);
   if (fs::is_directory(st)) throw UsageError(flag + ": '" + out + "' is a directory");
-  if (fs::exists(st) && !fs::is_regular_file(st)) throw UsageError(flag + ": '" + out + "' exists and is not a regular file");
+  if (fs::exists(st) && !fs::is_regular_file(st))
+    throw UsageError(flag + ": '" + out + "' exists and is not a regular file");
 }
 
 // An output must not replace a file the scene reads.
@@ -41,7 +42,8 @@ inline void check_not_an_input(const std::string& flag, const std::string& out, 
     if (!o.mesh.file.empty()) inputs.push_back(o.mesh.file);
   for (const MaterialDesc& m : scene.materials) inputs.push_back(m.texture), inputs.push_back(m.bump);
   for (const std::string& in : inputs)
-    if (!in.empty() && same_file(out, in)) throw UsageError(flag + ": '" + out + "' is an input of the scene ('" + in + "')");
+    if (!in.empty() && same_file(out, in))
+      throw UsageError(flag + ": '" + out + "' is an input of the scene ('" + in + "')");
 }
 
 inline std::unique_ptr<AtomicFile> create_output(const std::string& flag, const std::string& out) {

@@ -41,7 +41,8 @@ class Progress {
     if (pct == last_) return;
     last_ = pct;
     int w = 40, filled = w * done / total_;
-    std::fprintf(stderr, "\r%-8s [%s%s] %3d%%", phase_, std::string(filled, '#').c_str(), std::string(w - filled, ' ').c_str(), pct);
+    std::fprintf(stderr, "\r%-8s [%s%s] %3d%%", phase_, std::string(filled, '#').c_str(),
+                 std::string(w - filled, ' ').c_str(), pct);
     if (done == total_) std::fprintf(stderr, "\r%*s\r", w + 16, "");
     std::fflush(stderr);
   }
@@ -147,7 +148,9 @@ int run_model(const Options& o, const Config& config) {
     j["height"] = rs.height;
     j["triangles"] = scene.triangles();
     j["rays"] = counts.total();
-    j["rays_by_kind"] = {{"primary", counts.primary}, {"shadow", counts.shadow}, {"reflected", counts.reflected},
+    j["rays_by_kind"] = {{"primary", counts.primary},
+                         {"shadow", counts.shadow},
+                         {"reflected", counts.reflected},
                          {"refracted", counts.refracted}};
     j["threads"] = threads;
     j["prepass"] = o.prepass;

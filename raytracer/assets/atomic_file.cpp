@@ -19,7 +19,8 @@ AtomicFile::AtomicFile(const std::string& path) : path_(path) {
   std::vector<char> name(pattern.begin(), pattern.end());
   name.push_back('\0');
   const int fd = mkstemp(name.data());
-  if (fd < 0) throw std::runtime_error(path + ": cannot create a file in '" + dir.string() + "': " + std::strerror(errno));
+  if (fd < 0)
+    throw std::runtime_error(path + ": cannot create a file in '" + dir.string() + "': " + std::strerror(errno));
   temporary_ = name.data();
   // mkstemp makes the file private (0600); give it the mode a new file would get.
   const mode_t mask = umask(0);

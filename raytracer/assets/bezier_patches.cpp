@@ -113,8 +113,8 @@ std::vector<BezierPatch> read_bezier_patches(const std::string& path) {
     for (int k = 0; k < 16; ++k) {
       const int index = patch.index[k];
       if (index < 1 || index > point_count)
-        reader.fail(patch.line, "control point index " + std::to_string(index) + " is outside 1.." +
-                                    std::to_string(point_count));
+        reader.fail(patch.line,
+                    "control point index " + std::to_string(index) + " is outside 1.." + std::to_string(point_count));
       control[k] = points[index - 1];
     }
     patches.push_back(control);

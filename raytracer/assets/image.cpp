@@ -144,8 +144,8 @@ struct PngWriter {
 bool encode(PngWriter& w, std::FILE* file, png_uint_32 width, png_uint_32 height, png_bytepp rows) {
   if (setjmp(png_jmpbuf(w.png))) return false;
   png_init_io(w.png, file);
-  png_set_IHDR(w.png, w.info, width, height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(w.png, w.info, width, height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
   png_write_info(w.png, w.info);
   png_write_image(w.png, rows);
   png_write_end(w.png, nullptr);
@@ -160,8 +160,7 @@ png_byte to_byte(float v) {
 }  // namespace
 
 void write_png(std::FILE* file, const std::string& path, const Image& image) {
-  if (image.width <= 0 || image.height <= 0 ||
-      image.rgb.size() != std::size_t(3) * image.width * image.height)
+  if (image.width <= 0 || image.height <= 0 || image.rgb.size() != std::size_t(3) * image.width * image.height)
     throw std::runtime_error(path + ": cannot write an empty or inconsistent image");
   std::vector<png_byte> pixels(image.rgb.size());
   std::transform(image.rgb.begin(), image.rgb.end(), pixels.begin(), to_byte);

@@ -22,8 +22,7 @@ bool is_degenerate(const Mesh& mesh, const std::array<uint32_t, 3>& t) {
   const Vec3d& a = mesh.positions[t[0]];
   const Vec3d& b = mesh.positions[t[1]];
   const Vec3d& c = mesh.positions[t[2]];
-  const double longest2 = std::max({dot(sub(b, a), sub(b, a)), dot(sub(c, b), sub(c, b)),
-                                    dot(sub(a, c), sub(a, c))});
+  const double longest2 = std::max({dot(sub(b, a), sub(b, a)), dot(sub(c, b), sub(c, b)), dot(sub(a, c), sub(a, c))});
   constexpr double relative_tolerance = 1e-12;
   return triangle_double_area(mesh, t) <= relative_tolerance * longest2;
 }

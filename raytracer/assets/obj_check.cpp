@@ -72,9 +72,12 @@ class ObjChecker {
   // elements read so far; positive ones may refer forward, to the whole file.
   void face_line(int line, const std::vector<std::string_view>& w) {
     const std::string_view k = w[0];
-    if (k == "v") ++so_far_.item[0];
-    else if (k == "vt") ++so_far_.item[1];
-    else if (k == "vn") ++so_far_.item[2];
+    if (k == "v")
+      ++so_far_.item[0];
+    else if (k == "vt")
+      ++so_far_.item[1];
+    else if (k == "vn")
+      ++so_far_.item[2];
     if (k != "f") return;
     for (std::size_t c = 1; c < w.size(); ++c) corner(line, w[c], c);
     if (w.size() >= 4) triangles_ += w.size() - 3;
@@ -143,13 +146,15 @@ void check_obj_encoding(const std::string& text, const std::string& path) {
                          : starts(std::string_view("\0\0\xFE\xFF", 4)) ? "UTF-32 (big-endian)"
                          : starts("\xFF\xFE")                          ? "UTF-16 (little-endian)"
                          : starts("\xFE\xFF")                          ? "UTF-16 (big-endian)"
-                                                                        : nullptr;
+                                                                       : nullptr;
   if (encoding)
-    throw InputError(path + ": the file is encoded as " + encoding +
-                     " (its byte-order mark); the OBJ reader reads ASCII or UTF-8: convert it, e.g. with iconv -t UTF-8");
+    throw InputError(
+        path + ": the file is encoded as " + encoding +
+        " (its byte-order mark); the OBJ reader reads ASCII or UTF-8: convert it, e.g. with iconv -t UTF-8");
   if (const auto nul = text.find('\0'); nul != std::string::npos)
-    throw InputError(path + ":" + std::to_string(1 + std::count(text.begin(), text.begin() + long(nul), '\n')) +
-                     ": the file has a NUL byte: not an OBJ text in ASCII or UTF-8 (UTF-16 without a byte-order mark?)");
+    throw InputError(
+        path + ":" + std::to_string(1 + std::count(text.begin(), text.begin() + long(nul), '\n')) +
+        ": the file has a NUL byte: not an OBJ text in ASCII or UTF-8 (UTF-16 without a byte-order mark?)");
 }
 
 }  // namespace

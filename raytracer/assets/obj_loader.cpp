@@ -84,8 +84,7 @@ Mesh load_obj(const std::string& path) {
     std::size_t offset = 0;
     for (const unsigned char corners : shape.mesh.num_face_vertices) {
       if (corners == 3) {
-        mesh.triangles.push_back({vertex_for(shape.mesh.indices[offset]),
-                                  vertex_for(shape.mesh.indices[offset + 1]),
+        mesh.triangles.push_back({vertex_for(shape.mesh.indices[offset]), vertex_for(shape.mesh.indices[offset + 1]),
                                   vertex_for(shape.mesh.indices[offset + 2])});
       }
       offset += corners;  // lines and points (fewer corners) carry no surface

@@ -16,8 +16,9 @@ using detail::ProfileRing;
 Mesh make_sphere(double radius, int rings, int segments) {
   if (!(radius > 0) || rings < 2 || segments < 3)
     throw std::invalid_argument("make_sphere: need radius > 0, rings >= 2, segments >= 3");
-  limits::check_triangle_count("a sphere of " + std::to_string(rings) + " rings and " + std::to_string(segments) + " segments",
-                               2 * std::uint64_t(segments) * std::uint64_t(rings - 1));
+  limits::check_triangle_count(
+      "a sphere of " + std::to_string(rings) + " rings and " + std::to_string(segments) + " segments",
+      2 * std::uint64_t(segments) * std::uint64_t(rings - 1));
   // Bottom pole to top pole keeps the outside on the profile's right.
   std::vector<ProfileRing> profile;
   for (int i = 0; i <= rings; ++i) {
@@ -117,9 +118,9 @@ Mesh make_lathe(const std::vector<Vec2d>& profile_in, int segments, bool closed_
   }
   if (total_length == 0) throw std::invalid_argument("make_lathe: profile sweeps no surface");
   // Each profile segment makes at most two triangles per lathe segment.
-  limits::check_triangle_count("a lathe of " + std::to_string(segments) + " segments and " +
-                                   std::to_string(segment_count) + " profile segments",
-                               2 * std::uint64_t(segments) * segment_count);
+  limits::check_triangle_count(
+      "a lathe of " + std::to_string(segments) + " segments and " + std::to_string(segment_count) + " profile segments",
+      2 * std::uint64_t(segments) * segment_count);
 
   // Walk the profile emitting, per point, the ring ending the incoming
   // segment and the ring starting the outgoing one: one ring where the

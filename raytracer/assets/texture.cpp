@@ -44,8 +44,7 @@ double Texture::height(double u, double v) const {
 Vec2d Texture::gradient(double u, double v) const {
   if (image.width <= 0 || image.height <= 0) return {0, 0};
   const double du = 1.0 / image.width, dv = 1.0 / image.height;
-  return {(height(u + du, v) - height(u - du, v)) / (2 * du),
-          (height(u, v + dv) - height(u, v - dv)) / (2 * dv)};
+  return {(height(u + du, v) - height(u - du, v)) / (2 * du), (height(u, v + dv) - height(u, v - dv)) / (2 * dv)};
 }
 
 }  // namespace rt

@@ -44,8 +44,8 @@ class Builder {
         std::sort(root.edges[axis].begin(), root.edges[axis].end());
       }
     });
-    int depth = params_.max_depth >= 0 ? params_.max_depth
-                                       : int(std::lround(8 + 1.3 * std::log2(std::max<std::size_t>(n, 1))));
+    int depth =
+        params_.max_depth >= 0 ? params_.max_depth : int(std::lround(8 + 1.3 * std::log2(std::max<std::size_t>(n, 1))));
     root.depth = std::min(depth, kBspStackSize - 1);
     if (threads == 1) return build_node(root);
     // Cells of at most this many triangles become subtrees of their own.
@@ -171,8 +171,8 @@ class Builder {
           double above_area = 2 * (d[o0] * d[o1] + (box.hi[axis] - t) * (d[o0] + d[o1]));
           double pb = below_area * inv_total, pa = above_area * inv_total;
           double bonus = (above == 0 || below == 0) ? params_.empty_bonus : 0;
-          double cost = params_.traversal_cost +
-                        params_.intersect_cost * (1 - bonus) * (pb * double(below) + pa * double(above));
+          double cost =
+              params_.traversal_cost + params_.intersect_cost * (1 - bonus) * (pb * double(below) + pa * double(above));
           if (cost < best_cost) best_cost = cost, best_axis = axis, best_t = t;
         }
         if (e[i].start == 1) ++below;

@@ -40,18 +40,30 @@ std::vector<Use> uses(const SceneDesc& d) {
   for (const ObjectDesc& o : d.objects) {
     auto use = [&](Feature f, const char* what) { out.push_back({f, &o.where, "object", &o.name, what}); };
     switch (o.mesh.kind) {
-      case MeshDesc::Kind::Box: use(Feature::Box, "is a box"); break;
-      case MeshDesc::Kind::Sphere: use(Feature::Sphere, "is a sphere"); break;
-      case MeshDesc::Kind::Lathe: use(Feature::Lathe, "is a lathe"); break;
-      case MeshDesc::Kind::Teapot: use(Feature::Teapot, "is a teapot"); break;
-      case MeshDesc::Kind::Obj: use(Feature::Obj, is_obj_file(o.mesh.file) ? "is an OBJ file" : "is a mesh file"); break;
+      case MeshDesc::Kind::Box:
+        use(Feature::Box, "is a box");
+        break;
+      case MeshDesc::Kind::Sphere:
+        use(Feature::Sphere, "is a sphere");
+        break;
+      case MeshDesc::Kind::Lathe:
+        use(Feature::Lathe, "is a lathe");
+        break;
+      case MeshDesc::Kind::Teapot:
+        use(Feature::Teapot, "is a teapot");
+        break;
+      case MeshDesc::Kind::Obj:
+        use(Feature::Obj, is_obj_file(o.mesh.file) ? "is an OBJ file" : "is a mesh file");
+        break;
     }
     if (o.material < 0 || o.material >= int(d.materials.size())) continue;
     const MaterialDesc& m = d.materials[o.material];
     auto shade = [&](Feature f, const char* what) { out.push_back({f, &o.where, "object", &o.name, what, &m.name}); };
-    if (m.specular[0] > 0 || m.specular[1] > 0 || m.specular[2] > 0) shade(Feature::Specular, "has a specular highlight");
+    if (m.specular[0] > 0 || m.specular[1] > 0 || m.specular[2] > 0)
+      shade(Feature::Specular, "has a specular highlight");
     // Transparency needs reflection too: total internal reflection reflects it.
-    if (m.reflectivity > 0 || m.transparency > 0) shade(Feature::Reflection, m.reflectivity > 0 ? "is reflective" : "is transparent");
+    if (m.reflectivity > 0 || m.transparency > 0)
+      shade(Feature::Reflection, m.reflectivity > 0 ? "is reflective" : "is transparent");
     if (m.transparency > 0) shade(Feature::Refraction, "is transparent");
   }
   return out;
@@ -90,7 +102,8 @@ void check_features(const SceneDesc& scene, unsigned built) {
     if (built & unsigned(f.feature)) continue;
     for (const Use& u : all)
       if (u.feature == f.feature) {
-        if (!first) first = &u;
+        if (!first)
+          first = &u;
         else {
           if (!others.empty()) others += ", ";
           others += std::string(f.name) + " (" + *u.where + ")";
@@ -101,7 +114,8 @@ void check_features(const SceneDesc& scene, unsigned built) {
   if (!first) return;
   // The lists as cmake takes them (quoted for the shell: ';').
   const std::string of = first->material ? " of material '" + *first->material + "'" : "";
-  throw InputError(*first->where + ": " + first->kind + " '" + *first->name + "'" + of + " " + first->what + ": it needs '" + std::string(name_of(first->feature)) +
+  throw InputError(*first->where + ": " + first->kind + " '" + *first->name + "'" + of + " " + first->what +
+                   ": it needs '" + std::string(name_of(first->feature)) +
                    "', which this build of the ray tracer leaves out (-DRT_FEATURES=\"" + feature_list(built) + "\")" +
                    (others.empty() ? "" : "; also missing: " + others) +
                    "\n  rebuild with -DRT_FEATURES=all (the default), or for this scene with -DRT_FEATURES=\"" +

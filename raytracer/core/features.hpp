@@ -32,11 +32,16 @@ struct FeatureName {
   Feature feature;
   std::string_view name;
 };
-inline constexpr FeatureName kFeatureNames[] = {
-    {Feature::Box, "box"},           {Feature::Sphere, "sphere"},         {Feature::Lathe, "lathe"},
-    {Feature::Teapot, "teapot"},     {Feature::Obj, "obj"},               {Feature::Specular, "specular"},
-    {Feature::Reflection, "reflection"}, {Feature::Refraction, "refraction"}, {Feature::Texture, "texture"},
-    {Feature::Bump, "bump"}};
+inline constexpr FeatureName kFeatureNames[] = {{Feature::Box, "box"},
+                                                {Feature::Sphere, "sphere"},
+                                                {Feature::Lathe, "lathe"},
+                                                {Feature::Teapot, "teapot"},
+                                                {Feature::Obj, "obj"},
+                                                {Feature::Specular, "specular"},
+                                                {Feature::Reflection, "reflection"},
+                                                {Feature::Refraction, "refraction"},
+                                                {Feature::Texture, "texture"},
+                                                {Feature::Bump, "bump"}};
 inline constexpr unsigned kAllFeatures = (1u << std::size(kFeatureNames)) - 1;
 
 // "box,sphere" -> its bits; an unknown name throws, which at compile time is

@@ -54,8 +54,7 @@ struct Motion {
   // Rotation applied to a plain vector (for scene set-up only).
   Vec3d rotate(const Vec3d& v) const {
     auto R = matrix();
-    return {R[0][0] * v[0] + R[0][1] * v[1] + R[0][2] * v[2],
-            R[1][0] * v[0] + R[1][1] * v[1] + R[1][2] * v[2],
+    return {R[0][0] * v[0] + R[0][1] * v[1] + R[0][2] * v[2], R[1][0] * v[0] + R[1][1] * v[1] + R[1][2] * v[2],
             R[2][0] * v[0] + R[2][1] * v[1] + R[2][2] * v[2]};
   }
 };

@@ -24,8 +24,8 @@ struct RayObserver {
   // primary, reflected and refracted rays, and for a shadow ray the face its
   // any-hit query found first (not necessarily the nearest); kNoFace if none.
   // `t` is the nearest hit's parameter (+inf if none; for shadow rays +inf).
-  virtual void ray(RayKind kind, int depth, const typename M::Line& line, F tmin, F tmax, uint32_t skip,
-                   uint32_t face, F t) = 0;
+  virtual void ray(RayKind kind, int depth, const typename M::Line& line, F tmin, F tmax, uint32_t skip, uint32_t face,
+                   F t) = 0;
 };
 
 }  // namespace rt

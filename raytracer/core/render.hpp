@@ -76,7 +76,8 @@ class Renderer {
 
   // `scene` must outlive the renderer (materials and textures are used from it).
   // Throws std::invalid_argument for sizes or a depth over limits.hpp's.
-  Renderer(const LoadedScene& scene, RenderSettings s) : scene_(scene), world_(scene, s.local_frame, s.build_threads), s_(s) {
+  Renderer(const LoadedScene& scene, RenderSettings s)
+      : scene_(scene), world_(scene, s.local_frame, s.build_threads), s_(s) {
     if (std::string problem = limits::image_size_problem(s.width, s.height); !problem.empty())
       throw std::invalid_argument(problem);
     if (s.max_depth < 0 || s.max_depth > limits::kMaxDepth || s.tile_size < 1)
@@ -91,7 +92,8 @@ class Renderer {
     for (const LightDesc& l : d.lights) light_colors_.push_back(Color(l.color));
     for (int y = 0; y < s.height; y += s.tile_size)
       for (int x = 0; x < s.width; x += s.tile_size)
-        tiles_.push_back({x, y, std::min(x + s.tile_size, s.width), std::min(y + s.tile_size, s.height), int(tiles_.size())});
+        tiles_.push_back(
+            {x, y, std::min(x + s.tile_size, s.width), std::min(y + s.tile_size, s.height), int(tiles_.size())});
     records_.resize(tiles_.size());
   }
 
@@ -184,7 +186,7 @@ class Renderer {
   enum class Pass { Direct, Record, Replay };
   struct Ctx {
     RayCounts& counts;
-    std::vector<uint32_t>* record;      // Record: appended
+    std::vector<uint32_t>* record;        // Record: appended
     const std::vector<uint32_t>* replay;  // Replay: read in order
     std::size_t next;
     RayObserver<M>* observer;  // observe() only: every ray is reported to it

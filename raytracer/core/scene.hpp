@@ -39,14 +39,14 @@ struct MaterialDesc {
 
 struct MeshDesc {
   enum class Kind { Teapot, Lathe, Sphere, Box, Obj } kind = Kind::Sphere;
-  std::string file;                // teapot patches or OBJ, resolved path
-  int subdivisions = 6;            // teapot
-  double radius = 1;               // sphere
-  int rings = 16, segments = 24;   // sphere, lathe (segments)
-  Vec3d half_extents{1, 1, 1};     // box
-  std::vector<Vec2d> profile;      // lathe (radius, height)
-  bool closed_profile = true;      // lathe
-  double scale = 1;                // uniform scale of the mesh data at load
+  std::string file;               // teapot patches or OBJ, resolved path
+  int subdivisions = 6;           // teapot
+  double radius = 1;              // sphere
+  int rings = 16, segments = 24;  // sphere, lathe (segments)
+  Vec3d half_extents{1, 1, 1};    // box
+  std::vector<Vec2d> profile;     // lathe (radius, height)
+  bool closed_profile = true;     // lathe
+  double scale = 1;               // uniform scale of the mesh data at load
 };
 
 struct ObjectDesc {
@@ -91,8 +91,8 @@ std::string resolve_path(const std::string& name, const std::string& scene_file)
 // The loaded assets, in plain numbers, shared by every model.
 struct LoadedScene {
   SceneDesc desc;
-  std::vector<Mesh> meshes;               // one per object, object coordinates
-  std::vector<std::size_t> dropped;       // degenerate triangles dropped, per object
+  std::vector<Mesh> meshes;                                     // one per object, object coordinates
+  std::vector<std::size_t> dropped;                             // degenerate triangles dropped, per object
   std::vector<std::shared_ptr<const Texture>> textures, bumps;  // per material (null if none)
   std::size_t triangles() const;
   std::size_t dropped_total() const;

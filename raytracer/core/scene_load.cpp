@@ -29,8 +29,8 @@ void check_frame(const LoadedScene& scene) {
   for (const ObjectDesc& o : d.objects)
     if (length(o.motion.t) > length(farthest->motion.t)) farthest = &o;
   if (!(r >= limits::kMinExtent))
-    throw InputError(farthest->where + ": the objects are " + limits::number_text(2 * r) + " across, under the limit of " +
-                     limits::number_text(2 * limits::kMinExtent));
+    throw InputError(farthest->where + ": the objects are " + limits::number_text(2 * r) +
+                     " across, under the limit of " + limits::number_text(2 * limits::kMinExtent));
   const double offset = length(frame.origin);
   if (!(offset <= limits::kMaxOffsetRatio * r))
     throw InputError(farthest->where + ": the objects' centre is " + limits::number_text(offset) +

@@ -68,7 +68,8 @@ class Fields {
   // A position or translation: within limits::kMaxMagnitude of the origin.
   Vec3d point(std::size_t i) const {
     Vec3d p = vec3(i);
-    if (!(detail::length(p) <= limits::kMaxMagnitude)) fail("'" + word(0) + "' is beyond " + limits::magnitude_limit_text());
+    if (!(detail::length(p) <= limits::kMaxMagnitude))
+      fail("'" + word(0) + "' is beyond " + limits::magnitude_limit_text());
     return p;
   }
   double length(std::size_t i) const {
@@ -168,7 +169,7 @@ struct MaterialRef {
 struct ObjectState {
   ObjectDesc desc;
   bool have_mesh = false;
-  int index = 0;                     // in SceneDesc::objects
+  int index = 0;  // in SceneDesc::objects
   std::vector<MaterialRef>* refs = nullptr;
 
   // The object's mesh line: one per object.
@@ -202,7 +203,8 @@ const Keyword<ObjectState> kObjectKeywords[] = {
        m.radius = f.length(1);
        m.rings = f.integer(2);
        m.segments = f.integer(3);
-       if (!(m.radius > 0) || m.rings < 2 || m.segments < 3) f.fail("sphere needs radius > 0, rings >= 2, segments >= 3");
+       if (!(m.radius > 0) || m.rings < 2 || m.segments < 3)
+         f.fail("sphere needs radius > 0, rings >= 2, segments >= 3");
      }},
     {"box", 3,
      [](const Fields& f, ObjectState& o) {
@@ -220,9 +222,12 @@ const Keyword<ObjectState> kObjectKeywords[] = {
        m.kind = MeshDesc::Kind::Lathe;
        m.segments = f.integer(1);
        if (m.segments < 3) f.fail("lathe segments must be >= 3");
-       if (f.word(2) == "closed") m.closed_profile = true;
-       else if (f.word(2) == "open") m.closed_profile = false;
-       else f.fail("lathe profile must be 'closed' or 'open', got '" + f.word(2) + "'");
+       if (f.word(2) == "closed")
+         m.closed_profile = true;
+       else if (f.word(2) == "open")
+         m.closed_profile = false;
+       else
+         f.fail("lathe profile must be 'closed' or 'open', got '" + f.word(2) + "'");
        for (std::size_t i = 3; i < f.size(); i += 2) {
          double r = f.length(i), h = f.length(i + 1);
          if (r < 0) f.fail("lathe radius must be >= 0");
@@ -236,7 +241,10 @@ const Keyword<ObjectState> kObjectKeywords[] = {
        o.desc.mesh.scale = f.number(1);
        if (!(o.desc.mesh.scale > 0)) f.fail("scale must be positive");
      }},
-    {"material", 1, [](const Fields& f, ObjectState& o) { o.refs->push_back({o.index, f.word(1), f.line()}); }},
+    {"material", 1,
+     [](const Fields& f, ObjectState& o) {
+       o.refs->push_back({o.index, f.word(1), f.line()});
+     }},
     {"rotate", 4,
      [](const Fields& f, ObjectState& o) {
        Vec3d axis = f.vec3(1);
@@ -319,7 +327,8 @@ class Parser {
   void image(const Fields& f) {
     scene_.width = f.integer(1);
     scene_.height = f.integer(2);
-    if (std::string problem = limits::image_size_problem(scene_.width, scene_.height); !problem.empty()) f.fail(problem);
+    if (std::string problem = limits::image_size_problem(scene_.width, scene_.height); !problem.empty())
+      f.fail(problem);
   }
   void depth(const Fields& f) {
     scene_.max_depth = f.integer(1);

@@ -45,7 +45,7 @@ struct World {
   std::vector<MeshData> meshes;
   std::vector<Point> lights;
   typename M::Transform camera;
-  LocalFrame frame;  // the model's coordinates are frame.point(world coordinates)
+  LocalFrame frame;   // the model's coordinates are frame.point(world coordinates)
   double radius = 1;  // of the whole scene, in the frame, for epsilons
   std::size_t triangles = 0;
 
@@ -111,13 +111,16 @@ struct World {
           double N2 = (N[0] * N[0] + N[1] * N[1] + N[2] * N[2]) / unit;
           Vec3d m1{0, 0, 0}, m2{0, 0, 0};
           if (N2 > 0) {
-            m1 = {(e2[1] * N[2] - e2[2] * N[1]) / N2, (e2[2] * N[0] - e2[0] * N[2]) / N2, (e2[0] * N[1] - e2[1] * N[0]) / N2};
-            m2 = {(N[1] * e1[2] - N[2] * e1[1]) / N2, (N[2] * e1[0] - N[0] * e1[2]) / N2, (N[0] * e1[1] - N[1] * e1[0]) / N2};
+            m1 = {(e2[1] * N[2] - e2[2] * N[1]) / N2, (e2[2] * N[0] - e2[0] * N[2]) / N2,
+                  (e2[0] * N[1] - e2[1] * N[0]) / N2};
+            m2 = {(N[1] * e1[2] - N[2] * e1[1]) / N2, (N[2] * e1[0] - N[0] * e1[2]) / N2,
+                  (N[0] * e1[1] - N[1] * e1[0]) / N2};
           }
           double du1 = uv[1][0] - uv[0][0], du2 = uv[2][0] - uv[0][0];
           double dv1 = uv[1][1] - uv[0][1], dv2 = uv[2][1] - uv[0][1];
           auto g = [&](double a, double b) {
-            return M::rotate(T, M::direction(F(a * m1[0] + b * m2[0]), F(a * m1[1] + b * m2[1]), F(a * m1[2] + b * m2[2])));
+            return M::rotate(
+                T, M::direction(F(a * m1[0] + b * m2[0]), F(a * m1[1] + b * m2[1]), F(a * m1[2] + b * m2[2])));
           };
           md.grad_u.push_back(g(du1, du2));
           md.grad_v.push_back(g(dv1, dv2));
@@ -146,7 +149,8 @@ struct World {
     }
     // Camera: a right-handed frame (right, up, back) at the eye, as a model transformation.
     const auto [right, up, back] = camera_frame(d.camera);
-    std::array<std::array<double, 3>, 3> R{{{right[0], up[0], back[0]}, {right[1], up[1], back[1]}, {right[2], up[2], back[2]}}};
+    std::array<std::array<double, 3>, 3> R{
+        {{right[0], up[0], back[0]}, {right[1], up[1], back[1]}, {right[2], up[2], back[2]}}};
     camera = M::transform(Motion::from_matrix(R, frame.point(d.camera.position)));
     // Relative to the scene only: an absolute floor would stop tolerances
     // from scaling with a tiny scene. A scene of one point gets 1.

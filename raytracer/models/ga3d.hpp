@@ -72,7 +72,9 @@ struct GA3D {
 
   // The scalar of a scalar-valued result (plain F in specialized, an mv in generic).
   template <class X>
-  static F scalar(const X& x) { return F(x); }
+  static F scalar(const X& x) {
+    return F(x);
+  }
 
   using Point = vector;
   using Direction = vector;
@@ -110,9 +112,9 @@ struct GA3D {
     return {a, scale(d, F(1) / norm(d))};
   }
   static Plane plane(const Point& at, const Direction& n) {
-    bivector b = undual(n);                   // the plane orthogonal to n: b* = n
-    b = scale(b, F(1) / norm(b));             // unit
-    return {b, scalar(dual(op(at, b)))};      // delta = (at ^ b)*
+    bivector b = undual(n);               // the plane orthogonal to n: b* = n
+    b = scale(b, F(1) / norm(b));         // unit
+    return {b, scalar(dual(op(at, b)))};  // delta = (at ^ b)*
   }
   static Sphere sphere(const Point& c, F rho) { return {c, rho, F(1) / (rho * rho)}; }
   static Triangle triangle(const Point& a, const Point& b, const Point& c) {
@@ -146,7 +148,7 @@ struct GA3D {
     double phi;
     m.axis_angle(axis, phi);
     bivector b = undual(direction(F(axis[0]), F(axis[1]), F(axis[2])));  // the unit plane of rotation
-    rotor R = exp(scale(b, F(-phi / 2)));                                 // R = exp(-phi/2 b)
+    rotor R = exp(scale(b, F(-phi / 2)));                                // R = exp(-phi/2 b)
     return {R, reverse(R), point(F(m.t[0]), F(m.t[1]), F(m.t[2]))};
   }
   // (13) v' = R v R^-1 = R v R~ (R is unit); a direction is only rotated.
@@ -176,8 +178,8 @@ struct GA3D {
   // ---- intersections ----
   // Line-plane (16): q_i = q_l - (((q_l ^ b)* - delta) / (u ^ b)*) u, here as its parameter.
   static Crossing<F> cross(const Line& l, const Plane& p) {
-    F ub = scalar(dual(op(l.u, p.b)));             // (u ^ b)*
-    F sd = scalar(dual(op(l.q, p.b))) - p.delta;   // (q_l ^ b)* - delta
+    F ub = scalar(dual(op(l.u, p.b)));            // (u ^ b)*
+    F sd = scalar(dual(op(l.q, p.b))) - p.delta;  // (q_l ^ b)* - delta
     if (ub == 0) return {std::numeric_limits<F>::infinity(), sd > 0};
     return {-sd / ub, ub < 0};
   }
@@ -201,10 +203,10 @@ struct GA3D {
   // Line-triangle: (16) against the supporting plane, then the inside test
   // by the barycentric weights b1 = (q_i - a) . m1, b2 = (q_i - a) . m2.
   static bool intersect(const Line& l, const Triangle& tri, F tmin, F tmax, TriangleHit<GA3D>& hit) {
-    F ub = scalar(dual(op(l.u, tri.p.b)));                             // (u ^ b)*
-    F t = -(scalar(dual(op(l.q, tri.p.b))) - tri.p.delta) / ub;       // (16)
-    if (!(t > tmin && t < tmax)) return false;  // also rejects NaN (parallel, degenerate)
-    vector qi = add(l.q, scale(l.u, t));        // (16)
+    F ub = scalar(dual(op(l.u, tri.p.b)));                       // (u ^ b)*
+    F t = -(scalar(dual(op(l.q, tri.p.b))) - tri.p.delta) / ub;  // (16)
+    if (!(t > tmin && t < tmax)) return false;                   // also rejects NaN (parallel, degenerate)
+    vector qi = add(l.q, scale(l.u, t));                         // (16)
     F b1 = scalar(lc(tri.m1, qi)) - tri.d1;
     F b2 = scalar(lc(tri.m2, qi)) - tri.d2;
     if (!inside_triangle(b1, b2)) return false;
@@ -217,8 +219,7 @@ struct GA3D {
   // The test below in coordinates (core/lanes.hpp): the plane (x ^ b)* -
   // delta of (16) and the weights m1 . x - d1, m2 . x - d2, their
   // coefficients the products with the basis vectors.
-  static TriangleForm<F> triangle_form(const Triangle& tri)
-  {
+  static TriangleForm<F> triangle_form(const Triangle& tri) {
     TriangleForm<F> f;
     for (int k = 0; k < 3; ++k) {
       vector e = direction(F(k == 0), F(k == 1), F(k == 2));
@@ -239,7 +240,7 @@ struct GA3D {
     vector dc = sub(qc, s.c);
     F dn2 = scalar(lc(dc, dc)) * s.inv_rho2;  // (8)
     if (dn2 > 1) return false;
-    F h = s.rho * std::sqrt(F(1) - dn2);      // (9)
+    F h = s.rho * std::sqrt(F(1) - dn2);  // (9)
     t0 = tc - h;
     t1 = tc + h;
     return true;
@@ -251,7 +252,7 @@ struct GA3D {
   }
   // Snell's law: n = b*, then equation (12) as in 3D LA.
   static bool refract(const Line& l, const Plane& p, const Point& at, F eta, Line& out) {
-    vector n = dual(p.b);                          // n = b*
+    vector n = dual(p.b);  // n = b*
     F nu = scalar(lc(n, l.u));
     F k = F(1) - eta * eta + nu * nu * eta * eta;  // (12), the radicand
     if (k < 0) return false;                       // total internal reflection

@@ -141,7 +141,7 @@ struct GA4D {
   static Point point(F x, F y, F z) { return A::from(typename typed::point{x, y, z}); }  // (31) q + e0
   static Direction direction(F x, F y, F z) { return A::from(typename typed::direction{x, y, z}); }
   static Line line(const Point& a, const Point& b) {
-    Blade2 l = op(a, b);       // (32) l = q1 ^ q2
+    Blade2 l = op(a, b);           // (32) l = q1 ^ q2
     Direction u = lc(A::e0(), l);  // e0 . l = q2 - q1, made unit with l
     F s = F(1) / norm(u);
     return {a, scale(l, s), scale(u, s)};
@@ -159,11 +159,12 @@ struct GA4D {
       tri.pd = tri.w1 = tri.w2 = A::from(typename typed::vector{0, 0, 0, 0});
       return tri;
     }
-    tri.pd = dual(op(a, scale(B, F(-1) / std::sqrt(B2))));  // (33) p = a ^ c ^ b = -(a ^ ((b - a) ^ (c - a))), made unit
+    tri.pd =
+        dual(op(a, scale(B, F(-1) / std::sqrt(B2))));  // (33) p = a ^ c ^ b = -(a ^ ((b - a) ^ (c - a))), made unit
     // B^-1 = ~B / |B|^2 = -B / |B|^2
     Direction m1 = scale(lc(e2, B), F(-1) / B2);  // m1 = e2 . B^-1:     b1 = ((x - a) ^ e2) B^-1 = (x - a) . m1
     Direction m2 = scale(lc(e1, B), F(1) / B2);   // m2 = -(e1 . B^-1):  b2 = (e1 ^ (x - a)) B^-1 = (x - a) . m2
-    tri.w1 = lc(a, op(A::e0(), m1));  // a . (e0 ^ m1) = m1 - (a . m1) e0, so x . w1 = (x - a) . m1
+    tri.w1 = lc(a, op(A::e0(), m1));              // a . (e0 ^ m1) = m1 - (a . m1) e0, so x . w1 = (x - a) . m1
     tri.w2 = lc(a, op(A::e0(), m2));
     return tri;
   }
@@ -191,8 +192,7 @@ struct GA4D {
   // exactly (1, 0, 0, 0), so its e0 coordinate is exactly 1 and its
   // Euclidean coordinates are those of the moved point.
   template <class X>
-    requires(std::is_same_v<X, Point> || std::is_same_v<X, Plane>)
-  static X apply(const Transform& M, const X& x) {
+  requires(std::is_same_v<X, Point> || std::is_same_v<X, Plane>) static X apply(const Transform& M, const X& x) {
     auto y = apply_om(M, x);  // (35)
     if constexpr (std::is_same_v<decltype(y), X>)
       return y;
@@ -237,9 +237,9 @@ struct GA4D {
   // Line-plane (36) q = p* . l, as its parameter t = -(r . p*) / (u . p*)
   // (see the header comment).
   static Crossing<F> cross(const Line& l, const Plane& p) {
-    auto pd = dual(p);          // p* = n - delta e0
-    F pu = F(lc(dir(l), pd));   // u . p* = u . n
-    F pr = F(lc(l.r, pd));      // r . p*, the signed distance of r
+    auto pd = dual(p);         // p* = n - delta e0
+    F pu = F(lc(dir(l), pd));  // u . p* = u . n
+    F pr = F(lc(l.r, pd));     // r . p*, the signed distance of r
     if (pu == 0) return {std::numeric_limits<F>::infinity(), pr > 0};
     return {-pr / pu, pu < 0};  // (36)
   }
@@ -265,10 +265,10 @@ struct GA4D {
   // by the barycentric weights b1 = q . w1, b2 = q . w2.
   static bool intersect(const Line& l, const Triangle& tri, F tmin, F tmax, TriangleHit<GA4D>& hit) {
     const Direction& u = dir(l);
-    const Vector4& pd = tri.pd;                           // p*
-    F t = -F(lc(l.r, pd)) / F(lc(u, pd));                 // (36)
-    if (!(t > tmin && t < tmax)) return false;            // also rejects NaN (parallel, degenerate)
-    Point q = add(l.r, scale(u, t));                      // (36) q = p* . l / (e0 . (p* . l))
+    const Vector4& pd = tri.pd;                 // p*
+    F t = -F(lc(l.r, pd)) / F(lc(u, pd));       // (36)
+    if (!(t > tmin && t < tmax)) return false;  // also rejects NaN (parallel, degenerate)
+    Point q = add(l.r, scale(u, t));            // (36) q = p* . l / (e0 . (p* . l))
     F b1 = F(lc(q, tri.w1));
     F b2 = F(lc(q, tri.w2));
     if (!inside_triangle(b1, b2)) return false;
@@ -281,8 +281,7 @@ struct GA4D {
   // The test below in coordinates (core/lanes.hpp): x . p* of (36) and the
   // weights x . w1, x . w2 for the point x + e0, their coefficients the
   // products with e0 and the basis directions.
-  static TriangleForm<F> triangle_form(const Triangle& tri)
-  {
+  static TriangleForm<F> triangle_form(const Triangle& tri) {
     TriangleForm<F> f;
     const Point o = point(0, 0, 0);  // e0
     for (int k = 0; k < 3; ++k) {
@@ -299,17 +298,17 @@ struct GA4D {
   // Line-sphere (37)-(40), reported as the parameters of q-+.
   static bool intersect(const Line& l, const Sphere& s, F& t0, F& t1) {
     const Direction& u = dir(l);
-    Direction t = sub(s.c, A::e0());                             // t = q_s - e0
-    Blade2 lt = sub(l.l, op(t, u));                              // (37) l_t = l - t ^ (e0 . l)
+    Direction t = sub(s.c, A::e0());  // t = q_s - e0
+    Blade2 lt = sub(l.l, op(t, u));   // (37) l_t = l - t ^ (e0 . l)
     // (38) (e0 . l_t) l_t^-1, with l_t^-1 = ~l_t / (l_t ~l_t) taken as ~l_t:
     // the scalar 1 / (l_t ~l_t) cancels in the normalisation below.
     Vector4 o = lc(lc(A::e0(), lt), reverse(lt));
-    Vector4 qc = add(scale(o, F(1) / F(lc(A::e0(), o))), t);     // (38) q_c, normalised, + t
+    Vector4 qc = add(scale(o, F(1) / F(lc(A::e0(), o))), t);  // (38) q_c, normalised, + t
     Vector4 d = sub(qc, s.c);
-    F dn2 = F(lc(d, d)) * s.inv_rho2;                            // (39)
+    F dn2 = F(lc(d, d)) * s.inv_rho2;  // (39)
     if (dn2 > 1) return false;
-    F h = s.rho * std::sqrt(F(1) - dn2);                         // (40) q-+ = q_c -+ rho sqrt(1 - dn^2) (e0 . l)
-    F tc = F(lc(sub(qc, l.r), u));                               // q_c = r + tc u
+    F h = s.rho * std::sqrt(F(1) - dn2);  // (40) q-+ = q_c -+ rho sqrt(1 - dn^2) (e0 . l)
+    F tc = F(lc(sub(qc, l.r), u));        // q_c = r + tc u
     t0 = tc - h;
     t1 = tc + h;
     return true;
@@ -320,17 +319,17 @@ struct GA4D {
   // origin, reflect there, translate back.
   static Line reflect(const Line& l, const Plane& p, const Point& at) {
     // (41) q = p* . l / (e0 . (p* . l)) is `at`, the hit point
-    Direction t = sub(at, A::e0());              // (42) t = q - e0
-    OLine lt = op(A::e0(), dir(l));              // (43) l_t = l - t ^ (e0 . l) = e0 ^ (e0 . l)
-    OPlane pt = op(A::e0(), lc(A::e0(), p));     // (44) p_t = p - t ^ (e0 . p) = e0 ^ (e0 . p)
-    OLine lr = apply_unit_versor(pt, lt);        // (45) l_t' = p_t l_t p_t^-1 = p_t l_t ~p_t
+    Direction t = sub(at, A::e0());                         // (42) t = q - e0
+    OLine lt = op(A::e0(), dir(l));                         // (43) l_t = l - t ^ (e0 . l) = e0 ^ (e0 . l)
+    OPlane pt = op(A::e0(), lc(A::e0(), p));                // (44) p_t = p - t ^ (e0 . p) = e0 ^ (e0 . p)
+    OLine lr = apply_unit_versor(pt, lt);                   // (45) l_t' = p_t l_t p_t^-1 = p_t l_t ~p_t
     return make_line(at, add(lr, op(t, lc(A::e0(), lr))));  // (46) l' = l_t' + t ^ (e0 . l_t')
   }
   // Snell's law (4.4.5): u = e0 . l refracted by (12) with n = (e0 . p) I3,
   // the new line rebuilt from the point q = at.
   static bool refract(const Line& l, const Plane& p, const Point& at, F eta, Line& out) {
     const Direction& u = dir(l);
-    Direction n = lc(lc(A::e0(), p), A::I3());     // n = (e0 . p) I3, the 3D undual of the attitude
+    Direction n = lc(lc(A::e0(), p), A::I3());  // n = (e0 . p) I3, the 3D undual of the attitude
     F nu = F(lc(n, u));
     F k = F(1) - eta * eta + nu * nu * eta * eta;  // (12), the radicand
     if (k < 0) return false;                       // total internal reflection

@@ -125,7 +125,7 @@ struct GA5D {
   using Sphere = typename A::dualSphere;
   using Transform = typename A::versor;
   struct Triangle {
-    Plane p;                        // the face's plane
+    Plane p;                       // the face's plane
     typename A::dualPlane m1, m2;  // edge planes: q . m1* = barycentric weight of corner 1, q . m2* of corner 2
   };
 
@@ -135,19 +135,21 @@ struct GA5D {
   }
   RT_GA5D_INLINE static Direction direction(F x, F y, F z) { return A::from(typename typed::freeVector{x, y, z}); }
   RT_GA5D_INLINE static Line line(const Point& a, const Point& b) {
-    auto l = op(op(a, b), A::einf());                      // (50) l = q1 ^ q2 ^ e_inf
+    auto l = op(op(a, b), A::einf());                     // (50) l = q1 ^ q2 ^ e_inf
     return {scale(l, F(1) / std::sqrt(F(lc(l, l)))), a};  // l . l = |q2 - q1|^2
   }
   RT_GA5D_INLINE static Plane plane(const Point& at, const Direction& n) {
-    auto p = lc(at, n);                 // at . (n ^ e_inf) = -(n + (n . at) ni), normal to n through at
+    auto p = lc(at, n);                  // at . (n ^ e_inf) = -(n + (n . at) ni), normal to n through at
     return {scale(p, F(-1) / norm(p))};  // p* = n + delta ni with |n| = 1
   }
-  RT_GA5D_INLINE static Sphere sphere(const Point& c, F rho) {  // s* = q_s + 1/2 rho^2 e_inf: the point's ni coordinate lowered
+  RT_GA5D_INLINE static Sphere sphere(const Point& c,
+                                      F rho) {  // s* = q_s + 1/2 rho^2 e_inf: the point's ni coordinate lowered
     return A::from(typename typed::dualSphere{c.get(c3ga::blade::e1), c.get(c3ga::blade::e2), c.get(c3ga::blade::e3),
                                               c.get(c3ga::blade::ni) - F(0.5) * rho * rho});
   }
   RT_GA5D_INLINE static Triangle triangle(const Point& a, const Point& b, const Point& c) {
-    auto p = dual(op(c, op(op(a, b), A::einf())));  // p = q1 ^ q2 ^ q3 ^ e_inf; p* = N + (N . q1) ni, N = (q2-q1)x(q3-q1)
+    auto p =
+        dual(op(c, op(op(a, b), A::einf())));  // p = q1 ^ q2 ^ q3 ^ e_inf; p* = N + (N . q1) ni, N = (q2-q1)x(q3-q1)
     F weight = norm(p);
     Triangle tri;
     if (!(weight > 0) || !std::isfinite(weight)) {  // degenerate: a plane no line can meet
@@ -176,15 +178,24 @@ struct GA5D {
     double phi;
     m.axis_angle(axis, phi);
     // R = exp(-1/2 phi b), b = a I3 the unit bivector of the rotation plane (axis a)
-    auto R = exp(A::from(typename typed::bivector{F(-0.5 * phi * axis[2]), F(-0.5 * phi * axis[0]), F(-0.5 * phi * axis[1])}));
+    auto R = exp(
+        A::from(typename typed::bivector{F(-0.5 * phi * axis[2]), F(-0.5 * phi * axis[0]), F(-0.5 * phi * axis[1])}));
     // (53) T = 1 + 1/2 t ^ e_inf: its e_i^ni coordinates are -1/2 t_i
     auto T = A::from(typename typed::translator{F(-0.5 * m.t[0]), F(-0.5 * m.t[1]), F(-0.5 * m.t[2])});
     return gp(T, R);  // first the rotation, then the translation
   }
-  RT_GA5D_INLINE static Point apply(const Transform& V, const Point& q) { return as_point(apply_unit_versor(V, q)); }  // (54)
-  RT_GA5D_INLINE static Direction rotate(const Transform& V, const Direction& d) { return apply_unit_versor(V, d); }   // (54)
-  RT_GA5D_INLINE static Line apply(const Transform& V, const Line& l) { return {apply_unit_versor(V, l.l), apply(V, l.q)}; }  // (54)
-  RT_GA5D_INLINE static Plane apply(const Transform& V, const Plane& p) { return {apply_unit_versor(V, p.dual)}; }  // (54)
+  RT_GA5D_INLINE static Point apply(const Transform& V, const Point& q) {
+    return as_point(apply_unit_versor(V, q));
+  }  // (54)
+  RT_GA5D_INLINE static Direction rotate(const Transform& V, const Direction& d) {
+    return apply_unit_versor(V, d);
+  }  // (54)
+  RT_GA5D_INLINE static Line apply(const Transform& V, const Line& l) {
+    return {apply_unit_versor(V, l.l), apply(V, l.q)};
+  }  // (54)
+  RT_GA5D_INLINE static Plane apply(const Transform& V, const Plane& p) {
+    return {apply_unit_versor(V, p.dual)};
+  }  // (54)
   // V1, then V2: V = V2 V1, as (53) composes T R.
   RT_GA5D_INLINE static Transform compose(const Transform& V1, const Transform& V2) { return gp(V2, V1); }
   // V unit again, V / sqrt(<V ~V>_0), so that V^-1 = ~V holds as (54) assumes. (The grade-4 part
@@ -205,9 +216,10 @@ struct GA5D {
   RT_GA5D_INLINE static AxisLine<F> axis_line(const Line& l) {
     AxisLine<F> a;
     for (int k = 0; k < 3; ++k) {
-      Plane p{A::from(typename typed::dualPlane{F(k == 0), F(k == 1), F(k == 2), F(0)})};  // x_k = 0: p* = n + delta ni = e_k
-      a.s[k] = F(lc(l.q, p.dual));                                                        // q_l . p*
-      a.u[k] = F(lc(A::E0(), lc(p.dual, l.l)));  // (e_inf ^ e0) . (p* . l)  (56)
+      Plane p{A::from(
+          typename typed::dualPlane{F(k == 0), F(k == 1), F(k == 2), F(0)})};  // x_k = 0: p* = n + delta ni = e_k
+      a.s[k] = F(lc(l.q, p.dual));                                             // q_l . p*
+      a.u[k] = F(lc(A::E0(), lc(p.dual, l.l)));                                // (e_inf ^ e0) . (p* . l)  (56)
       a.w[k] = F(1) / a.u[k];
     }
     return a;
@@ -237,8 +249,7 @@ struct GA5D {
   // The test below in coordinates (core/lanes.hpp): q . p* of (56) and the
   // weights q . m1*, q . m2* for the point q of x (49), their coefficients
   // the products with e0 and the basis directions.
-  RT_GA5D_INLINE static TriangleForm<F> triangle_form(const Triangle& tri)
-  {
+  RT_GA5D_INLINE static TriangleForm<F> triangle_form(const Triangle& tri) {
     TriangleForm<F> f;
     const Point o = point(0, 0, 0);  // e0
     for (int k = 0; k < 3; ++k) {
@@ -274,19 +285,23 @@ struct GA5D {
     F w = F(lc(A::E0(), f));
     auto ln = w != 0 ? scale(dual(lc(f, undual(p.dual))), F(1) / w)  // (65) the normal line
                      : op(at, op(p.dual, A::einf()));                // (parallel: through at)
-    F c = F(lc(l.l, ln));                                       // l . l_n
-    F k = F(1) - eta * eta + c * c * eta * eta;                 // (66), the radicand
-    if (k < 0) return false;                                    // total internal reflection
+    F c = F(lc(l.l, ln));                                            // l . l_n
+    F k = F(1) - eta * eta + c * c * eta * eta;                      // (66), the radicand
+    if (k < 0) return false;                                         // total internal reflection
     F s = (c < 0 ? F(-1) : F(1)) * std::sqrt(k) - c * eta;
     out = {add(scale(ln, s), scale(l.l, eta)), at};  // (66) l' = (sign(l.l_n) sqrt(..) - (l.l_n) eta) l_n + eta l
     return true;
   }
 
   // ---- angles and distances ----
-  RT_GA5D_INLINE static F cos_angle(const Line& l, const Plane& p) { return F(lc(A::E0(), lc(p.dual, l.l))); }  // (e_inf ^ e0) . (p* . l)
-  RT_GA5D_INLINE static F cos_angle(const Line& a, const Line& b) { return F(lc(a.l, b.l)); }              // l1 . l2
-  RT_GA5D_INLINE static F distance(const Point& a, const Point& b) { return std::sqrt(F(-2) * F(sp(a, b))); }  // X . Y = -1/2 d^2
-  RT_GA5D_INLINE static F signed_distance(const Point& q, const Plane& p) { return F(lc(q, p.dual)); }          // X . p*
+  RT_GA5D_INLINE static F cos_angle(const Line& l, const Plane& p) {
+    return F(lc(A::E0(), lc(p.dual, l.l)));
+  }  // (e_inf ^ e0) . (p* . l)
+  RT_GA5D_INLINE static F cos_angle(const Line& a, const Line& b) { return F(lc(a.l, b.l)); }  // l1 . l2
+  RT_GA5D_INLINE static F distance(const Point& a, const Point& b) {
+    return std::sqrt(F(-2) * F(sp(a, b)));
+  }  // X . Y = -1/2 d^2
+  RT_GA5D_INLINE static F signed_distance(const Point& q, const Plane& p) { return F(lc(q, p.dual)); }  // X . p*
 
   RT_GA5D_INLINE static std::array<double, 3> coordinates(const Point& q) {
     return {double(q.get(c3ga::blade::e1)), double(q.get(c3ga::blade::e2)), double(q.get(c3ga::blade::e3))};

@@ -109,8 +109,7 @@ struct LA3D {
   }
   // A direction is only rotated: the linear part of (1).
   static Direction rotate(const Transform& T, const Direction& v) {
-    return {T.R[0][0] * v.x + T.R[0][1] * v.y + T.R[0][2] * v.z,
-            T.R[1][0] * v.x + T.R[1][1] * v.y + T.R[1][2] * v.z,
+    return {T.R[0][0] * v.x + T.R[0][1] * v.y + T.R[0][2] * v.z, T.R[1][0] * v.x + T.R[1][1] * v.y + T.R[1][2] * v.z,
             T.R[2][0] * v.x + T.R[2][1] * v.y + T.R[2][2] * v.z};
   }
   static Point apply(const Transform& T, const Point& q) { return add(rotate(T, q), T.t); }  // (1) q' = Rq + t
@@ -119,7 +118,7 @@ struct LA3D {
             rotate(T, l.u)};           // (3) u' = R u
   }
   static Plane apply(const Transform& T, const Plane& p) {
-    Vec n = rotate(T, p.n);           // (4) n' = R n
+    Vec n = rotate(T, p.n);             // (4) n' = R n
     return {n, p.delta + dot(T.t, n)};  // (5) delta' = delta + t . n'
   }
   // T1, then T2: (1) twice, x' = R2 (R1 x + t1) + t2, so R = R2 R1 and t = R2 t1 + t2.
@@ -160,8 +159,8 @@ struct LA3D {
   static bool intersect(const Line& l, const Triangle& tri, F tmin, F tmax, TriangleHit<LA3D>& hit) {
     F un = dot(l.u, tri.p.n);
     F t = -(dot(l.q, tri.p.n) - tri.p.delta) / un;  // (6)
-    if (!(t > tmin && t < tmax)) return false;       // also rejects NaN (parallel, degenerate)
-    Vec qi = madd(l.q, t, l.u);                      // (6)
+    if (!(t > tmin && t < tmax)) return false;      // also rejects NaN (parallel, degenerate)
+    Vec qi = madd(l.q, t, l.u);                     // (6)
     F b1 = dot(tri.m1, qi) - tri.d1;
     F b2 = dot(tri.m2, qi) - tri.d2;
     if (!inside_triangle(b1, b2)) return false;
@@ -180,12 +179,12 @@ struct LA3D {
   }
   // Line-sphere (7)-(9), as parameters: q_+- = q_c +- rho sqrt(1 - dn^2) u.
   static bool intersect(const Line& l, const Sphere& s, F& t0, F& t1) {
-    F tc = dot(sub(s.c, l.q), l.u);                     // (7) q_c = q_l + ((q_s - q_l).u) u
+    F tc = dot(sub(s.c, l.q), l.u);  // (7) q_c = q_l + ((q_s - q_l).u) u
     Vec qc = madd(l.q, tc, l.u);
     Vec dc = sub(qc, s.c);
-    F dn2 = dot(dc, dc) * s.inv_rho2;                   // (8)
+    F dn2 = dot(dc, dc) * s.inv_rho2;  // (8)
     if (dn2 > 1) return false;
-    F h = s.rho * std::sqrt(F(1) - dn2);                // (9)
+    F h = s.rho * std::sqrt(F(1) - dn2);  // (9)
     t0 = tc - h;
     t1 = tc + h;
     return true;

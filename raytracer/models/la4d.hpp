@@ -116,7 +116,7 @@ struct LA4D {
     F rho{}, inv_rho2{};  // radius and 1 / rho^2 (for equation 28)
   };
   struct Transform {
-    F M[4][4]{};     // points and directions (20)
+    F M[4][4]{};      // points and directions (20)
     F MinvT[4][4]{};  // planes (24)
   };
   // Per-triangle data: the supporting plane, and the Plücker coordinates of
@@ -161,8 +161,8 @@ struct LA4D {
     F inv = F(1) / std::sqrt(N2);
     tri.p = {mul(inv, N), F(0)};
     tri.p.delta = dot(tri.p.n, a.xyz);
-    Vec3 g1 = mul(inv, e2), g2 = mul(-inv, e1);                 // directions of edges a->c and b->a
-    tri.e1 = {g1, cross_product(g1, a.xyz)};                    // (18): (u : u x q) through a
+    Vec3 g1 = mul(inv, e2), g2 = mul(-inv, e1);  // directions of edges a->c and b->a
+    tri.e1 = {g1, cross_product(g1, a.xyz)};     // (18): (u : u x q) through a
     tri.e2 = {g2, cross_product(g2, a.xyz)};
     return tri;
   }
@@ -196,13 +196,13 @@ struct LA4D {
     return T;
   }
   static Direction rotate(const Transform& T, const Direction& d) { return mul(T.M, d); }  // M (v : 0)
-  static Point apply(const Transform& T, const Point& q) { return mul(T.M, q); }  // (20) q' = M q
+  static Point apply(const Transform& T, const Point& q) { return mul(T.M, q); }           // (20) q' = M q
   static Line apply(const Transform& T, const Line& l) {
     // (21) take l apart into a point and its direction: the reference point q_l
     // (instead of v x u, so that the reference moves with the line) and (u : 0).
-    Point q = mul(T.M, l.q);                          // (22) q' = M (q : 1)
-    Vec3 u = mul(T.M, Direction{l.u, F(0)}).xyz;      // M (u : 0)
-    return {u, cross_product(u, q.xyz), q};           // (23) l' = (M u : M u x q')
+    Point q = mul(T.M, l.q);                      // (22) q' = M (q : 1)
+    Vec3 u = mul(T.M, Direction{l.u, F(0)}).xyz;  // M (u : 0)
+    return {u, cross_product(u, q.xyz), q};       // (23) l' = (M u : M u x q')
   }
   static Plane apply(const Transform& T, const Plane& p) {
     Vec4 c = mul(T.MinvT, Vec4{p.n, -p.delta});  // (24) p' = M^-T p, p as the covector (n, -delta)
@@ -233,10 +233,10 @@ struct LA4D {
   // Line-plane (25), q = ((v x n + delta u) / (u . n) : 1); for the BSP only
   // its parameter, t = (delta - n . q_l) / (u . n) (see the header comment).
   static Crossing<F> cross(const Line& l, const Plane& p) {
-    F un = dot(l.u, p.n);                   // p . (u : 0)
-    F pq = dot(p.n, l.q.xyz) - p.delta;     // p . (q_l : 1)
+    F un = dot(l.u, p.n);                // p . (u : 0)
+    F pq = dot(p.n, l.q.xyz) - p.delta;  // p . (q_l : 1)
     if (un == 0) return {std::numeric_limits<F>::infinity(), pq > 0};
-    return {-pq / un, un < 0};              // (25), as the parameter of q
+    return {-pq / un, un < 0};  // (25), as the parameter of q
   }
   // The BSP's axis planes [e_k : delta]: the incidences p . (q_l : 1) and
   // p . (u : 0) of (25) with the axis planes [e_k : 0] through the origin,
@@ -283,7 +283,8 @@ struct LA4D {
     Affine<F>* b[2] = {&f.b1, &f.b2};
     const Plucker* e[2] = {&tri.e1, &tri.e2};
     for (int i = 0; i < 2; ++i) {
-      for (int k = 0; k < 3; ++k) b[i]->c[k] = side({{0, 0, 0}, cross_product(n, Vec3{F(k == 0), F(k == 1), F(k == 2)})}, *e[i]);
+      for (int k = 0; k < 3; ++k)
+        b[i]->c[k] = side({{0, 0, 0}, cross_product(n, Vec3{F(k == 0), F(k == 1), F(k == 2)})}, *e[i]);
       b[i]->c[3] = side({n, {0, 0, 0}}, *e[i]);
     }
     return f;
@@ -294,7 +295,7 @@ struct LA4D {
     F tc = dot(l.u, sub(s.c.xyz, l.q.xyz));           // (27) q_c = (v_t x u_t : 1) + q_s, its parameter
     F dn2 = dot(vt, vt) * s.inv_rho2;                 // (28) |q_c - q_s| = |v_t x u_t| = |v_t|
     if (dn2 > 1) return false;
-    F h = s.rho * std::sqrt(F(1) - dn2);              // (29) q+- = q_c +- rho sqrt(1 - dn^2) u_t
+    F h = s.rho * std::sqrt(F(1) - dn2);  // (29) q+- = q_c +- rho sqrt(1 - dn^2) u_t
     t0 = tc - h;
     t1 = tc + h;
     return true;
@@ -303,7 +304,7 @@ struct LA4D {
   // ---- reflection and refraction: take the line apart, rebuild it at q ----
   static Line reflect(const Line& l, const Plane& p, const Point& at) {
     Vec3 u = madd(l.u, F(-2) * dot(p.n, l.u), p.n);  // (30) u' = -2 (n . u) n + u
-    return line_through(at, u);                       // (18) (u' : u' x q), q of (25)
+    return line_through(at, u);                      // (18) (u' : u' x q), q of (25)
   }
   static bool refract(const Line& l, const Plane& p, const Point& at, F eta, Line& out) {
     F nu = dot(p.n, l.u);

@@ -65,8 +65,7 @@ Image difference_image(const Image& reference, const Image& image, double gain) 
         o[0] = 1, o[1] = 0, o[2] = 1;
         continue;
       }
-      for (int k = 0; k < 3; ++k)
-        o[k] = float(std::min(1.0, gain * std::abs(quantize(r[k]) - quantize(p[k])) / 255.0));
+      for (int k = 0; k < 3; ++k) o[k] = float(std::min(1.0, gain * std::abs(quantize(r[k]) - quantize(p[k])) / 255.0));
     }
   return out;
 }

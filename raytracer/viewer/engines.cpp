@@ -11,8 +11,7 @@ namespace rt::viewer {
 
 std::span<const EngineEntry> engines() {
   static const EngineEntry table[] = {
-#define RT_CONFIG(id, model, impl, precision) \
-  {Config{model, impl, precision}, &make_##id},
+#define RT_CONFIG(id, model, impl, precision) {Config{model, impl, precision}, &make_##id},
 #include "rt_configs.inc"
 #undef RT_CONFIG
   };

@@ -32,10 +32,7 @@ int main(int argc, char** argv) {
                                 "The interactive viewer of the models: renders SCENE in a window, tile by tile "
                                 "(docs/viewer.md).");
   cmd.option("SCENE", scene, "the scene to open").type_name("FILE");
-  cmd.option("--model", model, "the model")
-      .type_name("M")
-      .one_of(model_names())
-      .default_str("the window's");
+  cmd.option("--model", model, "the model").type_name("M").one_of(model_names()).default_str("the window's");
   cmd.option("--impl", impl, "the implementation")
       .type_name("I")
       .one_of({"specialized", "generic"})

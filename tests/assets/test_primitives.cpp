@@ -49,10 +49,10 @@ TEST(Box, FlatShadedClosedAndOutward) {
 // A double-walled drinking glass: outer wall up, rim, inner wall down, inner
 // bottom to the axis, then the axis stretch back to the outer bottom.
 const std::vector<Vec2d> glass_profile = {
-    {0.0, 0.0}, {1.0, 0.0}, {1.05, 1.0}, {1.1, 2.0}, {1.15, 3.0},  // outer bottom, outer wall
-    {1.05, 3.0},                                                    // rim
-    {1.0, 2.0}, {0.95, 1.0}, {0.9, 0.3},                            // inner wall
-    {0.0, 0.3},                                                     // inner bottom
+    {0.0, 0.0},  {1.0, 0.0},  {1.05, 1.0}, {1.1, 2.0}, {1.15, 3.0},  // outer bottom, outer wall
+    {1.05, 3.0},                                                     // rim
+    {1.0, 2.0},  {0.95, 1.0}, {0.9, 0.3},                            // inner wall
+    {0.0, 0.3},                                                      // inner bottom
 };
 
 TEST(Lathe, GlassIsClosedWithOutwardNormals) {

@@ -51,12 +51,12 @@ TEST(Teapot, BoundingBoxIsNewellsInYUp) {
   Vec3d lo{1e9, 1e9, 1e9}, hi{-1e9, -1e9, -1e9};
   for (const Vec3d& p : teapot.positions)
     for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-  EXPECT_NEAR(lo[0], -3.0, 0.05);         // handle
-  EXPECT_NEAR(hi[0], 3.43, 0.05);         // spout tip
-  EXPECT_NEAR(hi[0] - lo[0], 6.4, 0.1);   // about 6.4 wide
-  EXPECT_NEAR(lo[1], 0.0, 1e-9);          // stands on y = 0
-  EXPECT_NEAR(hi[1], 3.15, 1e-9);         // lid knob
-  EXPECT_NEAR(lo[2], -2.0, 2e-3);         // body radius 2
+  EXPECT_NEAR(lo[0], -3.0, 0.05);        // handle
+  EXPECT_NEAR(hi[0], 3.43, 0.05);        // spout tip
+  EXPECT_NEAR(hi[0] - lo[0], 6.4, 0.1);  // about 6.4 wide
+  EXPECT_NEAR(lo[1], 0.0, 1e-9);         // stands on y = 0
+  EXPECT_NEAR(hi[1], 3.15, 1e-9);        // lid knob
+  EXPECT_NEAR(lo[2], -2.0, 2e-3);        // body radius 2
   EXPECT_NEAR(hi[2], 2.0, 2e-3);
 }
 

@@ -23,8 +23,8 @@ TEST(Texture, PixelCentresReturnPixels) {
   const Texture t = stripes();
   // Pixel (x, y) has its centre at u = (x + 0.5) / 4, v = 1 - (y + 0.5) / 2.
   EXPECT_NEAR(t.sample(2.5 / 4, 0.75)[0], 2.0 / 3, 1e-6);  // float pixels
-  EXPECT_NEAR(t.sample(2.5 / 4, 0.75)[1], 1.0, 1e-6);  // v near 1: top row
-  EXPECT_NEAR(t.sample(2.5 / 4, 0.25)[1], 0.0, 1e-6);  // v near 0: bottom row
+  EXPECT_NEAR(t.sample(2.5 / 4, 0.75)[1], 1.0, 1e-6);      // v near 1: top row
+  EXPECT_NEAR(t.sample(2.5 / 4, 0.25)[1], 0.0, 1e-6);      // v near 0: bottom row
 }
 
 TEST(Texture, HugeAndNonFiniteCoordinates) {

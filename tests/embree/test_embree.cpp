@@ -58,7 +58,8 @@ TEST(Record, EveryRayOfTheRenderInSpawnOrder) {
   for (const RayRecord& x : f.rays) {
     ASSERT_LT(x.kind, 4);
     ++by_kind[x.kind];
-    double n = std::sqrt(x.direction[0] * x.direction[0] + x.direction[1] * x.direction[1] + x.direction[2] * x.direction[2]);
+    double n =
+        std::sqrt(x.direction[0] * x.direction[0] + x.direction[1] * x.direction[1] + x.direction[2] * x.direction[2]);
     EXPECT_NEAR(n, 1, 1e-12);
     EXPECT_GT(x.tmin, 0);
     EXPECT_EQ(x.kind == kShadow, std::isfinite(x.tmax));
@@ -177,16 +178,16 @@ TEST(Compare, TellsTiesFromMismatches) {
   std::vector<RayRecord> rays;
   std::vector<Answer> a, b;
   auto add = [&](RayRecord r, Answer x, Answer y) { rays.push_back(r), a.push_back(x), b.push_back(y); };
-  add(ray(0.8, 0.2), {tri0, 1}, {tri0, 1 + 1e-9});      // same
-  add(ray(0.8, 0.2), {tri0, 1}, {tri0, 1.01});          // same, t off
-  add(ray(0.5, 0.5), {tri0, 1}, {tri1, 1});             // on the shared diagonal: edge tie
-  add(ray(1 - 1e-8, 0.5), {tri0, 1}, {none, inf});      // grazing the square's edge: edge tie
+  add(ray(0.8, 0.2), {tri0, 1}, {tri0, 1 + 1e-9});       // same
+  add(ray(0.8, 0.2), {tri0, 1}, {tri0, 1.01});           // same, t off
+  add(ray(0.5, 0.5), {tri0, 1}, {tri1, 1});              // on the shared diagonal: edge tie
+  add(ray(1 - 1e-8, 0.5), {tri0, 1}, {none, inf});       // grazing the square's edge: edge tie
   add(ray(0.8, 0.2, 1 - 1e-9), {tri0, 1}, {none, inf});  // t at tmin: bound tie
-  add(ray(0.8, 0.2), {tri0, 1}, {copy0, 1});            // two surfaces in one place: coplanar tie
-  add(ray(0.8, 0.2), {tri0, 1}, {tri1, 1});             // tri1 is not hit there: mismatch
-  add(ray(0.8, 0.2), {tri0, 1}, {none, inf});           // a clear hit missed: mismatch
-  add(ray(0.8, 0.2), {tri0, 1}, {tri0 , 1}), add(ray(2, 2), {none, inf}, {none, inf});  // same, same
-  add(ray(2, 2), {none, inf}, {tri0, 1});               // a hit outside its triangle: mismatch
+  add(ray(0.8, 0.2), {tri0, 1}, {copy0, 1});             // two surfaces in one place: coplanar tie
+  add(ray(0.8, 0.2), {tri0, 1}, {tri1, 1});              // tri1 is not hit there: mismatch
+  add(ray(0.8, 0.2), {tri0, 1}, {none, inf});            // a clear hit missed: mismatch
+  add(ray(0.8, 0.2), {tri0, 1}, {tri0, 1}), add(ray(2, 2), {none, inf}, {none, inf});  // same, same
+  add(ray(2, 2), {none, inf}, {tri0, 1});  // a hit outside its triangle: mismatch
   Agreement g = compare(rays, a, b, geometry, {1e-6, 1e-6}, 10);
   EXPECT_EQ(g.rays, 11u);
   EXPECT_EQ(g.same, 4u);

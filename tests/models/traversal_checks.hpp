@@ -173,7 +173,8 @@ void expect_lanes_keep_every_hit(uint64_t seed, double tol) {
       if (i % 5 == 0) {  // nearly in the plane: d minus its normal part, plus 1e-6 or 2e-3 of it (about that cosine)
         std::array<double, 3> e1{c[1][0] - c[0][0], c[1][1] - c[0][1], c[1][2] - c[0][2]};
         std::array<double, 3> e2{c[2][0] - c[0][0], c[2][1] - c[0][1], c[2][2] - c[0][2]};
-        std::array<double, 3> nn{e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+        std::array<double, 3> nn{e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                                 e1[0] * e2[1] - e1[1] * e2[0]};
         double nl = std::hypot(nn[0], nn[1], nn[2]), dn = (d[0] * nn[0] + d[1] * nn[1] + d[2] * nn[2]) / (nl * nl);
         double keep = i % 10 == 0 ? 1e-6 : 2e-3;
         for (int k = 0; k < 3; ++k) d[k] -= (1 - keep) * dn * nn[k];

@@ -64,7 +64,8 @@ class ThinLoop : public ::testing::TestWithParam<Model> {
   // gaigen on the model's spec (thin or full) with these options, into dir/gen; its --summary.
   std::string generate(const std::string& gen, bool thin, const std::string& options) {
     const std::string spec = std::string(SPEC_DIR) + (thin ? "/thin/" : "/") + GetParam().algebra + ".gaspec";
-    Outcome g = run_command(std::string(GAIGEN_EXE) + " " + spec + " --out " + (dir / gen).string() + " --summary " + options);
+    Outcome g =
+        run_command(std::string(GAIGEN_EXE) + " " + spec + " --out " + (dir / gen).string() + " --summary " + options);
     EXPECT_EQ(g.status, 0) << g.output;
     return g.output;
   }
@@ -72,26 +73,29 @@ class ThinLoop : public ::testing::TestWithParam<Model> {
   fs::path build(const std::string& gen) {
     const std::string id = "mrt_" + GetParam().name + "_specialized_double";
     const fs::path exe = dir / gen / "rt";
-    Outcome c = run_command(std::string(CXX_COMPILER) + " -std=c++20 -O0 -DNDEBUG -I" RT_SOURCE_DIR " -I" + (dir / gen).string() + " " +
-                            RT_ENTRY_DIR "/" + id + "_entry.cpp " RT_ENTRY_DIR "/" + id + "_main.cpp " +
-                            (dir / gen / GetParam().algebra).string() + ".cpp @" RT_LINK_FILE " -o " + exe.string());
+    Outcome c = run_command(std::string(CXX_COMPILER) + " -std=c++20 -O0 -DNDEBUG -I" RT_SOURCE_DIR " -I" +
+                            (dir / gen).string() + " " + RT_ENTRY_DIR "/" + id + "_entry.cpp " RT_ENTRY_DIR "/" + id +
+                            "_main.cpp " + (dir / gen / GetParam().algebra).string() + ".cpp @" RT_LINK_FILE " -o " +
+                            exe.string());
     EXPECT_EQ(c.status, 0) << c.output.substr(0, 4000);
     return exe;
   }
   // Renders scene k with exe into dir/gen/NAME.png; a profiled build writes dir/gen/NAME.profile.
   void render(const fs::path& exe, const std::string& gen, int k) {
     const fs::path out = dir / gen / scene_names[k];
-    Outcome r = run_command("GAIGEN_PROFILE_OUT=" + out.string() + ".profile " + exe.string() + " --scene " + scenes[k] +
-                            " --size " + size + " --quiet --out " + out.string() + ".png");
+    Outcome r = run_command("GAIGEN_PROFILE_OUT=" + out.string() + ".profile " + exe.string() + " --scene " +
+                            scenes[k] + " --size " + size + " --quiet --out " + out.string() + ".png");
     ASSERT_EQ(r.status, 0) << r.output;
   }
-  rt::ImageDiff diff(const fs::path& a, const fs::path& b) { return rt::compare_images(rt::read_png(a.string()), rt::read_png(b.string())); }
+  rt::ImageDiff diff(const fs::path& a, const fs::path& b) {
+    return rt::compare_images(rt::read_png(a.string()), rt::read_png(b.string()));
+  }
 };
 
 TEST_P(ThinLoop, RegenerationFromProfilesLeavesNoFallbackAndTheSameImages) {
   for (int k = 0; k < 2; ++k) {
-    Outcome r = run_command(std::string(RT_BASELINE_EXE) + " --scene " + scenes[k] + " --size " + size + " --quiet --out " +
-                            (dir / scene_names[k]).string() + "-baseline.png");
+    Outcome r = run_command(std::string(RT_BASELINE_EXE) + " --scene " + scenes[k] + " --size " + size +
+                            " --quiet --out " + (dir / scene_names[k]).string() + "-baseline.png");
     ASSERT_EQ(r.status, 0) << r.output;
   }
   generate("thin", true, "--instrument");
@@ -101,7 +105,7 @@ TEST_P(ThinLoop, RegenerationFromProfilesLeavesNoFallbackAndTheSameImages) {
   std::string profiles;
   for (int k = 0; k < 2; ++k) {
     const fs::path p = dir / "thin" / (std::string(scene_names[k]) + ".profile");
-    EXPECT_NE(read(p).find("\nfallback "), std::string::npos) << p;   // the thin spec has no function
+    EXPECT_NE(read(p).find("\nfallback "), std::string::npos) << p;  // the thin spec has no function
     profiles += " --profile " + p.string();
   }
   const std::string summary = generate("regenerated", true, "--instrument" + profiles);
@@ -115,8 +119,9 @@ TEST_P(ThinLoop, RegenerationFromProfilesLeavesNoFallbackAndTheSameImages) {
     EXPECT_EQ(profile.find("\nfallback "), std::string::npos) << profile;
     EXPECT_NE(profile.find("\ncalled "), std::string::npos) << profile;
     EXPECT_EQ(diff(dir / "thin" / png, dir / "regenerated" / png).max_abs_diff, 0);
-    EXPECT_EQ(diff(dir / (std::string(scene_names[k]) + "-baseline.png"), dir / "regenerated" / png).pixels_over_2_of_255,
-              0u);
+    EXPECT_EQ(
+        diff(dir / (std::string(scene_names[k]) + "-baseline.png"), dir / "regenerated" / png).pixels_over_2_of_255,
+        0u);
   }
   if (GetParam().name != ga_models().front().name) return;
 

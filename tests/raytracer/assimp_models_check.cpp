@@ -120,7 +120,8 @@ int main(int argc, char** argv) {
   Assimp::Importer importer;
   std::vector<fs::path> files;
   for (const auto& e : fs::recursive_directory_iterator(models))
-    if (e.is_regular_file() && !e.path().extension().empty() && importer.IsExtensionSupported(e.path().extension().string()))
+    if (e.is_regular_file() && !e.path().extension().empty() &&
+        importer.IsExtensionSupported(e.path().extension().string()))
       files.push_back(e.path());
   std::sort(files.begin(), files.end());
   if (sample) {  // the smallest file of each extension
@@ -144,7 +145,8 @@ int main(int argc, char** argv) {
   int violations = 0, index = 0;
   for (const fs::path& file : files) {
     std::string format = file.extension().string().substr(1);
-    std::transform(format.begin(), format.end(), format.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
+    std::transform(format.begin(), format.end(), format.begin(),
+                   [](unsigned char ch) { return char(std::tolower(ch)); });
     const fs::path scene = out / ("m" + std::to_string(index++) + ".scene");
     std::string loaded_error;
     rt::Mesh mesh;
@@ -160,12 +162,13 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < configs.size(); ++k) {
       const std::string& c = configs[k];
       const fs::path png = out / (scene.stem().string() + "-" + c + ".png");
-      const Run r = run(quote((bin / c).string()) + " --scene " + quote(scene.string()) + " --out " + quote(png.string()) +
-                        " --size " + size + " --threads 1 --quiet");
+      const Run r = run(quote((bin / c).string()) + " --scene " + quote(scene.string()) + " --out " +
+                        quote(png.string()) + " --size " + size + " --threads 1 --quiet");
       std::string problem;
       if (r.status == 0) {
         if (k == 0) rendered = true;
-        if (!rendered) problem = c + " renders what 3dla double refuses";
+        if (!rendered)
+          problem = c + " renders what 3dla double refuses";
         else if (k > 0 && c.ends_with("-double")) {
           const fs::path ref = out / (scene.stem().string() + "-" + configs[0] + ".png");
           const Run d = run(quote(imgdiff) + " " + quote(ref.string()) + " " + quote(png.string()));
@@ -176,8 +179,10 @@ int main(int argc, char** argv) {
       } else if (r.status == 1) {
         const std::string msg = message_of(r.output);
         if (k == 0) reference_message = msg;
-        if (rendered) problem = c + " refuses what 3dla double renders: " + msg;
-        else if (msg != reference_message) problem = c + " refuses with another message: " + msg;
+        if (rendered)
+          problem = c + " refuses what 3dla double renders: " + msg;
+        else if (msg != reference_message)
+          problem = c + " refuses with another message: " + msg;
         else if (!std::regex_search(msg, std::regex(R"(^[^ :]+(:\d+)+: .+)")))
           problem = c + ": message not located: " + msg;
       } else {
@@ -196,7 +201,8 @@ int main(int argc, char** argv) {
     } else {
       // The reason: the message after the file's name, numbers dropped.
       std::string reason = loaded_error.empty() ? reference_message : loaded_error;
-      if (const auto at = reason.find(file.string()); at != std::string::npos) reason = reason.substr(at + file.string().size());
+      if (const auto at = reason.find(file.string()); at != std::string::npos)
+        reason = reason.substr(at + file.string().size());
       reason = std::regex_replace(reason, std::regex(R"(^(:\d+)*: )"), "");
       reason = std::regex_replace(reason, std::regex(R"(\d+)"), "N");
       reason = std::regex_replace(reason, std::regex(R"('[^']*'|"[^"]*")"), "'...'");
@@ -209,7 +215,8 @@ int main(int argc, char** argv) {
   for (const auto& [format, t] : by_format) {
     int refused = 0;
     std::string why;
-    for (const auto& [reason, n] : t.refused) refused += n, why += (why.empty() ? "" : "; ") + std::to_string(n) + ": " + reason;
+    for (const auto& [reason, n] : t.refused)
+      refused += n, why += (why.empty() ? "" : "; ") + std::to_string(n) + ": " + reason;
     std::cout << "| " << format << " | " << t.rendered + refused << " | " << t.rendered << " | " << why << " |\n";
   }
   std::cout << files.size() << " files, " << configs.size() << " configurations, " << violations << " violations\n";

@@ -62,9 +62,9 @@ struct Case {
   std::vector<std::string> args;
   std::vector<GeneratedFile> files;
   std::vector<std::string> outputs;  // besides out.png: replaced on success, kept on error
-  long long memory_mib = 200;   // peak RSS bound of the child
-  long long address_mib = 2048; // RLIMIT_AS of the child (none under AddressSanitizer)
-  long long stack_kib = 0;      // RLIMIT_STACK of the child, 0: as inherited
+  long long memory_mib = 200;        // peak RSS bound of the child
+  long long address_mib = 2048;      // RLIMIT_AS of the child (none under AddressSanitizer)
+  long long stack_kib = 0;           // RLIMIT_STACK of the child, 0: as inherited
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -133,7 +133,8 @@ std::vector<Case> read_table(const std::string& path) {
       c->name = w[1];
       std::string plain = c->name;
       if (auto at = plain.find("@CONFIG@"); at != std::string::npos) plain.erase(at, 8);
-      if (plain.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") != std::string::npos)
+      if (plain.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") !=
+          std::string::npos)
         bad(line, "a case name is letters, digits and '_' (and at most one @CONFIG@)");
       c->line = line;
     } else if (!c) {
@@ -314,9 +315,11 @@ TEST_P(BadInput, Row) {
   for (const std::string& o : outputs) kept[o] = read_file(dir / o), before.erase(o);
 
   const ChildResult r = run_child(args, log, c);
-  const std::string where = std::string("bad_inputs.table:") + std::to_string(c.line) + " (" + c.name + ")\n--- output:\n" + r.output;
+  const std::string where =
+      std::string("bad_inputs.table:") + std::to_string(c.line) + " (" + c.name + ")\n--- output:\n" + r.output;
   EXPECT_EQ(r.status, c.exit_status) << where;
-  EXPECT_NE(r.output.find(substitute(c.message, vars)), std::string::npos) << "expected '" << c.message << "'\n" << where;
+  EXPECT_NE(r.output.find(substitute(c.message, vars)), std::string::npos) << "expected '" << c.message << "'\n"
+                                                                           << where;
   if (c.exit_status == 0) {
     EXPECT_EQ(read_file(out).substr(0, 4), "\x89PNG") << "the output was not replaced by a PNG\n" << where;
   }

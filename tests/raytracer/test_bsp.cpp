@@ -26,7 +26,8 @@ struct Soup {
   std::vector<std::array<std::array<double, 3>, 3>> corners;
   void add(const std::array<std::array<double, 3>, 3>& c) {
     corners.push_back(c);
-    tris.push_back(M::triangle(M::point(F(c[0][0]), F(c[0][1]), F(c[0][2])), M::point(F(c[1][0]), F(c[1][1]), F(c[1][2])),
+    tris.push_back(M::triangle(M::point(F(c[0][0]), F(c[0][1]), F(c[0][2])),
+                               M::point(F(c[1][0]), F(c[1][1]), F(c[1][2])),
                                M::point(F(c[2][0]), F(c[2][1]), F(c[2][2]))));
   }
 };
@@ -56,7 +57,7 @@ void compare(const Soup<F>& soup, uint64_t seed, int rays, double t_tol, double 
       p[k] = c + h * (2 * u(g) - 1);
     }
     if (i % 7 == 0) p = {o[0] + n(g), o[1] + n(g), o[2] + n(g)};  // random directions too
-    if (i % 11 == 0) p = {o[0] + 1, o[1], o[2]};                     // axis-parallel rays
+    if (i % 11 == 0) p = {o[0] + 1, o[1], o[2]};                  // axis-parallel rays
     // Onto the tree's box, which the traversal clips each line to (the
     // teapot's flat base lies in its bottom face): aimed at a point of a
     // face, and lying in a face's plane.
@@ -122,7 +123,7 @@ Soup<F> random_soup(uint64_t seed, int n) {
     std::array<double, 3> c{u(g), u(g), u(g)};
     std::array<std::array<double, 3>, 3> t;
     for (auto& v : t) v = {c[0] + small(g), c[1] + small(g), c[2] + small(g)};
-    if (i % 50 == 0) t[2] = t[1];  // some degenerate ones, which must never be hit
+    if (i % 50 == 0) t[2] = t[1];                  // some degenerate ones, which must never be hit
     if (i % 13 == 0) t[1][1] = t[2][1] = t[0][1];  // axis-aligned ones, in a splitting plane
     s.add(t);
   }
@@ -189,8 +190,10 @@ TEST(Bsp, LanesGiveTheAnswersOfTheTriangleLoop) {
     rt::TriangleHit<LA3DWithoutLanes> h2;
     h1.t = h2.t = inf;
     uint32_t f1 = rt::kNoFace, f2 = rt::kNoFace;
-    bool a = lanes.nearest(line, soup.tris.data(), 1e-6, -inf, inf, uint32_t(i % 7 == 0 ? i % 4000 : rt::kNoFace), h1, f1);
-    bool c = loop.nearest(line, soup.tris.data(), 1e-6, -inf, inf, uint32_t(i % 7 == 0 ? i % 4000 : rt::kNoFace), h2, f2);
+    bool a =
+        lanes.nearest(line, soup.tris.data(), 1e-6, -inf, inf, uint32_t(i % 7 == 0 ? i % 4000 : rt::kNoFace), h1, f1);
+    bool c =
+        loop.nearest(line, soup.tris.data(), 1e-6, -inf, inf, uint32_t(i % 7 == 0 ? i % 4000 : rt::kNoFace), h2, f2);
     ASSERT_EQ(a, c) << i;
     ASSERT_EQ(f1, f2) << i;
     if (a) {

@@ -69,8 +69,8 @@ TEST(LA3D, RefractionObeysSnell) {
     ++refracted;
     double c2 = M::cos_angle(t, p), s2 = std::sqrt(M::dot(M::cross_product(t.u, p.n), M::cross_product(t.u, p.n)));
     EXPECT_NEAR(M::dot(t.u, t.u), 1, 1e-12);
-    EXPECT_NEAR(s2, eta * s1, 1e-9);                  // sin phi2 / sin phi1 = eta1 / eta2
-    EXPECT_GT(c1 * c2, 0);                            // it goes through
+    EXPECT_NEAR(s2, eta * s1, 1e-9);                                 // sin phi2 / sin phi1 = eta1 / eta2
+    EXPECT_GT(c1 * c2, 0);                                           // it goes through
     EXPECT_NEAR(M::dot(t.u, M::cross_product(l.u, p.n)), 0, 1e-12);  // plane of incidence
   }
   EXPECT_GT(refracted, 4000);
@@ -147,7 +147,8 @@ TEST(LA3D, TransformsAgree) {
   std::mt19937_64 g(4);
   std::uniform_real_distribution<double> u(-3, 3);
   for (int i = 0; i < 1000; ++i) {
-    rt::Motion m = rt::then(rt::Motion::rotation({u(g), u(g), u(g)}, u(g)), rt::Motion::translation({u(g), u(g), u(g)}));
+    rt::Motion m =
+        rt::then(rt::Motion::rotation({u(g), u(g), u(g)}, u(g)), rt::Motion::translation({u(g), u(g), u(g)}));
     M::Transform T = M::transform(m);
     M::Point a{u(g), u(g), u(g)}, b{u(g), u(g), u(g)};
     M::Direction n = random_unit(g);

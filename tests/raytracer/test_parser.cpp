@@ -118,7 +118,8 @@ TEST_F(Dir, MissingTexture) {
 
 TEST_F(Dir, TextureNotAPng) {
   write("fake.png", "this is not a png\n");
-  std::string scene = write("s.scene", "material m\n diffuse 1 1 1\n bump fake.png 0.1\nend\nobject o\n box 1 1 1\nend\n");
+  std::string scene =
+      write("s.scene", "material m\n diffuse 1 1 1\n bump fake.png 0.1\nend\nobject o\n box 1 1 1\nend\n");
   try {
     rt::load_scene(rt::parse_scene_file(scene));
     FAIL();

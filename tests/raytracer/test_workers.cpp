@@ -31,9 +31,11 @@ TEST(Workers, EveryWorkerRuns) {
 
 TEST(Workers, AnExceptionReachesTheCaller) {
   std::atomic<bool> stop{false};
-  EXPECT_THROW(rt::run_workers(2, stop, [](int w) {
-    if (w == 1) throw std::runtime_error("worker failed");
-  }), std::runtime_error);
+  EXPECT_THROW(rt::run_workers(2, stop,
+                               [](int w) {
+                                 if (w == 1) throw std::runtime_error("worker failed");
+                               }),
+               std::runtime_error);
   EXPECT_TRUE(stop);
 }
 

@@ -65,11 +65,11 @@ TEST(Session, GaModelAtAnotherSizeAndDepthMatchesTheCommandLine) {
   s.start(r);
   s.wait();
   ASSERT_EQ(s.status().state, RenderState::Done) << s.status().error;
-  expect_equal_to_png(s.image(),
-                      command_line_render(kSmallScene,
-                                          "--model " + ga_model() + " --impl generic --precision float --size 40x30 "
-                                          "--depth 2",
-                                          "session_ga"));
+  expect_equal_to_png(s.image(), command_line_render(kSmallScene,
+                                                     "--model " + ga_model() +
+                                                         " --impl generic --precision float --size 40x30 "
+                                                         "--depth 2",
+                                                     "session_ga"));
 }
 
 TEST(Session, RatioAndComparisonAgainstTheLast3dlaRender) {

@@ -37,10 +37,9 @@ struct Config {
   static constexpr bool specialized = Specialized;
   static constexpr double tol = std::is_same_v<F, double> ? 1e-9 : 1e-4;
 };
-using Configs = ::testing::Types<Config<double, e3ga::impl<double>::specialized, true>,
-                                 Config<double, e3ga::impl<double>::generic, false>,
-                                 Config<float, e3ga::impl<float>::specialized, true>,
-                                 Config<float, e3ga::impl<float>::generic, false>>;
+using Configs = ::testing::Types<
+    Config<double, e3ga::impl<double>::specialized, true>, Config<double, e3ga::impl<double>::generic, false>,
+    Config<float, e3ga::impl<float>::specialized, true>, Config<float, e3ga::impl<float>::generic, false>>;
 struct ConfigNames {
   template <class C>
   static std::string GetName(int) {
@@ -51,7 +50,9 @@ struct ConfigNames {
 
 double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 double len(const V3& a) { return std::sqrt(dot(a, a)); }
-V3 crs(const V3& a, const V3& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+V3 crs(const V3& a, const V3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
 V3 madd(const V3& a, double s, const V3& b) { return {a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]}; }
 
 template <class C>
@@ -117,8 +118,10 @@ TYPED_TEST(GA3DvsLA3D, TransformedPointsLinesPlanes) {
     auto Tg = GA::transform(m);
     auto Tl = LA::transform(m);
     V3 q = this->rpoint(), a = this->rpoint(), b = this->rpoint(), n = this->runit();
-    this->near3(GA::coordinates(GA::apply(Tg, this->gP(q))), LA::coordinates(LA::apply(Tl, this->lP(q))), 10, "point", i);
-    this->near3(GA::coordinates(GA::rotate(Tg, this->gD(n))), LA::coordinates(LA::rotate(Tl, this->lD(n))), 1, "direction", i);
+    this->near3(GA::coordinates(GA::apply(Tg, this->gP(q))), LA::coordinates(LA::apply(Tl, this->lP(q))), 10, "point",
+                i);
+    this->near3(GA::coordinates(GA::rotate(Tg, this->gD(n))), LA::coordinates(LA::rotate(Tl, this->lD(n))), 1,
+                "direction", i);
     auto lg = GA::apply(Tg, GA::line(this->gP(a), this->gP(b)));
     auto ll = LA::apply(Tl, LA::line(this->lP(a), this->lP(b)));
     this->near3(GA::coordinates(lg.q), LA::coordinates(ll.q), 10, "line point", i);
@@ -139,8 +142,8 @@ TYPED_TEST(GA3DvsLA3D, PrimitivesFromCoordinates) {
   using LA = typename TestFixture::LA;
   for (int i = 0; i < 2000; ++i) {
     V3 a = this->rpoint(), b = this->rpoint(), c = this->rpoint(), n = this->rpoint(2);
-    this->near3(GA::coordinates(GA::line(this->gP(a), this->gP(b)).u), LA::coordinates(LA::line(this->lP(a), this->lP(b)).u),
-                1, "line direction", i);
+    this->near3(GA::coordinates(GA::line(this->gP(a), this->gP(b)).u),
+                LA::coordinates(LA::line(this->lP(a), this->lP(b)).u), 1, "line direction", i);
     auto pg = GA::plane(this->gP(a), this->gD(n));
     auto pl = LA::plane(this->lP(a), this->lD(n));
     this->near3(this->normal(pg), this->normal(pl), 1, "plane normal", i);
@@ -360,7 +363,8 @@ TYPED_TEST(GA3DvsLA3D, LineTangentToOrMissingASphere) {
   }
   // Exactly tangent: one point, t0 == t1 == 6.
   F t0 = 0, t1 = 0;
-  ASSERT_TRUE(GA::intersect(GA::line(this->gP({-5, 3, 1}), this->gP({5, 3, 1})), GA::sphere(this->gP({1, 1, 1}), F(2)), t0, t1));
+  ASSERT_TRUE(GA::intersect(GA::line(this->gP({-5, 3, 1}), this->gP({5, 3, 1})), GA::sphere(this->gP({1, 1, 1}), F(2)),
+                            t0, t1));
   EXPECT_EQ(t0, 6);
   EXPECT_EQ(t1, 6);
 }
@@ -398,8 +402,8 @@ TYPED_TEST(GA3DvsLA3D, DegenerateTrianglesNeverHit) {
   using GA = typename TestFixture::GA;
   using LA = typename TestFixture::LA;
   const F inf = std::numeric_limits<F>::infinity();
-  const std::array<std::array<V3, 3>, 3> cases{{{{{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}},   // collinear
-                                                {{{1, 2, 3}, {1, 2, 3}, {0, 1, 0}}},   // two corners equal
+  const std::array<std::array<V3, 3>, 3> cases{{{{{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}},    // collinear
+                                                {{{1, 2, 3}, {1, 2, 3}, {0, 1, 0}}},    // two corners equal
                                                 {{{1, 2, 3}, {1, 2, 3}, {1, 2, 3}}}}};  // a point
   for (const auto& c : cases) {
     auto tg = GA::triangle(this->gP(c[0]), this->gP(c[1]), this->gP(c[2]));

@@ -58,8 +58,10 @@ Diff compare(const rt::Image& ref, const rt::Image& img) {
   for (int y = 0; y < ref.height; ++y)
     for (int x = 0; x < ref.width; ++x) {
       const float *a = ref.at(x, y), *b = img.at(x, y);
-      bool a_bad = std::isnan(a[0]) || std::isnan(a[1]) || std::isnan(a[2]) || (byte(a[0]) == 0 && byte(a[1]) == 0 && byte(a[2]) == 0);
-      bool b_bad = std::isnan(b[0]) || std::isnan(b[1]) || std::isnan(b[2]) || (byte(b[0]) == 0 && byte(b[1]) == 0 && byte(b[2]) == 0);
+      bool a_bad = std::isnan(a[0]) || std::isnan(a[1]) || std::isnan(a[2]) ||
+                   (byte(a[0]) == 0 && byte(a[1]) == 0 && byte(a[2]) == 0);
+      bool b_bad = std::isnan(b[0]) || std::isnan(b[1]) || std::isnan(b[2]) ||
+                   (byte(b[0]) == 0 && byte(b[1]) == 0 && byte(b[2]) == 0);
       if (b_bad && !a_bad) ++d.nan_or_black;
       int worst = 0;
       for (int k = 0; k < 3; ++k) {

@@ -39,15 +39,19 @@ struct Ga {  // plain numbers out of a GA4D value, for comparison only
   static double delta(const typename M::Plane& pl) { return -double(dual(pl).get(h3ga::blade::e0)); }
   // Direction and moment of the line's 2-blade: l = e0 ^ u + m, m = r x u as a bivector.
   static V3 u(const typename M::Line& l) {
-    return {double(l.l.get(h3ga::blade::e0_e1)), double(l.l.get(h3ga::blade::e0_e2)), double(l.l.get(h3ga::blade::e0_e3))};
+    return {double(l.l.get(h3ga::blade::e0_e1)), double(l.l.get(h3ga::blade::e0_e2)),
+            double(l.l.get(h3ga::blade::e0_e3))};
   }
   static V3 m(const typename M::Line& l) {
-    return {double(l.l.get(h3ga::blade::e2_e3)), -double(l.l.get(h3ga::blade::e1_e3)), double(l.l.get(h3ga::blade::e1_e2))};
+    return {double(l.l.get(h3ga::blade::e2_e3)), -double(l.l.get(h3ga::blade::e1_e3)),
+            double(l.l.get(h3ga::blade::e1_e2))};
   }
 };
 
 V3 la(const LA::Vec& v) { return {v.x, v.y, v.z}; }
-V3 cross3(const V3& a, const V3& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+V3 cross3(const V3& a, const V3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
 
 template <class M>
 struct Fixture : ::testing::Test {
@@ -94,8 +98,9 @@ struct Fixture : ::testing::Test {
   }
 };
 
-using Models = ::testing::Types<rt::GA4D<double, h3ga::impl<double>::specialized>, rt::GA4D<double, h3ga::impl<double>::generic>,
-                                rt::GA4D<float, h3ga::impl<float>::specialized>, rt::GA4D<float, h3ga::impl<float>::generic>>;
+using Models =
+    ::testing::Types<rt::GA4D<double, h3ga::impl<double>::specialized>, rt::GA4D<double, h3ga::impl<double>::generic>,
+                     rt::GA4D<float, h3ga::impl<float>::specialized>, rt::GA4D<float, h3ga::impl<float>::generic>>;
 TYPED_TEST_SUITE(Fixture, Models);
 
 TYPED_TEST(Fixture, IsAModel) { static_assert(rt::Model<TypeParam>); }
@@ -127,10 +132,10 @@ TYPED_TEST(Fixture, RotationAndTranslation) {
     V3 a = this->rnd(), b = this->rnd(), n = this->rnd(1);
     this->near(Ga<M>::p(M::apply(T, this->gp(a))), la(LA::apply(L, this->lv(a))), this->tol, "point");
     this->near(Ga<M>::d(M::rotate(T, this->gd(n))), la(LA::rotate(L, this->lv(n))), this->tol, "direction");
-    this->near_line(M::apply(T, M::line(this->gp(a), this->gp(b))), LA::apply(L, LA::line(this->lv(a), this->lv(b))), this->tol,
-                    "line");
-    this->near_plane(M::apply(T, M::plane(this->gp(a), this->gd(n))), LA::apply(L, LA::plane(this->lv(a), this->lv(n))), this->tol,
-                     "plane");
+    this->near_line(M::apply(T, M::line(this->gp(a), this->gp(b))), LA::apply(L, LA::line(this->lv(a), this->lv(b))),
+                    this->tol, "line");
+    this->near_plane(M::apply(T, M::plane(this->gp(a), this->gd(n))), LA::apply(L, LA::plane(this->lv(a), this->lv(n))),
+                     this->tol, "plane");
   }
 }
 
@@ -247,8 +252,10 @@ TYPED_TEST(Fixture, AnglesAndDistances) {
     auto lp = LA::plane(this->lv(c), this->lv(n));
     this->near(double(M::cos_angle(gl, gp)), LA::cos_angle(ll, lp), this->tol, "cos_angle(line, plane)");
     this->near(double(M::cos_angle(gl, gm)), LA::cos_angle(ll, lm), this->tol, "cos_angle(line, line)");
-    this->near(double(M::distance(this->gp(a), this->gp(b))), LA::distance(this->lv(a), this->lv(b)), this->tol, "distance");
-    this->near(double(M::signed_distance(this->gp(a), gp)), LA::signed_distance(this->lv(a), lp), this->tol, "signed distance");
+    this->near(double(M::distance(this->gp(a), this->gp(b))), LA::distance(this->lv(a), this->lv(b)), this->tol,
+               "distance");
+    this->near(double(M::signed_distance(this->gp(a), gp)), LA::signed_distance(this->lv(a), lp), this->tol,
+               "signed distance");
   }
 }
 
@@ -258,7 +265,8 @@ TYPED_TEST(Fixture, LineParallelToAPlane) {
   using M = TypeParam;
   using F = typename M::Scalar;
   for (double y : {1.0, -1.0}) {
-    auto g = M::cross(M::line(M::point(0, F(y), 0), M::point(3, F(y), 1)), M::plane(M::point(5, 0, 2), M::direction(0, 2, 0)));
+    auto g = M::cross(M::line(M::point(0, F(y), 0), M::point(3, F(y), 1)),
+                      M::plane(M::point(5, 0, 2), M::direction(0, 2, 0)));
     auto l = LA::cross(LA::line({0, y, 0}, {3, y, 1}), LA::plane({5, 0, 2}, {0, 2, 0}));
     EXPECT_EQ(g.t, std::numeric_limits<F>::infinity());
     EXPECT_EQ(l.t, std::numeric_limits<double>::infinity());
@@ -307,7 +315,8 @@ TYPED_TEST(Fixture, TotalInternalReflection) {
   EXPECT_FALSE(M::refract(l, p, at, F(1.5), out));
   EXPECT_EQ(M::coordinates(out.r)[0], 7);  // untouched
   LA::Line lout;
-  EXPECT_FALSE(LA::refract(LA::line({-double(s), 0, double(c)}, {0, 0, 0}), LA::plane({0, 0, 0}, {0, 0, 1}), {0, 0, 0}, 1.5, lout));
+  EXPECT_FALSE(LA::refract(LA::line({-double(s), 0, double(c)}, {0, 0, 0}), LA::plane({0, 0, 0}, {0, 0, 1}), {0, 0, 0},
+                           1.5, lout));
   // at 30 degrees it refracts, away from the normal
   auto l30 = M::line(M::point(-F(0.5), 0, F(std::cos(M_PI / 6))), at);
   ASSERT_TRUE(M::refract(l30, p, at, F(1.5), out));

@@ -48,9 +48,10 @@ const rt::Image& la_double() {
 void expect_identical_images(const rt::Image& ref, const rt::Image& img) {
   constexpr double over2 = 0.0005, mean = 0.1;
   rt::ImageDiff d = rt::compare_images(ref, img);
-  std::printf("  pixels %zu, NaN/black where 3dla is not %zu, over 2/255 %zu (%.4f%%), mean |diff| %.5f/255, max %.0f/255\n",
-              d.pixels, d.nan_or_black_where_reference_is_not, d.pixels_over_2_of_255, 100 * d.fraction_over_2_of_255(),
-              d.mean_abs_diff, d.max_abs_diff);
+  std::printf(
+      "  pixels %zu, NaN/black where 3dla is not %zu, over 2/255 %zu (%.4f%%), mean |diff| %.5f/255, max %.0f/255\n",
+      d.pixels, d.nan_or_black_where_reference_is_not, d.pixels_over_2_of_255, 100 * d.fraction_over_2_of_255(),
+      d.mean_abs_diff, d.max_abs_diff);
   EXPECT_EQ(d.nan_or_black_where_reference_is_not, 0u);
   EXPECT_LT(d.fraction_over_2_of_255(), over2);
   EXPECT_LT(d.mean_abs_diff, mean);

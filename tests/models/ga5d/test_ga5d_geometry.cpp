@@ -40,10 +40,9 @@ struct Config {
   static constexpr bool specialized = Specialized;
   static constexpr double tol = std::is_same_v<F, double> ? 1e-9 : 2e-4;
 };
-using Configs = ::testing::Types<Config<double, c3ga::impl<double>::specialized, true>,
-                                 Config<double, c3ga::impl<double>::generic, false>,
-                                 Config<float, c3ga::impl<float>::specialized, true>,
-                                 Config<float, c3ga::impl<float>::generic, false>>;
+using Configs = ::testing::Types<
+    Config<double, c3ga::impl<double>::specialized, true>, Config<double, c3ga::impl<double>::generic, false>,
+    Config<float, c3ga::impl<float>::specialized, true>, Config<float, c3ga::impl<float>::generic, false>>;
 struct ConfigNames {
   template <class C>
   static std::string GetName(int) {
@@ -55,7 +54,9 @@ struct ConfigNames {
 double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 double len(const V3& a) { return std::sqrt(dot(a, a)); }
 V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-V3 crs(const V3& a, const V3& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+V3 crs(const V3& a, const V3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
 V3 madd(const V3& a, double s, const V3& b) { return {a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]}; }
 
 template <class C>
@@ -113,7 +114,8 @@ class GA5DvsLA3D : public ::testing::Test {
             double(l.l.get(c3ga::blade::e1_e2_ni))};
   }
   static V3 normal(const typename GA::Plane& p) {
-    return {double(p.dual.get(c3ga::blade::e1)), double(p.dual.get(c3ga::blade::e2)), double(p.dual.get(c3ga::blade::e3))};
+    return {double(p.dual.get(c3ga::blade::e1)), double(p.dual.get(c3ga::blade::e2)),
+            double(p.dual.get(c3ga::blade::e3))};
   }
   static double delta(const typename GA::Plane& p) { return double(p.dual.get(c3ga::blade::ni)); }
   static V3 normal(const typename LA::Plane& p) { return LA::coordinates(p.n); }
@@ -128,7 +130,8 @@ class GA5DvsLA3D : public ::testing::Test {
   }
   // The GA line is the LA line: same reference point, same unit direction,
   // and its blade is that of the line through the reference point.
-  static void same_line(const typename GA::Line& lg, const typename LA::Line& ll, double scale, const char* what, int i) {
+  static void same_line(const typename GA::Line& lg, const typename LA::Line& ll, double scale, const char* what,
+                        int i) {
     V3 q = LA::coordinates(ll.q), u = LA::coordinates(ll.u);
     near3(GA::coordinates(lg.q), q, scale, what, i);
     near3(udir(lg), u, 1, what, i);
@@ -169,10 +172,12 @@ TYPED_TEST(GA5DvsLA3D, TransformedPointsLinesPlanes) {
     auto Tg = GA::transform(m);
     auto Tl = LA::transform(m);
     V3 q = this->rpoint(), a = this->rpoint(), b = this->rpoint(), n = this->runit();
-    this->near3(GA::coordinates(GA::apply(Tg, this->gP(q))), LA::coordinates(LA::apply(Tl, this->lP(q))), 10, "point", i);
-    this->near3(this->dir(GA::rotate(Tg, this->gD(n))), LA::coordinates(LA::rotate(Tl, this->lD(n))), 1, "direction", i);
-    this->same_line(GA::apply(Tg, GA::line(this->gP(a), this->gP(b))), LA::apply(Tl, LA::line(this->lP(a), this->lP(b))),
-                    10, "line", i);
+    this->near3(GA::coordinates(GA::apply(Tg, this->gP(q))), LA::coordinates(LA::apply(Tl, this->lP(q))), 10, "point",
+                i);
+    this->near3(this->dir(GA::rotate(Tg, this->gD(n))), LA::coordinates(LA::rotate(Tl, this->lD(n))), 1, "direction",
+                i);
+    this->same_line(GA::apply(Tg, GA::line(this->gP(a), this->gP(b))),
+                    LA::apply(Tl, LA::line(this->lP(a), this->lP(b))), 10, "line", i);
     auto pg = GA::apply(Tg, GA::plane(this->gP(q), this->gD(n)));
     auto pl = LA::apply(Tl, LA::plane(this->lP(q), this->lD(n)));
     this->near3(this->normal(pg), this->normal(pl), 1, "plane normal", i);
@@ -249,8 +254,8 @@ TYPED_TEST(GA5DvsLA3D, TriangleHits) {
     this->near(hg.b1, hl.b1, 10 * cond / un, "b1", i);
     this->near(hg.b2, hl.b2, 10 * cond / un, "b2", i);
     this->near3(GA::coordinates(hg.point), LA::coordinates(hl.point), 10 / un, "point", i);
-    this->near(double(hg.point.get(c3ga::blade::ni)), 0.5 * dot(GA::coordinates(hg.point), GA::coordinates(hg.point)), 50,
-               "the hit point is a conformal point", i);
+    this->near(double(hg.point.get(c3ga::blade::ni)), 0.5 * dot(GA::coordinates(hg.point), GA::coordinates(hg.point)),
+               50, "the hit point is a conformal point", i);
   }
   EXPECT_GT(compared, 1500);
   EXPECT_GT(hits, 500);
@@ -356,7 +361,8 @@ TYPED_TEST(GA5DvsLA3D, LineParallelToAPlane) {
   for (double z : {0.0, 0.5, 1.0, 2.0, -3.0}) {
     for (int i = 0; i < 50; ++i) {
       double phi = this->uniform(0, 6.3);
-      V3 a{this->uniform(-3, 3), this->uniform(-3, 3), z}, b = madd(a, this->uniform(0.5, 4), {std::cos(phi), std::sin(phi), 0});
+      V3 a{this->uniform(-3, 3), this->uniform(-3, 3), z},
+          b = madd(a, this->uniform(0.5, 4), {std::cos(phi), std::sin(phi), 0});
       b[2] = z;  // exactly parallel
       auto pg = GA::plane(this->gP({0, 0, 1}), this->gD({0, 0, 1}));
       auto pl = LA::plane(this->lP({0, 0, 1}), this->lD({0, 0, 1}));
@@ -386,9 +392,9 @@ TYPED_TEST(GA5DvsLA3D, LineTangentToAndMissingASphere) {
   };
   // Exactly representable tangents (the point pair's square is exactly 0), clear misses, a line through the centre.
   const Case cases[] = {
-      {{0, 0, 0}, 1, {1, -5, 0}, {1, 5, 0}, true},   {{0, 0, 0}, 2, {-4, 2, 0}, {4, 2, 0}, true},
-      {{1, 2, 3}, 0.5, {1.5, 2, -1}, {1.5, 2, 7}, true}, {{0, 0, 0}, 1, {1.25, -5, 0}, {1.25, 5, 0}, false},
-      {{0, 0, 0}, 1, {-3, 3, 3}, {3, 3, 3}, false},  {{2, -1, 0}, 1, {2, -1, -4}, {2, -1, 4}, true},
+      {{0, 0, 0}, 1, {1, -5, 0}, {1, 5, 0}, true},          {{0, 0, 0}, 2, {-4, 2, 0}, {4, 2, 0}, true},
+      {{1, 2, 3}, 0.5, {1.5, 2, -1}, {1.5, 2, 7}, true},    {{0, 0, 0}, 1, {1.25, -5, 0}, {1.25, 5, 0}, false},
+      {{0, 0, 0}, 1, {-3, 3, 3}, {3, 3, 3}, false},         {{2, -1, 0}, 1, {2, -1, -4}, {2, -1, 4}, true},
       {{0, 0, 0}, 1, {0, 1.001, -2}, {0, 1.001, 2}, false}, {{0, 0, 0}, 1, {0, 0.999, -2}, {0, 0.999, 2}, true},
   };
   for (const Case& k : cases) {
@@ -413,7 +419,7 @@ TYPED_TEST(GA5DvsLA3D, TotalInternalReflection) {
   for (int deg = 0; deg < 90; ++deg) {
     if (deg == 41 || deg == 42) continue;
     double a = deg * 3.14159265358979323846 / 180;
-    V3 from{-std::sin(a), std::cos(a), 0};  // coming down onto the plane y = 0 ...
+    V3 from{-std::sin(a), std::cos(a), 0};                           // coming down onto the plane y = 0 ...
     auto pg = GA::plane(this->gP({0, 0, 0}), this->gD({0, -1, 0}));  // ... through its negative side
     auto pl = LA::plane(this->lP({0, 0, 0}), this->lD({0, -1, 0}));
     auto lg = GA::line(this->gP(from), this->gP({0, 0, 0}));
@@ -421,7 +427,8 @@ TYPED_TEST(GA5DvsLA3D, TotalInternalReflection) {
     typename GA::Line og{}, untouched{};
     og = untouched;
     typename LA::Line ol;
-    bool g = GA::refract(lg, pg, this->gP({0, 0, 0}), F(1.5), og), l = LA::refract(ll, pl, this->lP({0, 0, 0}), F(1.5), ol);
+    bool g = GA::refract(lg, pg, this->gP({0, 0, 0}), F(1.5), og),
+         l = LA::refract(ll, pl, this->lP({0, 0, 0}), F(1.5), ol);
     EXPECT_EQ(l, deg < 42) << deg;
     EXPECT_EQ(g, l) << deg;
     if (!g) {

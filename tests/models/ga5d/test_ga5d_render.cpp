@@ -36,9 +36,10 @@ rt::Image render(bool prepass = false) {
 
 void expect_identical_images(const rt::Image& ref, const rt::Image& img) {
   rt::ImageDiff d = rt::compare_images(ref, img);
-  std::printf("  pixels %zu, NaN/black where 3dla is not %zu, over 2/255 %zu (%.4f%%), mean |diff| %.5f/255, max %.0f/255\n",
-              d.pixels, d.nan_or_black_where_reference_is_not, d.pixels_over_2_of_255, 100 * d.fraction_over_2_of_255(),
-              d.mean_abs_diff, d.max_abs_diff);
+  std::printf(
+      "  pixels %zu, NaN/black where 3dla is not %zu, over 2/255 %zu (%.4f%%), mean |diff| %.5f/255, max %.0f/255\n",
+      d.pixels, d.nan_or_black_where_reference_is_not, d.pixels_over_2_of_255, 100 * d.fraction_over_2_of_255(),
+      d.mean_abs_diff, d.max_abs_diff);
   EXPECT_EQ(d.nan_or_black_where_reference_is_not, 0u);
   EXPECT_LT(d.fraction_over_2_of_255(), 0.0005);
   EXPECT_LT(d.mean_abs_diff, 0.1);

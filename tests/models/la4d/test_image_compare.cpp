@@ -35,8 +35,8 @@ TEST(ImageCompare, IdenticalImagesHaveNoDifference) {
 
 TEST(ImageCompare, CountsChannelsOnTheEightBitValues) {
   rt::Image a = gray(10, 10, 100 / 255.f), b = a;
-  b.at(1, 1)[2] = 103 / 255.f;  // 3 off in one channel: counted
-  b.at(2, 2)[0] = 98 / 255.f;   // 2 off: not counted
+  b.at(1, 1)[2] = 103 / 255.f;     // 3 off in one channel: counted
+  b.at(2, 2)[0] = 98 / 255.f;      // 2 off: not counted
   b.at(3, 3)[1] = 100.4f / 255.f;  // rounds to the same byte
   rt::ImageDiff d = rt::compare_images(a, b);
   EXPECT_EQ(d.pixels_over_2_of_255, 1u);

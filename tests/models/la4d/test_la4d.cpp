@@ -153,8 +153,8 @@ TYPED_TEST(LA4D, RotationAndTranslation) {
     auto q = this->point();
     this->same_point(L4::apply(T4, q.p4), L3::apply(T3, q.p3), "apply(T, point)");
     auto d = this->unit_coords();
-    this->same_direction(L4::rotate(T4, L4::direction(d[0], d[1], d[2])), L3::rotate(T3, L3::direction(d[0], d[1], d[2])),
-                         "rotate(T, direction)");
+    this->same_direction(L4::rotate(T4, L4::direction(d[0], d[1], d[2])),
+                         L3::rotate(T3, L3::direction(d[0], d[1], d[2])), "rotate(T, direction)");
     auto l = this->line();
     this->same_line(L4::apply(T4, l.l4), L3::apply(T3, l.l3), "apply(T, line)");
     auto p = this->plane();
@@ -407,9 +407,9 @@ TYPED_TEST(LA4D, DegenerateTriangles) {
   using F = TypeParam;
   const F inf = std::numeric_limits<F>::infinity();
   std::array<F, 3> corners[][3] = {
-      {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}},     // collinear
-      {{1, 2, 3}, {1, 2, 3}, {4, 0, 1}},     // two corners coincide
-      {{1, 2, 3}, {1, 2, 3}, {1, 2, 3}},     // a point
+      {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}},      // collinear
+      {{1, 2, 3}, {1, 2, 3}, {4, 0, 1}},      // two corners coincide
+      {{1, 2, 3}, {1, 2, 3}, {1, 2, 3}},      // a point
       {{0, 0, 0}, {1, 0, 0}, {1e30f, 0, 0}},  // collinear and huge
   };
   for (auto& tc : corners) {

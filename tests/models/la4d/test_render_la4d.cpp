@@ -42,8 +42,8 @@ rt::ImageDiff compare(const rt::LoadedScene& s) {
   for (float v : img.rgb) EXPECT_FALSE(std::isnan(v));
   rt::ImageDiff d = rt::compare_images(ref, img);
   std::printf("4dla vs 3dla: %zu pixels, %zu NaN/black, %zu over 2/255 (%.3f%%), mean %.5f/255, max %.0f/255\n",
-              d.pixels, d.nan_or_black_where_reference_is_not, d.pixels_over_2_of_255,
-              100 * d.fraction_over_2_of_255(), d.mean_abs_diff, d.max_abs_diff);
+              d.pixels, d.nan_or_black_where_reference_is_not, d.pixels_over_2_of_255, 100 * d.fraction_over_2_of_255(),
+              d.mean_abs_diff, d.max_abs_diff);
   return d;
 }
 
