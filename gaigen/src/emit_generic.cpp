@@ -103,6 +103,8 @@ std::string emit_generic_interface(const Algebra& alg) {
          "mv grade(const mv& a, int g);\n"
          "mv dual(const mv& a);      // X I^-1 (throws std::domain_error for a degenerate metric)\n"
          "mv undual(const mv& a);    // X I\n"
+         "mv complement(const mv& a);     // B ^ complement(B) = I for a basis blade B, metric-free\n"
+         "mv uncomplement(const mv& a);   // uncomplement(complement(X)) = X\n"
          "F norm2(const mv& a);      // <X ~X>_0\n"
          "F norm(const mv& a);       // sqrt|<X ~X>_0|\n"
          "mv versor_inverse(const mv& a);\n";
@@ -112,6 +114,9 @@ std::string emit_generic_interface(const Algebra& alg) {
     << (mixed_inline(alg) ? emit_versor_applications(alg, "inline ")
                           : "mv apply_versor(const mv& v, const mv& x);\nmv apply_unit_versor(const mv& v, const mv& x);\n")
     << "mv exp(const mv& a);       // exp of a 2-blade\n"
+       "// the regressive product (metric-free) and the commutator product\n"
+       "inline mv rp(const mv& a, const mv& b) { return uncomplement(op(complement(a), complement(b))); }\n"
+       "inline mv cp(const mv& a, const mv& b) { return scale(sub(gp(a, b), gp(b, a)), F(0.5)); }\n"
        "mv apply_om(const om& M, const mv& a);   // f(X) for the outermorphism M\n"
        "inline mv to_mv(const mv& a) { return a; }\n\n";
   return o.str();

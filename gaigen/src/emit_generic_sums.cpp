@@ -1,7 +1,7 @@
 // The generic multivector's coordinate-wise functions: sums, negation and
 // scaling, the sign maps (reverse, involution, conjugate), grade selection,
-// dual and undual (contractions with a constant pseudoscalar), norm and the
-// versor inverse.
+// dual and undual (contractions with a constant pseudoscalar), complement and
+// uncomplement, norm and the versor inverse.
 #include <functional>
 #include <map>
 #include <sstream>
@@ -24,10 +24,10 @@ std::string scaled_term(const Rational& c, const std::string& x, bool first) {
 // over the set bits: in such a loop GCC moved the stores out of it, behind a
 // flag per grade, and a scaling of one grade cost about 70 instructions.
 
-// f(a) = a lc K for a constant multiple K = k I of the pseudoscalar (dual: K = I^-1,
-// undual: K = I), grade by grade: each grade g of a goes to grade n - g, its
-// coefficients the exact products of the basis blades with K.
-std::string emit_pseudoscalar_contraction(const Algebra& alg, const std::string& name, const BladeSum& K) {
+// A linear map that takes each grade g to grade n - g, given by the exact
+// image of each basis blade, grade by grade (dual and undual, the
+// contractions with I^-1 and I; complement and uncomplement).
+std::string emit_grade_flip(const Algebra& alg, const std::string& name, const std::function<BladeSum(Blade)>& image) {
   int n = alg.dimension();
   std::vector<Blade> order = grade_major_order(alg);
   std::vector<int> index(alg.size());
@@ -37,12 +37,11 @@ std::string emit_pseudoscalar_contraction(const Algebra& alg, const std::string&
   for (int g = 0; g <= n; ++g) {
     std::map<int, std::map<int, Rational>> terms;   // result coordinate -> a's coordinate -> coefficient
     for (Blade x : alg.blades_of_grade(g))
-      for (const auto& [y, cy] : K)
-        for (const auto& [blade, c] : alg.product(Product::left_contraction, x, y)) {
-          if (grade_of(blade) != n - g) throw std::logic_error("a contraction with the pseudoscalar left grade n - g");
-          Rational& t = terms[index[blade]][index[x]];
-          t = t + c * cy;
-        }
+      for (const auto& [blade, c] : image(x)) {
+        if (grade_of(blade) != n - g) throw std::logic_error(name + " left grade n - g");
+        Rational& t = terms[index[blade]][index[x]];
+        t = t + c;
+      }
     GradeRange out = grade_range(alg, n - g);
     o << "  if ((x_ >> " << g << ") & 1u) {";
     for (int i = out.begin; i < out.end; ++i) {
@@ -130,12 +129,25 @@ std::string emit_linear_functions(const Algebra& alg) {
   }
   o << "    default: break;\n  }\n  r_.gu = 1u << g;\n  return r_;\n}\n";
   BladeSum I = pseudoscalar(alg), I_inverse = pseudoscalar_inverse(alg);
+  // a lc K for a constant multiple K of the pseudoscalar.
+  auto contraction = [&](const BladeSum& K) {
+    return [&alg, K](Blade x) {
+      BladeSum r;
+      for (const auto& [y, cy] : K)
+        for (const auto& [blade, c] : alg.product(Product::left_contraction, x, y)) r[blade] = r[blade] + c * cy;
+      return r;
+    };
+  };
   if (!I_inverse.empty())
-    o << "// X I^-1\n" << emit_pseudoscalar_contraction(alg, "dual", I_inverse) << "// X I\n"
-      << emit_pseudoscalar_contraction(alg, "undual", I);
+    o << "// X I^-1\n" << emit_grade_flip(alg, "dual", contraction(I_inverse)) << "// X I\n"
+      << emit_grade_flip(alg, "undual", contraction(I));
   else
-    o << "entry_inline_ mv dual(const mv&) { throw std::domain_error(\"dual: the metric is degenerate\"); }\n"
-         "entry_inline_ mv undual(const mv&) { throw std::domain_error(\"undual: the metric is degenerate\"); }\n";
+    o << "entry_inline_ mv dual(const mv&) { throw std::domain_error(\"dual: the metric is degenerate (complement is the metric-free alternative)\"); }\n"
+         "entry_inline_ mv undual(const mv&) { throw std::domain_error(\"undual: the metric is degenerate (uncomplement is the metric-free alternative)\"); }\n";
+  o << "// the right complement, metric-free: B ^ complement(B) = I for a basis blade B\n"
+    << emit_grade_flip(alg, "complement", [&alg](Blade x) { return complement_of_blade(alg, x); })
+    << "// its inverse: uncomplement(complement(X)) = X\n"
+    << emit_grade_flip(alg, "uncomplement", [&alg](Blade x) { return uncomplement_of_blade(alg, x); });
   o << "entry_inline_ F norm(const mv& a) { return std::sqrt(std::abs(norm2(a))); }\n"
        "entry_inline_ mv versor_inverse(const mv& a) { return scale(reverse(a), F(1) / norm2(a)); }\n";
   return o.str();

@@ -22,6 +22,17 @@ BladeSum pseudoscalar_inverse(const Algebra& alg) {
   return BladeSum{{top, Rational(1) / it->second}};
 }
 
+BladeSum complement_of_blade(const Algebra& alg, Blade b) {
+  const Blade c = (alg.size() - 1) & ~b;
+  return BladeSum{{c, Rational(reordering_sign(b, c))}};   // e_b ^ e_c = reordering_sign(b, c) I
+}
+
+// uncomplement(X) ^ X = I, so that uncomplement(complement(B)) = B.
+BladeSum uncomplement_of_blade(const Algebra& alg, Blade b) {
+  const Blade c = (alg.size() - 1) & ~b;
+  return BladeSum{{c, Rational(reordering_sign(c, b))}};
+}
+
 SymMV symbolic_argument(const TypeSpec& type, const std::string& prefix, Variables& vars) {
   SymMV out;
   for (const Slot& s : type.slots) {
@@ -42,6 +53,14 @@ std::vector<int> reads(const Statement& s) {
 }
 
 namespace {
+
+// A linear map of basis blades applied to a symbolic multivector.
+SymMV map_blades(const Algebra& alg, const SymMV& a, BladeSum (*image)(const Algebra&, Blade)) {
+  SymMV r;
+  for (const auto& [blade, p] : a)
+    for (const auto& [b, c] : image(alg, blade)) add_to(r[b], p, c);
+  return r;
+}
 
 Statement define(int local, Poly value, Op op = Op::value) {
   return Statement{Statement::Kind::define, local, op, "", 0, {}, {std::move(value)}};
@@ -161,7 +180,8 @@ private:
     std::optional<Poly> scalar;   // for functions whose value is a number
     auto need_dual = [&](const BladeSum& value) {
       if (pseudoscalar_inverse(alg_).empty())
-        throw SpecError(fs.where, "'" + std::string(info(fs.kind).name) + "' needs an invertible pseudoscalar, and this metric is degenerate (I I = 0)");
+        throw SpecError(fs.where, "'" + std::string(info(fs.kind).name) + "' needs an invertible pseudoscalar, and this metric is degenerate (I I = 0); '" +
+                                      (fs.kind == FunctionKind::dual ? "complement" : "uncomplement") + "' is the metric-free alternative");
       return constant_mv(value);
     };
     switch (fs.kind) {
@@ -183,6 +203,18 @@ private:
       case FunctionKind::grade: r = select_grades(a, 1u << fs.grade); break;
       case FunctionKind::dual: r = product(alg_, Product::left_contraction, a, need_dual(pseudoscalar_inverse(alg_))); break;
       case FunctionKind::undual: r = product(alg_, Product::left_contraction, a, need_dual(pseudoscalar(alg_))); break;
+      case FunctionKind::complement: r = map_blades(alg_, a, complement_of_blade); break;
+      case FunctionKind::uncomplement: r = map_blades(alg_, a, uncomplement_of_blade); break;
+      case FunctionKind::rp: {
+        // Metric-free: the outer product of the complements, complemented back.
+        SymMV ca = map_blades(alg_, a, complement_of_blade), cb = map_blades(alg_, args[1], complement_of_blade);
+        r = map_blades(alg_, shortest_product(alg_, Product::outer, ca, cb, vars_, f.body, f.multiplications), uncomplement_of_blade);
+        break;
+      }
+      case FunctionKind::cp:
+        r = linear_combination(product(alg_, Product::geometric, a, args[1]), Rational(1, 2),
+                               product(alg_, Product::geometric, args[1], a), Rational(-1, 2));
+        break;
       case FunctionKind::norm2:
       case FunctionKind::norm: {
         auto square = product(alg_, Product::scalar, a, sign_by_grade(a, reverse_sign));

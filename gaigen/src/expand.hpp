@@ -68,6 +68,10 @@ struct Expansion {
 // The algebra's pseudoscalar I and its inverse (empty for a degenerate metric).
 BladeSum pseudoscalar(const Algebra& alg);
 BladeSum pseudoscalar_inverse(const Algebra& alg);
+// The right complement of a basis blade, metric-free: B ^ complement(B) = I
+// (I the basis vectors' outer product in basis order), and its inverse.
+BladeSum complement_of_blade(const Algebra& alg, Blade b);
+BladeSum uncomplement_of_blade(const Algebra& alg, Blade b);
 
 // The name of the synthetic type of these blades (grade-major order), and
 // back: the blades of a synthetic type's name, or nothing for another name.

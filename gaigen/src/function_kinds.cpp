@@ -33,6 +33,13 @@ const std::vector<FunctionInfo>& function_table() {
        S::plain, false, std::nullopt},
       {FunctionKind::exp, "exp", 1, "exponential of a 2-blade", S::plain, false, std::nullopt},
       {FunctionKind::apply_om, "apply_om", 1, "outermorphism application, f(X)", S::outermorphism, false, std::nullopt},
+      {FunctionKind::complement, "complement", 1, "right complement, metric-free: B ^ complement(B) = I for a basis blade B",
+       S::plain, false, std::nullopt},
+      {FunctionKind::uncomplement, "uncomplement", 1, "inverse of the right complement: uncomplement(complement(X)) = X",
+       S::plain, false, std::nullopt},
+      {FunctionKind::rp, "rp", 2, "regressive product, uncomplement(complement(A) ^ complement(B))", S::plain, false,
+       std::nullopt},
+      {FunctionKind::cp, "cp", 2, "commutator product, (A B - B A) / 2", S::plain, false, std::nullopt},
   };
   return table;
 }

@@ -18,6 +18,7 @@ enum class FunctionKind {
   reverse, involution, conjugate, grade,                // sign flips and grade selection
   dual, undual, norm, norm2, inverse, versor_inverse,   // metric
   apply_versor, apply_unit_versor, exp, apply_om,
+  complement, uncomplement, rp, cp,                     // metric-free duality, the regressive and commutator products
 };
 
 // The shape of a kind's C++ signature beyond its type arguments.

@@ -118,6 +118,10 @@ inline RMV reference_call(const Ref& ref, const std::string& kind, int grade, co
   if (kind == "grade") return ref.grade(a[0], grade);
   if (kind == "dual") return ref.dual(a[0]);
   if (kind == "undual") return ref.undual(a[0]);
+  if (kind == "complement") return ref.complement(a[0]);
+  if (kind == "uncomplement") return ref.uncomplement(a[0]);
+  if (kind == "rp") return ref.regressive(a[0], a[1]);
+  if (kind == "cp") return ref.commutator(a[0], a[1]);
   if (kind == "norm") return ref.scalar(ref.norm(a[0]));
   if (kind == "norm2") return ref.scalar(ref.norm2(a[0]));
   if (kind == "inverse") return ref.inverse_general(a[0]);
@@ -148,6 +152,10 @@ template <class MV, class F> MV generic_call(const std::string& kind, int grade_
   if (kind == "grade") return grade(a[0], grade_index);
   if (kind == "dual") return dual(a[0]);
   if (kind == "undual") return undual(a[0]);
+  if (kind == "complement") return complement(a[0]);
+  if (kind == "uncomplement") return uncomplement(a[0]);
+  if (kind == "rp") return rp(a[0], a[1]);
+  if (kind == "cp") return cp(a[0], a[1]);
   if (kind == "norm") return MV(norm(a[0]));
   if (kind == "norm2") return MV(norm2(a[0]));
   if (kind == "inverse") return inverse(a[0]);
@@ -229,7 +237,8 @@ template <class Alg, class MV, class F>
 void check_generic_on_full(const Ref& ref, double tol) {
   std::mt19937 rng(7);
   const char* kinds[] = {"gp", "op", "lc", "rc", "sp", "hip", "add", "sub", "neg", "scale", "reverse",
-                         "involution", "conjugate", "dual", "undual", "norm2", "inverse", "exp"};
+                         "involution", "conjugate", "dual", "undual", "norm2", "inverse", "exp",
+                         "complement", "uncomplement", "rp", "cp"};
   const bool degenerate = [&] {   // no I^-1: undual, like dual, is refused (docs/spec-format.md)
     try { ref.dual(ref.scalar(1)); return false; } catch (const std::domain_error&) { return true; }
   }();

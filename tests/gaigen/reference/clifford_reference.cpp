@@ -457,6 +457,29 @@ Algebra::MV Algebra::inverse_general(const MV& a) const {
 Algebra::MV Algebra::dual(const MV& a) const { return lc(a, inverse_general(pseudoscalar())); }
 Algebra::MV Algebra::undual(const MV& a) const { return lc(a, pseudoscalar()); }
 
+Algebra::MV Algebra::complement(const MV& a) const {
+  const unsigned top = static_cast<unsigned>(size_ - 1);
+  MV r = zero();
+  for (unsigned b = 0; b <= top; ++b) {
+    const double sign = outer(basis_blade(b), basis_blade(top & ~b))[top];   // e_b ^ e_~b = sign I
+    r[top & ~b] += a[b] * sign;
+  }
+  return r;
+}
+
+Algebra::MV Algebra::uncomplement(const MV& a) const {
+  const unsigned top = static_cast<unsigned>(size_ - 1);
+  MV r = zero();
+  for (unsigned b = 0; b <= top; ++b) {
+    const double sign = complement(basis_blade(b))[top & ~b];   // complement(e_b) = sign e_~b, sign = +-1
+    r[b] += a[top & ~b] / sign;
+  }
+  return r;
+}
+
+Algebra::MV Algebra::regressive(const MV& a, const MV& b) const { return uncomplement(outer(complement(a), complement(b))); }
+Algebra::MV Algebra::commutator(const MV& a, const MV& b) const { return scale(sub(gp(a, b), gp(b, a)), 0.5); }
+
 double Algebra::norm2(const MV& a) const { return scalar_product(a, reverse(a)); }
 double Algebra::norm(const MV& a) const { return std::sqrt(std::abs(norm2(a))); }
 

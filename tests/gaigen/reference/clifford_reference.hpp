@@ -89,6 +89,12 @@ class Algebra {
   MV inverse_general(const MV& a) const;
   MV dual(const MV& a) const;    // lc(a, inverse_general(I))
   MV undual(const MV& a) const;  // lc(a, I)
+  // The right complement, metric-free: for a basis blade B, B ^ complement(B)
+  // = I (the sign from outer() alone); uncomplement is its inverse map.
+  MV complement(const MV& a) const;
+  MV uncomplement(const MV& a) const;
+  MV regressive(const MV& a, const MV& b) const;   // uncomplement(complement(a) ^ complement(b))
+  MV commutator(const MV& a, const MV& b) const;   // (a b - b a) / 2
 
   double norm2(const MV& a) const;  // scalar_product(a, reverse(a))
   double norm(const MV& a) const;   // sqrt(|norm2(a)|)

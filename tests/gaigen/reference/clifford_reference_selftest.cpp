@@ -357,6 +357,34 @@ TEST(CliffordReference, DualUndual) {
   EXPECT_TRUE(mv_near(E.undual(E.basis_blade(1)), E.basis_blade(6), 0.0));
 }
 
+// The complement needs no metric: the same in every metric, degenerate
+// (projective) included, with B ^ complement(B) = I blade by blade.
+TEST(CliffordReference, Complement) {
+  std::mt19937 rng(4343);
+  std::vector<NamedMetric> metrics = all_metrics();
+  metrics.push_back({"pga3", diagonal({0.0, 1.0, 1.0, 1.0})});
+  for (const auto& [name, g] : metrics) {
+    SCOPED_TRACE(name);
+    Algebra A(g);
+    for (unsigned b = 0; b < unsigned(A.size()); ++b)
+      EXPECT_TRUE(mv_near(A.outer(A.basis_blade(b), A.complement(A.basis_blade(b))), A.pseudoscalar(), 0.0)) << "blade " << b;
+    for (int trial = 0; trial < 3; ++trial) {
+      const MV x = random_mv(A, rng), y = random_mv(A, rng);
+      EXPECT_TRUE(mv_near(A.uncomplement(A.complement(x)), x, 0.0));
+      EXPECT_TRUE(mv_near(A.complement(A.uncomplement(x)), x, 0.0));
+      EXPECT_TRUE(mv_near(A.commutator(x, y), A.neg(A.commutator(y, x)), 1e-12));
+    }
+    EXPECT_TRUE(mv_near(A.regressive(A.pseudoscalar(), A.pseudoscalar()), A.pseudoscalar(), 0.0));
+  }
+  // Euclidean 3D: complement(e1) = e2^e3, complement(e2) = e3^e1 = -e1^e3.
+  Algebra E(euclidean(3));
+  EXPECT_TRUE(mv_near(E.complement(E.basis_blade(1)), E.basis_blade(6), 0.0));
+  EXPECT_TRUE(mv_near(E.complement(E.basis_blade(2)), E.neg(E.basis_blade(5)), 0.0));
+  EXPECT_TRUE(mv_near(E.complement(E.scalar(1.0)), E.pseudoscalar(), 0.0));
+  // The meet of the planes e1^e2 and e2^e3 in 3D is their common line e2 (up to sign: here +).
+  EXPECT_TRUE(mv_near(E.regressive(E.basis_blade(3), E.basis_blade(6)), E.basis_blade(2), 0.0));
+}
+
 TEST(CliffordReference, NormsAndVersors) {
   Algebra E(euclidean(3));
   const MV v = E.vector({3.0, 4.0, 0.0});
