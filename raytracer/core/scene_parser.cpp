@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <sstream>
 #include <string_view>
 #include <unordered_map>
@@ -21,8 +22,6 @@
 
 namespace rt {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct Line {
   std::vector<std::string> words;
@@ -249,13 +248,47 @@ const Keyword<ObjectState> kObjectKeywords[] = {
      [](const Fields& f, ObjectState& o) {
        Vec3d axis = f.vec3(1);
        if (axis[0] == 0 && axis[1] == 0 && axis[2] == 0) f.fail("rotation axis is zero");
-       o.desc.motion = then(o.desc.motion, Motion::rotation(axis, f.number(4) * kPi / 180));
+       o.desc.motion = then(o.desc.motion, Motion::rotation(axis, f.number(4) * std::numbers::pi / 180));
      }},
     {"translate", 3,
      [](const Fields& f, ObjectState& o) { o.desc.motion = then(o.desc.motion, Motion::translation(f.point(1))); }},
 };
 
 // --- the file ---
+
+// The words of a line up to its comment: runs of non-blanks, or a quoted
+// word "..." that may hold blanks and '#', with \" and \\ for a quote and
+// a backslash. `where` is "file:line", for the error's column.
+std::vector<std::string> words(const std::string& raw, const std::string& where) {
+  auto fail = [&](std::size_t at, const std::string& what) {
+    throw InputError(where + ":" + std::to_string(at + 1) + ": " + what);
+  };
+  auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
+  std::vector<std::string> out;
+  std::size_t i = 0;
+  while (true) {
+    while (i < raw.size() && blank(raw[i])) ++i;
+    if (i == raw.size() || raw[i] == '#') return out;
+    std::string w;
+    if (raw[i] == '"') {
+      const std::size_t open = i++;
+      for (;; ++i) {
+        if (i == raw.size()) fail(open, "the quote has no closing '\"'");
+        if (raw[i] == '"') break;
+        if (raw[i] == '\\' && i + 1 < raw.size() && (raw[i + 1] == '"' || raw[i + 1] == '\\')) ++i;
+        w += raw[i];
+      }
+      ++i;
+      if (i < raw.size() && !blank(raw[i]) && raw[i] != '#') fail(i, "a blank must follow the closing '\"'");
+    } else {
+      for (; i < raw.size() && !blank(raw[i]) && raw[i] != '#'; ++i) {
+        if (raw[i] == '"') fail(i, "a '\"' inside a word (quote the whole word)");
+        w += raw[i];
+      }
+    }
+    out.push_back(std::move(w));
+  }
+}
 
 class Parser {
  public:
@@ -265,11 +298,9 @@ class Parser {
     int n = 0;
     while (std::getline(in, raw)) {
       ++n;
-      if (auto h = raw.find('#'); h != std::string::npos) raw.resize(h);
-      std::istringstream ws(raw);
       Line l;
       l.number = n;
-      for (std::string w; ws >> w;) l.words.push_back(w);
+      l.words = words(raw, file + ":" + std::to_string(n));
       if (!l.words.empty()) lines_.push_back(std::move(l));
     }
     last_line_ = n;

@@ -106,7 +106,7 @@ set(RT_ASSIMP_MODELS off CACHE STRING "assimp-testmodels files for ctest -L assi
 add_executable(assimp_models_check assimp_models_check.cpp)
 target_link_libraries(assimp_models_check PRIVATE rt_assets assimp::assimp)
 if(EXISTS ${rt_assimp_models} AND RT_ASSIMP_MODELS MATCHES "^(sample|all)$")
-  set(rt_assimp_configs ".*-double|rt-3dla-float")
+  set(rt_assimp_configs ".*-double|3dla-float")
   if(RT_ASSIMP_MODELS STREQUAL "all")
     set(rt_assimp_configs ".*")
   endif()

@@ -1,6 +1,6 @@
 // Files nobody here wrote: every mesh file of Debian's assimp-testmodels (a
 // format Assimp reads, by extension) in a scene framed around it, rendered by
-// every configuration (each rt-MODEL[-IMPL]-PRECISION executable in BIN).
+// every configuration (raytrace --list-configs; each one's executable rt-NAME in BIN).
 // Each file must either render, with the same image (0 pixels over 2/255) in
 // every double configuration, or be refused with a located message
 // ("file[:line]: ...") that is the same in every configuration. Prints one
@@ -48,10 +48,18 @@ Run run(const std::string& command) {
   return r;
 }
 
-std::string quote(const std::string& s) {
+// A word for the shell, in single quotes.
+std::string shell_quoted(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
+}
+
+// A word for the scene format, in double quotes (docs/scene-format.md).
+std::string quoted(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) q += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
+  return q + "\"";
 }
 
 // The error line of a refused run ("raytrace: error: " or the message itself).
@@ -78,7 +86,8 @@ std::string framed_scene(const std::string& mesh_path, const rt::Mesh& mesh) {
   s.precision(17);
   s << "camera\n  position " << c[0] + 0.6 * d << " " << c[1] + 0.5 * d << " " << c[2] + d << "\n  look_at " << c[0]
     << " " << c[1] << " " << c[2] << "\n  fov 45\nend\nlight\n  position " << c[0] + 0.6 * d << " " << c[1] + 2 * d
-    << " " << c[2] + d << "\nend\nmaterial m\n  diffuse 0.8 0.7 0.6\nend\nobject o\n  mesh " << mesh_path << "\nend\n";
+    << " " << c[2] + d << "\nend\nmaterial m\n  diffuse 0.8 0.7 0.6\nend\nobject o\n  mesh " << quoted(mesh_path)
+    << "\nend\n";
   return s.str();
 }
 
@@ -103,17 +112,17 @@ int main(int argc, char** argv) {
   fs::create_directories(out);
 
   std::vector<std::string> configs;  // every configuration, the reference 3dla double first
-  for (const auto& e : fs::directory_iterator(bin)) {
-    const std::string name = e.path().filename().string();
-    if (std::regex_match(name, std::regex(R"(rt-[0-9a-z]+(-[a-z]+)?-(double|float))")) &&
-        (name == "rt-3dla-double" || std::regex_match(name, wanted)))
-      configs.push_back(name);
-  }
+  const Run list = run(shell_quoted((bin / "raytrace").string()) + " --list-configs");
+  std::istringstream names(list.output);
+  for (std::string name; std::getline(names, name);)
+    if (name == "3dla-double" || std::regex_match(name, wanted)) configs.push_back("rt-" + name);
   std::sort(configs.begin(), configs.end(), [](const std::string& a, const std::string& b) {
     return (a == "rt-3dla-double") != (b == "rt-3dla-double") ? a == "rt-3dla-double" : a < b;
   });
   if (configs.empty() || configs.front() != "rt-3dla-double") {
-    std::cerr << "assimp_models_check: expected every rt-* configuration in " << bin << "\n";
+    std::cerr << "assimp_models_check: " << (bin / "raytrace").string() << " --list-configs (exit " << list.status
+              << ") does not list 3dla-double:\n"
+              << list.output;
     return 1;
   }
 
@@ -162,8 +171,8 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < configs.size(); ++k) {
       const std::string& c = configs[k];
       const fs::path png = out / (scene.stem().string() + "-" + c + ".png");
-      const Run r = run(quote((bin / c).string()) + " --scene " + quote(scene.string()) + " --out " +
-                        quote(png.string()) + " --size " + size + " --threads 1 --quiet");
+      const Run r = run(shell_quoted((bin / c).string()) + " --scene " + shell_quoted(scene.string()) + " --out " +
+                        shell_quoted(png.string()) + " --size " + size + " --threads 1 --quiet");
       std::string problem;
       if (r.status == 0) {
         if (k == 0) rendered = true;
@@ -171,7 +180,8 @@ int main(int argc, char** argv) {
           problem = c + " renders what 3dla double refuses";
         else if (k > 0 && c.ends_with("-double")) {
           const fs::path ref = out / (scene.stem().string() + "-" + configs[0] + ".png");
-          const Run d = run(quote(imgdiff) + " " + quote(ref.string()) + " " + quote(png.string()));
+          const Run d =
+              run(shell_quoted(imgdiff) + " " + shell_quoted(ref.string()) + " " + shell_quoted(png.string()));
           std::smatch m;
           if (!std::regex_search(d.output, m, std::regex(R"(pixels_over_2_of_255 +(\d+))")) || m[1] != "0")
             problem = c + " differs from 3dla double: " + message_of(d.output);

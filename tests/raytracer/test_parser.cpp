@@ -106,6 +106,24 @@ TEST_F(Dir, MissingMeshFile) {
   }
 }
 
+TEST_F(Dir, QuotedPathWithBlanksAndHash) {
+  fs::create_directories(dir / "my models #1");
+  write("my models #1/tri \"a\".obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  std::string scene =
+      write("s.scene", kHead + "object o\n mesh \"my models #1/tri \\\"a\\\".obj\"  # a comment\nend\n");
+  auto s = rt::parse_scene_file(scene);
+  ASSERT_EQ(s.objects.size(), 1u);
+  EXPECT_EQ(s.objects[0].mesh.file, (dir / "my models #1/tri \"a\".obj").string());
+}
+
+TEST(Parser, QuotingErrorsAreLocated) {
+  EXPECT_EQ(error_of(kHead + "object o\n mesh \"open.obj\nend\n"), "t.scene:6:7: the quote has no closing '\"'");
+  EXPECT_EQ(error_of(kHead + "object o\n mesh \"a\"b\nend\n"), "t.scene:6:10: a blank must follow the closing '\"'");
+  EXPECT_EQ(error_of(kHead + "object o\n mesh a\"b\nend\n"),
+            "t.scene:6:8: a '\"' inside a word (quote the whole word)");
+  EXPECT_EQ(error_of(kHead + "ambient \"0.1\" 0.2\n"), "t.scene:5: 'ambient' takes 3 values, got 2");
+}
+
 TEST_F(Dir, MissingTexture) {
   std::string scene = write("s.scene", "material m\n texture nothere_xyz.png\nend\nobject o\n sphere 1 8 8\nend\n");
   try {
