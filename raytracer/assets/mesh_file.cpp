@@ -158,9 +158,10 @@ Mesh import_assimp_mesh(const std::string& path) {
 // (uint64) and its bytes. The parent checks every count before it allocates.
 enum class Reply : std::uint8_t { Mesh, Error, OutOfMemory };
 
-// The reader's address space: this much more than the renderer had at the fork.
+// The reader's address space: this much more than the renderer had at the
+// fork, or less under a lower hard limit inherited from it (ulimit -v).
 constexpr rlim_t kReaderMemoryBytes = rlim_t(2) << 30;
-constexpr const char* kReaderMemoryText = "2 GiB";
+constexpr std::uint64_t kNoMemoryLimit = ~std::uint64_t(0);  // under AddressSanitizer
 // The reader's CPU time: a base, and one second more per 2 MiB of the file.
 constexpr rlim_t kReaderBaseSeconds = 4;
 constexpr std::int64_t kReaderBytesPerSecond = std::int64_t(2) << 20;
@@ -183,6 +184,13 @@ constexpr bool kAddressSanitizer = false;
 #else
 constexpr bool kAddressSanitizer = false;
 #endif
+
+// A byte count as the limits are written: "2 GiB", "300 MiB", or bytes.
+std::string memory_text(std::uint64_t bytes) {
+  if (bytes > 0 && bytes % (std::uint64_t(1) << 30) == 0) return std::to_string(bytes >> 30) + " GiB";
+  if (bytes >= (std::uint64_t(1) << 20)) return std::to_string(bytes >> 20) + " MiB";
+  return std::to_string(bytes) + " bytes";
+}
 
 // The process's address space now (Linux's /proc/self/statm; 0 where there is none).
 rlim_t address_space_bytes() {
@@ -232,8 +240,14 @@ bool write_vector(int fd, const std::vector<T>& v) {
 [[noreturn]] void run_reader(const std::string& path, int fd, std::int64_t file_bytes) {
   const rlim_t seconds = reader_cpu_seconds(file_bytes);
   set_limit(RLIMIT_CPU, seconds, seconds + 1);  // SIGXCPU at the soft limit
-  const rlim_t memory = address_space_bytes() + kReaderMemoryBytes;
-  if (!kAddressSanitizer) set_limit(RLIMIT_AS, memory, memory);
+  const rlim_t before = address_space_bytes();
+  std::uint64_t allowed = kNoMemoryLimit;  // the address space the import may add
+  if (!kAddressSanitizer) {
+    set_limit(RLIMIT_AS, before + kReaderMemoryBytes, before + kReaderMemoryBytes);
+    rlimit now{};
+    getrlimit(RLIMIT_AS, &now);
+    allowed = now.rlim_cur > before ? std::uint64_t(now.rlim_cur - before) : 0;
+  }
   Reply reply = Reply::Mesh;
   std::string message;
   Mesh mesh;
@@ -253,6 +267,8 @@ bool write_vector(int fd, const std::vector<T>& v) {
     const std::uint64_t counts[2] = {mesh.positions.size(), mesh.triangles.size()};
     ok = ok && write_all(fd, counts, sizeof counts) && write_vector(fd, mesh.positions) &&
          write_vector(fd, mesh.normals) && write_vector(fd, mesh.uvs) && write_vector(fd, mesh.triangles);
+  } else if (reply == Reply::OutOfMemory) {
+    ok = ok && write_all(fd, &allowed, sizeof allowed);
   } else if (reply == Reply::Error) {
     message.resize(std::min<std::size_t>(message.size(), kMaxMessageBytes));
     const std::uint64_t length = message.size();
@@ -317,10 +333,15 @@ class ReaderProcess {
     throw InputError(path_ + ": the mesh reader stopped with status " + std::to_string(WEXITSTATUS(status)) +
                      " before it answered: Assimp cannot read this file");
   }
+  // The reader's reply after OutOfMemory: the address space it was allowed.
   [[noreturn]] void throw_out_of_memory() {
+    std::uint64_t allowed = kNoMemoryLimit;
+    if (!read(&allowed, sizeof allowed)) throw_malformed();
     finish();
-    throw InputError(path_ + ": the mesh reader ran out of its " + kReaderMemoryText +
-                     " of memory: the file is too large for the renderer, or hostile");
+    throw InputError(
+        path_ + ": the mesh reader ran out of " +
+        (allowed != kNoMemoryLimit ? "its " + memory_text(allowed) + " of memory" : std::string("memory")) +
+        ": the file is too large for the renderer, or hostile");
   }
   // No reply, or one that breaks the format: how the reader stopped, else that.
   [[noreturn]] void throw_malformed() {
