@@ -5,8 +5,8 @@
 # The harnesses: spec scene obj png (the default, CI's) and assimp (the other
 # mesh formats through Assimp, left out by default: Assimp 5.2 hangs and leaks
 # within a minute, docs/assets.md).
-# First every saved crash input (tests/fuzz/crashes/HARNESS/*) runs as a
-# regression; then each harness fuzzes from a seed corpus of the project's own
+# First every saved crash input (tests/fuzz/crashes/HARNESS/*, of every
+# harness, assimp's too) runs as a regression; then each harness fuzzes from a seed corpus of the project's own
 # files, with its dictionary. A finding is saved to build-fuzz/findings/ and
 # fails the run. The harnesses run nproc at a time. CI runs each for 30 seconds
 # (.ci/run).
@@ -30,14 +30,18 @@ declare -A seeds=(
 )
 declare -A patterns=([spec]="*.gaspec" [scene]="*.scene" [obj]="*.obj" [assimp]="*.*" [png]="*.png")
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
-# One harness: its regressions, then its fuzzing; its report in build-fuzz/$h.report.
+# One harness's saved crash inputs, replayed; fails on any finding.
+replay_one() {
+  local h=$1 crashes=tests/fuzz/crashes/$1
+  compgen -G "$crashes/*" > /dev/null || return 0
+  echo "== fuzz_$h: $(ls "$crashes" | wc -l) saved inputs"
+  build-fuzz/bin/fuzz_$h -runs=0 "$crashes"/* > "build-fuzz/$h-regressions.log" 2>&1 ||
+    { tail -30 "build-fuzz/$h-regressions.log"; return 1; }
+}
+# One harness's fuzzing; its report in build-fuzz/$h.report.
 fuzz_one() {
-  local h=$1 exe=build-fuzz/bin/fuzz_$1 crashes=tests/fuzz/crashes/$1 corpus=build-fuzz/corpus/$1 log=build-fuzz/$1.log
+  local h=$1 exe=build-fuzz/bin/fuzz_$1 corpus=build-fuzz/corpus/$1 log=build-fuzz/$1.log
   local status=0
-  if compgen -G "$crashes/*" > /dev/null; then
-    echo "== fuzz_$h: $(ls "$crashes" | wc -l) saved inputs"
-    "$exe" -runs=0 "$crashes"/* > "build-fuzz/$h-regressions.log" 2>&1 || { tail -30 "build-fuzz/$h-regressions.log"; status=1; }
-  fi
   rm -rf "$corpus" && mkdir -p "$corpus" build-fuzz/findings/$h
   for dir in ${seeds[$h]}; do find "$dir" -maxdepth 1 -name "${patterns[$h]}" -size -1M -exec cp {} "$corpus"/ \; ; done
   if "$exe" -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
@@ -56,6 +60,7 @@ harnesses=(spec scene obj png)
 [ $# -gt 1 ] && harnesses=("${@:2}")
 jobs=$(nproc)
 status=0
+for h in spec scene obj assimp png; do replay_one "$h" || status=1; done
 for ((i = 0; i < ${#harnesses[@]}; i += jobs)); do
   pids=()
   for h in "${harnesses[@]:i:jobs}"; do
