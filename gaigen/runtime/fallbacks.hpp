@@ -17,25 +17,27 @@ struct fallback_site {
   std::string spec_line;   // the spec's words for it: "gp normalizedPoint line", "grade rotor 2"
   std::atomic<std::uint64_t> count{0};
   const fallback_site* next = nullptr;
-  fallback_site(const char* f, const char* ftype, const std::vector<std::string>& types);
+  fallback_site(const char* f, const char* ftype, const char* spec_word, const char* spec_tail,
+                const std::vector<std::string>& types);
 };
 inline std::atomic<const fallback_site*> fallback_head{nullptr};
-inline fallback_site::fallback_site(const char* f, const char* ftype, const std::vector<std::string>& types)
-    : function(f), float_type(ftype) {
-  std::string kind = f;
-  const bool grade = kind.size() > 5 && kind.compare(0, 5, "grade") == 0;
-  spec_line = grade ? "grade" : kind;
+// spec_word and spec_tail: the spec's words around the argument types ("grade"
+// and " 2" for grade2, the function's name and "" for the others).
+inline fallback_site::fallback_site(const char* f, const char* ftype, const char* spec_word, const char* spec_tail,
+                                    const std::vector<std::string>& types)
+    : function(f), float_type(ftype), spec_line(spec_word) {
   for (const auto& t : types) {
     arguments += (arguments.empty() ? "" : ", ") + t;
     spec_line += " " + t;
   }
-  if (grade) spec_line += " " + kind.substr(5);
+  spec_line += spec_tail;
   const fallback_site* head = fallback_head.load();
   do { next = head; } while (!fallback_head.compare_exchange_weak(head, this));
 }
-template <int Function, class... A> void count_fallback(const char* function, const char* float_type) {
+template <int Function, class... A>
+void count_fallback(const char* function, const char* float_type, const char* spec_word, const char* spec_tail) {
   // Never destroyed: a profile written at exit still reads every site.
-  static fallback_site& site = *new fallback_site(function, float_type, {std::string(A::name)...});
+  static fallback_site& site = *new fallback_site(function, float_type, spec_word, spec_tail, {std::string(A::name)...});
   site.count.fetch_add(1, std::memory_order_relaxed);
 }
 struct fallback_record { std::string function, arguments; std::uint64_t count; std::string float_type, spec_line; };

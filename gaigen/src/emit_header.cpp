@@ -161,19 +161,24 @@ void emit_function(std::ostringstream& o, const ExpandedFunction& f, size_t inde
 // that names its fallback record (emit_profile.cpp).
 void emit_fallbacks(std::ostringstream& o, int dimension, const std::string& ftype, bool profiled) {
   // The body: count, then compute; profiled, also trace the call and its result.
-  auto body = [&](const char* name, const char* result, const std::string& call, const std::string& args) {
-    std::string s = "count_fallback<FALLBACK_ID_>(\"" + std::string(name) + "\", \"" + ftype + "\"); ";
+  // spec: the spec's words around the argument types, as C++ string literals
+  // ("\"grade\", \" 2\"" for grade2).
+  auto body = [&](const std::string& name, const char* result, const std::string& call, const std::string& args,
+                  const std::string& spec) {
+    std::string s = "count_fallback<FALLBACK_ID_>(\"" + name + "\", \"" + ftype + "\", " + spec + "); ";
     if (!profiled) return s + "return " + call + ";";
-    if (std::string(result) == "F") return s + "profile_::trace(\"" + name + "\", " + args + "); return " + call + ";";
-    return s + "return profile_::traced(profile_::generic(" + call + "), \"" + name + "\", " + args + ");";
+    if (std::string(result) == "F") return s + "profile_::trace(" + spec + ", " + args + "); return " + call + ";";
+    return s + "return profile_::traced(profile_::generic(" + call + "), " + spec + ", " + args + ");";
   };
   const std::string mv_result = profiled ? "traced_mv" : "mv";
   o << "// Fallbacks: any combination of types without a specialization converts to\n"
        "// the generic multivector, correctly, and is counted (see fallback_report).\n"
        "template <class T> concept algebra_type = is_algebra_type<T>::value;\n";
   int id = 0;
-  auto emit_one = [&](const char* name, const char* result, bool binary, const std::string& params, const std::string& call) {
-    std::string b = body(name, result, call, binary ? "a_, b_" : "a_");
+  auto emit_one = [&](const std::string& name, const char* result, bool binary, const std::string& params,
+                      const std::string& call, int grade = -1) {
+    const std::string spec = grade < 0 ? "\"" + name + "\", \"\"" : "\"grade\", \" " + std::to_string(grade) + "\"";
+    std::string b = body(name, result, call, binary ? "a_, b_" : "a_", spec);
     b.replace(b.find("FALLBACK_ID_"), 12, std::to_string(id++) + (binary ? ", A_, B_" : ", A_"));
     o << (binary ? "template <algebra_type A_, algebra_type B_> " : "template <algebra_type A_> ")
       << (std::string(result) == "F" ? "F" : mv_result) << " " << name << "(" << params << ") { " << b << " }\n";
@@ -196,8 +201,8 @@ void emit_fallbacks(std::ostringstream& o, int dimension, const std::string& fty
       if (signature == Signature::scalar) emit_one(k.name, "mv", false, "const A_& a_, F s_", name + "(to_mv(a_), s_)");
       if (signature == Signature::grade)
         for (int g = 0; g <= dimension; ++g)
-          emit_one((name + std::to_string(g)).c_str(), "mv", false, "const A_& a_",
-                   name + "(to_mv(a_), " + std::to_string(g) + ")");
+          emit_one(name + std::to_string(g), "mv", false, "const A_& a_", name + "(to_mv(a_), " + std::to_string(g) + ")",
+                   g);
     }
   o << "\n";
 }
@@ -224,7 +229,7 @@ std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Exp
        "  const mv back_ = to_mv(r_);\n"
        "  for (unsigned b_ = 0; b_ < " << alg.size() << "u; ++b_) {\n"
        "    const F x_ = get(b_), y_ = back_.get(b_);\n"
-       "    if (x_ != y_ && (x_ == x_ || y_ == y_)) { count_fallback<-1, T_>(\"lossy\", \"" << ftype << "\"); break; }   // NaN == NaN here\n"
+       "    if (x_ != y_ && (x_ == x_ || y_ == y_)) { count_fallback<-1, T_>(\"lossy\", \"" << ftype << "\", \"lossy\", \"\"); break; }   // NaN == NaN here\n"
        "  }\n"
        "  return r_;\n"
        "}\n\n";

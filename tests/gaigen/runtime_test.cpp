@@ -41,8 +41,8 @@ struct rotor_type { static constexpr const char* name = "rotor"; };
 
 TEST(Runtime, FallbacksCountPerSiteInTheSpecsWords) {
   reset_fallbacks();
-  for (int i = 0; i < 3; ++i) count_fallback<0, vector_type, rotor_type>("gp", "double");
-  count_fallback<1, rotor_type>("grade2", "float");
+  for (int i = 0; i < 3; ++i) count_fallback<0, vector_type, rotor_type>("gp", "double", "gp", "");
+  count_fallback<1, rotor_type>("grade2", "float", "grade", " 2");
   EXPECT_EQ(fallback_total(), 4u);
   bool gp = false, grade = false;
   for (const fallback_record& r : fallback_report()) {
