@@ -9,7 +9,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-add_compile_options(-Wall -Wextra)
+add_compile_options(-Wall -Wextra -Wshadow)
 # GCC 12 warns -Wrestrict inside libstdc++'s operator+("literal", std::string&&),
 # a false positive of its optimizer (GCC bug 105329): the project's code has
 # nothing to fix there, and the warning would hide real ones in the build log.

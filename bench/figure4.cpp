@@ -227,12 +227,12 @@ void write_plot(const std::vector<Run>& configs, const std::map<std::string, dou
       return std::any_of(configs.begin(), configs.end(), [&](const Run& c) { return c.precision == precision; });
     };
     auto plot_line = [&](int column) {
-      std::string data = "'" + (dir / "ratios.dat").string() + "'", line = "plot ";
+      std::string file = "'" + (dir / "ratios.dat").string() + "'", line = "plot ";
       if (built("double"))
-        line += data + " using " + std::to_string(column) + ":xtic(1) title 'double' lc rgb '#1f5fa8', ";
+        line += file + " using " + std::to_string(column) + ":xtic(1) title 'double' lc rgb '#1f5fa8', ";
       if (built("float"))
-        line += data + " using " + std::to_string(column + 1) + ":xtic(1) title 'float' lc rgb '#c0392b', ";
-      return line + data + " using " + std::to_string(column + 2) +
+        line += file + " using " + std::to_string(column + 1) + ":xtic(1) title 'float' lc rgb '#c0392b', ";
+      return line + file + " using " + std::to_string(column + 2) +
              ":xtic(1) title 'paper 2003' lc rgb '#909090', 1 notitle lc rgb 'black' dt 2\n";
     };
     std::ofstream script(dir / "plot.gp");

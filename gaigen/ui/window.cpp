@@ -214,10 +214,10 @@ void GaigenWindow::show_document(bool replace_text) {
   for (const auto& b : s.basis) basis_label_ += " " + b;
   basis_->copy_label(basis_label_.c_str());
   metric_->clear();
-  for (size_t i = 0; i < s.basis.size(); ++i)
-    for (size_t j = i; j < s.basis.size(); ++j)
-      if (!s.metric[i][j].is_zero())
-        metric_->add((s.basis[i] + "." + s.basis[j] + " = " + s.metric[i][j].to_string()).c_str());
+  for (size_t a = 0; a < s.basis.size(); ++a)
+    for (size_t b = a; b < s.basis.size(); ++b)
+      if (!s.metric[a][b].is_zero())
+        metric_->add((s.basis[a] + "." + s.basis[b] + " = " + s.metric[a][b].to_string()).c_str());
   types_->clear();
   type_lines_.clear();
   for (const auto& t : s.types) {
@@ -328,9 +328,9 @@ void GaigenWindow::add_type() {
 }
 
 void GaigenWindow::remove_selected_type() {
-  int i = types_->value();
-  if (i < 1 || i > int(type_lines_.size())) return log("Remove type: select a type first.");
-  doc_.remove_line(type_lines_[size_t(i - 1)]);
+  const int line = types_->value();  // 1-based; 0: none selected
+  if (line < 1 || line > int(type_lines_.size())) return log("Remove type: select a type first.");
+  doc_.remove_line(type_lines_[size_t(line - 1)]);
   show_document(true);
 }
 
@@ -341,9 +341,9 @@ void GaigenWindow::add_function() {
 }
 
 void GaigenWindow::remove_selected_function() {
-  int i = functions_->value();
-  if (i < 1 || i > int(function_lines_.size())) return log("Remove function: select a function first.");
-  doc_.remove_line(function_lines_[size_t(i - 1)]);
+  const int line = functions_->value();  // 1-based; 0: none selected
+  if (line < 1 || line > int(function_lines_.size())) return log("Remove function: select a function first.");
+  doc_.remove_line(function_lines_[size_t(line - 1)]);
   show_document(true);
 }
 

@@ -140,8 +140,8 @@ class Renderer {
   // thread cannot start.
   RayCounts prepass(int threads, const std::function<void(int)>& on_tile = {}) {
     replay_ = false;
-    RayCounts c =
-        for_tiles(threads, on_tile, nullptr, [&](const Tile& t, RayCounts& c) { prepass_tile(t, nullptr, c); });
+    RayCounts c = for_tiles(threads, on_tile, nullptr,
+                            [&](const Tile& t, RayCounts& tile_counts) { prepass_tile(t, nullptr, tile_counts); });
     replay_ = true;
     return c;
   }

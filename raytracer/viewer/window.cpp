@@ -247,7 +247,7 @@ ViewerWindow::ViewerWindow(int w, int h) : Fl_Double_Window(w, h, "rtview") {
   model_ = new Fl_Choice(50, y, 70, 24, "model");
   for (const ModelInfo& m : models()) model_->add(std::string(m.name).c_str());
   impl_ = new Fl_Choice(165, y, 110, 24, "impl");
-  for (const char* i : kImpls) impl_->add(i);
+  for (const char* name : kImpls) impl_->add(name);
   precision_ = new Fl_Choice(345, y, 75, 24, "precision");
   for (const char* p : kPrecisions) precision_->add(p);
   size_ = new SettingField(460, y, 80, 24, "size", "the scene's size; type WxH for another",

@@ -53,7 +53,7 @@ TEST(ResultTypes, SyntheticTypesAreExactlyTheResultsBlades) {
   // No function writes a field of a synthetic type that is identically zero.
   for (const gaigen::ExpandedFunction& f : e.functions) {
     auto t = std::find_if(e.types.begin(), e.types.end(),
-                          [&](const gaigen::TypeSpec& t) { return t.name == f.result_type; });
+                          [&](const gaigen::TypeSpec& type) { return type.name == f.result_type; });
     if (t == e.types.end() || !t->synthetic) continue;
     for (const gaigen::Terms& field : f.result_fields)
       EXPECT_FALSE(field.empty()) << f.name << "(" << f.argument_types[0] << ", " << f.argument_types[1] << ") -> "

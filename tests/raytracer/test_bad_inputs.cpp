@@ -346,6 +346,6 @@ std::vector<Case> table() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Table, BadInput, ::testing::ValuesIn(table()),
-                         [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+                         [](const ::testing::TestParamInfo<Case>& param) { return param.param.name; });
 
 }  // namespace

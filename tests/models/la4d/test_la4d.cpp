@@ -29,8 +29,8 @@ static_assert(rt::Model<rt::LA4D<float>>);
 
 template <class F>
 struct Fixture : ::testing::Test {
-  using L3 = rt::LA3D<F>;
-  using L4 = rt::LA4D<F>;
+  using LA3 = rt::LA3D<F>;
+  using LA4 = rt::LA4D<F>;
   static constexpr double tol = sizeof(F) >= 8 ? 1e-9 : 2e-4;
   static constexpr double S = 10;  // size of coordinates
   std::mt19937_64 rng{20031205};
@@ -53,28 +53,28 @@ struct Fixture : ::testing::Test {
 
   // The same primitive in both models.
   struct Pt {
-    typename L3::Point p3;
-    typename L4::Point p4;
+    typename LA3::Point p3;
+    typename LA4::Point p4;
   };
   struct Ln {
-    typename L3::Line l3;
-    typename L4::Line l4;
+    typename LA3::Line l3;
+    typename LA4::Line l4;
   };
   struct Pl {
-    typename L3::Plane p3;
-    typename L4::Plane p4;
+    typename LA3::Plane p3;
+    typename LA4::Plane p4;
   };
-  Pt point(const std::array<F, 3>& c) { return {L3::point(c[0], c[1], c[2]), L4::point(c[0], c[1], c[2])}; }
+  Pt point(const std::array<F, 3>& c) { return {LA3::point(c[0], c[1], c[2]), LA4::point(c[0], c[1], c[2])}; }
   Pt point() { return point(coords()); }
-  Ln line(const Pt& a, const Pt& b) { return {L3::line(a.p3, b.p3), L4::line(a.p4, b.p4)}; }
+  Ln line(const Pt& a, const Pt& b) { return {LA3::line(a.p3, b.p3), LA4::line(a.p4, b.p4)}; }
   Ln line() {
     for (;;) {
       Pt a = point(), b = point();
-      if (L3::distance(a.p3, b.p3) > 0.5) return line(a, b);
+      if (LA3::distance(a.p3, b.p3) > 0.5) return line(a, b);
     }
   }
   Pl plane(const Pt& at, const std::array<F, 3>& n) {
-    return {L3::plane(at.p3, L3::direction(n[0], n[1], n[2])), L4::plane(at.p4, L4::direction(n[0], n[1], n[2]))};
+    return {LA3::plane(at.p3, LA3::direction(n[0], n[1], n[2])), LA4::plane(at.p4, LA4::direction(n[0], n[1], n[2]))};
   }
   Pl plane() { return plane(point(), unit_coords()); }
 
@@ -86,25 +86,25 @@ struct Fixture : ::testing::Test {
     worst = std::max(worst, rel);
     EXPECT_LE(rel, tol) << what << ": " << a << " vs " << b;
   }
-  void close(const typename L4::Vec3& a, const typename L3::Vec& b, double s, const char* what) {
+  void close(const typename LA4::Vec3& a, const typename LA3::Vec& b, double s, const char* what) {
     close(a.x, b.x, s, what), close(a.y, b.y, s, what), close(a.z, b.z, s, what);
   }
-  void same_point(const typename L4::Point& a, const typename L3::Point& b, const char* what) {
+  void same_point(const typename LA4::Point& a, const typename LA3::Point& b, const char* what) {
     EXPECT_EQ(a.w, F(1)) << what;
     close(a.xyz, b, S, what);
   }
-  void same_direction(const typename L4::Direction& a, const typename L3::Direction& b, const char* what) {
+  void same_direction(const typename LA4::Direction& a, const typename LA3::Direction& b, const char* what) {
     EXPECT_EQ(a.w, F(0)) << what;
     close(a.xyz, b, 1, what);
   }
   // Same direction, same reference point, and consistent Plücker coordinates.
-  void same_line(const typename L4::Line& a, const typename L3::Line& b, const char* what) {
+  void same_line(const typename LA4::Line& a, const typename LA3::Line& b, const char* what) {
     close(a.u, b.u, 1, what);
     same_point(a.q, b.q, what);
-    auto m = L4::cross_product(a.u, a.q.xyz);
+    auto m = LA4::cross_product(a.u, a.q.xyz);
     close(a.v.x, m.x, S, what), close(a.v.y, m.y, S, what), close(a.v.z, m.z, S, what);
   }
-  void same_plane(const typename L4::Plane& a, const typename L3::Plane& b, const char* what) {
+  void same_plane(const typename LA4::Plane& a, const typename LA3::Plane& b, const char* what) {
     close(a.n, b.n, 1, what);
     close(a.delta, b.delta, S, what);
   }
@@ -118,8 +118,8 @@ TYPED_TEST_SUITE(LA4D, Precisions);
 constexpr int kRuns = 2000;
 
 TYPED_TEST(LA4D, Primitives) {
-  using L3 = typename TestFixture::L3;
-  using L4 = typename TestFixture::L4;
+  using L3 = typename TestFixture::LA3;
+  using L4 = typename TestFixture::LA4;
   using F = TypeParam;
   for (int i = 0; i < kRuns; ++i) {
     auto a = this->point(), b = this->point(), c = this->point();
@@ -144,8 +144,8 @@ TYPED_TEST(LA4D, Primitives) {
 }
 
 TYPED_TEST(LA4D, RotationAndTranslation) {
-  using L3 = typename TestFixture::L3;
-  using L4 = typename TestFixture::L4;
+  using L3 = typename TestFixture::LA3;
+  using L4 = typename TestFixture::LA4;
   for (int i = 0; i < kRuns; ++i) {
     rt::Motion m = this->motion();
     auto T3 = L3::transform(m);
@@ -167,8 +167,8 @@ TYPED_TEST(LA4D, RotationAndTranslation) {
 }
 
 TYPED_TEST(LA4D, CrossingParameters) {
-  using L3 = typename TestFixture::L3;
-  using L4 = typename TestFixture::L4;
+  using L3 = typename TestFixture::LA3;
+  using L4 = typename TestFixture::LA4;
   using F = TypeParam;
   for (int i = 0; i < kRuns; ++i) {
     auto l = this->line();
@@ -186,8 +186,8 @@ TYPED_TEST(LA4D, CrossingParameters) {
 }
 
 TYPED_TEST(LA4D, TriangleHits) {
-  using L3 = typename TestFixture::L3;
-  using L4 = typename TestFixture::L4;
+  using L3 = typename TestFixture::LA3;
+  using L4 = typename TestFixture::LA4;
   using F = TypeParam;
   int hits = 0, compared = 0;
   for (int i = 0; i < 4 * kRuns; ++i) {
@@ -226,15 +226,15 @@ TYPED_TEST(LA4D, TriangleHits) {
 }
 
 TYPED_TEST(LA4D, SphereIntervals) {
-  using L3 = typename TestFixture::L3;
-  using L4 = typename TestFixture::L4;
+  using L3 = typename TestFixture::LA3;
+  using L4 = typename TestFixture::LA4;
   using F = TypeParam;
   int hits = 0;
   for (int i = 0; i < 2 * kRuns; ++i) {
     auto c = this->point();
     double rho = this->uni(0.3, 6);
-    auto s3 = L3::sphere(c.p3, typename TestFixture::L3::Scalar(rho));
-    auto s4 = L4::sphere(c.p4, typename TestFixture::L4::Scalar(rho));
+    auto s3 = L3::sphere(c.p3, typename TestFixture::LA3::Scalar(rho));
+    auto s4 = L4::sphere(c.p4, typename TestFixture::LA4::Scalar(rho));
     // Half the lines aimed within 1.5 radii of the centre.
     auto l = this->line();
     if (i % 2) {
@@ -267,8 +267,8 @@ TYPED_TEST(LA4D, SphereIntervals) {
 }
 
 TYPED_TEST(LA4D, ReflectionAndRefraction) {
-  using L3 = typename TestFixture::L3;
-  using L4 = typename TestFixture::L4;
+  using L3 = typename TestFixture::LA3;
+  using L4 = typename TestFixture::LA4;
   using F = TypeParam;
   const F etas[] = {F(1 / 1.5), F(1.5), F(1 / 1.33), F(1.33), F(1)};
   int refracted = 0, tir = 0;
@@ -302,8 +302,8 @@ TYPED_TEST(LA4D, ReflectionAndRefraction) {
 }
 
 TYPED_TEST(LA4D, AnglesAndDistances) {
-  using L3 = typename TestFixture::L3;
-  using L4 = typename TestFixture::L4;
+  using L3 = typename TestFixture::LA3;
+  using L4 = typename TestFixture::LA4;
   for (int i = 0; i < kRuns; ++i) {
     auto l = this->line(), m = this->line();
     auto p = this->plane();
@@ -318,8 +318,8 @@ TYPED_TEST(LA4D, AnglesAndDistances) {
 // ---- degenerate and near-degenerate cases: the same verdict as 3D LA ----
 
 TYPED_TEST(LA4D, LineParallelToAPlane) {
-  using L3 = typename TestFixture::L3;
-  using L4 = typename TestFixture::L4;
+  using L3 = typename TestFixture::LA3;
+  using L4 = typename TestFixture::LA4;
   using F = TypeParam;
   const F inf = std::numeric_limits<F>::infinity();
   for (F y : {F(2), F(-2), F(0)}) {  // above, below, in the plane
@@ -350,8 +350,8 @@ TYPED_TEST(LA4D, LineParallelToAPlane) {
 }
 
 TYPED_TEST(LA4D, LineTangentToOrMissingASphere) {
-  using L3 = typename TestFixture::L3;
-  using L4 = typename TestFixture::L4;
+  using L3 = typename TestFixture::LA3;
+  using L4 = typename TestFixture::LA4;
   using F = TypeParam;
   auto c = this->point({1, 2, 3});
   auto s3 = L3::sphere(c.p3, F(2));
@@ -377,8 +377,8 @@ TYPED_TEST(LA4D, LineTangentToOrMissingASphere) {
 }
 
 TYPED_TEST(LA4D, TotalInternalReflection) {
-  using L3 = typename TestFixture::L3;
-  using L4 = typename TestFixture::L4;
+  using L3 = typename TestFixture::LA3;
+  using L4 = typename TestFixture::LA4;
   using F = TypeParam;
   auto p = this->plane(this->point({0, 0, 0}), {0, 0, 1});
   auto at = this->point({0, 0, 0});
@@ -402,8 +402,8 @@ TYPED_TEST(LA4D, TotalInternalReflection) {
 }
 
 TYPED_TEST(LA4D, DegenerateTriangles) {
-  using L3 = typename TestFixture::L3;
-  using L4 = typename TestFixture::L4;
+  using L3 = typename TestFixture::LA3;
+  using L4 = typename TestFixture::LA4;
   using F = TypeParam;
   const F inf = std::numeric_limits<F>::infinity();
   std::array<F, 3> corners[][3] = {
@@ -431,7 +431,7 @@ TYPED_TEST(LA4D, DegenerateTriangles) {
 // compose and renormalize: M_B M_A, M_B^-T M_A^-T, and
 // Gram-Schmidt of the rotation block.
 TYPED_TEST(LA4D, ComposedAndRenormalizedMotions) {
-  rt::test::expect_motion_chains<typename TestFixture::L4, typename TestFixture::L3>(TestFixture::tol);
+  rt::test::expect_motion_chains<typename TestFixture::LA4, typename TestFixture::LA3>(TestFixture::tol);
 }
 
 }  // namespace
@@ -439,9 +439,9 @@ TYPED_TEST(LA4D, ComposedAndRenormalizedMotions) {
 // The traversal form and the axis-plane crossing against 3D LA's,
 // and watertightness through shared edges and vertices (../traversal_checks.hpp).
 TYPED_TEST(LA4D, AxisCrossings) {
-  rt::test::expect_axis_crossings_match_la3d<typename TestFixture::L4>(10, TestFixture::tol);
+  rt::test::expect_axis_crossings_match_la3d<typename TestFixture::LA4>(10, TestFixture::tol);
 }
-TYPED_TEST(LA4D, Lanes) { rt::test::expect_lanes_keep_every_hit<typename TestFixture::L4>(12, TestFixture::tol); }
+TYPED_TEST(LA4D, Lanes) { rt::test::expect_lanes_keep_every_hit<typename TestFixture::LA4>(12, TestFixture::tol); }
 TYPED_TEST(LA4D, Watertight) {
-  rt::test::expect_watertight<typename TestFixture::L4>(11, rt::test::watertight_jitters<TypeParam>());
+  rt::test::expect_watertight<typename TestFixture::LA4>(11, rt::test::watertight_jitters<TypeParam>());
 }
