@@ -5,6 +5,7 @@
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,6 +13,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cstdio>
 #include <cmath>
 #include <csignal>
 #include <cstring>
@@ -284,9 +286,15 @@ class ReaderProcess {
   ReaderProcess(const std::string& path, std::int64_t file_bytes) : path_(path), file_bytes_(file_bytes) {
     int fds[2];
     if (pipe(fds) != 0) throw InputError(path + ": cannot start the mesh reader: " + std::strerror(errno));
+    // The renderer's buffered output is written now, so that the reader's
+    // copy of the buffers is empty; the reader's own stdout (importers that
+    // print, such as OpenGEX's parser) goes to /dev/null, never into the
+    // renderer's output.
+    std::fflush(nullptr);
     pid_ = fork();
     if (pid_ == 0) {
       close(fds[0]);
+      if (const int null = open("/dev/null", O_WRONLY); null >= 0) dup2(null, STDOUT_FILENO);
       run_reader(path, fds[1], file_bytes);
     }
     const int fork_errno = errno;
