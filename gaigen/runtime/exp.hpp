@@ -8,10 +8,12 @@
 #include <limits>
 
 // gaigen-embed-begin
-// exp(a0 + A) = e^a0 exp(A), the scalar part a0 commuting with all. Where
-// A A is a scalar s2 (up to round-off), the closed form cos/sin, cosh/sinh or
-// 1 + A; elsewhere (a non-simple bivector, any other A) the Taylor series of
-// x = A / 2^k, with x and x x at most 1/2 and 1/4, squared k times.
+// exp(a0 + A) = e^a0 exp(A), the scalar part a0 commuting with all. A
+// bivector up to 5 dimensions takes the closed form of the specialized exp,
+// c0 + cb A + cbw A W + cw W with W = <A A>_4 (exp_coefficients_). Elsewhere,
+// where A A is a scalar s2 (up to round-off), the closed form cos/sin,
+// cosh/sinh or 1 + A; otherwise the Taylor series of x = A / 2^k, with x and
+// x x at most 1/2 and 1/4, squared k times.
 F largest_coordinate_(const mv& a) {
   F m_ = F(0);
   for (unsigned x_ = a.gu; x_; x_ &= x_ - 1) {
@@ -24,6 +26,11 @@ mv exp(const mv& a) {
   const F a0 = a.get(0);
   const mv A = a0 == F(0) ? a : sub(a, mv(a0));
   const mv square = gp(A, A);
+  if (dimension <= 5 && A.gu == 4u) {
+    const mv W = grade(square, 4);
+    const exp_terms_ k = exp_coefficients_(square.get(0), gp(W, W).get(0), a0);
+    return add(add(mv(k.c0), scale(A, k.cb)), add(scale(grade(gp(A, W), 2), k.cbw), scale(W, k.cw)));
+  }
   const F s2 = square.get(0), size = largest_coordinate_(A);
   const F rest = largest_coordinate_(sub(square, mv(s2)));
   mv e;

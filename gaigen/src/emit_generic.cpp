@@ -113,7 +113,7 @@ std::string emit_generic_interface(const Algebra& alg) {
        "// V X V^-1 and V X ~V (V X V^-1 for a unit versor, V ~V = 1), grade-preserving.\n"
     << (mixed_inline(alg) ? emit_versor_applications(alg, "inline ")
                           : "mv apply_versor(const mv& v, const mv& x);\nmv apply_unit_versor(const mv& v, const mv& x);\n")
-    << "mv exp(const mv& a);       // exp of a 2-blade\n"
+    << "mv exp(const mv& a);       // exponential\n"
        "// the regressive product (metric-free) and the commutator product\n"
        "inline mv rp(const mv& a, const mv& b) { return uncomplement(op(complement(a), complement(b))); }\n"
        "inline mv cp(const mv& a, const mv& b) { return scale(sub(gp(a, b), gp(b, a)), F(0.5)); }\n"

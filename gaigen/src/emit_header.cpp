@@ -115,6 +115,11 @@ std::vector<std::string> statement_lines(const Statement& s, const Variables& v)
       }
       return lines;
     }
+    case Statement::Kind::exp_of_bivector: {
+      const std::string s2 = to_cpp(s.values[0], v), a0 = to_cpp(s.values[2], v);
+      if (s.values[1].empty()) return {"const exp_terms_ " + v.name(s.local) + " = exp_coefficients_w2_zero_(" + s2 + ", " + a0 + ");"};
+      return {"const exp_terms_ " + v.name(s.local) + " = exp_coefficients_(" + s2 + ", " + to_cpp(s.values[1], v) + ", " + a0 + ");"};
+    }
   }
   throw std::logic_error("unknown statement kind");
 }
@@ -229,6 +234,7 @@ std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Exp
        "  return r_;\n"
        "}\n\n";
   if (profiled) o << emit_profile_record(alg, e, ftype);
+  o << runtime_text::bivector_exp;
   o << "// ---- specialized functions ----\n\n";
   for (size_t i = 0; i < e.functions.size(); ++i) emit_function(o, e.functions[i], i, profiled);
   for (const auto& note : e.not_specialized) o << "// Not specialized: " << note << "\n";
@@ -369,7 +375,7 @@ GeneratedCode emit(const Spec& spec, const Algebra& alg, const Expansion& e, con
   for (int i = 0; i < alg.dimension(); ++i)
     for (int j = i; j < alg.dimension(); ++j)
       if (!alg.metric(i, j).is_zero()) h << " " << spec.basis[i] << "." << spec.basis[j] << "=" << alg.metric(i, j).to_string();
-  h << "\n#pragma once\n#include <algorithm>\n#include <atomic>\n#include <cmath>\n#include <cstdint>\n#include <limits>\n#include <stdexcept>\n#include <string>\n#include <type_traits>\n#include <vector>\n";
+  h << "\n#pragma once\n#include <algorithm>\n#include <atomic>\n#include <cmath>\n#include <complex>\n#include <cstdint>\n#include <limits>\n#include <stdexcept>\n#include <string>\n#include <type_traits>\n#include <vector>\n";
   if (options.instrument) h << "#include <array>\n#include <cstdio>\n#include <cstdlib>\n#include <fstream>\n#include <map>\n#include <mutex>\n#include <ostream>\n";
   h << "\nnamespace " << spec.name << " {\n\n" << emit_tables(alg) << runtime_text::ratio << runtime_text::fallbacks;
   if (options.instrument) h << emit_profile_runtime(spec);

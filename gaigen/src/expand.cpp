@@ -141,6 +141,31 @@ private:
     return variable_poly(local);
   }
 
+  // exp of a bivector B (plus the scalar a0) whose W = <B B>_4 squares to a
+  // scalar (every bivector up to 5 dimensions): c0 + cb B + cbw B W + cw W,
+  // the coefficients from s = <B B>_0 and w2 = W W at run time
+  // (gaigen/runtime/bivector_exp.hpp); w2 identically 0 (PGA) calls the
+  // simpler form. False where W W is not a scalar.
+  bool exp_of_bivector(const SymMV& B, const Poly& a0, const SymMV& square, ExpandedFunction& f, SymMV& r) {
+    const SymMV w_value = select_grades(square, 16u);
+    if (grade_mask(product(alg_, Product::geometric, w_value, w_value)) & ~1u) return false;
+    const SymMV W = stage(w_value, "w", f);
+    SymMV ww = product(alg_, Product::geometric, W, W);
+    const Poly s = scalar_statement("s_", square.count(0) ? square.at(0) : Poly{}, f);
+    const Poly w2 = scalar_statement("w2_", ww.count(0) ? ww[0] : Poly{}, f);
+    f.body.push_back(Statement{Statement::Kind::exp_of_bivector, vars_.add("k_"), Op::value, "", 0, {}, {s, w2, a0}});
+    const SymMV bw = product(alg_, Product::geometric, B, W);
+    const char* names[] = {"k_.c0", "k_.cb", "k_.cbw", "k_.cw"};
+    int k[4];
+    for (int i = 0; i < 4; ++i) k[i] = vars_.add(names[i]);
+    r = times(B, variable_poly(k[1]));
+    for (const auto& [blade, p] : bw) add_to(r[blade], p * variable_poly(k[2]));
+    for (const auto& [blade, p] : W) add_to(r[blade], p * variable_poly(k[3]));
+    add_to(r[0], variable_poly(k[0]));
+    for (auto it = r.begin(); it != r.end();) it = it->second.empty() ? r.erase(it) : std::next(it);
+    return true;
+  }
+
   void function(const FunctionSpec& fs) {
     try {
       expand_function(fs);
@@ -267,7 +292,8 @@ private:
         A.erase(0);
         SymMV square = product(alg_, Product::geometric, A, A);
         if (grade_mask(square) & ~1u) {
-          out_.not_specialized.push_back("exp(" + fs.argument_types[0] + "): A A is not a scalar for every value of the type; falls back to the generic exp (scaling and squaring)");
+          if (grade_mask(A) == 4u && grade_mask(square) == (1u | 16u) && exp_of_bivector(A, a0, square, f, r)) break;
+          out_.not_specialized.push_back("exp(" + fs.argument_types[0] + "): A A is not a scalar, nor A a bivector whose W = <A A>_4 squares to a scalar; falls back to the generic exp (scaling and squaring)");
           return;
         }
         Poly s2 = scalar_statement("s2_", square.count(0) ? square[0] : Poly{}, f);

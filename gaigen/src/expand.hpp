@@ -23,6 +23,8 @@ struct Statement {
     declare_array,   // F <name>[size];
     change_basis,    // <name>(<arguments>): to_orthogonal_<g> or to_user_<g>, one grade's change of basis
     exp_of_square,   // c_ and sn_ of exp(A) = c_ + sn_ A from values[0] = A A, a scalar; times e^values[1] if given
+    exp_of_bivector, // <local> = the coefficients of exp(a0 + B) (k_.c0, k_.cb, k_.cbw, k_.cw) from
+                     // values s = <B B>_0, w2 = W W (zero: the simpler form), a0 (zero: none)
   };
   Kind kind;
   int local = -1;                       // define: the variable defined

@@ -31,7 +31,7 @@ const std::vector<FunctionInfo>& function_table() {
       {FunctionKind::apply_versor, "apply_versor", 2, "versor application, V X V^-1", S::plain, false, std::nullopt},
       {FunctionKind::apply_unit_versor, "apply_unit_versor", 2, "unit versor application, V X ~V (= V X V^-1 when V ~V = 1)",
        S::plain, false, std::nullopt},
-      {FunctionKind::exp, "exp", 1, "exponential of a 2-blade", S::plain, false, std::nullopt},
+      {FunctionKind::exp, "exp", 1, "exponential", S::plain, false, std::nullopt},
       {FunctionKind::apply_om, "apply_om", 1, "outermorphism application, f(X)", S::outermorphism, false, std::nullopt},
       {FunctionKind::complement, "complement", 1, "right complement, metric-free: B ^ complement(B) = I for a basis blade B",
        S::plain, false, std::nullopt},

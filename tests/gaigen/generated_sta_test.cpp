@@ -7,15 +7,15 @@ GENERATED_ALGEBRA_TESTS(sta, 5e-4, {{1, 0, 0, 0}, {0, -1, 0, 0}, {0, 0, -1, 0}, 
 
 namespace {
 
-// exp of a non-simple bivector, 0.5 t^x + 0.7 y^z: B B has a t^x^y^z part, so
-// there is no closed form on 'bivector' and the call falls back to the generic
-// series. Its value has the t^x^y^z term that the 2-blade formula misses.
+// exp of a non-simple bivector, 0.5 t^x + 0.7 y^z: B B has a t^x^y^z part W
+// with W W < 0, and the specialized exp is the closed form of its two
+// commuting parts (no fallback), with the t^x^y^z term a 2-blade formula misses.
 TEST(sta, ExpOfANonSimpleBivectorHasItsPseudoscalarPart) {
   using namespace sta::f64;
   const bivector B{0.5, 0, 0, 0.7, 0, 0};   // t^x t^y t^z y^z z^x x^y
   sta::reset_fallbacks();
-  const mv e = exp(B);
-  EXPECT_EQ(sta::fallback_total(), 1u) << "exp(bivector) has no closed form and must fall back";
+  const mv e = to_mv(exp(B));
+  EXPECT_EQ(sta::fallback_total(), 0u) << "exp(bivector) has a closed form";
   const checks::RMV expected = sta_reference().exp(checks::to_ref(to_mv(B), 16));
   EXPECT_TRUE(checks::close(checks::to_ref(e, 16), expected, 1e-12));
   // exp(a t^x) exp(b y^z), the two commuting parts: cosh a cos b t^x^y^z coefficient sinh a sin b.
