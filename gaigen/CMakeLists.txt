@@ -3,7 +3,8 @@
 set(gaigen_runtime_headers
   ${CMAKE_CURRENT_SOURCE_DIR}/runtime/ratio.hpp ${CMAKE_CURRENT_SOURCE_DIR}/runtime/fallbacks.hpp
   ${CMAKE_CURRENT_SOURCE_DIR}/runtime/grade_bits.hpp ${CMAKE_CURRENT_SOURCE_DIR}/runtime/exp.hpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/runtime/bivector_exp.hpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/runtime/bivector_exp.hpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/runtime/versor_log.hpp ${CMAKE_CURRENT_SOURCE_DIR}/runtime/versor_functions.hpp)
 set(gaigen_runtime_text ${CMAKE_CURRENT_BINARY_DIR}/runtime_text/runtime_text.hpp)
 add_custom_command(
   OUTPUT ${gaigen_runtime_text}

@@ -2,7 +2,7 @@
 // given): the four coefficients of the closed-form exp of a bivector up to 5
 // dimensions, which the specialized exp and the generic exp both call.
 // Embedded verbatim (gaigen/CMakeLists.txt, runtime_text.hpp); compiled and
-// tested on its own in tests/gaigen/runtime_test.cpp.
+// tested in every generated algebra (tests/gaigen, versor_calculus_test.cpp).
 #include <cmath>
 #include <complex>
 

@@ -1,4 +1,5 @@
-// The generic exp (fixed code, gaigen/runtime/exp.hpp) and the generic
+// The generic exp, normalize, log and sqrt (fixed code, gaigen/runtime/exp.hpp,
+// versor_functions.hpp) and the generic
 // general inverse, which solves the left multiplication's linear system.
 #include <sstream>
 
@@ -7,7 +8,7 @@
 
 namespace gaigen {
 
-std::string emit_generic_exp() { return runtime_text::exp; }
+std::string emit_generic_exp() { return std::string(runtime_text::exp) + runtime_text::versor_functions; }
 
 std::string emit_generic_inverse(const Algebra& alg) {
   std::ostringstream o;

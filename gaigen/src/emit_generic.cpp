@@ -114,6 +114,9 @@ std::string emit_generic_interface(const Algebra& alg) {
     << (mixed_inline(alg) ? emit_versor_applications(alg, "inline ")
                           : "mv apply_versor(const mv& v, const mv& x);\nmv apply_unit_versor(const mv& v, const mv& x);\n")
     << "mv exp(const mv& a);       // exponential\n"
+       "mv normalize(const mv& a); // V / sqrt(V ~V), a dual-number square root where I I = 0\n"
+       "mv log(const mv& a);       // principal log of an even versor (NaN for any other value)\n"
+       "mv sqrt(const mv& a);      // square root of an even versor (NaN for any other value)\n"
        "// the regressive product (metric-free) and the commutator product\n"
        "inline mv rp(const mv& a, const mv& b) { return uncomplement(op(complement(a), complement(b))); }\n"
        "inline mv cp(const mv& a, const mv& b) { return scale(sub(gp(a, b), gp(b, a)), F(0.5)); }\n"

@@ -92,6 +92,7 @@ void emit_conversions(std::ostringstream& o, const TypeSpec& t) {
 std::vector<std::string> statement_lines(const Statement& s, const Variables& v) {
   switch (s.kind) {
     case Statement::Kind::define:
+      if (s.op == Op::inverse_sqrt_abs) return {"const F " + v.name(s.local) + " = F(1) / std::sqrt(std::abs(" + to_cpp(s.values[0], v) + "));"};
       return {"const F " + v.name(s.local) + " = " + (s.op == Op::reciprocal ? "F(1) / " : "") + to_cpp(s.values[0], v) +
               ";"};
     case Statement::Kind::array: {
@@ -115,10 +116,10 @@ std::vector<std::string> statement_lines(const Statement& s, const Variables& v)
       }
       return lines;
     }
-    case Statement::Kind::exp_of_bivector: {
-      const std::string s2 = to_cpp(s.values[0], v), a0 = to_cpp(s.values[2], v);
-      if (s.values[1].empty()) return {"const exp_terms_ " + v.name(s.local) + " = exp_coefficients_w2_zero_(" + s2 + ", " + a0 + ");"};
-      return {"const exp_terms_ " + v.name(s.local) + " = exp_coefficients_(" + s2 + ", " + to_cpp(s.values[1], v) + ", " + a0 + ");"};
+    case Statement::Kind::coefficients: {
+      std::string line = "const " + s.arguments[0] + " " + v.name(s.local) + " = " + s.name + "(";
+      for (size_t i = 0; i < s.values.size(); ++i) line += (i ? ", " : "") + to_cpp(s.values[i], v);
+      return {line + ");"};
     }
   }
   throw std::logic_error("unknown statement kind");
@@ -234,7 +235,10 @@ std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Exp
        "  return r_;\n"
        "}\n\n";
   if (profiled) o << emit_profile_record(alg, e, ftype);
-  o << runtime_text::bivector_exp;
+  o << "// I I = 0 (normalize's dual-number square root), and the blade of log(-1) (0: none)\n"
+       "inline constexpr bool null_pseudoscalar_ = " << (null_pseudoscalar(alg) ? "true" : "false") << ";\n"
+       "inline constexpr unsigned pi_plane_ = " << pi_plane(alg) << "u;\n";
+  o << runtime_text::bivector_exp << runtime_text::versor_log;
   o << "// ---- specialized functions ----\n\n";
   for (size_t i = 0; i < e.functions.size(); ++i) emit_function(o, e.functions[i], i, profiled);
   for (const auto& note : e.not_specialized) o << "// Not specialized: " << note << "\n";

@@ -153,17 +153,82 @@ private:
     SymMV ww = product(alg_, Product::geometric, W, W);
     const Poly s = scalar_statement("s_", square.count(0) ? square.at(0) : Poly{}, f);
     const Poly w2 = scalar_statement("w2_", ww.count(0) ? ww[0] : Poly{}, f);
-    f.body.push_back(Statement{Statement::Kind::exp_of_bivector, vars_.add("k_"), Op::value, "", 0, {}, {s, w2, a0}});
-    const SymMV bw = product(alg_, Product::geometric, B, W);
-    const char* names[] = {"k_.c0", "k_.cb", "k_.cbw", "k_.cw"};
-    int k[4];
-    for (int i = 0; i < 4; ++i) k[i] = vars_.add(names[i]);
-    r = times(B, variable_poly(k[1]));
-    for (const auto& [blade, p] : bw) add_to(r[blade], p * variable_poly(k[2]));
-    for (const auto& [blade, p] : W) add_to(r[blade], p * variable_poly(k[3]));
-    add_to(r[0], variable_poly(k[0]));
-    for (auto it = r.begin(); it != r.end();) it = it->second.empty() ? r.erase(it) : std::next(it);
+    const std::vector<Poly> k = w2.empty() ? coefficients(f, "exp_terms_", "exp_coefficients_w2_zero_", {s, a0}, {"c0", "cb", "cbw", "cw"})
+                                           : coefficients(f, "exp_terms_", "exp_coefficients_", {s, w2, a0}, {"c0", "cb", "cbw", "cw"});
+    r = times(B, k[1]);
+    add_scaled(r, product(alg_, Product::geometric, B, W), k[2]);
+    add_scaled(r, W, k[3]);
+    add_to(r[0], k[0]);
     return true;
+  }
+
+  // A runtime function's coefficients (const TYPE k_ = FUNCTION(values...)),
+  // as the variables k_.FIELD.
+  std::vector<Poly> coefficients(ExpandedFunction& f, const char* type, const char* function, std::vector<Poly> values,
+                                 std::initializer_list<const char*> fields) {
+    f.body.push_back(Statement{Statement::Kind::coefficients, vars_.add("k_"), Op::value, function, 0, {type}, std::move(values)});
+    std::vector<Poly> out;
+    for (const char* field : fields) out.push_back(variable_poly(vars_.add(std::string("k_.") + field)));
+    return out;
+  }
+
+  // normalize(V) = k V - k b / (2 a) I V with V ~V = a + b I + ..., k = 1 / sqrt|a|;
+  // b only where I I = 0 (the dual-number square root).
+  SymMV normalized(const SymMV& v, ExpandedFunction& f, const FunctionSpec& at) {
+    SymMV n = product(alg_, Product::geometric, v, sign_by_grade(v, reverse_sign));
+    if (!n.count(0)) throw SpecError(at.where, "the argument of 'normalize' has <X ~X> identically zero: it has no norm");
+    const Poly n2 = scalar_statement("n2_", n[0], f);
+    const int k = vars_.add("k_");
+    f.body.push_back(define(k, n2, Op::inverse_sqrt_abs));
+    SymMV r = times(v, variable_poly(k));
+    const Blade top = alg_.size() - 1;
+    if (!null_pseudoscalar(alg_) || !n.count(top)) return r;
+    const Poly b = scalar_statement("b_", n[top], f);
+    const int inv = vars_.add("inv_n2_");
+    f.body.push_back(define(inv, n2, Op::reciprocal));
+    const Poly t = scalar_statement("t_", variable_poly(k) * b * variable_poly(inv) * constant_poly(Rational(-1, 2)), f);
+    add_scaled(r, product(alg_, Product::geometric, constant_mv(pseudoscalar(alg_)), v), t);
+    return r;
+  }
+
+  // log and sqrt of an even versor V0 + V2 + V4 up to 5 dimensions, from the
+  // runtime coefficients of V0, p = <V2 V2>_0, q = V4 V4 (versor_log.hpp).
+  // False where V has other grades or V4 V4 is not a scalar.
+  bool versor_function(FunctionKind kind, const SymMV& v, ExpandedFunction& f, SymMV& r) {
+    if ((grade_mask(v) & ~21u) || alg_.dimension() > 5) return false;
+    const SymMV v2 = select_grades(v, 4u), v4 = select_grades(v, 16u);
+    SymMV q4 = product(alg_, Product::geometric, v4, v4);
+    if (grade_mask(q4) & ~1u) return false;
+    const Blade top = alg_.size() - 1;
+    const bool dual = alg_.dimension() == 4 && null_pseudoscalar(alg_);
+    if (kind == FunctionKind::sqrt && !v4.empty() && !dual) return false;
+    SymMV p2 = product(alg_, Product::scalar, v2, v2);
+    const Poly v0 = v.count(0) ? v.at(0) : Poly{};
+    const Poly p = scalar_statement("p_", p2.count(0) ? p2[0] : Poly{}, f);
+    const Poly q = scalar_statement("q_", q4.count(0) ? q4[0] : Poly{}, f);
+    const Blade pi = pi_plane(alg_);
+    if (kind == FunctionKind::log) {
+      const std::vector<Poly> k = coefficients(f, "log_terms_", "log_coefficients_", {v0, p, q}, {"a", "x", "pi_e"});
+      r = times(v2, k[0]);
+      add_scaled(r, select_grades(product(alg_, Product::geometric, v2, v4), 4u), k[1]);
+      if (pi) add_to(r[pi], k[2]);
+    } else {
+      const Poly b = v4.count(top) ? v4.at(top) : Poly{};
+      const std::vector<Poly> k = coefficients(f, "sqrt_terms_", "sqrt_coefficients_", {v0, p, q, b}, {"s0", "f", "g", "h", "e"});
+      const SymMV parts = linear_combination(v2, 1, v4, 1);
+      r = times(parts, k[1]);
+      add_to(r[0], k[0]);
+      if (!v4.empty()) {
+        add_scaled(r, product(alg_, Product::geometric, constant_mv(pseudoscalar(alg_)), parts), k[2] * constant_poly(-1));
+        add_to(r[top], k[3], Rational(-1));
+      }
+      if (pi) add_to(r[pi], k[4]);
+    }
+    return true;
+  }
+
+  static void add_scaled(SymMV& r, const SymMV& x, const Poly& factor) {
+    for (const auto& [blade, p] : x) add_to(r[blade], p * factor);
   }
 
   void function(const FunctionSpec& fs) {
@@ -280,6 +345,14 @@ private:
         break;
       }
       case FunctionKind::apply_om: break;   // expanded below, once the arguments are known
+      case FunctionKind::normalize: r = normalized(a, f, fs); break;
+      case FunctionKind::log:
+      case FunctionKind::sqrt:
+        if (versor_function(fs.kind, a, f, r)) break;
+        out_.not_specialized.push_back(std::string(kind.name) + "(" + fs.argument_types[0] +
+                                       (fs.kind == FunctionKind::log ? "): not an even type of at most 5 dimensions whose 4-vector part squares to a scalar; falls back to the generic log"
+                                                                     : "): not an even type of at most 5 dimensions without a 4-vector part (or only I, with I I = 0); falls back to the generic sqrt, exp(log(V) / 2)"));
+        return;
       case FunctionKind::exp: {
         // exp(a0 + A) = e^a0 exp(A), the scalar part a0 commuting with all. Where
         // A A = s2 is a scalar for every value of the type (2-blades, or a
@@ -305,6 +378,8 @@ private:
         break;
       }
     }
+    if (fs.kind == FunctionKind::exp || fs.kind == FunctionKind::log || fs.kind == FunctionKind::sqrt)   // terms that cancelled
+      for (auto it = r.begin(); it != r.end();) it = it->second.empty() ? r.erase(it) : std::next(it);
     if (fs.kind == FunctionKind::apply_om) {
       // f(X) = Σ x_B f(B): each coordinate times the column of B in the
       // matrix of its grade (M.g<k>[row][column], blades in bitmap order).
@@ -467,6 +542,16 @@ std::optional<std::vector<Blade>> synthetic_type_blades(const Algebra& alg, cons
   if (blades.empty() || synthetic_type_name(alg, blades) != name) return std::nullopt;
   return blades;
 }
+
+Blade pi_plane(const Algebra& alg) {
+  for (Blade b : alg.blades_of_grade(2)) {   // bitmap order
+    const BladeSum& square = alg.geometric(b, b);
+    if (square.size() == 1 && square.count(0) && square.at(0) == Rational(-1)) return b;
+  }
+  return 0;
+}
+
+bool null_pseudoscalar(const Algebra& alg) { return pseudoscalar_inverse(alg).empty(); }
 
 Expansion expand(const Spec& spec, const Algebra& alg) { return Expander(spec, alg).run(); }
 

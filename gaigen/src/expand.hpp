@@ -10,9 +10,9 @@
 
 namespace gaigen {
 
-// What a value applies to its polynomial p: p itself, F(1) / p, or
-// std::sqrt(std::abs(p)) (norm's result).
-enum class Op { value, reciprocal, sqrt_abs };
+// What a value applies to its polynomial p: p itself, F(1) / p,
+// std::sqrt(std::abs(p)) (norm's result), or F(1) / std::sqrt(std::abs(p)).
+enum class Op { value, reciprocal, sqrt_abs, inverse_sqrt_abs };
 
 // One statement of a specialized function's body, on its variables (the
 // arguments' coordinates and the locals, ExpandedFunction::vars).
@@ -23,8 +23,8 @@ struct Statement {
     declare_array,   // F <name>[size];
     change_basis,    // <name>(<arguments>): to_orthogonal_<g> or to_user_<g>, one grade's change of basis
     exp_of_square,   // c_ and sn_ of exp(A) = c_ + sn_ A from values[0] = A A, a scalar; times e^values[1] if given
-    exp_of_bivector, // <local> = the coefficients of exp(a0 + B) (k_.c0, k_.cb, k_.cbw, k_.cw) from
-                     // values s = <B B>_0, w2 = W W (zero: the simpler form), a0 (zero: none)
+    coefficients,    // const <arguments[0]> <local> = <name>(values...): a runtime function's
+                     // coefficients (gaigen/runtime/bivector_exp.hpp, versor_log.hpp), read as k_.c0, ...
   };
   Kind kind;
   int local = -1;                       // define: the variable defined
@@ -74,6 +74,11 @@ BladeSum pseudoscalar_inverse(const Algebra& alg);
 // (I the basis vectors' outer product in basis order), and its inverse.
 BladeSum complement_of_blade(const Algebra& alg, Blade b);
 BladeSum uncomplement_of_blade(const Algebra& alg, Blade b);
+
+// The blade of log(-1) (the first basis 2-blade, in bitmap order, whose
+// square is -1), 0 if there is none; whether I I = 0.
+Blade pi_plane(const Algebra& alg);
+bool null_pseudoscalar(const Algebra& alg);
 
 // The name of the synthetic type of these blades (grade-major order), and
 // back: the blades of a synthetic type's name, or nothing for another name.

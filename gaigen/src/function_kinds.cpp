@@ -40,6 +40,10 @@ const std::vector<FunctionInfo>& function_table() {
       {FunctionKind::rp, "rp", 2, "regressive product, uncomplement(complement(A) ^ complement(B))", S::plain, false,
        std::nullopt},
       {FunctionKind::cp, "cp", 2, "commutator product, (A B - B A) / 2", S::plain, false, std::nullopt},
+      {FunctionKind::normalize, "normalize", 1, "versor normalization, V / sqrt(V ~V) (a dual-number square root where I I = 0)",
+       S::plain, false, std::nullopt},
+      {FunctionKind::log, "log", 1, "principal logarithm of an even versor", S::plain, false, std::nullopt},
+      {FunctionKind::sqrt, "sqrt", 1, "square root of an even versor", S::plain, false, std::nullopt},
   };
   return table;
 }

@@ -19,6 +19,7 @@ enum class FunctionKind {
   dual, undual, norm, norm2, inverse, versor_inverse,   // metric
   apply_versor, apply_unit_versor, exp, apply_om,
   complement, uncomplement, rp, cp,                     // metric-free duality, the regressive and commutator products
+  normalize, log, sqrt,                                 // versor calculus: unit norm, principal log, square root
 };
 
 // The shape of a kind's C++ signature beyond its type arguments.

@@ -5,6 +5,7 @@
 
 #include <bit>
 #include <cmath>
+#include <complex>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -101,6 +102,24 @@ inline RMV random_versor(const Ref& ref, std::mt19937& rng, const unsigned* blad
   return v;
 }
 
+// A random bivector in a type's grade-2 blades well inside log's principal
+// branch: its two commuting parts' angles (|Im sqrt(l)| for the squares l =
+// (s +- sqrt(s^2 - w2)) / 2, s = <B B>_0, w2 = W W, W = <B B>_4) sum to at
+// most 2.5 (< pi, where the principal log jumps), and exp(B) within 20.
+inline RMV principal_bivector(const Ref& ref, std::mt19937& rng, const unsigned* blades, int count) {
+  std::vector<unsigned> two;
+  for (int i = 0; i < count; ++i)
+    if (__builtin_popcount(blades[i]) == 2) two.push_back(blades[i]);
+  RMV b = ref.zero();
+  for (int tries = 0; tries < 1000; ++tries) {
+    b = ref.scale(random_mv(ref, rng, two.data(), int(two.size())), 0.8);
+    const RMV square = ref.gp(b, b), w = ref.grade(square, 4);
+    const std::complex<double> s = square[0], w2 = ref.gp(w, w)[0], root = std::sqrt(s * s - w2);
+    const double angles = std::abs(std::sqrt((s + root) / 2.0).imag()) + std::abs(std::sqrt((s - root) / 2.0).imag());
+    if (angles <= 2.5 && max_abs(ref.exp(b)) <= 20) break;   // and no large boost: its log is conditioned like e^(2r)
+  }
+  return b;
+}
 inline RMV reference_call(const Ref& ref, const std::string& kind, int grade, const RMV* a, double s) {
   if (kind == "gp") return ref.gp(a[0], a[1]);
   if (kind == "op") return ref.outer(a[0], a[1]);
@@ -130,8 +149,20 @@ inline RMV reference_call(const Ref& ref, const std::string& kind, int grade, co
   // V X ~V = (V ~V) V X V^-1 for every versor (for a unit one, V X V^-1).
   if (kind == "apply_unit_versor") return ref.scale(ref.apply_versor(a[0], a[1]), ref.norm2(a[0]));
   if (kind == "exp") return ref.exp(a[0]);
+  if (kind == "normalize") return ref.normalize(a[0]);
+  // log and sqrt by what they invert: exp(log V) = V / sqrt|<V ~V>_0| and
+  // sqrt(V) sqrt(V) = V (compared_value maps their results so).
+  if (kind == "log") return ref.scale(a[0], 1 / ref.norm(a[0]));
+  if (kind == "sqrt") return a[0];
   ADD_FAILURE() << "no reference for " << kind;
   return ref.zero();
+}
+
+// A result as reference_call gives it: exp of a log, the square of a sqrt.
+inline RMV compared_value(const Ref& ref, const std::string& kind, const RMV& result) {
+  if (kind == "log") return ref.exp(result);
+  if (kind == "sqrt") return ref.gp(result, result);
+  return result;
 }
 
 // The generic implementation of the same function, on generic multivectors.
@@ -163,6 +194,9 @@ template <class MV, class F> MV generic_call(const std::string& kind, int grade_
   if (kind == "apply_versor") return apply_versor(a[0], a[1]);
   if (kind == "apply_unit_versor") return apply_unit_versor(a[0], a[1]);
   if (kind == "exp") return exp(a[0]);
+  if (kind == "normalize") return normalize(a[0]);
+  if (kind == "log") return log(a[0]);
+  if (kind == "sqrt") return sqrt(a[0]);
   ADD_FAILURE() << "no generic function " << kind;
   return MV();
 }
@@ -201,7 +235,10 @@ void check_all_functions(const Ref& ref, const Entries& entries, double tol, int
       RMV in[2];
       for (int k = 0; k < e.arity; ++k) {
         bool versor_argument = k == 0 && (kind == "apply_versor" || kind == "apply_unit_versor" || kind == "versor_inverse");
-        if (versor_argument) {
+        if (kind == "log" || kind == "sqrt") {
+          in[k] = ref.exp(principal_bivector(ref, rng, e.blades[k], e.blade_count[k]));
+          ASSERT_TRUE(in_blades(in[k], e.blades[k], e.blade_count[k])) << "exp of the random bivector is not in the argument type";
+        } else if (versor_argument) {
           in[k] = random_versor(ref, rng, e.blades[k], e.blade_count[k]);
           ASSERT_TRUE(in_blades(in[k], e.blades[k], e.blade_count[k])) << "the random versor is not in the argument type";
         } else if (kind == "exp") {   // any value of the type: exp is specialized only where its closed form holds
@@ -219,9 +256,9 @@ void check_all_functions(const Ref& ref, const Entries& entries, double tol, int
       }
       RMV expected = kind == "apply_om" ? reference_outermorphism(ref, om_matrix, effective[0])
                                         : reference_call(ref, kind, e.grade, effective, double(s));
-      EXPECT_TRUE(close(to_ref(specialized, ref.size()), expected, tol)) << "specialized, trial " << t;
+      EXPECT_TRUE(close(compared_value(ref, kind, to_ref(specialized, ref.size())), expected, tol)) << "specialized, trial " << t;
       MV generic = kind == "apply_om" ? generic_om(args[0]) : generic_call<MV, F>(kind, e.grade, args, s);
-      EXPECT_TRUE(close(to_ref(generic, ref.size()), expected, tol)) << "generic, trial " << t;
+      EXPECT_TRUE(close(compared_value(ref, kind, to_ref(generic, ref.size())), expected, tol)) << "generic, trial " << t;
     }
     ++checked;
   }
@@ -238,7 +275,7 @@ void check_generic_on_full(const Ref& ref, double tol) {
   std::mt19937 rng(7);
   const char* kinds[] = {"gp", "op", "lc", "rc", "sp", "hip", "add", "sub", "neg", "scale", "reverse",
                          "involution", "conjugate", "dual", "undual", "norm2", "inverse", "exp",
-                         "complement", "uncomplement", "rp", "cp"};
+                         "complement", "uncomplement", "rp", "cp", "normalize"};
   const bool degenerate = [&] {   // no I^-1: undual, like dual, is refused (docs/spec-format.md)
     try { ref.dual(ref.scalar(1)); return false; } catch (const std::domain_error&) { return true; }
   }();

@@ -58,7 +58,8 @@ const Rejected rejected[] = {
     {"constant", "assert", "5:10", "is a macro"},
     {"algebra", "int", "1:9", "is a C++ keyword"},
     {"algebra", "std", "1:9", "standard namespace"},
-    {"algebra", "sqrt", "1:9", "is a global name"},
+    {"algebra", "cbrt", "1:9", "is a global name"},
+    {"type", "sqrt", "4:6", "is a name the generated code declares"},
     {"algebra", "size_t", "1:9", "is a global name"},
     {"algebra", "printf", "1:9", "is a global name"},
     {"algebra", "EOF", "1:9", "is a macro"},
@@ -91,7 +92,7 @@ TEST(HostileNames, ReservedNamesAreRejectedAtTheirLineAndColumn) {
 
 // Names that equal the generated functions' parameters and locals, the
 // generic source's locals, the struct members' parameters, and global
-// functions of the C library (sqrt, y1, printf: the types and constants live
+// functions of the C library (cbrt, y1, printf: the types and constants live
 // in the algebra's namespace): accepted, and the code compiles with every
 // warning an error.
 const char* accepted_spec = R"(algebra x
@@ -124,7 +125,7 @@ type k      = scalar a b
 type acc    = a c
 type pseudoscalar = a^b^c^s
 type y1     = a^c
-type sqrt   = b c
+type cbrt   = b c
 constant g    = a + 2 b
 constant h    = 1/3 a^b
 constant i    = 3
@@ -171,7 +172,7 @@ function gp k acc
 function add n2 args
 function gp size gu
 function op offset alpha
-function gp y1 sqrt
+function gp y1 cbrt
 function gp pseudoscalar m
 )";
 

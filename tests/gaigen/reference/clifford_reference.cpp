@@ -493,8 +493,52 @@ Algebra::MV Algebra::apply_versor(const MV& V, const MV& X) const {
   return gp(gp(V, X), inverse_general(V));
 }
 
+// exp in long double, up to 6 dimensions: the products from the basis blades'
+// products (the table of structure constants, nonzeros only), the Taylor
+// series of a / 2^k with ||a / 2^k|| <= 1/2 to 1e-30, squared k times; so that
+// the reference is more accurate than the double functions it checks.
+static Algebra::MV exp_long_double(const Algebra& alg, const Algebra::MV& a) {
+  const int n = alg.size();
+  struct Term { int i, j, k; long double c; };
+  std::vector<Term> table;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const Algebra::MV p = alg.blade_product(unsigned(i), unsigned(j));
+      for (int k = 0; k < n; ++k)
+        if (p[k] != 0) table.push_back({i, j, k, p[k]});
+    }
+  auto gp = [&](const std::vector<long double>& x, const std::vector<long double>& y) {
+    std::vector<long double> r(n, 0.0L);
+    for (const Term& t : table) r[t.k] += t.c * x[t.i] * y[t.j];
+    return r;
+  };
+  long double opnorm = 0;   // the induced 1-norm of the left multiplication, as in exp
+  for (int j = 0; j < n; ++j) {
+    long double s = 0;
+    for (const Term& t : table)
+      if (t.j == j) s += std::abs(t.c * (long double)a[t.i]);
+    opnorm = std::max(opnorm, s);
+  }
+  int squarings = 0;
+  while (opnorm > 0.5L && squarings < 1000) opnorm *= 0.5L, ++squarings;
+  std::vector<long double> x(n), sum(n, 0.0L), term(n, 0.0L);
+  for (int i = 0; i < n; ++i) x[i] = std::ldexp((long double)a[i], -squarings);
+  sum[0] = term[0] = 1;
+  for (int k = 1; k <= 60; ++k) {
+    term = gp(term, x);
+    long double size = 0, total = 0;
+    for (int i = 0; i < n; ++i) term[i] /= k, sum[i] += term[i], size += std::abs(term[i]), total += std::abs(sum[i]);
+    if (size <= 1e-30L * total) break;
+  }
+  for (int s = 0; s < squarings; ++s) sum = gp(sum, sum);
+  Algebra::MV out(n);
+  for (int i = 0; i < n; ++i) out[i] = double(sum[i]);
+  return out;
+}
+
 Algebra::MV Algebra::exp(const MV& a) const {
   check(a);
+  if (n_ <= 6) return exp_long_double(*this, a);
   const std::size_t N = static_cast<std::size_t>(size_);
   // Scale with a submultiplicative norm: the induced 1-norm of the left
   // multiplication matrix (max column abs sum), which bounds ||a^k x||_1.
@@ -522,6 +566,15 @@ Algebra::MV Algebra::exp(const MV& a) const {
   }
   for (int s = 0; s < squarings; ++s) sum = gp(sum, sum);
   return sum;
+}
+
+Algebra::MV Algebra::normalize(const MV& a) const {
+  const MV n = gp(a, reverse(a));
+  const double k = 1 / std::sqrt(std::abs(n[0]));
+  const MV I = pseudoscalar(), II = gp(I, I);
+  const bool null = std::all_of(II.begin(), II.end(), [](double x) { return x == 0.0; });
+  const double b = null ? n[size_ - 1] : 0.0;
+  return sub(scale(a, k), scale(gp(I, a), k * b / (2 * n[0])));
 }
 
 // ---- low-level access ------------------------------------------------------

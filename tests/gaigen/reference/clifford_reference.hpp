@@ -103,8 +103,14 @@ class Algebra {
   // V X inverse_general(V)
   MV apply_versor(const MV& V, const MV& X) const;
 
-  // exp(a) by truncated Taylor series with scaling and squaring.
+  // exp(a) by truncated Taylor series with scaling and squaring: in long
+  // double up to 6 dimensions (the products from the blade products), else
+  // in double.
   MV exp(const MV& a) const;
+
+  // k (1 - b I / (2 a)) V with V ~V = a + b I + ..., k = 1 / sqrt|a|, the
+  // b I part only where I I = 0 (the dual-number square root of PGA's motors).
+  MV normalize(const MV& a) const;
 
   // ---- low-level access (useful for debugging tests) ---------------------
   // Geometric product of two basis blades, dense blade coordinates.
