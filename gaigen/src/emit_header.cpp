@@ -92,6 +92,7 @@ void emit_conversions(std::ostringstream& o, const TypeSpec& t) {
 std::vector<std::string> statement_lines(const Statement& s, const Variables& v) {
   switch (s.kind) {
     case Statement::Kind::define:
+      if (s.op == Op::inverse_sqrt_abs) return {"const F " + v.name(s.local) + " = F(1) / std::sqrt(std::abs(" + to_cpp(s.values[0], v) + "));"};
       return {"const F " + v.name(s.local) + " = " + (s.op == Op::reciprocal ? "F(1) / " : "") + to_cpp(s.values[0], v) +
               ";"};
     case Statement::Kind::array: {
@@ -114,6 +115,11 @@ std::vector<std::string> statement_lines(const Statement& s, const Variables& v)
         lines.push_back("sn_ *= e_;");
       }
       return lines;
+    }
+    case Statement::Kind::coefficients: {
+      std::string line = "const " + s.arguments[0] + " " + v.name(s.local) + " = " + s.name + "(";
+      for (size_t i = 0; i < s.values.size(); ++i) line += (i ? ", " : "") + to_cpp(s.values[i], v);
+      return {line + ");"};
     }
   }
   throw std::logic_error("unknown statement kind");
@@ -234,6 +240,10 @@ std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Exp
        "  return r_;\n"
        "}\n\n";
   if (profiled) o << emit_profile_record(alg, e, ftype);
+  o << "// I I = 0 (normalize's dual-number square root), and the blade of log(-1) (0: none)\n"
+       "inline constexpr bool null_pseudoscalar_ = " << (null_pseudoscalar(alg) ? "true" : "false") << ";\n"
+       "inline constexpr unsigned pi_plane_ = " << pi_plane(alg) << "u;\n";
+  o << runtime_text::bivector_exp << runtime_text::versor_log;
   o << "// ---- specialized functions ----\n\n";
   for (size_t i = 0; i < e.functions.size(); ++i) emit_function(o, e.functions[i], i, profiled);
   for (const auto& note : e.not_specialized) o << "// Not specialized: " << note << "\n";
@@ -374,7 +384,7 @@ GeneratedCode emit(const Spec& spec, const Algebra& alg, const Expansion& e, con
   for (int i = 0; i < alg.dimension(); ++i)
     for (int j = i; j < alg.dimension(); ++j)
       if (!alg.metric(i, j).is_zero()) h << " " << spec.basis[i] << "." << spec.basis[j] << "=" << alg.metric(i, j).to_string();
-  h << "\n#pragma once\n#include <algorithm>\n#include <atomic>\n#include <cmath>\n#include <cstdint>\n#include <limits>\n#include <stdexcept>\n#include <string>\n#include <type_traits>\n#include <vector>\n";
+  h << "\n#pragma once\n#include <algorithm>\n#include <atomic>\n#include <cmath>\n#include <complex>\n#include <cstdint>\n#include <limits>\n#include <stdexcept>\n#include <string>\n#include <type_traits>\n#include <vector>\n";
   if (options.instrument) h << "#include <array>\n#include <cstdio>\n#include <cstdlib>\n#include <fstream>\n#include <map>\n#include <mutex>\n#include <ostream>\n";
   h << "\nnamespace " << spec.name << " {\n\n" << emit_tables(alg) << runtime_text::ratio << runtime_text::fallbacks;
   if (options.instrument) h << emit_profile_runtime(spec);
