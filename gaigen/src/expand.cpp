@@ -130,15 +130,80 @@ private:
 
   // 1 / <V ~V>_0 as a polynomial: folded when constant, else an intermediate.
   Poly inverse_norm2(const SymMV& v, ExpandedFunction& f, const FunctionSpec& at) {
-    Poly n2;
     auto square = product(alg_, Product::scalar, v, sign_by_grade(v, reverse_sign));
-    if (auto it = square.find(0); it != square.end()) n2 = it->second;
-    if (n2.empty()) throw SpecError(at.where, "the argument of '" + std::string(info(at.kind).name) + "' has <X ~X> identically zero: it has no inverse");
-    if (is_constant(n2)) return constant_poly(Rational(1) / constant_value(n2));
-    Poly named = scalar_statement("n2_", n2, f);
-    const int local = vars_.add("inv_n2_");
+    return reciprocal(scalar_part(square), "n2_", "<X ~X>", f, at);
+  }
+
+  static Poly scalar_part(const SymMV& x) {
+    auto it = x.find(0);
+    return it == x.end() ? Poly{} : it->second;
+  }
+
+  // 1 / d as a polynomial: folded when d is constant, else the intermediates
+  // 'name' (d) and "inv_" 'name' (its reciprocal).
+  Poly reciprocal(const Poly& d, const std::string& name, const std::string& what, ExpandedFunction& f, const FunctionSpec& at) {
+    if (d.empty()) throw SpecError(at.where, "the argument of '" + std::string(info(at.kind).name) + "' has " + what + " identically zero: it has no inverse");
+    if (is_constant(d)) return constant_poly(Rational(1) / constant_value(d));
+    Poly named = scalar_statement(name, d, f);
+    const int local = vars_.add("inv_" + name);
     f.body.push_back(define(local, named, Op::reciprocal));
     return variable_poly(local);
+  }
+
+  // The inverse of any value of A's type in closed form (Hitzer and Sangwine,
+  // "Multivector and multivector matrix inverses in real Clifford algebras",
+  // 2017), with A-bar the Clifford conjugate, A-hat the grade involution and
+  // m_[i,j] the negation of grades i and j: the cheapest of
+  //   ~A / <A ~A>_0                    where A ~A is a scalar (blades, versors)
+  //   A-bar / (A A-bar)                where A A-bar is a scalar (n <= 2)
+  //   A-bar P-hat / (P P-hat)          P = A A-bar, where P P-hat is a scalar (n <= 3)
+  //   A-bar m_[3,4](P) / (P m_[3,4](P))   where that is a scalar (n <= 4)
+  //   A-bar P-hat m_[1,4](B) / <B m_[1,4](B)>_0   B = P P-hat, for n <= 5
+  // (A-hat ~A = P-hat.) Each of the first four is used only where its
+  // denominator comes out a scalar symbolically, which proves A N = d, so
+  // that N / d is the inverse; the last is Hitzer and Sangwine's theorem for
+  // n = 5, which holds for n < 5 too. Staged between products, so that each
+  // multiplies numbers, not polynomials. Returns false beyond 5 dimensions
+  // where no form applies.
+  bool inverse_in_closed_form(const SymMV& a, ExpandedFunction& f, const FunctionSpec& fs, SymMV& r) {
+    auto scalar_only = [](const SymMV& x) { return (grade_mask(x) & ~1u) == 0; };
+    const SymMV rev = sign_by_grade(a, reverse_sign);
+    if (scalar_only(product(alg_, Product::geometric, a, rev))) {
+      r = divide_by_norm2(rev, a, f, fs);
+      return true;
+    }
+    const SymMV bar = sign_by_grade(a, conjugate_sign);
+    const SymMV a_bar = product(alg_, Product::geometric, a, bar);
+    SymMV numerator;
+    Poly d;
+    if (scalar_only(a_bar)) {
+      numerator = bar, d = scalar_part(a_bar);
+    } else {
+      const SymMV p = stage(a_bar, "p", f), p_hat = sign_by_grade(p, involution_sign), p34 = negate_grades(p, 3, 4);
+      const SymMV d3 = product(alg_, Product::geometric, p, p_hat), d4 = product(alg_, Product::geometric, p, p34);
+      if (scalar_only(d3)) {
+        numerator = product(alg_, Product::geometric, bar, p_hat), d = scalar_part(d3);
+      } else if (scalar_only(d4)) {
+        numerator = product(alg_, Product::geometric, bar, p34), d = scalar_part(d4);
+      } else if (alg_.dimension() <= 5) {
+        const SymMV b = stage(d3, "b", f), b14 = negate_grades(b, 1, 4);
+        numerator = product(alg_, Product::geometric, stage(product(alg_, Product::geometric, bar, p_hat), "n", f), b14);
+        d = scalar_part(product(alg_, Product::scalar, b, b14));
+      } else {
+        return false;
+      }
+    }
+    Poly inv = reciprocal(d, "d_", "the closed form's denominator A N", f, fs);
+    if (is_constant(inv)) r = times(numerator, inv);
+    else r = numerator, f.result_factor = inv;
+    return true;
+  }
+
+  static SymMV negate_grades(const SymMV& x, int g1, int g2) {
+    SymMV out = x;
+    for (auto& [blade, p] : out)
+      if (grade_of(blade) == g1 || grade_of(blade) == g2) p = p * constant_poly(-1);
+    return out;
   }
 
   void function(const FunctionSpec& fs) {
@@ -221,17 +286,12 @@ private:
         scalar = square.count(0) ? square[0] : Poly{};
         break;
       }
-      case FunctionKind::inverse: {
-        // Closed form only where X ~X is a scalar (blades, versors); otherwise
-        // the call falls back to the generic implementation's general inverse.
-        SymMV square = product(alg_, Product::geometric, a, sign_by_grade(a, reverse_sign));
-        if (grade_mask(square) & ~1u) {
-          out_.not_specialized.push_back("inverse(" + fs.argument_types[0] + "): X ~X is not a scalar; falls back to the generic general inverse");
+      case FunctionKind::inverse:
+        if (!inverse_in_closed_form(a, f, fs, r)) {
+          out_.not_specialized.push_back("inverse(" + fs.argument_types[0] + "): no closed form beyond 5 dimensions; falls back to the generic general inverse");
           return;
         }
-        r = divide_by_norm2(sign_by_grade(a, reverse_sign), a, f, fs);
         break;
-      }
       case FunctionKind::versor_inverse: r = divide_by_norm2(sign_by_grade(a, reverse_sign), a, f, fs); break;
       case FunctionKind::apply_versor: {
         // V X V^-1 = (V X) ~V / <V ~V>_0, projected on the grades of X: a

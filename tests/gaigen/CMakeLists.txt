@@ -39,7 +39,7 @@ add_executable(gaigen_tests
   generated_pga3_test.cpp generated_cga2_test.cpp generated_sta_test.cpp generated_cl22_test.cpp
   generated_grassmann3_test.cpp generated_complex1_test.cpp exactness_test.cpp
   generated_dense6_test.cpp generated_cl33_test.cpp generated_degenerate5_test.cpp ${tests_8d}
-  pga_join_meet_test.cpp identities_test.cpp bad_spec_test.cpp hostile_names_test.cpp output_test.cpp profile_test.cpp rational_test.cpp
+  inverse_test.cpp pga_join_meet_test.cpp identities_test.cpp bad_spec_test.cpp hostile_names_test.cpp output_test.cpp profile_test.cpp rational_test.cpp
   result_types_test.cpp runtime_test.cpp)
 target_include_directories(gaigen_tests PRIVATE ${PROJECT_SOURCE_DIR}/gaigen/runtime)
 target_link_libraries(gaigen_tests PRIVATE e3ga h3ga c3ga ${test_algebras} ${algebras_8d} gaigen_reference gaigen_core GTest::gtest_main)

@@ -3,8 +3,10 @@
 #pragma once
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -54,6 +56,24 @@ inline RMV random_mv(const Ref& ref, std::mt19937& rng, const unsigned* blades =
     for (int i = 0; i < count; ++i) r[blades[i]] = u(rng);
   }
   return r;
+}
+
+// A random value in the span of the blades whose inverse has a condition
+// (the reference's, inverse_condition) of at most max_condition: the argument
+// of the inverse's checks, since any inverse's error grows with it.
+inline RMV random_invertible(const Ref& ref, std::mt19937& rng, const unsigned* blades, int count, double max_condition) {
+  for (int draw = 0; draw < 1000; ++draw) {
+    RMV a = random_mv(ref, rng, blades, count);
+    if (ref.inverse_condition(a) <= max_condition) return a;
+  }
+  ADD_FAILURE() << "no random value with an inverse of condition at most " << max_condition << " in 1000 draws";
+  return ref.scalar(1);
+}
+// For float type F: values of condition at most 0.01 / epsilon (float keeps
+// two digits), and a tolerance of 64 epsilon times the condition (or tol).
+template <class F> double inverse_max_condition() { return 0.01 / std::numeric_limits<F>::epsilon(); }
+template <class F> double inverse_tolerance(const Ref& ref, const RMV& a, double tol) {
+  return std::max(tol, 64 * std::numeric_limits<F>::epsilon() * ref.inverse_condition(a));
 }
 
 inline bool in_blades(const RMV& x, const unsigned* blades, int count) {
@@ -204,6 +224,8 @@ void check_all_functions(const Ref& ref, const Entries& entries, double tol, int
         if (versor_argument) {
           in[k] = random_versor(ref, rng, e.blades[k], e.blade_count[k]);
           ASSERT_TRUE(in_blades(in[k], e.blades[k], e.blade_count[k])) << "the random versor is not in the argument type";
+        } else if (kind == "inverse") {
+          in[k] = random_invertible(ref, rng, e.blades[k], e.blade_count[k], inverse_max_condition<F>());
         } else if (kind == "exp") {   // any value of the type: exp is specialized only where its closed form holds
           in[k] = ref.scale(random_mv(ref, rng, e.blades[k], e.blade_count[k]), 1.5);
         } else {
@@ -219,9 +241,10 @@ void check_all_functions(const Ref& ref, const Entries& entries, double tol, int
       }
       RMV expected = kind == "apply_om" ? reference_outermorphism(ref, om_matrix, effective[0])
                                         : reference_call(ref, kind, e.grade, effective, double(s));
-      EXPECT_TRUE(close(to_ref(specialized, ref.size()), expected, tol)) << "specialized, trial " << t;
+      const double within = kind == "inverse" ? inverse_tolerance<F>(ref, effective[0], tol) : tol;
+      EXPECT_TRUE(close(to_ref(specialized, ref.size()), expected, within)) << "specialized, trial " << t;
       MV generic = kind == "apply_om" ? generic_om(args[0]) : generic_call<MV, F>(kind, e.grade, args, s);
-      EXPECT_TRUE(close(to_ref(generic, ref.size()), expected, tol)) << "generic, trial " << t;
+      EXPECT_TRUE(close(to_ref(generic, ref.size()), expected, within)) << "generic, trial " << t;
     }
     ++checked;
   }
@@ -248,6 +271,7 @@ void check_generic_on_full(const Ref& ref, double tol) {
     for (int t = 0; t < 10; ++t) {
       RMV in[2] = {random_mv(ref, rng), random_mv(ref, rng)};
       if (k == "exp") in[0] = ref.scale(in[0], 0.2);   // exp grows fast: keep its value well within float
+      if (k == "inverse") in[0] = random_invertible(ref, rng, nullptr, -1, inverse_max_condition<F>());
       MV args[2] = {from_ref<MV, Alg>(in[0]), from_ref<MV, Alg>(in[1])};
       RMV expected;
       if (degenerate && k == "undual") {
@@ -260,7 +284,8 @@ void check_generic_on_full(const Ref& ref, double tol) {
         EXPECT_THROW((generic_call<MV, F>(kind, -1, args, F(0.5))), std::domain_error) << "trial " << t;
         continue;
       }
-      EXPECT_TRUE(close(to_ref(generic_call<MV, F>(kind, -1, args, F(0.5)), ref.size()), expected, tol * (k == "inverse" || k == "exp" ? 100 : 1)))
+      const double within = k == "inverse" ? inverse_tolerance<F>(ref, in[0], tol) : k == "exp" ? tol * 100 : tol;
+      EXPECT_TRUE(close(to_ref(generic_call<MV, F>(kind, -1, args, F(0.5)), ref.size()), expected, within))
           << "trial " << t;
     }
     for (int g = 0; g <= Alg::dimension; ++g) {

@@ -389,13 +389,17 @@ Algebra::MV Algebra::hestenes_inner(const MV& a, const MV& b) const {
 // ---- inverses, duals, norms, versors ----------------------------------------
 namespace {
 
-// Left-multiplication matrix L (row-major, L[k*N + j] = <a e_j>_k).
-std::vector<double> left_matrix(const Algebra& alg, const Algebra::MV& a) {
+// Left-multiplication matrix L (row-major, L[k*N + j] = <a e_j>_k), summed
+// in long double from the products of basis blades.
+std::vector<long double> left_matrix(const Algebra& alg, const Algebra::MV& a) {
   const std::size_t N = static_cast<std::size_t>(alg.size());
-  std::vector<double> L(N * N, 0.0);
-  for (std::size_t j = 0; j < N; ++j) {
-    const Algebra::MV col = alg.gp(a, alg.basis_blade(static_cast<unsigned>(j)));
-    for (std::size_t k = 0; k < N; ++k) L[k * N + j] = col[k];
+  std::vector<long double> L(N * N, 0.0L);
+  for (std::size_t i = 0; i < N; ++i) {
+    if (a[i] == 0.0) continue;
+    for (std::size_t j = 0; j < N; ++j) {
+      const Algebra::MV e = alg.blade_product(static_cast<unsigned>(i), static_cast<unsigned>(j));
+      for (std::size_t k = 0; k < N; ++k) L[k * N + j] += static_cast<long double>(a[i]) * e[k];
+    }
   }
   return L;
 }
@@ -412,39 +416,72 @@ double sum_abs(const std::vector<double>& v) {
   return m;
 }
 
-}  // namespace
-
-Algebra::MV Algebra::inverse_general(const MV& a) const {
-  check(a);
-  const std::size_t N = static_cast<std::size_t>(size_);
-  std::vector<double> L = left_matrix(*this, a);
-  const double scale = max_abs(L);
-  if (scale == 0.0) throw std::domain_error("gaigen_ref::inverse_general: zero multivector");
-  MV x = scalar(1.0);  // right-hand side: the scalar 1
-
-  // Gaussian elimination with partial pivoting.
+// Solves L X = B (row-major, N x N and N x M) by Gaussian elimination with
+// partial pivoting, in long double; B becomes X. Throws std::domain_error
+// where a pivot is at most 1e-12 times L's largest entry.
+void solve(std::vector<long double> L, std::vector<long double>& B, std::size_t N, std::size_t M) {
+  long double scale = 0.0L;
+  for (long double v : L) scale = std::max(scale, std::abs(v));
+  if (scale == 0.0L) throw std::domain_error("gaigen_ref::inverse_general: zero multivector");
   for (std::size_t col = 0; col < N; ++col) {
     std::size_t piv = col;
     for (std::size_t r = col + 1; r < N; ++r)
       if (std::abs(L[r * N + col]) > std::abs(L[piv * N + col])) piv = r;
-    if (std::abs(L[piv * N + col]) <= 1e-12 * scale)
+    if (std::abs(L[piv * N + col]) <= 1e-12L * scale)
       throw std::domain_error("gaigen_ref::inverse_general: multivector is not invertible");
     if (piv != col) {
       for (std::size_t c = 0; c < N; ++c) std::swap(L[piv * N + c], L[col * N + c]);
-      std::swap(x[piv], x[col]);
+      for (std::size_t c = 0; c < M; ++c) std::swap(B[piv * M + c], B[col * M + c]);
     }
     for (std::size_t r = col + 1; r < N; ++r) {
-      const double f = L[r * N + col] / L[col * N + col];
-      if (f == 0.0) continue;
+      const long double f = L[r * N + col] / L[col * N + col];
+      if (f == 0.0L) continue;
       for (std::size_t c = col; c < N; ++c) L[r * N + c] -= f * L[col * N + c];
-      x[r] -= f * x[col];
+      for (std::size_t c = 0; c < M; ++c) B[r * M + c] -= f * B[col * M + c];
     }
   }
-  for (std::size_t col = N; col-- > 0;) {
-    double s = x[col];
-    for (std::size_t c = col + 1; c < N; ++c) s -= L[col * N + c] * x[c];
-    x[col] = s / L[col * N + col];
+  for (std::size_t col = N; col-- > 0;)
+    for (std::size_t m = 0; m < M; ++m) {
+      long double s = B[col * M + m];
+      for (std::size_t c = col + 1; c < N; ++c) s -= L[col * N + c] * B[c * M + m];
+      B[col * M + m] = s / L[col * N + col];
+    }
+}
+
+long double norm1(const std::vector<long double>& A, std::size_t N) {   // the largest column sum of |A|
+  long double m = 0.0L;
+  for (std::size_t j = 0; j < N; ++j) {
+    long double s = 0.0L;
+    for (std::size_t k = 0; k < N; ++k) s += std::abs(A[k * N + j]);
+    m = std::max(m, s);
   }
+  return m;
+}
+
+}  // namespace
+
+double Algebra::inverse_condition(const MV& a) const {
+  check(a);
+  const std::size_t N = static_cast<std::size_t>(size_);
+  const std::vector<long double> L = left_matrix(*this, a);
+  std::vector<long double> X(N * N, 0.0L);
+  for (std::size_t i = 0; i < N; ++i) X[i * N + i] = 1.0L;
+  try {
+    solve(L, X, N, N);
+  } catch (const std::domain_error&) {
+    return HUGE_VAL;
+  }
+  return static_cast<double>(norm1(L, N) * norm1(X, N));
+}
+
+Algebra::MV Algebra::inverse_general(const MV& a) const {
+  check(a);
+  const std::size_t N = static_cast<std::size_t>(size_);
+  std::vector<long double> y(N, 0.0L);  // right-hand side: the scalar 1
+  y[0] = 1.0L;
+  solve(left_matrix(*this, a), y, N, 1);
+  MV x(N);
+  for (std::size_t i = 0; i < N; ++i) x[i] = static_cast<double>(y[i]);
 
   // Guard against numerically singular input that slipped past the pivot test.
   MV residual = gp(a, x);
@@ -498,11 +535,11 @@ Algebra::MV Algebra::exp(const MV& a) const {
   const std::size_t N = static_cast<std::size_t>(size_);
   // Scale with a submultiplicative norm: the induced 1-norm of the left
   // multiplication matrix (max column abs sum), which bounds ||a^k x||_1.
-  const std::vector<double> L = left_matrix(*this, a);
+  const std::vector<long double> L = left_matrix(*this, a);
   double opnorm = 0.0;
   for (std::size_t j = 0; j < N; ++j) {
     double s = 0.0;
-    for (std::size_t k = 0; k < N; ++k) s += std::abs(L[k * N + j]);
+    for (std::size_t k = 0; k < N; ++k) s += static_cast<double>(std::abs(L[k * N + j]));
     opnorm = std::max(opnorm, s);
   }
   int squarings = 0;

@@ -85,8 +85,13 @@ class Algebra {
 
   // ---- inverses, duals, norms, versors -----------------------------------
   // x with a x = 1 (= x a), via Gaussian elimination with partial pivoting on
-  // the left-multiplication matrix of a.  Throws std::domain_error if singular.
+  // the left-multiplication matrix of a, built and solved in long double.
+  // Throws std::domain_error if singular.
   MV inverse_general(const MV& a) const;
+  // The condition number of that system, |L|_1 |L^-1|_1 (infinite where it is
+  // singular): the bound of any inverse's relative error is about it times
+  // the float type's epsilon.
+  double inverse_condition(const MV& a) const;
   MV dual(const MV& a) const;    // lc(a, inverse_general(I))
   MV undual(const MV& a) const;  // lc(a, I)
   // The right complement, metric-free: for a basis blade B, B ^ complement(B)
