@@ -147,8 +147,11 @@ INVERSE_TESTS(sta, 0, 1, 1, full, {{1, 0, 0, 0}, {0, -1, 0, 0}, {0, 0, -1, 0}, {
 INVERSE_TESTS(cl22, 0, 1, 1, full, {{1, 0, 0.5, 0}, {0, 1, 0, -1.0 / 3}, {0.5, 0, -1, 0}, {0, -1.0 / 3, 0, -1}})
 INVERSE_TESTS(skew4, 0, 1, 1, full, {{1, 0.5, 0, 0}, {0.5, 2, 1.0 / 3, 0}, {0, 1.0 / 3, -1, -0.25}, {0, 0, -0.25, 1}})
 // 5D: the conformal model (generic only: c3ga asks for no full inverse) and a
-// dense degenerate metric.
-INVERSE_TESTS(degenerate5, 0, 1, 1, full, {{1, 1, 0, 1, -2},
+// dense degenerate metric (generic only here: its specialized inverse(full),
+// 11231 multiplications in the user basis, is checked against the reference
+// in generated_degenerate5_test.cpp; compiling it here too, in both float
+// types, would add the largest function of the tests twice more).
+INVERSE_TESTS(degenerate5, 0, 1, 1, none, {{1, 1, 0, 1, -2},
     {1, 0, 1, 0, -3},
     {0, 1, 1, 5, -3},
     {1, 0, 5, 8, -11},

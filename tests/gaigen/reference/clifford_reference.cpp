@@ -389,17 +389,14 @@ Algebra::MV Algebra::hestenes_inner(const MV& a, const MV& b) const {
 // ---- inverses, duals, norms, versors ----------------------------------------
 namespace {
 
-// Left-multiplication matrix L (row-major, L[k*N + j] = <a e_j>_k), summed
-// in long double from the products of basis blades.
+// Left-multiplication matrix L (row-major, L[k*N + j] = <a e_j>_k), in long
+// double for the elimination.
 std::vector<long double> left_matrix(const Algebra& alg, const Algebra::MV& a) {
   const std::size_t N = static_cast<std::size_t>(alg.size());
   std::vector<long double> L(N * N, 0.0L);
-  for (std::size_t i = 0; i < N; ++i) {
-    if (a[i] == 0.0) continue;
-    for (std::size_t j = 0; j < N; ++j) {
-      const Algebra::MV e = alg.blade_product(static_cast<unsigned>(i), static_cast<unsigned>(j));
-      for (std::size_t k = 0; k < N; ++k) L[k * N + j] += static_cast<long double>(a[i]) * e[k];
-    }
+  for (std::size_t j = 0; j < N; ++j) {
+    const Algebra::MV col = alg.gp(a, alg.basis_blade(static_cast<unsigned>(j)));
+    for (std::size_t k = 0; k < N; ++k) L[k * N + j] = col[k];
   }
   return L;
 }

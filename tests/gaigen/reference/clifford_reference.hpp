@@ -85,7 +85,7 @@ class Algebra {
 
   // ---- inverses, duals, norms, versors -----------------------------------
   // x with a x = 1 (= x a), via Gaussian elimination with partial pivoting on
-  // the left-multiplication matrix of a, built and solved in long double.
+  // the left-multiplication matrix of a, solved in long double.
   // Throws std::domain_error if singular.
   MV inverse_general(const MV& a) const;
   // The condition number of that system, |L|_1 |L^-1|_1 (infinite where it is
