@@ -34,7 +34,10 @@ inline std::complex<F> cosh_sqrt_(std::complex<F> z) {
   return sum;
 }
 inline std::complex<F> sinhc_sqrt_(std::complex<F> z) {
-  if (std::abs(z) > F(1)) { const std::complex<F> x = std::sqrt(z); return std::sinh(x) / x; }
+  if (std::abs(z) > F(1)) {
+    const std::complex<F> x = std::sqrt(z);
+    return std::sinh(x) / x;
+  }
   std::complex<F> sum = F(1), term = F(1);
   for (int k = 1; k <= 12; ++k) sum += term *= z / F((2 * k) * (2 * k + 1));
   return sum;
@@ -44,10 +47,10 @@ inline std::complex<F> sinhc_sqrt_(std::complex<F> z) {
 // l2 = 0, u = v = s, so cw = S(s) / 2 and cbw = S'(s) = (C(s) - S(s)) / (2 s).
 inline exp_terms_ exp_coefficients_w2_zero_(F s, F a0) {
   F c, sn, d;
-  if (std::abs(s) <= F(1)) {   // the series of C, S and S' = sum of k s^(k-1) / (2k+1)!
+  if (std::abs(s) <= F(1)) {  // the series of C, S and S' = sum of k s^(k-1) / (2k+1)!
     F term = F(1), power = F(1);
     c = F(1), sn = F(1), d = F(0);
-    for (int k = 1; k <= 12; ++k) {   // power = s^(k-1), then s^k; term = (2k)!
+    for (int k = 1; k <= 12; ++k) {  // power = s^(k-1), then s^k; term = (2k)!
       term *= F(2 * k - 1) * F(2 * k);
       d += F(k) * power / (term * F(2 * k + 1));
       power *= s;
@@ -88,14 +91,14 @@ inline exp_terms_ exp_coefficients_(F s, F w2, F a0) {
   using C = std::complex<F>;
   const C root_w2 = std::sqrt(C(w2)), u = s + root_w2, v = s - root_w2;
   C d = std::sqrt(C(s * s - w2));
-  if (std::abs(s + d) < std::abs(s - d)) d = -d;   // l1 the larger, l2 = (w2 / 4) / l1 without cancellation
+  if (std::abs(s + d) < std::abs(s - d)) d = -d;  // l1 the larger, l2 = (w2 / 4) / l1 without cancellation
   const C l1 = (s + d) / F(2), l2 = w2 / (F(4) * l1);
   const C cu = cosh_sqrt_(u), cv = cosh_sqrt_(v), su = sinhc_sqrt_(u), sv = sinhc_sqrt_(v);
   F cw, cbw;
-  if (std::abs(root_w2) >= std::abs(d) / F(2)) {   // u - v = 2 sqrt(w2) is the larger difference
+  if (std::abs(root_w2) >= std::abs(d) / F(2)) {  // u - v = 2 sqrt(w2) is the larger difference
     cw = std::real((cu - cv) / (F(2) * root_w2));
     cbw = std::real((su - sv) / (F(2) * root_w2));
-  } else {   // l1 - l2 = d
+  } else {  // l1 - l2 = d
     const C c1 = cosh_sqrt_(l1), c2 = cosh_sqrt_(l2), s1 = sinhc_sqrt_(l1), s2 = sinhc_sqrt_(l2);
     cw = std::real(s1 * s2) / F(2);
     cbw = std::real((c1 * s2 - s1 * c2) / (F(2) * d));

@@ -36,19 +36,32 @@ mv exp(const mv& a) {
   mv e;
   if (rest <= F(64) * std::numeric_limits<F>::epsilon() * std::max(size * size, std::abs(s2))) {
     F c, sn;
-    if (s2 < F(0)) { const F alpha = std::sqrt(-s2); c = std::cos(alpha); sn = std::sin(alpha) / alpha; }
-    else if (s2 > F(0)) { const F alpha = std::sqrt(s2); c = std::cosh(alpha); sn = std::sinh(alpha) / alpha; }
-    else { c = F(1); sn = F(1); }
+    if (s2 < F(0)) {
+      const F alpha = std::sqrt(-s2);
+      c = std::cos(alpha);
+      sn = std::sin(alpha) / alpha;
+    } else if (s2 > F(0)) {
+      const F alpha = std::sqrt(s2);
+      c = std::cosh(alpha);
+      sn = std::sinh(alpha) / alpha;
+    } else {
+      c = F(1);
+      sn = F(1);
+    }
     e = add(mv(c), scale(A, sn));
   } else {
     int halvings = 0;
     F factor = F(1);
     const F square_size = largest_coordinate_(square);
-    while (size * factor > F(0.5) || square_size * factor * factor > F(0.25)) { factor /= F(2); ++halvings; }
+    while (size * factor > F(0.5) || square_size * factor * factor > F(0.25)) {
+      factor /= F(2);
+      ++halvings;
+    }
     const mv x = scale(A, factor);
     mv term(F(1));
     e = term;
-    for (int n = 1; n <= 40 && largest_coordinate_(term) > std::numeric_limits<F>::epsilon() * largest_coordinate_(e); ++n) {
+    for (int n = 1; n <= 40 && largest_coordinate_(term) > std::numeric_limits<F>::epsilon() * largest_coordinate_(e);
+         ++n) {
       term = scale(gp(term, x), F(1) / F(n));
       e = add(e, term);
     }

@@ -26,7 +26,9 @@ kernel_inline_ bool nonzero_range_(const F* c_, int begin_, int end_) {
   for (int i_ = begin_; i_ < end_; ++i_) {
     U_ u_;
     __builtin_memcpy(&u_, c_ + i_, sizeof u_);
-    __asm__("" : "+r"(u_));   // one scalar load each: a vector load of coordinates just stored one by one stalls on store forwarding
+    __asm__(""
+            : "+r"(u_));  // one scalar load each: a vector load of coordinates just stored one by one stalls on store
+                          // forwarding
     bits_ |= u_;
   }
   return U_(bits_ << 1) != 0;
@@ -38,7 +40,8 @@ kernel_inline_ bool nonzero_range_(const F* c_, int begin_, int end_) {
 }
 // Whether one of the values is not (+ or -) zero, by the same rule, on
 // values in registers (nothing to reload).
-template <class... X_> kernel_inline_ bool nonzero_values_(X_... x_) {
+template <class... X_>
+kernel_inline_ bool nonzero_values_(X_... x_) {
 #if defined(__GNUC__)
   using U_ = std::conditional_t<sizeof(F) == 8, std::uint64_t, std::uint32_t>;
   U_ bits_ = 0;

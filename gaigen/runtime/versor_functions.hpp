@@ -29,7 +29,8 @@ bool even_versor_(const mv& a) {
   if (dimension > 5 || (a.gu & ~21u)) return false;
   const mv n = gp(a, reverse(a));
   const F size = largest_coordinate_(a);
-  return largest_coordinate_(sub(n, mv(n.get(0)))) <= F(256) * std::numeric_limits<F>::epsilon() * std::max(size * size, std::abs(n.get(0)));
+  return largest_coordinate_(sub(n, mv(n.get(0)))) <=
+         F(256) * std::numeric_limits<F>::epsilon() * std::max(size * size, std::abs(n.get(0)));
 }
 // The principal log of an even versor (log_coefficients_), NaN for any other
 // value.

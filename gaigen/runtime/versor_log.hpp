@@ -37,7 +37,10 @@ struct log_terms_ {
 inline std::complex<F> log1p_complex_(std::complex<F> z) {
   if (std::abs(z) > F(0.25)) return std::log(F(1) + z);
   std::complex<F> sum = F(0), power = F(1);
-  for (int k = 1; k <= 30; ++k) { power *= z; sum += power / F(k % 2 ? k : -k); }
+  for (int k = 1; k <= 30; ++k) {
+    power *= z;
+    sum += power / F(k % 2 ? k : -k);
+  }
   return sum;
 }
 inline log_terms_ log_coefficients_(F v0, F p, F q) {
@@ -49,7 +52,8 @@ inline log_terms_ log_coefficients_(F v0, F p, F q) {
   C root = std::sqrt(half * half - q);
   if (std::abs(half + root) < std::abs(half - root)) root = -root;
   C beta1 = half + root, beta2 = beta1 == C(F(0)) ? C(F(0)) : q / beta1;
-  const F m1 = std::abs(F(1) + beta1), m2 = std::abs(F(1) + beta2);   // a tie: the smaller beta (0: no plane) gets C = +1
+  const F m1 = std::abs(F(1) + beta1),
+          m2 = std::abs(F(1) + beta2);  // a tie: the smaller beta (0: no plane) gets C = +1
   if (m1 < m2 || (m1 == m2 && std::abs(beta1) > std::abs(beta2))) std::swap(beta1, beta2);
   const C c1 = std::sqrt(F(1) + beta1);
   C c2 = std::sqrt(F(1) + beta2);
@@ -78,7 +82,7 @@ struct sqrt_terms_ {
 };
 inline sqrt_terms_ sqrt_coefficients_(F v0, F p, F q, F b) {
   const F rho2 = versor_norm2_(v0, p, q), rho = std::sqrt(rho2);
-  const F sum = v0 >= F(0) ? rho + v0 : (q - p) / (rho - v0);   // rho + V0
+  const F sum = v0 >= F(0) ? rho + v0 : (q - p) / (rho - v0);  // rho + V0
   if (sum == F(0)) return {F(0), F(0), F(0), F(0), std::sqrt(rho)};
   // sqrt(rho) / sqrt(a) (1 - 2 rho b I / (2 a)) (rho + V), a = 2 rho (rho + V0)
   const F a = F(2) * rho * sum, k = std::sqrt(rho / a), g = k * rho * b / a;

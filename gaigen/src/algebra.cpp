@@ -77,7 +77,7 @@ const BladeSum& Algebra::geometric(Blade a, Blade b) const {
     int i = __builtin_ctz(a);
     Blade rest = a & ~(1u << i);
     result = vector_times(i, geometric(rest, b));
-    BladeSum contraction;   // e_i ⌋ A' (A' has no factor below i)
+    BladeSum contraction;  // e_i ⌋ A' (A' has no factor below i)
     int position = 0;
     for (int j = 0; j < dimension(); ++j) {
       if (!(rest & (1u << j))) continue;
@@ -98,10 +98,14 @@ std::vector<int> product_grades(Product p, int r, int s, int n) {
       for (int k = std::abs(r - s); k <= std::min(r + s, 2 * n - r - s); k += 2) g.push_back(k);
       return g;
     }
-    case Product::outer: return r + s <= n ? std::vector<int>{r + s} : std::vector<int>{};
-    case Product::left_contraction: return s >= r ? std::vector<int>{s - r} : std::vector<int>{};
-    case Product::right_contraction: return r >= s ? std::vector<int>{r - s} : std::vector<int>{};
-    case Product::scalar: return r == s ? std::vector<int>{0} : std::vector<int>{};
+    case Product::outer:
+      return r + s <= n ? std::vector<int>{r + s} : std::vector<int>{};
+    case Product::left_contraction:
+      return s >= r ? std::vector<int>{s - r} : std::vector<int>{};
+    case Product::right_contraction:
+      return r >= s ? std::vector<int>{r - s} : std::vector<int>{};
+    case Product::scalar:
+      return r == s ? std::vector<int>{0} : std::vector<int>{};
     case Product::hestenes_inner:
       return r > 0 && s > 0 ? std::vector<int>{std::abs(r - s)} : std::vector<int>{};
   }
@@ -109,7 +113,8 @@ std::vector<int> product_grades(Product p, int r, int s, int n) {
 }
 
 BladeSum Algebra::product(Product p, Blade a, Blade b) const {
-  if (p == Product::outer) return a & b ? BladeSum{} : BladeSum{{a | b, Rational(reordering_sign(a, b))}};   // metric-free
+  if (p == Product::outer)
+    return a & b ? BladeSum{} : BladeSum{{a | b, Rational(reordering_sign(a, b))}};  // metric-free
   const BladeSum& full = geometric(a, b);
   if (p == Product::geometric) return full;
   std::vector<int> wanted = product_grades(p, grade_of(a), grade_of(b), dimension());

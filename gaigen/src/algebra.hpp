@@ -12,15 +12,15 @@ namespace gaigen {
 
 struct OrthogonalBasis;
 
-using Blade = unsigned;                       // bit i set: basis vector i is a factor
-using BladeSum = std::map<Blade, Rational>;   // a linear combination of basis blades
+using Blade = unsigned;                      // bit i set: basis vector i is a factor
+using BladeSum = std::map<Blade, Rational>;  // a linear combination of basis blades
 
 inline int grade_of(Blade b) { return __builtin_popcount(b); }
 
 enum class Product { geometric, outer, left_contraction, right_contraction, scalar, hestenes_inner };
 
 class Algebra {
-public:
+ public:
   Algebra(std::vector<std::string> basis_names, std::vector<std::vector<Rational>> metric);
 
   int dimension() const { return int(names_.size()); }
@@ -45,10 +45,13 @@ public:
   // null for a diagonal metric, or when 64-bit rationals overflow (then
   // orthogonal_note() says where and everything stays in the user basis).
   const OrthogonalBasis* orthogonal() const;
-  const std::string& orthogonal_note() const { orthogonal(); return orthogonal_note_; }
+  const std::string& orthogonal_note() const {
+    orthogonal();
+    return orthogonal_note_;
+  }
 
-private:
-  BladeSum vector_times(int i, const BladeSum& x) const;   // e_i x = e_i ⌋ x + e_i ∧ x
+ private:
+  BladeSum vector_times(int i, const BladeSum& x) const;  // e_i x = e_i ⌋ x + e_i ∧ x
   std::vector<std::string> names_;
   std::vector<std::vector<Rational>> metric_;
   bool diagonal_;

@@ -44,15 +44,21 @@ Matrix inverse(Matrix m) {
   for (size_t i = 0; i < n; ++i) inv[i][i] = Rational(1);
   for (size_t c = 0; c < n; ++c) {
     size_t p = c;
-    while (m[p][c].is_zero()) ++p;   // T is invertible: a pivot exists
+    while (m[p][c].is_zero()) ++p;  // T is invertible: a pivot exists
     std::swap(m[p], m[c]);
     std::swap(inv[p], inv[c]);
     Rational scale = Rational(1) / m[c][c];
-    for (size_t j = 0; j < n; ++j) { m[c][j] *= scale; inv[c][j] *= scale; }
+    for (size_t j = 0; j < n; ++j) {
+      m[c][j] *= scale;
+      inv[c][j] *= scale;
+    }
     for (size_t i = 0; i < n; ++i) {
       if (i == c || m[i][c].is_zero()) continue;
       Rational f = m[i][c];
-      for (size_t j = 0; j < n; ++j) { m[i][j] += -(f * m[c][j]); inv[i][j] += -(f * inv[c][j]); }
+      for (size_t j = 0; j < n; ++j) {
+        m[i][j] += -(f * m[c][j]);
+        inv[i][j] += -(f * inv[c][j]);
+      }
     }
   }
   return inv;
@@ -69,11 +75,10 @@ size_t nonzeros(const Matrix& m) {
 
 // Gram-Schmidt by congruence: pick the first remaining vector p with p.p != 0
 // (in basis order: LDL^T, whose factors are ratios of leading minors and stay
-// far smaller than greedy choices by size), make every other one orthogonal to it, v <- (p.p) v - (v.p) p, then normalized. When every
-// remaining vector is null but two, u and w, are not orthogonal, u + w has
-// (u+w).(u+w) = 2 u.w != 0 and is the pivot (no.ni = -1: no + ni). Vectors
-// left over are null and orthogonal to all: the degenerate directions, D = 0.
-// f_k stays in slot k, so a diagonal metric gives T = 1.
+// far smaller than greedy choices by size), make every other one orthogonal to it, v <- (p.p) v - (v.p) p, then
+// normalized. When every remaining vector is null but two, u and w, are not orthogonal, u + w has (u+w).(u+w) = 2 u.w
+// != 0 and is the pivot (no.ni = -1: no + ni). Vectors left over are null and orthogonal to all: the degenerate
+// directions, D = 0. f_k stays in slot k, so a diagonal metric gives T = 1.
 Congruence diagonalize(const Matrix& g, const std::vector<std::string>& names) {
   size_t n = g.size();
   Matrix v(n, Vector(n));

@@ -31,7 +31,7 @@ std::vector<Matrix> outermorphism(const Algebra& alg, const Matrix& m);
 
 struct OrthogonalBasis {
   Congruence congruence;
-  std::vector<Matrix> to_user, to_orthogonal;   // per grade: the outermorphisms of T and T^-1
+  std::vector<Matrix> to_user, to_orthogonal;  // per grade: the outermorphisms of T and T^-1
   // The lowest grade sum r + s from which on the products of grade parts
   // cost more in the user basis than in this one; 2n + 1 if never.
   int crossover = 0;

@@ -17,28 +17,28 @@ struct GeneratedCode {
 };
 
 struct EmitOptions {
-  bool instrument = false;   // a profiling build: counters and observers (emit_profile.cpp)
+  bool instrument = false;  // a profiling build: counters and observers (emit_profile.cpp)
 };
 
 GeneratedCode emit(const Spec& spec, const Algebra& alg, const Expansion& expansion, const EmitOptions& options = {});
 
 // ---- shared by the emitters (emit_common.cpp) ----
-std::string float_namespace(const std::string& float_type);   // double -> f64
-std::vector<Blade> grade_major_order(const Algebra& alg);     // the generic storage order
-int grade_start_of(const Algebra& alg, int g);                // the grade-major index of grade g's first blade
+std::string float_namespace(const std::string& float_type);  // double -> f64
+std::vector<Blade> grade_major_order(const Algebra& alg);    // the generic storage order
+int grade_start_of(const Algebra& alg, int g);               // the grade-major index of grade g's first blade
 // A grade's coordinates, its grade-major range [begin, end).
 struct GradeRange {
   int begin, end;
 };
 GradeRange grade_range(const Algebra& alg, int g);
-std::string locals_of(const GradeRange& gr);                  // "x3_, x4_, x5_": a grade's locals, as arguments
+std::string locals_of(const GradeRange& gr);  // "x3_, x4_, x5_": a grade's locals, as arguments
 // "const F x<i>_ = rhs; out[i] = x<i>_;": coordinate i into its local and stored.
 std::string stored_local(const std::string& out, int i, const std::string& rhs);
-std::string factor_text(const Rational& m);                   // a positive coefficient as a factor: "", "2*", "0.5*"
+std::string factor_text(const Rational& m);  // a positive coefficient as a factor: "", "2*", "0.5*"
 std::string replace_all(std::string s, const std::string& from, const std::string& to);
 
 // ---- the specialized header (emit_header.cpp) and its instrumentation (emit_profile.cpp) ----
-std::string function_spec_line(const ExpandedFunction& f);    // "gp vector vector", "grade rotor 2"
+std::string function_spec_line(const ExpandedFunction& f);  // "gp vector vector", "grade rotor 2"
 std::string emit_profile_runtime(const Spec& spec);
 std::string emit_profile_record(const Algebra& alg, const Expansion& e, const std::string& float_type);
 std::string emit_profile_writer(const Algebra& alg, const Expansion& e, const std::string& float_type);
@@ -46,12 +46,12 @@ std::string emit_profile_file_writer(const Spec& spec);
 
 // ---- the generic multivector, in a float namespace ----
 // emit_generic.cpp: the mv class and where each function goes.
-std::string emit_generic_interface(const Algebra& alg);       // the header's part
-std::string emit_generic_source(const Algebra& alg);          // NAME.cpp's part
+std::string emit_generic_interface(const Algebra& alg);  // the header's part
+std::string emit_generic_source(const Algebra& alg);     // NAME.cpp's part
 std::string emit_generic_hot(const Algebra& alg, bool in_header);
-bool generic_inline(const Algebra& alg);   // the hot functions inline in the header (up to 32 coordinates)
-bool mixed_inline(const Algebra& alg);     // the mixed-grade products and versor applications too
-extern const char* const kernel_inline_definition;            // the kernel_inline_ macro
+bool generic_inline(const Algebra& alg);            // the hot functions inline in the header (up to 32 coordinates)
+bool mixed_inline(const Algebra& alg);              // the mixed-grade products and versor applications too
+extern const char* const kernel_inline_definition;  // the kernel_inline_ macro
 // emit_generic_products.cpp: the products' kernels and dispatch.
 struct KernelSet {
   const char* name;

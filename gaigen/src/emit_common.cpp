@@ -41,11 +41,13 @@ std::string locals_of(const GradeRange& gr) {
 // usage is then decided from the locals (nonzero_values_), not read back.
 std::string stored_local(const std::string& out, int i, const std::string& rhs) {
   std::string x = "x" + std::to_string(i) + "_";
-  return "const F " + x + " = " + (rhs.empty() ? "F(0)" : rhs) + "; " + out + "[" + std::to_string(i) + "] = " + x + ";";
+  return "const F " + x + " = " + (rhs.empty() ? "F(0)" : rhs) + "; " + out + "[" + std::to_string(i) + "] = " + x +
+         ";";
 }
 
 std::string replace_all(std::string s, const std::string& from, const std::string& to) {
-  for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+  for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
   return s;
 }
 

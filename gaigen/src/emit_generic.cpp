@@ -14,7 +14,8 @@ namespace gaigen {
 
 // Kernels are always inlined where the code is optimized.
 const char* const kernel_inline_definition =
-    "#if defined(__GNUC__) && defined(__OPTIMIZE__)\n#define kernel_inline_ [[gnu::always_inline]] inline\n#else\n#define kernel_inline_ inline\n#endif\n";
+    "#if defined(__GNUC__) && defined(__OPTIMIZE__)\n#define kernel_inline_ [[gnu::always_inline]] "
+    "inline\n#else\n#define kernel_inline_ inline\n#endif\n";
 
 // Whether an mv copies only its used grades. Above 16 coordinates a whole
 // copy of c is a block move ('rep movs') that costs more than testing each
@@ -32,12 +33,15 @@ std::string emit_generic_interface(const Algebra& alg) {
        "// grades not in gu are not read. Every function checks the grade usage at\n"
        "// run time and computes only on the stored grades.\n"
        "#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC diagnostic push\n"
-       "#pragma GCC diagnostic ignored \"-Wmaybe-uninitialized\"   // the coordinates of grades not in gu are never read\n"
+       "#pragma GCC diagnostic ignored \"-Wmaybe-uninitialized\"   // the coordinates of grades not in gu are never "
+       "read\n"
        "#pragma GCC diagnostic ignored \"-Wuninitialized\"\n#endif\n"
        "class mv {\n public:\n"
        "  static constexpr const char* name = \"mv\";\n"
        "  unsigned gu = 0;\n"
-       "  F c[" << alg.size() << "];\n"
+       "  F c["
+    << alg.size()
+    << "];\n"
        "  // Only gu is set: the coordinates of grades not in gu are never read, and\n"
        "  // zeroing all of c (as mv{} or a struct holding one did) cost a block store\n"
        "  // per temporary.\n"
@@ -54,7 +58,8 @@ std::string emit_generic_interface(const Algebra& alg) {
        "    return (gu >> g_) & 1u ? c[grade_start[g_] + index_in_grade[b]] : F(0);\n"
        "  }\n"
        "  // The number of coordinates of the stored grades.\n"
-       "  int size() const { int s_ = 0; for (int g_ = 0; g_ <= dimension; ++g_) s_ += (gu >> g_) & 1u ? grade_size[g_] : 0; return s_; }\n"
+       "  int size() const { int s_ = 0; for (int g_ = 0; g_ <= dimension; ++g_) s_ += (gu >> g_) & 1u ? "
+       "grade_size[g_] : 0; return s_; }\n"
        "  explicit operator F() const { return gu & 1u ? c[0] : F(0); }\n"
        "  // To a specialized type T: T's coordinates (from_mv). Where this drops a\n"
        "  // coordinate that is not zero, it counts itself as the fallback 'lossy T'\n"
@@ -65,41 +70,51 @@ std::string emit_generic_interface(const Algebra& alg) {
        "  // it copies every coordinate, so that none is left unset).\n"
        "  static mv from_full(const F* full_, unsigned grades_) {\n"
        "    mv r_;\n"
-       "    for (int i_ = 0; i_ < " << alg.size() << "; ++i_) r_.c[i_] = full_[i_];\n"
+       "    for (int i_ = 0; i_ < "
+    << alg.size()
+    << "; ++i_) r_.c[i_] = full_[i_];\n"
        "    for (int g_ = 0; g_ <= dimension; ++g_) {\n"
        "      if (!((grades_ >> g_) & 1u)) continue;\n"
        "      bool nonzero_ = false;\n"
-       "      for (int i_ = grade_start[g_]; i_ < grade_start[g_] + grade_size[g_]; ++i_) nonzero_ |= full_[i_] != F(0);\n"
+       "      for (int i_ = grade_start[g_]; i_ < grade_start[g_] + grade_size[g_]; ++i_) nonzero_ |= full_[i_] != "
+       "F(0);\n"
        "      if (nonzero_) r_.gu |= 1u << g_;\n"
        "    }\n"
        "    return r_;\n"
        "  }\n"
        "  // The full grade-major array of the coordinates.\n"
        "  void to_full(F* full_) const {\n"
-       "    for (int i_ = 0; i_ < " << alg.size() << "; ++i_) full_[i_] = (gu >> grade_of_blade[blade_at[i_]]) & 1u ? c[i_] : F(0);\n"
+       "    for (int i_ = 0; i_ < "
+    << alg.size()
+    << "; ++i_) full_[i_] = (gu >> grade_of_blade[blade_at[i_]]) & 1u ? c[i_] : F(0);\n"
        "  }\n";
   if (graded_copy(alg)) {
     o << " private:\n"
          "  constexpr void copy_grades_(const mv& o_) {\n"
          "    if (std::is_constant_evaluated()) {   // a constant sets every coordinate\n"
-         "      for (int i_ = 0; i_ < " << alg.size() << "; ++i_) c[i_] = o_.c[i_];\n"
+         "      for (int i_ = 0; i_ < "
+      << alg.size()
+      << "; ++i_) c[i_] = o_.c[i_];\n"
          "      return;\n"
          "    }\n";
     for (int g = 0; g <= alg.dimension(); ++g)
-      o << "    if ((o_.gu >> " << g << ") & 1u) for (int i_ = " << grade_start_of(alg, g) << "; i_ < " << grade_start_of(alg, g + 1)
-        << "; ++i_) c[i_] = o_.c[i_];\n";
+      o << "    if ((o_.gu >> " << g << ") & 1u) for (int i_ = " << grade_start_of(alg, g) << "; i_ < "
+        << grade_start_of(alg, g + 1) << "; ++i_) c[i_] = o_.c[i_];\n";
     o << "  }\n";
   }
   o << "};\n"
-       "#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC diagnostic pop\n#endif\n" "\n";
+       "#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC diagnostic pop\n#endif\n"
+       "\n";
   o << emit_outermorphism(alg);
   o << emit_orthogonal_conversions(alg);
-  if (generic_inline(alg)) o << emit_generic_hot(alg, true);
+  if (generic_inline(alg))
+    o << emit_generic_hot(alg, true);
   else
     o << "mv gp(const mv& a, const mv& b);\nmv op(const mv& a, const mv& b);\nmv lc(const mv& a, const mv& b);\n"
          "mv rc(const mv& a, const mv& b);\nF sp(const mv& a, const mv& b);\nmv hip(const mv& a, const mv& b);\n"
          "mv add(const mv& a, const mv& b);\nmv sub(const mv& a, const mv& b);\nmv neg(const mv& a);\n"
-         "mv scale(const mv& a, F s);\nmv reverse(const mv& a);\nmv involution(const mv& a);\nmv conjugate(const mv& a);\n"
+         "mv scale(const mv& a, F s);\nmv reverse(const mv& a);\nmv involution(const mv& a);\nmv conjugate(const mv& "
+         "a);\n"
          "mv grade(const mv& a, int g);\n"
          "mv dual(const mv& a);      // X I^-1 (throws std::domain_error for a degenerate metric)\n"
          "mv undual(const mv& a);    // X I\n"
@@ -111,8 +126,9 @@ std::string emit_generic_interface(const Algebra& alg) {
   for (int g = 0; g <= n; ++g) o << "inline mv grade" << g << "(const mv& a) { return grade(a, " << g << "); }\n";
   o << "mv inverse(const mv& a);   // general inverse (throws std::domain_error if there is none)\n"
        "// V X V^-1 and V X ~V (V X V^-1 for a unit versor, V ~V = 1), grade-preserving.\n"
-    << (mixed_inline(alg) ? emit_versor_applications(alg, "inline ")
-                          : "mv apply_versor(const mv& v, const mv& x);\nmv apply_unit_versor(const mv& v, const mv& x);\n")
+    << (mixed_inline(alg)
+            ? emit_versor_applications(alg, "inline ")
+            : "mv apply_versor(const mv& v, const mv& x);\nmv apply_unit_versor(const mv& v, const mv& x);\n")
     << "mv exp(const mv& a);       // exponential\n"
        "mv normalize(const mv& a); // V / sqrt(V ~V), a dual-number square root where I I = 0\n"
        "mv log(const mv& a);       // principal log of an even versor (NaN for any other value)\n"
@@ -143,22 +159,24 @@ bool mixed_inline(const Algebra& alg) { return alg.size() <= 16 && alg.orthogona
 std::string emit_generic_hot(const Algebra& alg, bool in_header) {
   std::ostringstream o;
   o << "// ---- the generic functions"
-    << (!in_header ? ""
+    << (!in_header          ? ""
         : mixed_inline(alg) ? ", inline (exp, inverse and the outermorphism application are in the source)"
                             : ", inline (the mixed-grade products, exp, inverse and the\n"
                               "// versor and outermorphism applications are in the source)")
     << " ----\n"
        "// A result's coordinates of the grades it does not use stay unset.\n"
        "#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC diagnostic push\n"
-       "#pragma GCC diagnostic ignored \"-Wmaybe-uninitialized\"   // the coordinates of grades not in gu are never read\n"
+       "#pragma GCC diagnostic ignored \"-Wmaybe-uninitialized\"   // the coordinates of grades not in gu are never "
+       "read\n"
        "#pragma GCC diagnostic ignored \"-Wuninitialized\"\n#endif\n";
   o << "// Optimized, every kernel is inlined into its product's cases: the compiler\n"
        "// then writes a single pair's result in place"
     << (in_header ? "; and every function here into its caller.\n" : ".\n")
-    << (in_header ? "#if defined(__GNUC__) && defined(__OPTIMIZE__)\n#define entry_inline_ [[gnu::always_inline]] inline\n#else\n#define entry_inline_ inline\n#endif\n"
+    << (in_header ? "#if defined(__GNUC__) && defined(__OPTIMIZE__)\n#define entry_inline_ [[gnu::always_inline]] "
+                    "inline\n#else\n#define entry_inline_ inline\n#endif\n"
                   : "#define entry_inline_\n");
-  o << kernel_inline_definition << runtime_text::grade_bits <<
-       "// The grades of 'grades' that have a nonzero coordinate in c_, grade by\n"
+  o << kernel_inline_definition << runtime_text::grade_bits
+    << "// The grades of 'grades' that have a nonzero coordinate in c_, grade by\n"
        "// grade with each grade's fixed range.\n"
        "inline unsigned nonzero_grades_(const F* c_, unsigned grades_) {\n"
        "  unsigned out_ = 0;\n";
@@ -191,7 +209,8 @@ std::string emit_generic_source(const Algebra& alg) {
   bool orthogonal = alg.orthogonal() != nullptr;
   if (!generic_inline(alg)) o << emit_generic_hot(alg, false);
   o << "#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC diagnostic push\n"
-       "#pragma GCC diagnostic ignored \"-Wmaybe-uninitialized\"   // the coordinates of grades not in gu are never read\n"
+       "#pragma GCC diagnostic ignored \"-Wmaybe-uninitialized\"   // the coordinates of grades not in gu are never "
+       "read\n"
        "#pragma GCC diagnostic ignored \"-Wuninitialized\"\n#endif\n";
   if (orthogonal)
     o << "// A kernel multiplies in the orthogonal basis (see to_orthogonal in the header),\n"

@@ -12,9 +12,8 @@
 namespace gaigen {
 
 const KernelSet kernel_sets[] = {
-    {"gp", Product::geometric},          {"op", Product::outer},
-    {"lc", Product::left_contraction},   {"rc", Product::right_contraction},
-    {"sp", Product::scalar},             {"hip", Product::hestenes_inner},
+    {"gp", Product::geometric},         {"op", Product::outer},  {"lc", Product::left_contraction},
+    {"rc", Product::right_contraction}, {"sp", Product::scalar}, {"hip", Product::hestenes_inner},
 };
 
 namespace {
@@ -37,8 +36,8 @@ std::vector<BladeTerm> blade_terms(const Algebra& alg, const OrthogonalBasis* o,
 // in grade-major order too.
 struct PairTerms {
   std::map<int, std::string> terms;
-  unsigned grades = 0;   // the result grades that have a term
-  size_t count = 0;      // the number of terms
+  unsigned grades = 0;  // the result grades that have a term
+  size_t count = 0;     // the number of terms
 };
 PairTerms pair_terms(const Algebra& alg, const OrthogonalBasis* o, Product p, int r, int s, const std::string& A,
                      const std::string& B) {
@@ -54,7 +53,8 @@ PairTerms pair_terms(const Algebra& alg, const OrthogonalBasis* o, Product p, in
         bool negative = c < Rational(0);
         std::string factor = factor_text(negative ? -c : c);
         for (size_t k = 1; k < bt.factors.size(); ++k) factor += bt.factors[k].to_cpp_float() + "*";
-        std::string term = factor + A + "[" + std::to_string(index[x]) + "]*" + B + "[" + std::to_string(index[y]) + "]";
+        std::string term =
+            factor + A + "[" + std::to_string(index[x]) + "]*" + B + "[" + std::to_string(index[y]) + "]";
         t += t.empty() ? (negative ? "-" : "") + term : (negative ? " - " : " + ") + term;
         out.grades |= 1u << grade_of(bt.blade);
         ++out.count;
@@ -68,7 +68,7 @@ PairTerms pair_terms(const Algebra& alg, const OrthogonalBasis* o, Product p, in
 // the user basis's terms).
 struct PairKernel {
   bool orthogonal = false;
-  PairTerms terms;   // on A = the a-side array, B = the b-side array
+  PairTerms terms;  // on A = the a-side array, B = the b-side array
 };
 
 std::vector<std::vector<PairKernel>> product_kernels(const Algebra& alg, Product p) {
@@ -129,7 +129,8 @@ std::string emit_product(const Algebra& alg, const char* name, Product p) {
     for (int s = 0; s <= n; ++s) {
       const PairKernel& pk = k[r][s];
       if (!pk.terms.grades) continue;
-      o << "kernel_inline_ void " << name << "_" << r << "_" << s << "_(const F* __restrict a_, const F* __restrict b_, F* __restrict r_, unsigned want_) {"
+      o << "kernel_inline_ void " << name << "_" << r << "_" << s
+        << "_(const F* __restrict a_, const F* __restrict b_, F* __restrict r_, unsigned want_) {"
         << (pk.orthogonal ? "   // orthogonal basis" : "") << "\n";
       for (int t = 0; t <= n; ++t)
         if (pk.terms.grades & (1u << t))
@@ -140,45 +141,58 @@ std::string emit_product(const Algebra& alg, const char* name, Product p) {
       // coordinate computed into a local and stored; returns the grades whose
       // locals are not all +-0 (nothing read back from r_). A function of its
       // own, so that unoptimized builds keep one case's locals on the stack.
-      o << "kernel_inline_ unsigned " << name << "_" << r << "_" << s << "_set_(const F* __restrict a_, const F* __restrict b_, F* __restrict r_, unsigned want_) {\n"
+      o << "kernel_inline_ unsigned " << name << "_" << r << "_" << s
+        << "_set_(const F* __restrict a_, const F* __restrict b_, F* __restrict r_, unsigned want_) {\n"
            "  unsigned gu_ = 0u;\n";
       for (int t = 0; t <= n; ++t) {
         if (!(pk.terms.grades & (1u << t))) continue;
         const GradeRange gr = grade_range(alg, t);
         o << "  if ((want_ >> " << t << ") & 1u) {\n";
-        for (int i = gr.begin; i < gr.end; ++i) o << "    " << stored_local("r_", i, coordinate_terms(pk.terms, i, "a_", "b_")) << "\n";
+        for (int i = gr.begin; i < gr.end; ++i)
+          o << "    " << stored_local("r_", i, coordinate_terms(pk.terms, i, "a_", "b_")) << "\n";
         o << "    if (nonzero_values_(" << locals_of(gr) << ")) gu_ |= " << (1u << t) << "u;\n  }\n";
       }
       o << "  return gu_;\n}\n";
     }
-  if (mixed_inline(alg)) o << emit_product_mixed(alg, name, p, "entry_inline_ ");
-  else o << "mv " << name << "_mixed_(const mv& a, const mv& b, unsigned want_);   // more than one grade part\n";
-  o << "// The grades in wanted_ (Want_) or all grades of a " << name << " b.\n"
-       "template <bool Want_> entry_inline_ mv " << name << "_(const mv& a, const mv& b, unsigned wanted_) {\n"
+  if (mixed_inline(alg))
+    o << emit_product_mixed(alg, name, p, "entry_inline_ ");
+  else
+    o << "mv " << name << "_mixed_(const mv& a, const mv& b, unsigned want_);   // more than one grade part\n";
+  o << "// The grades in wanted_ (Want_) or all grades of a " << name
+    << " b.\n"
+       "template <bool Want_> entry_inline_ mv "
+    << name
+    << "_(const mv& a, const mv& b, unsigned wanted_) {\n"
        "  const unsigned want_ = Want_ ? wanted_ : ~0u;\n"
        "  mv r_;\n"
        "  const unsigned ga_ = a.gu, gb_ = b.gu;\n"
        "  if (!ga_ || !gb_) return r_;\n"
        "  if ((ga_ & (ga_ - 1)) || (gb_ & (gb_ - 1))) {   // (r_ returned everywhere: no copy of the result)\n"
-       "    r_ = " << name << "_mixed_(a, b, want_);\n"
+       "    r_ = "
+    << name
+    << "_mixed_(a, b, want_);\n"
        "    return r_;\n"
        "  }\n"
        "  {   // one grade part each\n"
-       "    switch (lowest_grade_(ga_) * " << n + 1 << " + lowest_grade_(gb_)) {\n";
+       "    switch (lowest_grade_(ga_) * "
+    << n + 1 << " + lowest_grade_(gb_)) {\n";
   for (int r = 0; r <= n; ++r)
     for (int s = 0; s <= n; ++s) {
       const PairKernel& pk = k[r][s];
       if (!pk.terms.grades) continue;
       o << "      case " << r * (n + 1) + s << ": {\n";
       if (!pk.orthogonal) {
-        o << "        r_.gu = " << name << "_" << r << "_" << s << "_set_(a.c, b.c, r_.c, want_);\n        return r_;\n      }\n";
+        o << "        r_.gu = " << name << "_" << r << "_" << s
+          << "_set_(a.c, b.c, r_.c, want_);\n        return r_;\n      }\n";
         continue;
       }
       // In the orthogonal basis: the parts converted in, the kernel, the result
       // converted out and its grades tested.
       o << "        F xa_[" << alg.size() << "], xb_[" << alg.size() << "], o_[" << alg.size() << "];\n"
-          << "        to_orthogonal_" << r << "(a.c + " << grade_start_of(alg, r) << ", xa_ + " << grade_start_of(alg, r) << ");\n"
-          << "        to_orthogonal_" << s << "(b.c + " << grade_start_of(alg, s) << ", xb_ + " << grade_start_of(alg, s) << ");\n";
+        << "        to_orthogonal_" << r << "(a.c + " << grade_start_of(alg, r) << ", xa_ + " << grade_start_of(alg, r)
+        << ");\n"
+        << "        to_orthogonal_" << s << "(b.c + " << grade_start_of(alg, s) << ", xb_ + " << grade_start_of(alg, s)
+        << ");\n";
       // The result starts at -0 where a term comes (-0 + x is x exactly, so the
       // compiler folds the first addition away), at 0 elsewhere.
       for (int t = 0; t <= n; ++t) {
@@ -192,8 +206,8 @@ std::string emit_product(const Algebra& alg, const char* name, Product p) {
       o << "        " << name << "_" << r << "_" << s << "_(xa_, xb_, o_, want_);\n";
       for (int t = 0; t <= n; ++t)
         if (pk.terms.grades & (1u << t))
-          o << "        if ((want_ >> " << t << ") & 1u) to_user_" << t << "(o_ + " << grade_start_of(alg, t) << ", r_.c + "
-            << grade_start_of(alg, t) << ");\n";
+          o << "        if ((want_ >> " << t << ") & 1u) to_user_" << t << "(o_ + " << grade_start_of(alg, t)
+            << ", r_.c + " << grade_start_of(alg, t) << ");\n";
       o << "        r_.gu = 0u";
       for (int t = 0; t <= n; ++t)
         if (pk.terms.grades & (1u << t))
@@ -230,20 +244,26 @@ std::string emit_product_mixed(const Algebra& alg, const char* name, Product p, 
   o << (any_orthogonal ? "; orthogonal basis" : "") << ").\n";
   o << "constexpr unsigned " << name << "_user_grades_[" << n + 1 << "][" << n + 1 << "] = {" << user_table << "};\n";
   if (any_orthogonal)
-    o << "constexpr unsigned " << name << "_orthogonal_grades_[" << n + 1 << "][" << n + 1 << "] = {" << orthogonal_table << "};\n";
-  o << linkage << "mv " << name << "_mixed_(const mv& a, const mv& b, unsigned want_) {\n"
+    o << "constexpr unsigned " << name << "_orthogonal_grades_[" << n + 1 << "][" << n + 1 << "] = {"
+      << orthogonal_table << "};\n";
+  o << linkage << "mv " << name
+    << "_mixed_(const mv& a, const mv& b, unsigned want_) {\n"
        "  mv r_;\n"
        "  const unsigned ga_ = a.gu, gb_ = b.gu;\n";
-  o << "  unsigned touched_ = 0" << (any_orthogonal ? ", touched_o_ = 0" : "") << ";\n"
+  o << "  unsigned touched_ = 0" << (any_orthogonal ? ", touched_o_ = 0" : "")
+    << ";\n"
        "  for (unsigned x_ = ga_; x_; x_ &= x_ - 1)\n"
        "    for (unsigned y_ = gb_; y_; y_ &= y_ - 1) {\n"
-       "      touched_ |= " << name << "_user_grades_[lowest_grade_(x_)][lowest_grade_(y_)];\n";
+       "      touched_ |= "
+    << name << "_user_grades_[lowest_grade_(x_)][lowest_grade_(y_)];\n";
   if (any_orthogonal)
     o << "      touched_o_ |= " << name << "_orthogonal_grades_[lowest_grade_(x_)][lowest_grade_(y_)];\n";
   o << "    }\n  touched_ &= want_;\n";
   if (any_orthogonal)
     o << "  touched_o_ &= want_;\n"
-         "  F xa_[" << alg.size() << "], xb_[" << alg.size() << "], o_[" << alg.size() << "];\n"
+         "  F xa_["
+      << alg.size() << "], xb_[" << alg.size() << "], o_[" << alg.size()
+      << "];\n"
          "  if (touched_o_) {\n"
          "    to_orthogonal_parts_(a, xa_);\n    to_orthogonal_parts_(b, xb_);\n"
          "    zero_grades_(o_, touched_o_);\n  }\n"
@@ -252,7 +272,8 @@ std::string emit_product_mixed(const Algebra& alg, const char* name, Product p, 
     o << "  zero_grades_(r_.c, touched_);\n";
   o << "  for (unsigned x_ = ga_; x_; x_ &= x_ - 1)\n"
        "    for (unsigned y_ = gb_; y_; y_ &= y_ - 1) {\n"
-       "      switch (lowest_grade_(x_) * " << n + 1 << " + lowest_grade_(y_)) {\n";
+       "      switch (lowest_grade_(x_) * "
+    << n + 1 << " + lowest_grade_(y_)) {\n";
   for (int r = 0; r <= n; ++r)
     for (int s = 0; s <= n; ++s) {
       const PairKernel& pk = k[r][s];
@@ -264,7 +285,9 @@ std::string emit_product_mixed(const Algebra& alg, const char* name, Product p, 
   if (any_orthogonal)
     o << "  for (unsigned x_ = touched_o_; x_; x_ &= x_ - 1) {\n"
          "    const int t_ = lowest_grade_(x_);\n"
-         "    F u_[" << alg.size() << "];\n"
+         "    F u_["
+      << alg.size()
+      << "];\n"
          "    to_user[t_](o_ + grade_start[t_], u_);\n"
          "    for (int i_ = 0; i_ < grade_size[t_]; ++i_) r_.c[grade_start[t_] + i_] += u_[i_];\n"
          "  }\n"
@@ -335,15 +358,19 @@ std::string emit_versor_applications(const Algebra& alg, const char* linkage) {
           user_basis &= !k[t][r].orthogonal;
         }
       if (!user_basis) continue;
-      if (second.empty()) {   // no term reaches grade s (a degenerate metric): zero
+      if (second.empty()) {  // no term reaches grade s (a degenerate metric): zero
         cases << "      case " << r * (n + 1) + s << ": return r_;\n";
         continue;
       }
       std::string rs = std::to_string(r) + "_" + std::to_string(s);
       GradeRange gv = grade_range(alg, r), gx = grade_range(alg, s);
-      o << "kernel_inline_ unsigned sandwich_" << rs << "_(const F* __restrict v_, const F* __restrict x_, F k_, F* __restrict r_) {\n"
-           "  F t_[" << alg.size() << "], w_[" << alg.size() << "];\n"
-           "  const unsigned gt_ = gp_" << rs << "_set_(v_, x_, t_, ~0u);   // V X\n";
+      o << "kernel_inline_ unsigned sandwich_" << rs
+        << "_(const F* __restrict v_, const F* __restrict x_, F k_, F* __restrict r_) {\n"
+           "  F t_["
+        << alg.size() << "], w_[" << alg.size()
+        << "];\n"
+           "  const unsigned gt_ = gp_"
+        << rs << "_set_(v_, x_, t_, ~0u);   // V X\n";
       for (int i = gv.begin; i < gv.end; ++i) o << "  w_[" << i << "] = v_[" << i << "] * k_;\n";
       // -0 + x is x exactly: a single contribution is stored as computed
       for (int i = gx.begin; i < gx.end; ++i) o << "  r_[" << i << "] = -F(0);\n";
@@ -356,7 +383,8 @@ std::string emit_versor_applications(const Algebra& alg, const char* linkage) {
   o << "#undef kernel_inline_\n";
   // W_r = k V_r: k the sign of the reverse on grade r, over <V ~V>_0 for apply_versor
   auto function = [&](const std::string& name, bool inverse, const std::string& general) {
-    o << linkage << "mv " << name << "(const mv& v, const mv& x) {\n"
+    o << linkage << "mv " << name
+      << "(const mv& v, const mv& x) {\n"
          "  const unsigned gv_ = v.gu, gx_ = x.gu;\n"
          "  if (gv_ && gx_ && !(gv_ & (gv_ - 1)) && !(gx_ & (gx_ - 1))) {   // one grade part each\n"
          "    mv r_;\n"
@@ -366,7 +394,8 @@ std::string emit_versor_applications(const Algebra& alg, const char* linkage) {
       << "    switch (lowest_grade_(gv_) * " << n + 1 << " + lowest_grade_(gx_)) {\n"
       << replace_all(cases.str(), "#", inverse ? " * inverse_norm2_" : "")
       << "      default: break;\n    }\n  }\n"
-         "  return " << general << ";\n}\n";
+         "  return "
+      << general << ";\n}\n";
   };
   o << "// Only the grades of x are computed in the second product.\n";
   function("apply_versor", true, "gp_<true>(gp(v, x), versor_inverse(v), x.gu)");

@@ -35,7 +35,7 @@ std::string emit_grade_flip(const Algebra& alg, const std::string& name, const s
   std::ostringstream o;
   o << "entry_inline_ mv " << name << "(const mv& a) {\n  mv r_;\n  const unsigned x_ = a.gu;\n";
   for (int g = 0; g <= n; ++g) {
-    std::map<int, std::map<int, Rational>> terms;   // result coordinate -> a's coordinate -> coefficient
+    std::map<int, std::map<int, Rational>> terms;  // result coordinate -> a's coordinate -> coefficient
     for (Blade x : alg.blades_of_grade(g))
       for (const auto& [blade, c] : image(x)) {
         if (grade_of(blade) != n - g) throw std::logic_error(name + " left grade n - g");
@@ -71,13 +71,15 @@ std::string emit_sum(const Algebra& alg, const std::string& name, bool minus) {
       std::string t;
       for (int i = gr.begin; i < gr.end; ++i) {
         std::string k = std::to_string(i);
-        t += " " + (local ? stored_local("r_.c", i, replace_all(f, "#", k)) : "r_.c[" + k + "] = " + replace_all(f, "#", k) + ";");
+        t += " " + (local ? stored_local("r_.c", i, replace_all(f, "#", k))
+                          : "r_.c[" + k + "] = " + replace_all(f, "#", k) + ";");
       }
       return t;
     };
     o << "  if (x_ & " << bit << ") {\n"
       << "    if (!(b.gu & " << bit << ")) {" << each("a.c[#]", false) << " r_.gu |= " << bit << "; }\n"
-      << "    else if (!(a.gu & " << bit << ")) {" << each(minus ? "-b.c[#]" : "b.c[#]", false) << " r_.gu |= " << bit << "; }\n"
+      << "    else if (!(a.gu & " << bit << ")) {" << each(minus ? "-b.c[#]" : "b.c[#]", false) << " r_.gu |= " << bit
+      << "; }\n"
       << "    else {" << each(minus ? "a.c[#] - b.c[#]" : "a.c[#] + b.c[#]", true) << "\n"
       << "      if (nonzero_values_(" << locals_of(gr) << ")) r_.gu |= " << bit << ";\n    }\n"
       << "  }\n";
@@ -96,7 +98,8 @@ std::string emit_grade_map(const Algebra& alg, const std::string& signature, con
   for (int g = 0; g <= n; ++g) {
     GradeRange gr = grade_range(alg, g);
     o << "  if ((x_ >> " << g << ") & 1u) {";
-    for (int i = gr.begin; i < gr.end; ++i) o << " r_.c[" << i << "] = " << replace_all(f(g), "#", "a.c[" + std::to_string(i) + "]") << ";";
+    for (int i = gr.begin; i < gr.end; ++i)
+      o << " r_.c[" << i << "] = " << replace_all(f(g), "#", "a.c[" + std::to_string(i) + "]") << ";";
     o << " }\n";
   }
   o << "  return r_;\n}\n";
@@ -110,9 +113,11 @@ std::string emit_linear_functions(const Algebra& alg) {
   std::ostringstream o;
   o << emit_sum(alg, "add", false) << emit_sum(alg, "sub", true);
   o << emit_grade_map(alg, "neg(const mv& a)", "", [](int) { return std::string("-#"); });
-  o << emit_grade_map(alg, "scale(const mv& a, F s)", "  if (s == F(0)) return r_;\n", [](int) { return std::string("# * s"); });
+  o << emit_grade_map(alg, "scale(const mv& a, F s)", "  if (s == F(0)) return r_;\n",
+                      [](int) { return std::string("# * s"); });
   auto sign_map = [&](const char* name, int (*sign)(int)) {
-    o << emit_grade_map(alg, std::string(name) + "(const mv& a)", "", [sign](int g) { return std::string(sign(g) < 0 ? "-#" : "#"); });
+    o << emit_grade_map(alg, std::string(name) + "(const mv& a)", "",
+                        [sign](int g) { return std::string(sign(g) < 0 ? "-#" : "#"); });
   };
   sign_map("reverse", reverse_sign);
   sign_map("involution", involution_sign);
@@ -139,11 +144,14 @@ std::string emit_linear_functions(const Algebra& alg) {
     };
   };
   if (!I_inverse.empty())
-    o << "// X I^-1\n" << emit_grade_flip(alg, "dual", contraction(I_inverse)) << "// X I\n"
+    o << "// X I^-1\n"
+      << emit_grade_flip(alg, "dual", contraction(I_inverse)) << "// X I\n"
       << emit_grade_flip(alg, "undual", contraction(I));
   else
-    o << "entry_inline_ mv dual(const mv&) { throw std::domain_error(\"dual: the metric is degenerate (complement is the metric-free alternative)\"); }\n"
-         "entry_inline_ mv undual(const mv&) { throw std::domain_error(\"undual: the metric is degenerate (uncomplement is the metric-free alternative)\"); }\n";
+    o << "entry_inline_ mv dual(const mv&) { throw std::domain_error(\"dual: the metric is degenerate (complement is "
+         "the metric-free alternative)\"); }\n"
+         "entry_inline_ mv undual(const mv&) { throw std::domain_error(\"undual: the metric is degenerate "
+         "(uncomplement is the metric-free alternative)\"); }\n";
   o << "// the right complement, metric-free: B ^ complement(B) = I for a basis blade B\n"
     << emit_grade_flip(alg, "complement", [&alg](Blade x) { return complement_of_blade(alg, x); })
     << "// its inverse: uncomplement(complement(X)) = X\n"

@@ -39,7 +39,8 @@ std::string signature(const ExpandedFunction& f) {
 }
 
 void emit_type(std::ostringstream& o, const Algebra& alg, const TypeSpec& t) {
-  o << "// " << t.name << ": " << slot_list(alg, t) << (t.synthetic ? "  (synthetic: a result type the spec did not declare)" : "") << "\n";
+  o << "// " << t.name << ": " << slot_list(alg, t)
+    << (t.synthetic ? "  (synthetic: a result type the spec did not declare)" : "") << "\n";
   o << "struct " << t.name << " {\n";
   std::string fields;
   for (const Slot& s : t.slots)
@@ -66,25 +67,31 @@ void emit_conversions(std::ostringstream& o, const TypeSpec& t) {
   // zero, as from_full decides, from the values rather than from memory.
   // At compile time (the generic constants) every coordinate is set, as a
   // constant expression needs.
-  o << "constexpr mv to_mv(const " << t.name << "& x_) {\n  mv r_;\n"
+  o << "constexpr mv to_mv(const " << t.name
+    << "& x_) {\n  mv r_;\n"
        "  if (std::is_constant_evaluated()) for (F& v_ : r_.c) v_ = F(0);\n";
   for (int g = 0; grades >> g; ++g)
     if ((grades >> g) & 1u)
-      o << "  for (int i_ = grade_start[" << g << "]; i_ < grade_start[" << g << "] + grade_size[" << g << "]; ++i_) r_.c[i_] = F(0);\n";
+      o << "  for (int i_ = grade_start[" << g << "]; i_ < grade_start[" << g << "] + grade_size[" << g
+        << "]; ++i_) r_.c[i_] = F(0);\n";
   for (const Slot& s : t.slots)
-    o << "  r_.c[grade_start[" << grade_of(s.blade) << "] + index_in_grade[" << s.blade << "]] = " << (s.sign < 0 ? "-" : "") << "x_." << s.identifier << ";\n";
+    o << "  r_.c[grade_start[" << grade_of(s.blade) << "] + index_in_grade[" << s.blade
+      << "]] = " << (s.sign < 0 ? "-" : "") << "x_." << s.identifier << ";\n";
   for (int g = 0; grades >> g; ++g) {
     if (!((grades >> g) & 1u)) continue;
     o << "  if (";
     bool first = true;
     for (const Slot& s : t.slots)
-      if (grade_of(s.blade) == g) o << (std::exchange(first, false) ? "" : " | ") << "(x_." << s.identifier << " != F(0))";
+      if (grade_of(s.blade) == g)
+        o << (std::exchange(first, false) ? "" : " | ") << "(x_." << s.identifier << " != F(0))";
     o << ") r_.gu |= " << (1u << g) << "u;\n";
   }
   o << "  return r_;\n}\n";
-  o << "template <> inline " << t.name << " from_mv<" << t.name << ">([[maybe_unused]] const mv& m_) {\n  " << t.name << " r_;\n";
+  o << "template <> inline " << t.name << " from_mv<" << t.name << ">([[maybe_unused]] const mv& m_) {\n  " << t.name
+    << " r_;\n";
   for (const Slot& s : t.slots)
-    if (!s.constant) o << "  r_." << s.identifier << " = " << (s.sign < 0 ? "-" : "") << "m_.get(" << s.blade << "u);\n";
+    if (!s.constant)
+      o << "  r_." << s.identifier << " = " << (s.sign < 0 ? "-" : "") << "m_.get(" << s.blade << "u);\n";
   o << "  return r_;\n}\n\n";
 }
 
@@ -92,23 +99,27 @@ void emit_conversions(std::ostringstream& o, const TypeSpec& t) {
 std::vector<std::string> statement_lines(const Statement& s, const Variables& v) {
   switch (s.kind) {
     case Statement::Kind::define:
-      if (s.op == Op::inverse_sqrt_abs) return {"const F " + v.name(s.local) + " = F(1) / std::sqrt(std::abs(" + to_cpp(s.values[0], v) + "));"};
-      return {"const F " + v.name(s.local) + " = " + (s.op == Op::reciprocal ? "F(1) / " : "") + to_cpp(s.values[0], v) +
-              ";"};
+      if (s.op == Op::inverse_sqrt_abs)
+        return {"const F " + v.name(s.local) + " = F(1) / std::sqrt(std::abs(" + to_cpp(s.values[0], v) + "));"};
+      return {"const F " + v.name(s.local) + " = " + (s.op == Op::reciprocal ? "F(1) / " : "") +
+              to_cpp(s.values[0], v) + ";"};
     case Statement::Kind::array: {
       std::string line = "F " + s.name + "[" + std::to_string(s.values.size()) + "] = {";
       for (size_t i = 0; i < s.values.size(); ++i) line += (i ? ", " : "") + to_cpp(s.values[i], v);
       return {line + "};"};
     }
-    case Statement::Kind::declare_array: return {"F " + s.name + "[" + std::to_string(s.size) + "];"};
-    case Statement::Kind::change_basis: return {s.name + "(" + s.arguments[0] + ", " + s.arguments[1] + ");"};
+    case Statement::Kind::declare_array:
+      return {"F " + s.name + "[" + std::to_string(s.size) + "];"};
+    case Statement::Kind::change_basis:
+      return {s.name + "(" + s.arguments[0] + ", " + s.arguments[1] + ");"};
     case Statement::Kind::exp_of_square: {
       const std::string s2 = to_cpp(s.values[0], v);
-      std::vector<std::string> lines = {
-          "F c_, sn_;",
-          "if (" + s2 + " < F(0)) { const F alpha_ = std::sqrt(-(" + s2 + ")); c_ = std::cos(alpha_); sn_ = std::sin(alpha_) / alpha_; }",
-          "else if (" + s2 + " > F(0)) { const F alpha_ = std::sqrt(" + s2 + "); c_ = std::cosh(alpha_); sn_ = std::sinh(alpha_) / alpha_; }",
-          "else { c_ = F(1); sn_ = F(1); }"};
+      std::vector<std::string> lines = {"F c_, sn_;",
+                                        "if (" + s2 + " < F(0)) { const F alpha_ = std::sqrt(-(" + s2 +
+                                            ")); c_ = std::cos(alpha_); sn_ = std::sin(alpha_) / alpha_; }",
+                                        "else if (" + s2 + " > F(0)) { const F alpha_ = std::sqrt(" + s2 +
+                                            "); c_ = std::cosh(alpha_); sn_ = std::sinh(alpha_) / alpha_; }",
+                                        "else { c_ = F(1); sn_ = F(1); }"};
       if (s.values.size() > 1) {
         lines.push_back("const F e_ = std::exp(" + to_cpp(s.values[1], v) + ");");
         lines.push_back("c_ *= e_;");
@@ -135,7 +146,8 @@ std::string result_field(const ExpandedFunction& f, size_t i) {
 // number 'index' and shows its arguments and result to the profile.
 void emit_function(std::ostringstream& o, const ExpandedFunction& f, size_t index, bool profiled) {
   const char* names[] = {"a_", "b_"};
-  o << "// " << signature(f) << " -> " << f.result_type << "  (" << info(f.kind).meaning << ", " << f.multiplications << " multiplications)\n";
+  o << "// " << signature(f) << " -> " << f.result_type << "  (" << info(f.kind).meaning << ", " << f.multiplications
+    << " multiplications)\n";
   o << "inline " << f.result_type << " " << f.name << "(" << (f.om_argument ? "const om& M_, " : "");
   for (size_t i = 0; i < f.argument_types.size(); ++i)
     o << (i ? ", " : "") << "[[maybe_unused]] const " << f.argument_types[i] << "& " << names[i];
@@ -153,8 +165,10 @@ void emit_function(std::ostringstream& o, const ExpandedFunction& f, size_t inde
     o << (profiled ? "  const " + f.result_type + " r_" : "  return " + f.result_type) << "{";
     for (size_t i = 0; i < f.result_fields.size(); ++i) {
       o << (i ? ",\n      " : "");
-      if (!f.result_factor) o << result_field(f, i);
-      else o << "(" << result_field(f, i) << ")*" << to_cpp(*f.result_factor, f.vars);
+      if (!f.result_factor)
+        o << result_field(f, i);
+      else
+        o << "(" << result_field(f, i) << ")*" << to_cpp(*f.result_factor, f.vars);
     }
     o << "};\n";
     if (profiled) o << "  observe_(r_);\n  return r_;\n";
@@ -195,8 +209,10 @@ void emit_fallbacks(std::ostringstream& o, int dimension, const std::string& fty
       if (k.signature == Signature::plain && k.type_arguments == arity) {
         const char* result = k.returns_scalar ? "F" : "mv";
         const std::string name = k.name;
-        if (arity == 2) emit_one(k.name, result, true, "const A_& a_, const B_& b_", name + "(to_mv(a_), to_mv(b_))");
-        else emit_one(k.name, result, false, "const A_& a_", name + "(to_mv(a_))");
+        if (arity == 2)
+          emit_one(k.name, result, true, "const A_& a_, const B_& b_", name + "(to_mv(a_), to_mv(b_))");
+        else
+          emit_one(k.name, result, false, "const A_& a_", name + "(to_mv(a_))");
       }
   for (Signature signature : {Signature::outermorphism, Signature::scalar, Signature::grade})
     for (const FunctionInfo& k : function_table()) {
@@ -207,13 +223,14 @@ void emit_fallbacks(std::ostringstream& o, int dimension, const std::string& fty
       if (signature == Signature::scalar) emit_one(k.name, "mv", false, "const A_& a_, F s_", name + "(to_mv(a_), s_)");
       if (signature == Signature::grade)
         for (int g = 0; g <= dimension; ++g)
-          emit_one(name + std::to_string(g), "mv", false, "const A_& a_", name + "(to_mv(a_), " + std::to_string(g) + ")",
-                   g);
+          emit_one(name + std::to_string(g), "mv", false, "const A_& a_",
+                   name + "(to_mv(a_), " + std::to_string(g) + ")", g);
     }
   o << "\n";
 }
 
-std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Expansion& e, const std::string& ftype, bool profiled) {
+std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Expansion& e, const std::string& ftype,
+                                 bool profiled) {
   std::ostringstream o;
   o << "namespace " << float_namespace(ftype) << " {\n\nusing F = " << ftype << ";\n\n";
   o << emit_generic_interface(alg);
@@ -226,23 +243,31 @@ std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Exp
        "// coordinates of the target's blades; constant coordinates are not checked) ----\n\n";
   o << "template <class T> T from_mv(const mv& m);\n\n";
   o << "#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC diagnostic push\n"
-       "#pragma GCC diagnostic ignored \"-Wmaybe-uninitialized\"   // to_mv sets the type's grades only; the others are never read\n"
+       "#pragma GCC diagnostic ignored \"-Wmaybe-uninitialized\"   // to_mv sets the type's grades only; the others "
+       "are never read\n"
        "#pragma GCC diagnostic ignored \"-Wuninitialized\"\n#endif\n";
   for (const auto& t : e.types) emit_conversions(o, t);
   o << "#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC diagnostic pop\n#endif\n";
   o << "template <class T_> requires requires { T_::blades; } mv::operator T_() const {\n"
        "  const T_ r_ = from_mv<T_>(*this);\n"
        "  const mv back_ = to_mv(r_);\n"
-       "  for (unsigned b_ = 0; b_ < " << alg.size() << "u; ++b_) {\n"
+       "  for (unsigned b_ = 0; b_ < "
+    << alg.size()
+    << "u; ++b_) {\n"
        "    const F x_ = get(b_), y_ = back_.get(b_);\n"
-       "    if (x_ != y_ && (x_ == x_ || y_ == y_)) { count_fallback<-1, T_>(\"lossy\", \"" << ftype << "\", \"lossy\", \"\"); break; }   // NaN == NaN here\n"
+       "    if (x_ != y_ && (x_ == x_ || y_ == y_)) { count_fallback<-1, T_>(\"lossy\", \""
+    << ftype
+    << "\", \"lossy\", \"\"); break; }   // NaN == NaN here\n"
        "  }\n"
        "  return r_;\n"
        "}\n\n";
   if (profiled) o << emit_profile_record(alg, e, ftype);
   o << "// I I = 0 (normalize's dual-number square root), and the blade of log(-1) (0: none)\n"
-       "inline constexpr bool null_pseudoscalar_ = " << (null_pseudoscalar(alg) ? "true" : "false") << ";\n"
-       "inline constexpr unsigned pi_plane_ = " << pi_plane(alg) << "u;\n";
+       "inline constexpr bool null_pseudoscalar_ = "
+    << (null_pseudoscalar(alg) ? "true" : "false")
+    << ";\n"
+       "inline constexpr unsigned pi_plane_ = "
+    << pi_plane(alg) << "u;\n";
   o << runtime_text::bivector_exp << runtime_text::versor_log;
   o << "// ---- specialized functions ----\n\n";
   for (size_t i = 0; i < e.functions.size(); ++i) emit_function(o, e.functions[i], i, profiled);
@@ -280,23 +305,28 @@ std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Exp
   for (const auto& t : e.types) o << "  using " << t.name << " = " << float_namespace(ftype) << "::" << t.name << ";\n";
   o << "};\n\n";
   o << "// Every type is itself; constants are the specialized constants.\n";
-  o << "struct specialized {\n  using F = " << ftype << ";\n  static constexpr const char* name = \"specialized\";\n  using typed = "
-    << float_namespace(ftype) << "::typed;\n";
+  o << "struct specialized {\n  using F = " << ftype
+    << ";\n  static constexpr const char* name = \"specialized\";\n  using typed = " << float_namespace(ftype)
+    << "::typed;\n";
   for (const auto& t : e.types) o << "  using " << t.name << " = " << float_namespace(ftype) << "::" << t.name << ";\n";
   o << "  template <class T_> static const T_& from(const T_& x_) { return x_; }\n";
-  o << "  using om = " << float_namespace(ftype) << "::om;\n  static om make_om(const F (&m_)[" << alg.dimension() << "][" << alg.dimension()
-    << "]) { return " << float_namespace(ftype) << "::make_om(m_); }\n";
-  for (const auto& c : spec.constants) o << "  static constexpr const auto& " << c.name << "() { return " << float_namespace(ftype) << "::" << c.name << "; }\n";
+  o << "  using om = " << float_namespace(ftype) << "::om;\n  static om make_om(const F (&m_)[" << alg.dimension()
+    << "][" << alg.dimension() << "]) { return " << float_namespace(ftype) << "::make_om(m_); }\n";
+  for (const auto& c : spec.constants)
+    o << "  static constexpr const auto& " << c.name << "() { return " << float_namespace(ftype) << "::" << c.name
+      << "; }\n";
   o << "};\n\n";
   o << "// Every type is the generic multivector, as in the 2003 Gaigen.\n";
-  o << "struct generic {\n  using F = " << ftype << ";\n  static constexpr const char* name = \"generic\";\n  using typed = "
-    << float_namespace(ftype) << "::typed;\n";
+  o << "struct generic {\n  using F = " << ftype
+    << ";\n  static constexpr const char* name = \"generic\";\n  using typed = " << float_namespace(ftype)
+    << "::typed;\n";
   for (const auto& t : e.types) o << "  using " << t.name << " = mv;\n";
   o << "  template <class T_> static mv from(const T_& x_) { return to_mv(x_); }\n";
-  o << "  using om = " << float_namespace(ftype) << "::om;\n  static om make_om(const F (&m_)[" << alg.dimension() << "][" << alg.dimension()
-    << "]) { return " << float_namespace(ftype) << "::make_om(m_); }\n";
+  o << "  using om = " << float_namespace(ftype) << "::om;\n  static om make_om(const F (&m_)[" << alg.dimension()
+    << "][" << alg.dimension() << "]) { return " << float_namespace(ftype) << "::make_om(m_); }\n";
   for (const auto& c : spec.constants)
-    o << "  static const mv& " << c.name << "() { static constexpr mv value_ = to_mv(" << float_namespace(ftype) << "::" << c.name << "); return value_; }\n";
+    o << "  static const mv& " << c.name << "() { static constexpr mv value_ = to_mv(" << float_namespace(ftype)
+      << "::" << c.name << "); return value_; }\n";
   o << "};\n";
   o << "#endif  // GAIGEN_GENERIC_SOURCE_\n\n";
   o << "}  // namespace " << float_namespace(ftype) << "\n\n";
@@ -322,50 +352,71 @@ std::string emit_tables(const Algebra& alg) {
     for (size_t i = 0; i < count; ++i) o << (i ? ", " : "") << value(i);
     o << "};\n";
   };
-  table("grade_of_blade", [&](size_t b) { return grade_of(Blade(b)); }, alg.size());
-  table("grade_size", [&](size_t g) { return int(alg.blades_of_grade(int(g)).size()); }, n + 1);
-  table("grade_start", [&](size_t g) { int s = 0; for (size_t h = 0; h < g; ++h) s += int(alg.blades_of_grade(int(h)).size()); return s; }, n + 1);
-  table("index_in_grade", [&](size_t b) {
-    auto same = alg.blades_of_grade(grade_of(Blade(b)));
-    return int(std::find(same.begin(), same.end(), Blade(b)) - same.begin());
-  }, alg.size());
-  table("blade_at", [&](size_t i) { return int(order[i]); }, alg.size());
+  table(
+      "grade_of_blade", [&](size_t b) { return grade_of(Blade(b)); }, alg.size());
+  table(
+      "grade_size", [&](size_t g) { return int(alg.blades_of_grade(int(g)).size()); }, n + 1);
+  table(
+      "grade_start",
+      [&](size_t g) {
+        int s = 0;
+        for (size_t h = 0; h < g; ++h) s += int(alg.blades_of_grade(int(h)).size());
+        return s;
+      },
+      n + 1);
+  table(
+      "index_in_grade",
+      [&](size_t b) {
+        auto same = alg.blades_of_grade(grade_of(Blade(b)));
+        return int(std::find(same.begin(), same.end(), Blade(b)) - same.begin());
+      },
+      alg.size());
+  table(
+      "blade_at", [&](size_t i) { return int(order[i]); }, alg.size());
   o << "\n";
   return o.str();
 }
 
-
 std::string emit_testing(const Spec& spec, const Expansion& e) {
   std::ostringstream o;
-  o << "// Generated by gaigen from " << spec.file << ": every specialized function behind one\n"
+  o << "// Generated by gaigen from " << spec.file
+    << ": every specialized function behind one\n"
        "// signature on generic multivectors, so tests can run them all against a reference.\n"
-       "#pragma once\n#include \"" << spec.name << ".hpp\"\n\n";
+       "#pragma once\n#include \""
+    << spec.name << ".hpp\"\n\n";
   for (const auto& ftype : spec.float_types) {
     std::string ns = spec.name + "::" + float_namespace(ftype) + "::testing";
-    const std::string types = "::" + spec.name + "::" + float_namespace(ftype) + "::";   // qualified: 'entry' here is the struct below
+    const std::string types =
+        "::" + spec.name + "::" + float_namespace(ftype) + "::";  // qualified: 'entry' here is the struct below
     o << "namespace " << ns << " {\n\n";
-    o << "inline mv result_to_mv(F x_) { return mv(x_); }\ntemplate <class T_> mv result_to_mv(const T_& x_) { return to_mv(x_); }\n";
+    o << "inline mv result_to_mv(F x_) { return mv(x_); }\ntemplate <class T_> mv result_to_mv(const T_& x_) { return "
+         "to_mv(x_); }\n";
     o << "// The linear map that apply_om entries apply: m[i][j] = coordinate i of f(e_j).\n";
     o << "inline F om_matrix[" << spec.basis.size() << "][" << spec.basis.size() << "] = {};\n";
     o << "// Each call restricts args[i] to its specialized type (setting constant\n"
          "// coordinates), stores that back, and returns the function's value.\n";
-    o << "struct entry {\n  const char* kind;\n  int grade;\n  const char* signature;\n  int arity;\n  bool scalar_argument;\n"
+    o << "struct entry {\n  const char* kind;\n  int grade;\n  const char* signature;\n  int arity;\n  bool "
+         "scalar_argument;\n"
          "  const unsigned* blades[2];\n  int blade_count[2];\n  mv (*call)(mv*, F);\n};\n\n";
     for (size_t i = 0; i < e.functions.size(); ++i) {
       const auto& f = e.functions[i];
       o << "inline mv call_" << i << "(mv* args_, [[maybe_unused]] F s_) {\n";
       const char* names[] = {"a_", "b_"};
       for (size_t k = 0; k < f.argument_types.size(); ++k)
-        o << "  const auto " << names[k] << " = from_mv<" << types << f.argument_types[k] << ">(args_[" << k << "]);\n  args_[" << k << "] = to_mv(" << names[k] << ");\n";
-      o << "  return result_to_mv(" << f.name << "(" << (f.om_argument ? "make_om(om_matrix), " : "") << "a_" << (f.argument_types.size() > 1 ? ", b_" : "") << (f.scalar_argument ? ", s_" : "") << "));\n}\n";
+        o << "  const auto " << names[k] << " = from_mv<" << types << f.argument_types[k] << ">(args_[" << k
+          << "]);\n  args_[" << k << "] = to_mv(" << names[k] << ");\n";
+      o << "  return result_to_mv(" << f.name << "(" << (f.om_argument ? "make_om(om_matrix), " : "") << "a_"
+        << (f.argument_types.size() > 1 ? ", b_" : "") << (f.scalar_argument ? ", s_" : "") << "));\n}\n";
     }
     o << "\ninline constexpr entry entries[] = {\n";
     for (size_t i = 0; i < e.functions.size(); ++i) {
       const auto& f = e.functions[i];
-      std::string b0 = types + f.argument_types[0], b1 = types + (f.argument_types.size() > 1 ? f.argument_types[1] : f.argument_types[0]);
-      o << "    {\"" << info(f.kind).name << "\", " << f.grade << ", \"" << signature(f) << "\", " << f.argument_types.size() << ", "
-        << (f.scalar_argument ? "true" : "false") << ", {" << b0 << "::blades, " << b1 << "::blades}, {int(std::size(" << b0
-        << "::blades)), int(std::size(" << b1 << "::blades))}, call_" << i << "},\n";
+      std::string b0 = types + f.argument_types[0],
+                  b1 = types + (f.argument_types.size() > 1 ? f.argument_types[1] : f.argument_types[0]);
+      o << "    {\"" << info(f.kind).name << "\", " << f.grade << ", \"" << signature(f) << "\", "
+        << f.argument_types.size() << ", " << (f.scalar_argument ? "true" : "false") << ", {" << b0 << "::blades, "
+        << b1 << "::blades}, {int(std::size(" << b0 << "::blades)), int(std::size(" << b1 << "::blades))}, call_" << i
+        << "},\n";
     }
     o << "};\n\n}  // namespace " << ns << "\n\n";
   }
@@ -378,32 +429,40 @@ GeneratedCode emit(const Spec& spec, const Algebra& alg, const Expansion& e, con
   GeneratedCode out;
   std::string banner = "// Generated by gaigen from " + spec.file + ". Do not edit: edit the spec.\n";
   std::ostringstream h;
-  h << banner << "// Algebra " << spec.name << ": basis " ;
+  h << banner << "// Algebra " << spec.name << ": basis ";
   for (const auto& b : spec.basis) h << b << " ";
   h << "\n// Metric (entries not listed are 0):";
   for (int i = 0; i < alg.dimension(); ++i)
     for (int j = i; j < alg.dimension(); ++j)
-      if (!alg.metric(i, j).is_zero()) h << " " << spec.basis[i] << "." << spec.basis[j] << "=" << alg.metric(i, j).to_string();
-  h << "\n#pragma once\n#include <algorithm>\n#include <atomic>\n#include <cmath>\n#include <complex>\n#include <cstdint>\n#include <limits>\n#include <stdexcept>\n#include <string>\n#include <type_traits>\n#include <vector>\n";
-  if (options.instrument) h << "#include <array>\n#include <cstdio>\n#include <cstdlib>\n#include <fstream>\n#include <map>\n#include <mutex>\n#include <ostream>\n";
+      if (!alg.metric(i, j).is_zero())
+        h << " " << spec.basis[i] << "." << spec.basis[j] << "=" << alg.metric(i, j).to_string();
+  h << "\n#pragma once\n#include <algorithm>\n#include <atomic>\n#include <cmath>\n#include <complex>\n#include "
+       "<cstdint>\n#include <limits>\n#include <stdexcept>\n#include <string>\n#include <type_traits>\n#include "
+       "<vector>\n";
+  if (options.instrument)
+    h << "#include <array>\n#include <cstdio>\n#include <cstdlib>\n#include <fstream>\n#include <map>\n#include "
+         "<mutex>\n#include <ostream>\n";
   h << "\nnamespace " << spec.name << " {\n\n" << emit_tables(alg) << runtime_text::ratio << runtime_text::fallbacks;
   if (options.instrument) h << emit_profile_runtime(spec);
   for (const auto& ftype : spec.float_types) h << emit_float_namespace(spec, alg, e, ftype, options.instrument);
   if (options.instrument) h << emit_profile_file_writer(spec);
-  h << "#ifndef GAIGEN_GENERIC_SOURCE_\n// The implementations by float type: " << spec.name << "::impl<double>::specialized, ...\n";
+  h << "#ifndef GAIGEN_GENERIC_SOURCE_\n// The implementations by float type: " << spec.name
+    << "::impl<double>::specialized, ...\n";
   h << "template <class F> struct impl;\n";
   for (const auto& ftype : spec.float_types)
-    h << "template <> struct impl<" << ftype << "> {\n  using specialized = " << float_namespace(ftype) << "::specialized;\n  using generic = "
-      << float_namespace(ftype) << "::generic;\n};\n";
+    h << "template <> struct impl<" << ftype << "> {\n  using specialized = " << float_namespace(ftype)
+      << "::specialized;\n  using generic = " << float_namespace(ftype) << "::generic;\n};\n";
   h << "#endif  // GAIGEN_GENERIC_SOURCE_\n";
   h << "\n}  // namespace " << spec.name << "\n";
   out.header = h.str();
 
   std::ostringstream s;
-  s << banner << "#define GAIGEN_GENERIC_SOURCE_   // the header without the constants and traits\n#include \"" << spec.name << ".hpp\"\n\n#include <limits>\n#include <stdexcept>\n#include <utility>\n\n";
+  s << banner << "#define GAIGEN_GENERIC_SOURCE_   // the header without the constants and traits\n#include \""
+    << spec.name << ".hpp\"\n\n#include <limits>\n#include <stdexcept>\n#include <utility>\n\n";
   std::string body = emit_generic_source(alg);
   for (const auto& ftype : spec.float_types)
-    s << "namespace " << spec.name << "::" << float_namespace(ftype) << " {\n\n" << body << "\n}  // namespace " << spec.name << "::" << float_namespace(ftype) << "\n\n";
+    s << "namespace " << spec.name << "::" << float_namespace(ftype) << " {\n\n"
+      << body << "\n}  // namespace " << spec.name << "::" << float_namespace(ftype) << "\n\n";
   out.source = s.str();
   out.testing = emit_testing(spec, e);
   return out;

@@ -34,13 +34,16 @@ std::string emit_outermorphism(const Algebra& alg) {
       size_t rc = std::find(lower.begin(), lower.end(), rest) - lower.begin();
       Variables v;
       SymMV image_j, image_rest;
-      for (int i = 0; i < n; ++i) image_j[1u << i] = variable_poly(v.add("m[" + std::to_string(i) + "][" + std::to_string(j) + "]"));
+      for (int i = 0; i < n; ++i)
+        image_j[1u << i] = variable_poly(v.add("m[" + std::to_string(i) + "][" + std::to_string(j) + "]"));
       for (size_t r = 0; r < lower.size(); ++r)
-        image_rest[lower[r]] = variable_poly(v.add("M.g" + std::to_string(g - 1) + "[" + std::to_string(r) + "][" + std::to_string(rc) + "]"));
+        image_rest[lower[r]] = variable_poly(
+            v.add("M.g" + std::to_string(g - 1) + "[" + std::to_string(r) + "][" + std::to_string(rc) + "]"));
       SymMV image = product(alg, Product::outer, image_j, image_rest);
       for (size_t r = 0; r < blades.size(); ++r) {
         auto it = image.find(blades[r]);
-        o << "  M.g" << g << "[" << r << "][" << c << "] = " << (it == image.end() ? std::string("F(0)") : to_cpp(it->second, v)) << ";\n";
+        o << "  M.g" << g << "[" << r << "][" << c
+          << "] = " << (it == image.end() ? std::string("F(0)") : to_cpp(it->second, v)) << ";\n";
       }
     }
   }
@@ -51,8 +54,7 @@ std::string emit_outermorphism(const Algebra& alg) {
 // The generic apply_om(M, a).
 std::string emit_apply_om(const Algebra& alg) {
   std::ostringstream o;
-  o <<
-       "// Grade by grade, each grade's matrix times its coordinates, the loop bounds\n"
+  o << "// Grade by grade, each grade's matrix times its coordinates, the loop bounds\n"
        "// constants (the compiler unrolls the small grades).\n"
        "mv apply_om(const om& M, const mv& a) {\n"
        "  mv r_;\n"
@@ -60,11 +62,18 @@ std::string emit_apply_om(const Algebra& alg) {
        "  if (x_ & 1u) r_.c[0] = a.c[0];\n";
   for (int g = 1; g <= alg.dimension(); ++g) {
     const std::string k = std::to_string(alg.blades_of_grade(g).size()), start = std::to_string(grade_start_of(alg, g));
-    o << "  if ((x_ >> " << g << ") & 1u)\n"
-         "    for (int i_ = 0; i_ < " << k << "; ++i_) {\n"
+    o << "  if ((x_ >> " << g
+      << ") & 1u)\n"
+         "    for (int i_ = 0; i_ < "
+      << k
+      << "; ++i_) {\n"
          "      F v_ = F(0);\n"
-         "      for (int j_ = 0; j_ < " << k << "; ++j_) v_ += M.g" << g << "[i_][j_] * a.c[" << start << " + j_];\n"
-         "      r_.c[" << start << " + i_] = v_;\n"
+         "      for (int j_ = 0; j_ < "
+      << k << "; ++j_) v_ += M.g" << g << "[i_][j_] * a.c[" << start
+      << " + j_];\n"
+         "      r_.c["
+      << start
+      << " + i_] = v_;\n"
          "    }\n";
   }
   o << "  r_.gu = nonzero_grades_(r_.c, a.gu);\n  return r_;\n}\n\n";

@@ -24,7 +24,7 @@ BladeSum pseudoscalar_inverse(const Algebra& alg) {
 
 BladeSum complement_of_blade(const Algebra& alg, Blade b) {
   const Blade c = (alg.size() - 1) & ~b;
-  return BladeSum{{c, Rational(reordering_sign(b, c))}};   // e_b ^ e_c = reordering_sign(b, c) I
+  return BladeSum{{c, Rational(reordering_sign(b, c))}};  // e_b ^ e_c = reordering_sign(b, c) I
 }
 
 // uncomplement(X) ^ X = I, so that uncomplement(complement(B)) = B.
@@ -73,10 +73,8 @@ int count_multiplications(const Poly& p) {
 }
 
 class Expander {
-public:
-  Expander(const Spec& spec, const Algebra& alg) : spec_(spec), alg_(alg) {
-    out_.types = spec.types;
-  }
+ public:
+  Expander(const Spec& spec, const Algebra& alg) : spec_(spec), alg_(alg) { out_.types = spec.types; }
 
   Expansion run() {
     for (const FunctionSpec& f : spec_.functions) function(f);
@@ -87,7 +85,7 @@ public:
     return std::move(out_);
   }
 
-private:
+ private:
   const TypeSpec& type(const std::string& name) const {
     for (const auto& t : out_.types)
       if (t.name == name) return t;
@@ -99,10 +97,12 @@ private:
   SymMV stage(const SymMV& value, const std::string& prefix, ExpandedFunction& f) {
     SymMV out;
     for (const auto& [blade, p] : value) {
-      bool trivial = is_constant(p) ||
-                     (p.size() == 1 && p.begin()->first.size() == 1 &&
-                      (p.begin()->second == Rational(1) || p.begin()->second == Rational(-1)));
-      if (trivial) { out[blade] = p; continue; }
+      bool trivial = is_constant(p) || (p.size() == 1 && p.begin()->first.size() == 1 &&
+                                        (p.begin()->second == Rational(1) || p.begin()->second == Rational(-1)));
+      if (trivial) {
+        out[blade] = p;
+        continue;
+      }
       const int local = vars_.add(prefix + "_" + alg_.blade_identifier(blade) + "_");
       f.body.push_back(define(local, p));
       f.multiplications += count_multiplications(p);
@@ -141,8 +141,11 @@ private:
 
   // 1 / d as a polynomial: folded when d is constant, else the intermediates
   // 'name' (d) and "inv_" 'name' (its reciprocal).
-  Poly reciprocal(const Poly& d, const std::string& name, const std::string& what, ExpandedFunction& f, const FunctionSpec& at) {
-    if (d.empty()) throw SpecError(at.where, "the argument of '" + std::string(info(at.kind).name) + "' has " + what + " identically zero: it has no inverse");
+  Poly reciprocal(const Poly& d, const std::string& name, const std::string& what, ExpandedFunction& f,
+                  const FunctionSpec& at) {
+    if (d.empty())
+      throw SpecError(at.where, "the argument of '" + std::string(info(at.kind).name) + "' has " + what +
+                                    " identically zero: it has no inverse");
     if (is_constant(d)) return constant_poly(Rational(1) / constant_value(d));
     Poly named = scalar_statement(name, d, f);
     const int local = vars_.add("inv_" + name);
@@ -162,8 +165,9 @@ private:
     SymMV ww = product(alg_, Product::geometric, W, W);
     const Poly s = scalar_statement("s_", square.count(0) ? square.at(0) : Poly{}, f);
     const Poly w2 = scalar_statement("w2_", ww.count(0) ? ww[0] : Poly{}, f);
-    const std::vector<Poly> k = w2.empty() ? coefficients(f, "exp_terms_", "exp_coefficients_w2_zero_", {s, a0}, {"c0", "cb", "cbw", "cw"})
-                                           : coefficients(f, "exp_terms_", "exp_coefficients_", {s, w2, a0}, {"c0", "cb", "cbw", "cw"});
+    const std::vector<Poly> k =
+        w2.empty() ? coefficients(f, "exp_terms_", "exp_coefficients_w2_zero_", {s, a0}, {"c0", "cb", "cbw", "cw"})
+                   : coefficients(f, "exp_terms_", "exp_coefficients_", {s, w2, a0}, {"c0", "cb", "cbw", "cw"});
     r = times(B, k[1]);
     add_scaled(r, product(alg_, Product::geometric, B, W), k[2]);
     add_scaled(r, W, k[3]);
@@ -175,7 +179,8 @@ private:
   // as the variables k_.FIELD.
   std::vector<Poly> coefficients(ExpandedFunction& f, const char* type, const char* function, std::vector<Poly> values,
                                  std::initializer_list<const char*> fields) {
-    f.body.push_back(Statement{Statement::Kind::coefficients, vars_.add("k_"), Op::value, function, 0, {type}, std::move(values)});
+    f.body.push_back(
+        Statement{Statement::Kind::coefficients, vars_.add("k_"), Op::value, function, 0, {type}, std::move(values)});
     std::vector<Poly> out;
     for (const char* field : fields) out.push_back(variable_poly(vars_.add(std::string("k_.") + field)));
     return out;
@@ -185,7 +190,8 @@ private:
   // b only where I I = 0 (the dual-number square root).
   SymMV normalized(const SymMV& v, ExpandedFunction& f, const FunctionSpec& at) {
     SymMV n = product(alg_, Product::geometric, v, sign_by_grade(v, reverse_sign));
-    if (!n.count(0)) throw SpecError(at.where, "the argument of 'normalize' has <X ~X> identically zero: it has no norm");
+    if (!n.count(0))
+      throw SpecError(at.where, "the argument of 'normalize' has <X ~X> identically zero: it has no norm");
     const Poly n2 = scalar_statement("n2_", n[0], f);
     const int k = vars_.add("k_");
     f.body.push_back(define(k, n2, Op::inverse_sqrt_abs));
@@ -195,7 +201,8 @@ private:
     const Poly b = scalar_statement("b_", n[top], f);
     const int inv = vars_.add("inv_n2_");
     f.body.push_back(define(inv, n2, Op::reciprocal));
-    const Poly t = scalar_statement("t_", variable_poly(k) * b * variable_poly(inv) * constant_poly(Rational(-1, 2)), f);
+    const Poly t =
+        scalar_statement("t_", variable_poly(k) * b * variable_poly(inv) * constant_poly(Rational(-1, 2)), f);
     add_scaled(r, product(alg_, Product::geometric, constant_mv(pseudoscalar(alg_)), v), t);
     return r;
   }
@@ -223,12 +230,14 @@ private:
       if (pi) add_to(r[pi], k[2]);
     } else {
       const Poly b = v4.count(top) ? v4.at(top) : Poly{};
-      const std::vector<Poly> k = coefficients(f, "sqrt_terms_", "sqrt_coefficients_", {v0, p, q, b}, {"s0", "f", "g", "h", "e"});
+      const std::vector<Poly> k =
+          coefficients(f, "sqrt_terms_", "sqrt_coefficients_", {v0, p, q, b}, {"s0", "f", "g", "h", "e"});
       const SymMV parts = linear_combination(v2, 1, v4, 1);
       r = times(parts, k[1]);
       add_to(r[0], k[0]);
       if (!v4.empty()) {
-        add_scaled(r, product(alg_, Product::geometric, constant_mv(pseudoscalar(alg_)), parts), k[2] * constant_poly(-1));
+        add_scaled(r, product(alg_, Product::geometric, constant_mv(pseudoscalar(alg_)), parts),
+                   k[2] * constant_poly(-1));
         add_to(r[top], k[3], Rational(-1));
       }
       if (pi) add_to(r[pi], k[4]);
@@ -277,15 +286,18 @@ private:
         numerator = product(alg_, Product::geometric, bar, p34), d = scalar_part(d4);
       } else if (alg_.dimension() <= 5) {
         const SymMV b = stage(d3, "b", f), b14 = negate_grades(b, 1, 4);
-        numerator = product(alg_, Product::geometric, stage(product(alg_, Product::geometric, bar, p_hat), "n", f), b14);
+        numerator =
+            product(alg_, Product::geometric, stage(product(alg_, Product::geometric, bar, p_hat), "n", f), b14);
         d = scalar_part(product(alg_, Product::scalar, b, b14));
       } else {
         return false;
       }
     }
     Poly inv = reciprocal(d, "d_", "the closed form's denominator A N", f, fs);
-    if (is_constant(inv)) r = times(numerator, inv);
-    else r = numerator, f.result_factor = inv;
+    if (is_constant(inv))
+      r = times(numerator, inv);
+    else
+      r = numerator, f.result_factor = inv;
     return true;
   }
 
@@ -300,9 +312,10 @@ private:
     try {
       expand_function(fs);
     } catch (const std::overflow_error&) {
-      throw SpecError(fs.where, "the expansion of '" + std::string(info(fs.kind).name) +
-                                    "' on these types overflows gaigen's 64-bit rationals: the metric's entries are too large "
-                                    "for it (see docs/spec-format.md, Limits)");
+      throw SpecError(fs.where,
+                      "the expansion of '" + std::string(info(fs.kind).name) +
+                          "' on these types overflows gaigen's 64-bit rationals: the metric's entries are too large "
+                          "for it (see docs/spec-format.md, Limits)");
     }
   }
 
@@ -317,7 +330,7 @@ private:
     f.om_argument = kind.signature == Signature::outermorphism;
     f.argument_types = fs.argument_types;
     std::vector<SymMV> args;
-    const char* prefixes[] = {"a_", "b_"};   // the generated code's own names end in '_'; no user name does
+    const char* prefixes[] = {"a_", "b_"};        // the generated code's own names end in '_'; no user name does
     std::map<std::string, Coordinate> locations;  // argument coordinates by name, for order_terms
     for (size_t i = 0; i < fs.argument_types.size(); ++i) {
       const TypeSpec& t = type(fs.argument_types[i]);
@@ -332,11 +345,13 @@ private:
     };
     const SymMV& a = args[0];
     SymMV r;
-    std::optional<Poly> scalar;   // for functions whose value is a number
+    std::optional<Poly> scalar;  // for functions whose value is a number
     auto need_dual = [&](const BladeSum& value) {
       if (pseudoscalar_inverse(alg_).empty())
-        throw SpecError(fs.where, "'" + std::string(info(fs.kind).name) + "' needs an invertible pseudoscalar, and this metric is degenerate (I I = 0); '" +
-                                      (fs.kind == FunctionKind::dual ? "complement" : "uncomplement") + "' is the metric-free alternative");
+        throw SpecError(fs.where, "'" + std::string(info(fs.kind).name) +
+                                      "' needs an invertible pseudoscalar, and this metric is degenerate (I I = 0); '" +
+                                      (fs.kind == FunctionKind::dual ? "complement" : "uncomplement") +
+                                      "' is the metric-free alternative");
       return constant_mv(value);
     };
     switch (fs.kind) {
@@ -348,22 +363,47 @@ private:
       case FunctionKind::hip:
         r = shortest_product(alg_, *kind.product, a, args[1], vars_, f.body, f.multiplications);
         break;
-      case FunctionKind::add: r = linear_combination(a, 1, args[1], 1); break;
-      case FunctionKind::sub: r = linear_combination(a, 1, args[1], -1); break;
-      case FunctionKind::neg: r = times(a, constant_poly(-1)); break;
-      case FunctionKind::scale: r = times(a, variable_poly(vars_.add("s_"))); break;
-      case FunctionKind::reverse: r = sign_by_grade(a, reverse_sign); break;
-      case FunctionKind::involution: r = sign_by_grade(a, involution_sign); break;
-      case FunctionKind::conjugate: r = sign_by_grade(a, conjugate_sign); break;
-      case FunctionKind::grade: r = select_grades(a, 1u << fs.grade); break;
-      case FunctionKind::dual: r = product(alg_, Product::left_contraction, a, need_dual(pseudoscalar_inverse(alg_))); break;
-      case FunctionKind::undual: r = product(alg_, Product::left_contraction, a, need_dual(pseudoscalar(alg_))); break;
-      case FunctionKind::complement: r = map_blades(alg_, a, complement_of_blade); break;
-      case FunctionKind::uncomplement: r = map_blades(alg_, a, uncomplement_of_blade); break;
+      case FunctionKind::add:
+        r = linear_combination(a, 1, args[1], 1);
+        break;
+      case FunctionKind::sub:
+        r = linear_combination(a, 1, args[1], -1);
+        break;
+      case FunctionKind::neg:
+        r = times(a, constant_poly(-1));
+        break;
+      case FunctionKind::scale:
+        r = times(a, variable_poly(vars_.add("s_")));
+        break;
+      case FunctionKind::reverse:
+        r = sign_by_grade(a, reverse_sign);
+        break;
+      case FunctionKind::involution:
+        r = sign_by_grade(a, involution_sign);
+        break;
+      case FunctionKind::conjugate:
+        r = sign_by_grade(a, conjugate_sign);
+        break;
+      case FunctionKind::grade:
+        r = select_grades(a, 1u << fs.grade);
+        break;
+      case FunctionKind::dual:
+        r = product(alg_, Product::left_contraction, a, need_dual(pseudoscalar_inverse(alg_)));
+        break;
+      case FunctionKind::undual:
+        r = product(alg_, Product::left_contraction, a, need_dual(pseudoscalar(alg_)));
+        break;
+      case FunctionKind::complement:
+        r = map_blades(alg_, a, complement_of_blade);
+        break;
+      case FunctionKind::uncomplement:
+        r = map_blades(alg_, a, uncomplement_of_blade);
+        break;
       case FunctionKind::rp: {
         // Metric-free: the outer product of the complements, complemented back.
         SymMV ca = map_blades(alg_, a, complement_of_blade), cb = map_blades(alg_, args[1], complement_of_blade);
-        r = map_blades(alg_, shortest_product(alg_, Product::outer, ca, cb, vars_, f.body, f.multiplications), uncomplement_of_blade);
+        r = map_blades(alg_, shortest_product(alg_, Product::outer, ca, cb, vars_, f.body, f.multiplications),
+                       uncomplement_of_blade);
         break;
       }
       case FunctionKind::cp:
@@ -378,11 +418,15 @@ private:
       }
       case FunctionKind::inverse:
         if (!inverse_in_closed_form(a, f, fs, r)) {
-          out_.not_specialized.push_back("inverse(" + fs.argument_types[0] + "): no closed form beyond 5 dimensions; falls back to the generic general inverse");
+          out_.not_specialized.push_back(
+              "inverse(" + fs.argument_types[0] +
+              "): no closed form beyond 5 dimensions; falls back to the generic general inverse");
           return;
         }
         break;
-      case FunctionKind::versor_inverse: r = divide_by_norm2(sign_by_grade(a, reverse_sign), a, f, fs); break;
+      case FunctionKind::versor_inverse:
+        r = divide_by_norm2(sign_by_grade(a, reverse_sign), a, f, fs);
+        break;
       case FunctionKind::apply_versor: {
         // V X V^-1 = (V X) ~V / <V ~V>_0, projected on the grades of X: a
         // versor preserves grade, and the projection drops the parts that
@@ -390,7 +434,8 @@ private:
         SymMV vx = stage(product(alg_, Product::geometric, a, args[1]), "vx", f);
         unsigned grades = 0;
         for (const Slot& s : type(fs.argument_types[1]).slots) grades |= 1u << grade_of(s.blade);
-        r = divide_by_norm2(select_grades(product(alg_, Product::geometric, vx, sign_by_grade(a, reverse_sign)), grades), a, f, fs);
+        r = divide_by_norm2(
+            select_grades(product(alg_, Product::geometric, vx, sign_by_grade(a, reverse_sign)), grades), a, f, fs);
         break;
       }
       case FunctionKind::apply_unit_versor: {
@@ -404,14 +449,20 @@ private:
         r = select_grades(product(alg_, Product::geometric, vx, sign_by_grade(a, reverse_sign)), grades);
         break;
       }
-      case FunctionKind::apply_om: break;   // expanded below, once the arguments are known
-      case FunctionKind::normalize: r = normalized(a, f, fs); break;
+      case FunctionKind::apply_om:
+        break;  // expanded below, once the arguments are known
+      case FunctionKind::normalize:
+        r = normalized(a, f, fs);
+        break;
       case FunctionKind::log:
       case FunctionKind::sqrt:
         if (versor_function(fs.kind, a, f, r)) break;
-        out_.not_specialized.push_back(std::string(kind.name) + "(" + fs.argument_types[0] +
-                                       (fs.kind == FunctionKind::log ? "): not an even type of at most 5 dimensions whose 4-vector part squares to a scalar; falls back to the generic log"
-                                                                     : "): not an even type of at most 5 dimensions without a 4-vector part (or only I, with I I = 0); falls back to the generic sqrt, exp(log(V) / 2)"));
+        out_.not_specialized.push_back(
+            std::string(kind.name) + "(" + fs.argument_types[0] +
+            (fs.kind == FunctionKind::log ? "): not an even type of at most 5 dimensions whose 4-vector part squares "
+                                            "to a scalar; falls back to the generic log"
+                                          : "): not an even type of at most 5 dimensions without a 4-vector part (or "
+                                            "only I, with I I = 0); falls back to the generic sqrt, exp(log(V) / 2)"));
         return;
       case FunctionKind::exp: {
         // exp(a0 + A) = e^a0 exp(A), the scalar part a0 commuting with all. Where
@@ -426,7 +477,9 @@ private:
         SymMV square = product(alg_, Product::geometric, A, A);
         if (grade_mask(square) & ~1u) {
           if (grade_mask(A) == 4u && grade_mask(square) == (1u | 16u) && exp_of_bivector(A, a0, square, f, r)) break;
-          out_.not_specialized.push_back("exp(" + fs.argument_types[0] + "): A A is not a scalar, nor A a bivector whose W = <A A>_4 squares to a scalar; falls back to the generic exp (scaling and squaring)");
+          out_.not_specialized.push_back("exp(" + fs.argument_types[0] +
+                                         "): A A is not a scalar, nor A a bivector whose W = <A A>_4 squares to a "
+                                         "scalar; falls back to the generic exp (scaling and squaring)");
           return;
         }
         Poly s2 = scalar_statement("s2_", square.count(0) ? square[0] : Poly{}, f);
@@ -438,7 +491,8 @@ private:
         break;
       }
     }
-    if (fs.kind == FunctionKind::exp || fs.kind == FunctionKind::log || fs.kind == FunctionKind::sqrt)   // terms that cancelled
+    if (fs.kind == FunctionKind::exp || fs.kind == FunctionKind::log ||
+        fs.kind == FunctionKind::sqrt)  // terms that cancelled
       for (auto it = r.begin(); it != r.end();) it = it->second.empty() ? r.erase(it) : std::next(it);
     if (fs.kind == FunctionKind::apply_om) {
       // f(X) = Σ x_B f(B): each coordinate times the column of B in the
@@ -446,11 +500,15 @@ private:
       r.clear();
       for (const auto& [blade, x] : a) {
         int g = grade_of(blade);
-        if (g == 0) { add_to(r[0], x); continue; }
+        if (g == 0) {
+          add_to(r[0], x);
+          continue;
+        }
         std::vector<Blade> same = alg_.blades_of_grade(g);
         size_t column = std::find(same.begin(), same.end(), blade) - same.begin();
         for (size_t row = 0; row < same.size(); ++row) {
-          std::string entry = "M_.g" + std::to_string(g) + "[" + std::to_string(row) + "][" + std::to_string(column) + "]";
+          std::string entry =
+              "M_.g" + std::to_string(g) + "[" + std::to_string(row) + "][" + std::to_string(column) + "]";
           add_to(r[same[row]], x * variable_poly(vars_.add(entry)));
         }
       }
@@ -516,10 +574,14 @@ private:
       if (t.synthetic && t.slots.size() != value.size()) continue;
       bool fits = true;
       for (const auto& [blade, p] : value) {
-        const Blade b = blade;   // a structured binding, which clang before 16 cannot capture
+        const Blade b = blade;  // a structured binding, which clang before 16 cannot capture
         auto slot = std::find_if(t.slots.begin(), t.slots.end(), [b](const Slot& s) { return s.blade == b; });
-        if (slot == t.slots.end()) { fits = false; break; }
-        if (slot->constant && !(is_constant(p) && constant_value(p) == *slot->constant * Rational(slot->sign))) fits = false;
+        if (slot == t.slots.end()) {
+          fits = false;
+          break;
+        }
+        if (slot->constant && !(is_constant(p) && constant_value(p) == *slot->constant * Rational(slot->sign)))
+          fits = false;
       }
       for (const Slot& s : t.slots)
         if (s.constant && !s.constant->is_zero() && !value.count(s.blade)) fits = false;
@@ -560,7 +622,7 @@ std::string synthetic_type_name(const Algebra& alg, const std::vector<Blade>& bl
       if (grades & (1u << g)) name += "_" + std::to_string(g);
     return name;
   }
-  std::string bits(alg.size() / 4 + (alg.size() < 4), '0');   // one hex digit per 4 blades, highest first
+  std::string bits(alg.size() / 4 + (alg.size() < 4), '0');  // one hex digit per 4 blades, highest first
   for (Blade b : blades) {
     char& digit = bits[bits.size() - 1 - b / 4];
     int value = (digit <= '9' ? digit - '0' : digit - 'a' + 10) | (1 << (b % 4));
@@ -574,7 +636,8 @@ std::optional<std::vector<Blade>> synthetic_type_blades(const Algebra& alg, cons
   if (name.rfind("grades_", 0) == 0) {
     unsigned grades = 0;
     for (size_t at = 6; at < name.size(); at += 2) {
-      if (name[at] != '_' || at + 1 >= name.size() || !std::isdigit(static_cast<unsigned char>(name[at + 1]))) return std::nullopt;
+      if (name[at] != '_' || at + 1 >= name.size() || !std::isdigit(static_cast<unsigned char>(name[at + 1])))
+        return std::nullopt;
       int g = name[at + 1] - '0';
       if (g > alg.dimension() || (grades >> g & 1)) return std::nullopt;
       grades |= 1u << g;
@@ -586,7 +649,9 @@ std::optional<std::vector<Blade>> synthetic_type_blades(const Algebra& alg, cons
     std::string bits = name.substr(10);
     if (bits.size() != alg.size() / 4 + (alg.size() < 4)) return std::nullopt;
     for (size_t i = 0; i < bits.size(); ++i) {
-      int value = std::isdigit(static_cast<unsigned char>(bits[i])) ? bits[i] - '0' : bits[i] >= 'a' && bits[i] <= 'f' ? bits[i] - 'a' + 10 : -1;
+      int value = std::isdigit(static_cast<unsigned char>(bits[i])) ? bits[i] - '0'
+                  : bits[i] >= 'a' && bits[i] <= 'f'                ? bits[i] - 'a' + 10
+                                                                    : -1;
       if (value < 0) return std::nullopt;
       for (int k = 0; k < 4; ++k)
         if (value >> k & 1) {
@@ -604,7 +669,7 @@ std::optional<std::vector<Blade>> synthetic_type_blades(const Algebra& alg, cons
 }
 
 Blade pi_plane(const Algebra& alg) {
-  for (Blade b : alg.blades_of_grade(2)) {   // bitmap order
+  for (Blade b : alg.blades_of_grade(2)) {  // bitmap order
     const BladeSum& square = alg.geometric(b, b);
     if (square.size() == 1 && square.count(0) && square.at(0) == Rational(-1)) return b;
   }

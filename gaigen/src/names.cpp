@@ -11,15 +11,15 @@ namespace {
 
 const std::unordered_set<std::string>& cpp_keywords() {
   static const std::unordered_set<std::string> words = {
-      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch",
-      "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr",
-      "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype", "default", "delete",
-      "do", "double", "dynamic_cast", "else", "enum", "explicit", "export", "extern", "false", "float", "for",
-      "friend", "goto", "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
-      "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register", "reinterpret_cast",
-      "requires", "return", "short", "signed", "sizeof", "static", "static_assert", "static_cast", "struct",
-      "switch", "template", "this", "thread_local", "throw", "true", "try", "typedef", "typeid", "typename",
-      "union", "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq",
+      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch", "char",
+      "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr", "constinit",
+      "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype", "default", "delete", "do", "double",
+      "dynamic_cast", "else", "enum", "explicit", "export", "extern", "false", "float", "for", "friend", "goto", "if",
+      "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq", "nullptr", "operator", "or",
+      "or_eq", "private", "protected", "public", "register", "reinterpret_cast", "requires", "return", "short",
+      "signed", "sizeof", "static", "static_assert", "static_cast", "struct", "switch", "template", "this",
+      "thread_local", "throw", "true", "try", "typedef", "typeid", "typename", "union", "unsigned", "using", "virtual",
+      "void", "volatile", "wchar_t", "while", "xor", "xor_eq",
       // identifiers with special meaning, and the standard library's namespaces
       "final", "override", "import", "module", "std", "posix"};
   return words;
@@ -69,10 +69,12 @@ const std::unordered_set<std::string>& standard_header_globals() {
 
 std::string reserved_name_reason(const std::string& name, bool global_scope) {
   if (name.front() == '_' || name.back() == '_' || name.find("__") != std::string::npos)
-    return "names that begin or end with '_' or contain '__' are reserved (for C++ and for the generated code's internals)";
+    return "names that begin or end with '_' or contain '__' are reserved (for C++ and for the generated code's "
+           "internals)";
   if (cpp_keywords().count(name)) return "'" + name + "' is a C++ keyword or a standard namespace";
   static const std::regex numbered(
-      "(grade[0-9]+|call_[0-9]+|(gp|op|lc|rc|sp|hip)_[0-9]+_[0-9]+|(gp|op|lc|rc|sp|hip)_table|synthetic_[0-9a-f]+|grades(_[0-9])+)");
+      "(grade[0-9]+|call_[0-9]+|(gp|op|lc|rc|sp|hip)_[0-9]+_[0-9]+|(gp|op|lc|rc|sp|hip)_table|synthetic_[0-9a-f]+|"
+      "grades(_[0-9])+)");
   if (generated_names().count(name) || std::regex_match(name, numbered))
     return "'" + name + "' is a name the generated code declares";
   if (standard_header_macros().count(name))

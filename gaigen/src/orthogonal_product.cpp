@@ -31,7 +31,7 @@ void change_basis(std::vector<Statement>& body, const std::string& function, con
 struct Staged {
   std::vector<Statement> body;
   SymMV result;
-  size_t terms = 0;    // of every expression, the changes of basis included
+  size_t terms = 0;  // of every expression, the changes of basis included
   int multiplications = 0;
 };
 
@@ -42,14 +42,18 @@ SymMV to_orthogonal(const Algebra& alg, const OrthogonalBasis& o, const SymMV& x
   SymMV y;
   for (int g = 0; g <= alg.dimension(); ++g) {
     if (!(grade_mask(x) & (1u << g))) continue;
-    if (g == 0) { y[0] = x.at(0); continue; }
+    if (g == 0) {
+      y[0] = x.at(0);
+      continue;
+    }
     std::vector<Blade> blades = alg.blades_of_grade(g);
     std::vector<Poly> values;
     for (Blade b : blades) values.push_back(x.count(b) ? x.at(b) : Poly{});
     std::string user = name + "_u" + std::to_string(g), orthogonal = name + "_o" + std::to_string(g);
     change_basis(out.body, "to_orthogonal_" + std::to_string(g), user, std::move(values), orthogonal);
     out.terms += nonzeros(o.to_orthogonal[g]);
-    for (size_t i = 0; i < blades.size(); ++i) y[blades[i]] = variable_poly(vars.add(orthogonal + "[" + std::to_string(i) + "]"));
+    for (size_t i = 0; i < blades.size(); ++i)
+      y[blades[i]] = variable_poly(vars.add(orthogonal + "[" + std::to_string(i) + "]"));
   }
   return y;
 }
@@ -76,17 +80,20 @@ SymMV product_in(const OrthogonalBasis& o, Product p, const SymMV& a, const SymM
 }
 
 Staged staged_product(const Algebra& alg, const OrthogonalBasis& o, Product p, const SymMV& a, const SymMV& b,
-                          Variables& vars) {
+                      Variables& vars) {
   Staged out;
   SymMV a_o = to_orthogonal(alg, o, a, "a", vars, out);
   SymMV product_o = product_in(o, p, a_o, to_orthogonal(alg, o, b, "b", vars, out), vars);
   out.terms += terms(product_o);
   for (int g = 0; g <= alg.dimension(); ++g) {
     if (!(grade_mask(product_o) & (1u << g))) continue;
-    if (g == 0) { out.result[0] = product_o.at(0); continue; }
+    if (g == 0) {
+      out.result[0] = product_o.at(0);
+      continue;
+    }
     std::vector<Blade> blades = alg.blades_of_grade(g);
     std::vector<Poly> values;
-    std::vector<bool> reached(blades.size(), false);   // user-basis blades the result can have
+    std::vector<bool> reached(blades.size(), false);  // user-basis blades the result can have
     for (size_t j = 0; j < blades.size(); ++j) {
       auto it = product_o.find(blades[j]);
       values.push_back(it == product_o.end() ? Poly{} : it->second);
@@ -100,7 +107,7 @@ Staged staged_product(const Algebra& alg, const OrthogonalBasis& o, Product p, c
     for (size_t i = 0; i < blades.size(); ++i)
       if (reached[i]) out.result[blades[i]] = variable_poly(vars.add(user + "[" + std::to_string(i) + "]"));
   }
-  out.multiplications += int(out.terms - terms(product_o));   // the changes of basis, about one per nonzero
+  out.multiplications += int(out.terms - terms(product_o));  // the changes of basis, about one per nonzero
   return out;
 }
 
@@ -122,10 +129,13 @@ bool within(const Algebra& alg, Product p, const SymMV& a, const SymMV& b, size_
 SymMV shortest_product(const Algebra& alg, Product p, const SymMV& a, const SymMV& b, Variables& vars,
                        std::vector<Statement>& body, int& multiplications) {
   const OrthogonalBasis* o = alg.orthogonal();
-  if (!o || p == Product::outer) return product(alg, p, a, b);   // the outer product needs no metric
+  if (!o || p == Product::outer) return product(alg, p, a, b);  // the outer product needs no metric
   Variables user_vars = vars;
   Staged staged = staged_product(alg, *o, p, a, b, vars);
-  auto top_grade = [](const SymMV& x) { unsigned m = grade_mask(x); return m ? 31 - __builtin_clz(m) : 0; };
+  auto top_grade = [](const SymMV& x) {
+    unsigned m = grade_mask(x);
+    return m ? 31 - __builtin_clz(m) : 0;
+  };
   // From the crossover's grade sum on the orthogonal basis is the shorter
   // (OrthogonalBasis::crossover); below it, count the user-basis terms.
   if (top_grade(a) + top_grade(b) < o->crossover && within(alg, p, a, b, staged.terms)) {

@@ -34,7 +34,8 @@ void remove_temporaries() {
 
 // Each file goes to ".NAME.XXXXXX" in its directory (a name no build takes
 // for output) before the renames, which no signal can interrupt halfway.
-void write_files(const std::vector<std::pair<std::filesystem::path, std::string>>& files, const std::function<void()>& after_each) {
+void write_files(const std::vector<std::pair<std::filesystem::path, std::string>>& files,
+                 const std::function<void()>& after_each) {
   if (files.size() > max_temporaries) throw std::logic_error("too many output files");
   std::signal(SIGINT, remove_temporaries_and_reraise);
   std::signal(SIGTERM, remove_temporaries_and_reraise);
@@ -43,20 +44,27 @@ void write_files(const std::vector<std::pair<std::filesystem::path, std::string>
       std::string pattern = path.parent_path() / ".";
       pattern += path.filename().string();
       pattern += ".XXXXXX";
-      if (pattern.size() >= sizeof temporary_paths[0]) throw std::runtime_error("output path too long: " + path.string());
+      if (pattern.size() >= sizeof temporary_paths[0])
+        throw std::runtime_error("output path too long: " + path.string());
       char* slot = temporary_paths[temporary_count];
       std::memcpy(slot, pattern.c_str(), pattern.size() + 1);
       int fd = mkstemp(slot);
-      if (fd < 0) throw std::runtime_error("cannot create a file in " + path.parent_path().string() + ": " + std::strerror(errno));
+      if (fd < 0)
+        throw std::runtime_error("cannot create a file in " + path.parent_path().string() + ": " +
+                                 std::strerror(errno));
       temporary_count = temporary_count + 1;
       size_t written = 0;
       while (written < text.size()) {
         ssize_t n = write(fd, text.data() + written, text.size() - written);
         if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) { close(fd); throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno)); }
+        if (n <= 0) {
+          close(fd);
+          throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
+        }
         written += size_t(n);
       }
-      if (fchmod(fd, 0644) != 0 || close(fd) != 0) throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
+      if (fchmod(fd, 0644) != 0 || close(fd) != 0)
+        throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
       if (after_each) after_each();
     }
     sigset_t interrupts, previous;
@@ -67,7 +75,7 @@ void write_files(const std::vector<std::pair<std::filesystem::path, std::string>
     for (size_t i = 0; i < files.size(); ++i)
       if (std::rename(temporary_paths[i], files[i].first.c_str()) != 0) {
         std::string why = std::strerror(errno);
-        for (size_t j = 0; j < i; ++j) std::filesystem::remove(files[j].first);   // all or nothing
+        for (size_t j = 0; j < i; ++j) std::filesystem::remove(files[j].first);  // all or nothing
         remove_temporaries();
         sigprocmask(SIG_SETMASK, &previous, nullptr);
         throw std::runtime_error("cannot rename to " + files[i].first.string() + ": " + why);

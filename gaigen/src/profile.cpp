@@ -21,7 +21,10 @@ struct Word {
 std::vector<Word> words_of(const std::string& line) {
   std::vector<Word> out;
   for (size_t i = 0; i < line.size();) {
-    if (line[i] == ' ' || line[i] == '\t' || line[i] == '\r') { ++i; continue; }
+    if (line[i] == ' ' || line[i] == '\t' || line[i] == '\r') {
+      ++i;
+      continue;
+    }
     size_t start = i;
     while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
     out.push_back({line.substr(start, i - start), int(start) + 1});
@@ -47,7 +50,7 @@ class ProfileReader {
   ProfileReader(Spec& spec, const std::string& path) : spec_(spec), alg_(make_algebra(spec)), at_{path, 0, 0} {}
 
   void read(std::vector<Trace>& fallbacks, std::set<FunctionKey>& called) {
-    std::map<std::uint64_t, Location> ids, references;   // where each id is defined, and first used
+    std::map<std::uint64_t, Location> ids, references;  // where each id is defined, and first used
     // A regular file within the spec's size limit, so that memory stays bounded
     // (/dev/zero is one endless line).
     std::error_code error;
@@ -61,7 +64,8 @@ class ProfileReader {
     while (std::getline(in, line)) {
       ++at_.line;
       if (at_.line == 1) {
-        if (line != "gaigen-profile 2") fail(1, "not a gaigen profile of this version: the first line must be 'gaigen-profile 2'");
+        if (line != "gaigen-profile 2")
+          fail(1, "not a gaigen profile of this version: the first line must be 'gaigen-profile 2'");
         header = true;
         continue;
       }
@@ -72,15 +76,16 @@ class ProfileReader {
       if (k == "algebra") {
         expect_words(2, 2);
         if (words_[1].text != spec_.name)
-          fail(words_[1].column, "the profile is of algebra '" + words_[1].text + "', the spec of '" + spec_.name + "'");
+          fail(words_[1].column,
+               "the profile is of algebra '" + words_[1].text + "', the spec of '" + spec_.name + "'");
         algebra = true;
       } else if (k == "generator") {
         expect_words(2, 2);
       } else if (k == "spec-hash") {
         expect_words(2, 2);
         if (words_[1].text != spec_.hash)
-          fail(words_[1].column, "the profile is from another version of the spec: its hash is " + words_[1].text + ", this spec's " +
-                                     spec_.hash + " (profile a build of this spec)");
+          fail(words_[1].column, "the profile is from another version of the spec: its hash is " + words_[1].text +
+                                     ", this spec's " + spec_.hash + " (profile a build of this spec)");
         hash = true;
       } else if (k == "called") {
         need(algebra && hash);
@@ -94,7 +99,8 @@ class ProfileReader {
         expect_words(4, 1 << 20);
         const std::uint64_t id = reference(words_[3]);
         if (!ids.emplace(id, Location{at_.file, at_.line, words_[3].column}).second)
-          fail(words_[3].column, "fallback " + words_[3].text + " is defined twice (first at line " + std::to_string(ids[id].line) + ")");
+          fail(words_[3].column,
+               "fallback " + words_[3].text + " is defined twice (first at line " + std::to_string(ids[id].line) + ")");
         const ParsedFunction f = parse_function(4, true);
         Trace t{id, f.kind, {}, f.grade, {at_.file, at_.line, words_[4].column}};
         for (const Word& w : f.arguments) {
@@ -107,7 +113,8 @@ class ProfileReader {
         expect_words(4, 4);
         count(1);
         float_type(2);
-        if (words_[3].text == "mv" || !type(words_[3])) fail(words_[3].column, "'" + words_[3].text + "' is not a specialized type");
+        if (words_[3].text == "mv" || !type(words_[3]))
+          fail(words_[3].column, "'" + words_[3].text + "' is not a specialized type");
       } else if (k == "uncalled") {
         need(algebra && hash);
         float_type(1);
@@ -132,7 +139,8 @@ class ProfileReader {
         }
       } else if (k == "suggest") {
         need(algebra && hash);
-        if (words_.size() < 2 || words_[1].text != "function") fail(words_[0].column, "expected 'suggest function ...'");
+        if (words_.size() < 2 || words_[1].text != "function")
+          fail(words_[0].column, "expected 'suggest function ...'");
         function(2);
       } else if (k == "end") {
         expect_words(1, 1);
@@ -159,16 +167,20 @@ class ProfileReader {
     throw SpecError(here, what);
   }
   void need(bool header_seen) {
-    if (!header_seen) fail(words_[0].column, "'" + words_[0].text + "' before the profile's 'algebra' and 'spec-hash' lines");
+    if (!header_seen)
+      fail(words_[0].column, "'" + words_[0].text + "' before the profile's 'algebra' and 'spec-hash' lines");
   }
   void expect_words(int at_least, int at_most) {
-    if (int(words_.size()) < at_least) fail(int(words_.back().column + words_.back().text.size()), "the line is incomplete");
-    if (int(words_.size()) > at_most) fail(words_[size_t(at_most)].column, "unexpected '" + words_[size_t(at_most)].text + "'");
+    if (int(words_.size()) < at_least)
+      fail(int(words_.back().column + words_.back().text.size()), "the line is incomplete");
+    if (int(words_.size()) > at_most)
+      fail(words_[size_t(at_most)].column, "unexpected '" + words_[size_t(at_most)].text + "'");
   }
   std::uint64_t count(size_t i) {
     expect_words(int(i) + 1, 1 << 20);
     const Word& w = words_[i];
-    if (w.text.find_first_not_of("0123456789") != std::string::npos) fail(w.column, "count '" + w.text + "' is not a number");
+    if (w.text.find_first_not_of("0123456789") != std::string::npos)
+      fail(w.column, "count '" + w.text + "' is not a number");
     std::uint64_t n = 0;
     for (char c : w.text)
       if (__builtin_mul_overflow(n, 10u, &n) || __builtin_add_overflow(n, unsigned(c - '0'), &n))
@@ -184,16 +196,17 @@ class ProfileReader {
   // "@ID": a fallback's id (a positive integer).
   std::uint64_t reference(const Word& w) {
     const std::string digits = w.text.substr(1);
-    if (w.text[0] != '@' || digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos ||
-        std::stoull(digits) == 0)
+    if (w.text[0] != '@' || digits.empty() || digits.size() > 9 ||
+        digits.find_first_not_of("0123456789") != std::string::npos || std::stoull(digits) == 0)
       fail(w.column, "'" + w.text + "' is not a fallback id (@1, @2, ...)");
     return std::stoull(digits);
   }
   // A type the spec declares, or a synthetic type of the generation, which is
   // then declared so that a function can take it.
   bool type(const Word& w) {
-    if (w.text == "mv") return false;   // a generic argument: nothing to specialize
-    if (w.text[0] == '@') fail(w.column, "a fallback's result (" + w.text + ") can only be an argument in a 'fallback' line");
+    if (w.text == "mv") return false;  // a generic argument: nothing to specialize
+    if (w.text[0] == '@')
+      fail(w.column, "a fallback's result (" + w.text + ") can only be an argument in a 'fallback' line");
     for (const auto& t : spec_.types)
       if (t.name == w.text) return true;
     auto blades = synthetic_type_blades(alg_, w.text);
@@ -218,12 +231,15 @@ class ProfileReader {
       if (candidate.name == name.text) f = &candidate;
     if (!f) fail(name.column, "unknown function '" + name.text + "'");
     const size_t grade_words = f->kind == FunctionKind::grade ? 1 : 0;
-    expect_words(int(i + 1 + size_t(f->type_arguments) + grade_words), int(i + 1 + size_t(f->type_arguments) + grade_words));
+    expect_words(int(i + 1 + size_t(f->type_arguments) + grade_words),
+                 int(i + 1 + size_t(f->type_arguments) + grade_words));
     ParsedFunction out{f->kind, {}, -1};
     for (int k = 0; k < f->type_arguments; ++k) {
       const Word& w = words_[i + 1 + size_t(k)];
-      if (references && w.text[0] == '@') reference(w);
-      else type(w);
+      if (references && w.text[0] == '@')
+        reference(w);
+      else
+        type(w);
       out.arguments.push_back(w);
     }
     if (grade_words) {
@@ -278,7 +294,7 @@ const ExpandedFunction* find_expanded(const Expansion& e, const FunctionKey& key
 }  // namespace
 
 void apply_profiles(Spec& spec, const std::vector<std::string>& profile_paths, bool only_used) {
-  std::vector<std::vector<Trace>> fallbacks(profile_paths.size());   // per profile: ids are a profile's own
+  std::vector<std::vector<Trace>> fallbacks(profile_paths.size());  // per profile: ids are a profile's own
   std::set<FunctionKey> called;
   for (size_t p = 0; p < profile_paths.size(); ++p) ProfileReader(spec, profile_paths[p]).read(fallbacks[p], called);
   if (only_used) {
@@ -296,7 +312,7 @@ void apply_profiles(Spec& spec, const std::vector<std::string>& profile_paths, b
   // or that stays generic (no closed form), resolves no reference to it.
   struct State {
     std::optional<FunctionKey> key;
-    std::optional<std::string> result;   // "" when no reference can resolve to it
+    std::optional<std::string> result;  // "" when no reference can resolve to it
   };
   std::vector<std::map<std::uint64_t, State>> states(profile_paths.size());
   for (size_t p = 0; p < profile_paths.size(); ++p)
@@ -311,11 +327,16 @@ void apply_profiles(Spec& spec, const std::vector<std::string>& profile_paths, b
         std::vector<std::string> types;
         bool ready = true, generic = false;
         for (const auto& a : t.arguments) {
-          if (a == "mv") generic = true;
-          else if (a[0] != '@') types.push_back(a);
-          else if (const State& r = states[p][std::stoull(a.substr(1))]; !r.result) ready = false;
-          else if (r.result->empty()) generic = true;
-          else types.push_back(*r.result);
+          if (a == "mv")
+            generic = true;
+          else if (a[0] != '@')
+            types.push_back(a);
+          else if (const State& r = states[p][std::stoull(a.substr(1))]; !r.result)
+            ready = false;
+          else if (r.result->empty())
+            generic = true;
+          else
+            types.push_back(*r.result);
         }
         if (generic) s.result = "";
         if (generic || !ready) continue;

@@ -19,13 +19,14 @@ std::string Rational::to_cpp() const {
   const bool dyadic = (den_ & (den_ - 1)) == 0;
   if (!dyadic || bit_length(magnitude) > 53)
     return "ratio_<F, " + std::to_string(num_) + ", " + std::to_string(den_) + ">";
-  const int k = __builtin_ctzll(std::uint64_t(den_));   // value = num / 2^k
+  const int k = __builtin_ctzll(std::uint64_t(den_));  // value = num / 2^k
   const std::string sign = num_ < 0 ? "-" : "";
-  if (k <= 16) {   // num/2^k = num 5^k / 10^k: k decimal places, exact
+  if (k <= 16) {  // num/2^k = num 5^k / 10^k: k decimal places, exact
     unsigned __int128 scaled = magnitude;
     for (int i = 0; i < k; ++i) scaled *= 5;
     std::string digits;
-    for (; scaled > 0 || int(digits.size()) <= k; scaled /= 10) digits.insert(digits.begin(), char('0' + int(scaled % 10)));
+    for (; scaled > 0 || int(digits.size()) <= k; scaled /= 10)
+      digits.insert(digits.begin(), char('0' + int(scaled % 10)));
     digits.insert(digits.end() - k, '.');
     return sign + digits;
   }

@@ -10,7 +10,7 @@
 namespace gaigen {
 
 class Rational {
-public:
+ public:
   constexpr Rational(std::int64_t num = 0, std::int64_t den = 1) : num_(num), den_(den) { normalize(); }
 
   std::int64_t num() const { return num_; }
@@ -51,21 +51,37 @@ public:
   // n/d reduced; std::overflow_error when it does not fit 64-bit terms.
   static Rational from_wide(__int128 n, __int128 d) {
     if (d == 0) throw std::domain_error("rational with zero denominator");
-    if (d < 0) { n = -n; d = -d; }
+    if (d < 0) {
+      n = -n;
+      d = -d;
+    }
     __int128 a = n < 0 ? -n : n, b = d;
-    while (b != 0) { __int128 t = a % b; a = b; b = t; }
-    if (a > 1) { n /= a; d /= a; }
+    while (b != 0) {
+      __int128 t = a % b;
+      a = b;
+      b = t;
+    }
+    if (a > 1) {
+      n /= a;
+      d /= a;
+    }
     constexpr __int128 limit = INT64_MAX;
     if (n > limit || -n > limit || d > limit) throw std::overflow_error("rational overflow");
     return Rational(std::int64_t(n), std::int64_t(d));
   }
 
-private:
+ private:
   constexpr void normalize() {
     if (den_ == 0) throw std::domain_error("rational with zero denominator");
-    if (den_ < 0) { num_ = -num_; den_ = -den_; }
+    if (den_ < 0) {
+      num_ = -num_;
+      den_ = -den_;
+    }
     std::int64_t g = std::gcd(num_, den_);
-    if (g > 1) { num_ /= g; den_ /= g; }
+    if (g > 1) {
+      num_ /= g;
+      den_ /= g;
+    }
   }
   std::int64_t num_, den_;
 };

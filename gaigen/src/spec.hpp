@@ -30,14 +30,14 @@ struct SpecError : std::runtime_error {
 struct Slot {
   Blade blade = 0;
   int sign = 1;
-  std::string identifier;               // field name, from the spelling: e3^e1 -> e3_e1
+  std::string identifier;  // field name, from the spelling: e3^e1 -> e3_e1
   std::optional<Rational> constant;
 };
 
 struct TypeSpec {
   std::string name;
   std::vector<Slot> slots;
-  bool synthetic = false;               // declared by the generator, not the spec
+  bool synthetic = false;  // declared by the generator, not the spec
   Location where;
 };
 
@@ -50,24 +50,25 @@ struct ConstantSpec {
 struct FunctionSpec {
   FunctionKind kind;
   std::vector<std::string> argument_types;
-  int grade = -1;       // for grade selection
+  int grade = -1;  // for grade selection
   Location where;
 };
 
 struct Spec {
   std::string file;
-  std::string hash;                       // of the spec's text: "fnv1a64:0123456789abcdef"
+  std::string hash;  // of the spec's text: "fnv1a64:0123456789abcdef"
   std::string name;
   std::vector<std::string> basis;
   std::vector<std::vector<Rational>> metric;
-  Location metric_where;   // the largest metric entry (the basis statement if none): where an overflow of the algebra's constants is reported
-  std::vector<std::string> float_types;   // "double", "float"
+  Location metric_where;  // the largest metric entry (the basis statement if none): where an overflow of the algebra's
+                          // constants is reported
+  std::vector<std::string> float_types;  // "double", "float"
   std::vector<TypeSpec> types;
   std::vector<ConstantSpec> constants;
   std::vector<FunctionSpec> functions;
 };
 
-inline constexpr size_t max_spec_bytes = size_t(64) << 20;   // a spec file's size limit
+inline constexpr size_t max_spec_bytes = size_t(64) << 20;  // a spec file's size limit
 Spec parse_spec_file(const std::string& path);
 Spec parse_spec(const std::string& text, const std::string& file);
 

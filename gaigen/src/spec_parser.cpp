@@ -27,13 +27,17 @@ std::vector<Token> tokenize(const std::string& line, const Location& at) {
   while (i < line.size()) {
     char c = line[i];
     if (c == '#') break;
-    if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
+    if (std::isspace(static_cast<unsigned char>(c))) {
+      ++i;
+      continue;
+    }
     size_t start = i;
     if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
       while (i < line.size() && (std::isalnum(static_cast<unsigned char>(line[i])) || line[i] == '_')) ++i;
       out.push_back({Token::identifier, line.substr(start, i - start), int(start) + 1});
     } else if (std::isdigit(static_cast<unsigned char>(c))) {
-      while (i < line.size() && (std::isdigit(static_cast<unsigned char>(line[i])) || line[i] == '.' || line[i] == '/')) ++i;
+      while (i < line.size() && (std::isdigit(static_cast<unsigned char>(line[i])) || line[i] == '.' || line[i] == '/'))
+        ++i;
       out.push_back({Token::number, line.substr(start, i - start), int(start) + 1});
     } else if (std::string("=.^+-,").find(c) != std::string::npos) {
       out.push_back({Token::symbol, std::string(1, c), int(start) + 1});
@@ -44,9 +48,10 @@ std::vector<Token> tokenize(const std::string& line, const Location& at) {
       const unsigned char byte = static_cast<unsigned char>(c);
       char shown[8];
       std::snprintf(shown, sizeof shown, "0x%02X", byte);
-      throw SpecError(here, byte >= 0x20 && byte < 0x7F ? std::string("syntax error: unexpected character '") + c + "'"
-                                                         : std::string("syntax error: unexpected byte ") + shown +
-                                                               (byte >= 0x80 ? " (a spec is ASCII: names are C identifiers)" : ""));
+      throw SpecError(here, byte >= 0x20 && byte < 0x7F
+                                ? std::string("syntax error: unexpected character '") + c + "'"
+                                : std::string("syntax error: unexpected byte ") + shown +
+                                      (byte >= 0x80 ? " (a spec is ASCII: names are C identifiers)" : ""));
     }
   }
   out.push_back({Token::end, "", int(line.size()) + 1});
@@ -54,7 +59,7 @@ std::vector<Token> tokenize(const std::string& line, const Location& at) {
 }
 
 class Parser {
-public:
+ public:
   explicit Parser(const std::string& file) { spec_.file = file; }
 
   void statement(const std::string& line, int line_number) {
@@ -66,21 +71,30 @@ public:
     try {
       keyword_statement(keyword);
     } catch (const std::overflow_error&) {
-      fail(keyword, "the values of this statement overflow gaigen's 64-bit rationals (numerators and denominators within 2^63)");
+      fail(keyword,
+           "the values of this statement overflow gaigen's 64-bit rationals (numerators and denominators within 2^63)");
     }
     if (peek().kind != Token::end) fail(peek(), "syntax error: unexpected '" + peek().text + "' at end of statement");
   }
 
   void keyword_statement(const Token& keyword) {
     const std::string& k = keyword.text;
-    if (k == "algebra") algebra();
-    else if (k == "basis") basis();
-    else if (k == "metric") metric();
-    else if (k == "float") floats();
-    else if (k == "type") type();
-    else if (k == "constant") constant();
-    else if (k == "function") function();
-    else fail(keyword, "unknown keyword '" + k + "'");
+    if (k == "algebra")
+      algebra();
+    else if (k == "basis")
+      basis();
+    else if (k == "metric")
+      metric();
+    else if (k == "float")
+      floats();
+    else if (k == "type")
+      type();
+    else if (k == "constant")
+      constant();
+    else if (k == "function")
+      function();
+    else
+      fail(keyword, "unknown keyword '" + k + "'");
   }
 
   Spec finish(int last_line) {
@@ -91,17 +105,24 @@ public:
     return std::move(spec_);
   }
 
-private:
+ private:
   [[noreturn]] void fail(const Token& t, const std::string& what) {
     Location here = at_;
     here.column = t.column;
     throw SpecError(here, what);
   }
-  Location location(const Token& t) const { Location l = at_; l.column = t.column; return l; }
+  Location location(const Token& t) const {
+    Location l = at_;
+    l.column = t.column;
+    return l;
+  }
   const Token& peek() const { return tokens_[pos_]; }
   Token next() { return tokens_[pos_ == tokens_.size() - 1 ? pos_ : pos_++]; }
   bool accept(const std::string& symbol) {
-    if (peek().kind == Token::symbol && peek().text == symbol) { ++pos_; return true; }
+    if (peek().kind == Token::symbol && peek().text == symbol) {
+      ++pos_;
+      return true;
+    }
     return false;
   }
   void expect(const std::string& symbol) {
@@ -153,7 +174,8 @@ private:
       }
       return Rational::from_wide(digits_value(t, s.substr(0, dot) + fraction), den);
     } catch (const std::overflow_error&) {
-      fail(t, "number '" + s + "' cannot be held exactly by gaigen's 64-bit rationals (numerator and denominator within 2^63)");
+      fail(t, "number '" + s +
+                  "' cannot be held exactly by gaigen's 64-bit rationals (numerator and denominator within 2^63)");
     }
   }
   // A string of decimal digits as an integer, or an error past 2^63.
@@ -161,7 +183,8 @@ private:
     __int128 v = 0;
     for (char c : digits) {
       v = v * 10 + (c - '0');
-      if (v > INT64_MAX * __int128(10)) fail(t, "number '" + t.text + "' is out of range: gaigen's rationals hold integers within 2^63");
+      if (v > INT64_MAX * __int128(10))
+        fail(t, "number '" + t.text + "' is out of range: gaigen's rationals hold integers within 2^63");
     }
     return v;
   }
@@ -184,7 +207,10 @@ private:
   Slot blade() {
     Token first = expect_identifier("a basis blade");
     Slot s;
-    if (first.text == "scalar") { s.identifier = "scalar"; return s; }
+    if (first.text == "scalar") {
+      s.identifier = "scalar";
+      return s;
+    }
     std::vector<int> factors{basis_index(first)};
     s.identifier = first.text;
     while (accept("^")) {
@@ -212,10 +238,11 @@ private:
 
   void check_new_name(const Token& t, const std::string& what) {
     if (auto it = declared_.find(t.text); it != declared_.end())
-      fail(t, "duplicate " + what + " name '" + t.text + "': already declared as a " + it->second.first + " at line " + std::to_string(it->second.second));
+      fail(t, "duplicate " + what + " name '" + t.text + "': already declared as a " + it->second.first + " at line " +
+                  std::to_string(it->second.second));
     check_usable_name(t, what);
     if (t.text == spec_.name) fail(t, what + " name '" + t.text + "' is also the algebra's name");
-    if (what == "type" && blade_identifiers_.count(t.text))   // a struct cannot have a field of its own name
+    if (what == "type" && blade_identifiers_.count(t.text))  // a struct cannot have a field of its own name
       fail(t, "type name '" + t.text + "' is also the name of a basis blade's coordinate");
     declared_[t.text] = {what, at_.line};
   }
@@ -257,7 +284,8 @@ private:
         }
       auto [it, fresh] = identifiers.emplace(id, b);
       if (!fresh)
-        fail(names[last], "basis name '" + spec_.basis[last] + "' makes the blade " + spelled + " and another blade share the coordinate name '" + id + "'");
+        fail(names[last], "basis name '" + spec_.basis[last] + "' makes the blade " + spelled +
+                              " and another blade share the coordinate name '" + id + "'");
       if (std::string reason = reserved_name_reason(id); !reason.empty())
         fail(names[last], "the coordinate name '" + id + "' of blade " + spelled + " cannot be used: " + reason);
     }
@@ -294,7 +322,8 @@ private:
   void floats() {
     while (peek().kind == Token::identifier) {
       Token t = next();
-      if (t.text != "double" && t.text != "float") fail(t, "unknown float type '" + t.text + "': expected double or float");
+      if (t.text != "double" && t.text != "float")
+        fail(t, "unknown float type '" + t.text + "': expected double or float");
       for (const auto& f : spec_.float_types)
         if (f == t.text) fail(t, "float type '" + t.text + "' is given twice");
       spec_.float_types.push_back(t.text);
@@ -314,9 +343,11 @@ private:
       for (const auto& other : ty.slots) {
         if (other.blade == s.blade) fail(at, "blade " + spelling(s) + " appears twice in type '" + ty.name + "'");
         if (other.identifier == s.identifier)
-          fail(at, "blades " + spelling(other) + " and " + spelling(s) + " of type '" + ty.name + "' share the coordinate name '" + s.identifier + "'");
+          fail(at, "blades " + spelling(other) + " and " + spelling(s) + " of type '" + ty.name +
+                       "' share the coordinate name '" + s.identifier + "'");
       }
-      if (s.identifier == ty.name) fail(at, "the coordinate " + spelling(s) + " has the name of its type '" + ty.name + "'");
+      if (s.identifier == ty.name)
+        fail(at, "the coordinate " + spelling(s) + " has the name of its type '" + ty.name + "'");
       if (std::string reason = s.blade == 0 ? "" : reserved_name_reason(s.identifier); !reason.empty())
         fail(at, "the coordinate name '" + s.identifier + "' of " + spelling(s) + " cannot be used: " + reason);
       ty.slots.push_back(s);
@@ -349,16 +380,21 @@ private:
     bool first = true;
     do {  // TERM := NUMBER [BLADE] | BLADE, joined by '+' and '-'
       bool negative = false;
-      if (first) negative = accept("-");
-      else if (accept("-")) negative = true;
-      else expect("+");
+      if (first)
+        negative = accept("-");
+      else if (accept("-"))
+        negative = true;
+      else
+        expect("+");
       first = false;
       Rational coefficient(1);
       bool have_number = peek().kind == Token::number;
       if (have_number) coefficient = parse_number(next());
       Slot s;  // the scalar blade unless one is written
-      if (peek().kind == Token::identifier) s = blade();
-      else if (!have_number) fail(peek(), "syntax error: expected a blade or a number" + found());
+      if (peek().kind == Token::identifier)
+        s = blade();
+      else if (!have_number)
+        fail(peek(), "syntax error: expected a blade or a number" + found());
       Rational value = (negative ? -coefficient : coefficient) * Rational(s.sign);
       Rational& slot = c.value[s.blade];
       slot += value;
@@ -382,14 +418,16 @@ private:
     if (f->kind == FunctionKind::grade) {
       if (peek().kind != Token::number) fail(peek(), "syntax error: expected the grade to select" + found());
       Token g = next();
-      if (g.text.find_first_not_of("0123456789") != std::string::npos || g.text.size() > 2 || std::stoi(g.text) > int(spec_.basis.size()))
+      if (g.text.find_first_not_of("0123456789") != std::string::npos || g.text.size() > 2 ||
+          std::stoi(g.text) > int(spec_.basis.size()))
         fail(g, "grade '" + g.text + "' is out of range 0.." + std::to_string(spec_.basis.size()));
       fs.grade = std::stoi(g.text);
     }
     std::string key = name.text + " " + std::to_string(fs.grade);
     for (const auto& a : fs.argument_types) key += " " + a;
     if (auto [it, fresh] = function_lines_.emplace(key, at_.line); !fresh)
-      fail(name, "function '" + name.text + "' on these types is given twice (first at line " + std::to_string(it->second) + ")");
+      fail(name, "function '" + name.text + "' on these types is given twice (first at line " +
+                     std::to_string(it->second) + ")");
     spec_.functions.push_back(std::move(fs));
   }
 
@@ -398,24 +436,24 @@ private:
   std::vector<Token> tokens_;
   size_t pos_ = 0;
   std::vector<std::vector<bool>> given_;
-  std::unordered_map<std::string, std::pair<std::string, int>> declared_;   // type and constant names: kind, line
+  std::unordered_map<std::string, std::pair<std::string, int>> declared_;  // type and constant names: kind, line
   std::unordered_set<std::string> blade_identifiers_;
   std::int64_t largest_entry_ = -1;
   std::unordered_map<std::string, size_t> type_index_;
-  std::unordered_map<std::string, int> function_lines_;   // kind, argument types, grade -> line
+  std::unordered_map<std::string, int> function_lines_;  // kind, argument types, grade -> line
 };
 
 }  // namespace
 
 Spec parse_spec(const std::string& text, const std::string& file) {
   Parser parser(file);
-  const std::string bom = "\xEF\xBB\xBF";   // a UTF-8 byte-order mark, as some editors write
+  const std::string bom = "\xEF\xBB\xBF";  // a UTF-8 byte-order mark, as some editors write
   std::istringstream in(text.compare(0, bom.size(), bom) == 0 ? text.substr(bom.size()) : text);
   std::string line;
   int number = 0;
   while (std::getline(in, line)) parser.statement(line, ++number);
   Spec spec = parser.finish(std::max(number, 1));
-  std::uint64_t h = 14695981039346656037ull;   // FNV-1a, 64 bits
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a, 64 bits
   for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));

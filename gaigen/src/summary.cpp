@@ -15,7 +15,8 @@ std::string summary(const Spec& spec, const Algebra& alg, const Expansion& e, co
   o << "\nmetric:";
   for (int i = 0; i < alg.dimension(); ++i)
     for (int j = i; j < alg.dimension(); ++j)
-      if (!alg.metric(i, j).is_zero()) o << " " << spec.basis[i] << "." << spec.basis[j] << "=" << alg.metric(i, j).to_string();
+      if (!alg.metric(i, j).is_zero())
+        o << " " << spec.basis[i] << "." << spec.basis[j] << "=" << alg.metric(i, j).to_string();
   o << "\nfloat types:";
   for (const auto& f : spec.float_types) o << " " << f;
   o << "\ntypes (" << e.types.size() << "):\n";
@@ -40,8 +41,8 @@ std::string summary(const Spec& spec, const Algebra& alg, const Expansion& e, co
   for (const auto& note : e.not_specialized) o << "  not specialized: " << note << "\n";
   o << "generic: one multivector type, all functions, 6 products x " << (alg.dimension() + 1) * (alg.dimension() + 1)
     << " grade pairs\n";
-  o << "generated code: " << spec.name << ".hpp " << code.header.size() << " bytes (" << lines(code.header) << " lines), "
-    << spec.name << ".cpp " << code.source.size() << " bytes (" << lines(code.source) << " lines)\n\n";
+  o << "generated code: " << spec.name << ".hpp " << code.header.size() << " bytes (" << lines(code.header)
+    << " lines), " << spec.name << ".cpp " << code.source.size() << " bytes (" << lines(code.source) << " lines)\n\n";
   return o.str();
 }
 

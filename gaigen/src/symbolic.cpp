@@ -61,12 +61,18 @@ std::string to_cpp(const std::vector<std::pair<Monomial, Rational>>& terms, cons
     bool negative = c < Rational(0);
     Rational magnitude = negative ? -c : c;
     std::string term;
-    if (m.empty()) term = magnitude.to_cpp_float();
-    else if (magnitude == Rational(1)) term = monomial_cpp(m, v);
-    else if (magnitude.den() == 1) term = magnitude.to_cpp() + "*" + monomial_cpp(m, v);
-    else term = magnitude.to_cpp_float() + "*" + monomial_cpp(m, v);
-    if (s.empty()) s = negative ? "-" + term : term;
-    else s += (negative ? " - " : " + ") + term;
+    if (m.empty())
+      term = magnitude.to_cpp_float();
+    else if (magnitude == Rational(1))
+      term = monomial_cpp(m, v);
+    else if (magnitude.den() == 1)
+      term = magnitude.to_cpp() + "*" + monomial_cpp(m, v);
+    else
+      term = magnitude.to_cpp_float() + "*" + monomial_cpp(m, v);
+    if (s.empty())
+      s = negative ? "-" + term : term;
+    else
+      s += (negative ? " - " : " + ") + term;
   }
   return s;
 }

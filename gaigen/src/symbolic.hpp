@@ -11,15 +11,19 @@
 
 namespace gaigen {
 
-using Monomial = std::vector<int>;   // sorted variable ids; empty = the constant term
+using Monomial = std::vector<int>;  // sorted variable ids; empty = the constant term
 using Poly = std::map<Monomial, Rational>;
 using SymMV = std::map<Blade, Poly>;
 
 class Variables {
-public:
-  int add(std::string cpp_name) { names_.push_back(std::move(cpp_name)); return int(names_.size()) - 1; }
+ public:
+  int add(std::string cpp_name) {
+    names_.push_back(std::move(cpp_name));
+    return int(names_.size()) - 1;
+  }
   const std::string& name(int id) const { return names_[id]; }
-private:
+
+ private:
   std::vector<std::string> names_;
 };
 
@@ -27,8 +31,8 @@ Poly constant_poly(Rational c);
 Poly variable_poly(int id, Rational c = Rational(1));
 Poly operator*(const Poly& a, const Poly& b);
 void add_to(Poly& sum, const Poly& term, Rational factor = Rational(1));
-bool is_constant(const Poly& p);          // zero or a constant term only
-Rational constant_value(const Poly& p);   // the constant term
+bool is_constant(const Poly& p);                        // zero or a constant term only
+Rational constant_value(const Poly& p);                 // the constant term
 std::string to_cpp(const Poly& p, const Variables& v);  // its terms in monomial order
 std::string to_cpp(const std::vector<std::pair<Monomial, Rational>>& terms, const Variables& v);  // in this order
 

@@ -68,13 +68,15 @@ TEST(BadSpec, EmptyFileIsLocatedAtLineOne) {
   std::ofstream(spec).close();
   Outcome r = run_command(std::string(GAIGEN_EXE) + " " + spec.string() + " --summary");
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.output.find(spec.string() + ":1:1: the spec has no 'algebra NAME' statement"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(spec.string() + ":1:1: the spec has no 'algebra NAME' statement"), std::string::npos)
+      << r.output;
 }
 
 TEST(GoodSpec, AByteOrderMarkIsAccepted) {
   fs::path spec = fs::path(TEST_TMP_DIR) / "bom.gaspec";
   fs::create_directories(TEST_TMP_DIR);
-  std::ofstream(spec) << "\xEF\xBB\xBF" "algebra bom\nbasis e1\nmetric e1.e1 = 1\ntype v = e1\nfunction gp v v\n";
+  std::ofstream(spec) << "\xEF\xBB\xBF"
+                         "algebra bom\nbasis e1\nmetric e1.e1 = 1\ntype v = e1\nfunction gp v v\n";
   Outcome r = run_command(std::string(GAIGEN_EXE) + " " + spec.string() + " --summary");
   EXPECT_EQ(r.status, 0) << r.output;
 }

@@ -23,7 +23,7 @@ TEST(Exactness, MetricEntriesAtTheLimitGiveExactProducts) {
 TEST(Exactness, ConstantsAreCorrectlyRoundedInEachFloatType) {
   EXPECT_EQ(exactness::f64::third.scalar, 1.0 / 3.0);
   EXPECT_EQ(exactness::f32::third.scalar, 1.0f / 3.0f);
-  EXPECT_EQ(exactness::f64::big.scalar, 0x1.fffffffffffffp-54);   // 1/(2^53 + 1), rounded down
+  EXPECT_EQ(exactness::f64::big.scalar, 0x1.fffffffffffffp-54);  // 1/(2^53 + 1), rounded down
   EXPECT_EQ(exactness::f32::big.scalar, 0x1p-53f);
   EXPECT_EQ(exactness::f64::decimals.scalar, 0x1.5555555555555p-2);
   EXPECT_EQ(exactness::f32::decimals.scalar, 0x1.555556p-2f);

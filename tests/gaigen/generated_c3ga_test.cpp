@@ -5,7 +5,8 @@
 #include "c3ga_testing.hpp"
 #include "generated_checks.hpp"
 
-GENERATED_ALGEBRA_TESTS(c3ga, 2e-4, {{0, 0, 0, 0, -1}, {0, 1, 0, 0, 0}, {0, 0, 1, 0, 0}, {0, 0, 0, 1, 0}, {-1, 0, 0, 0, 0}})
+GENERATED_ALGEBRA_TESTS(c3ga, 2e-4,
+                        {{0, 0, 0, 0, -1}, {0, 1, 0, 0, 0}, {0, 0, 1, 0, 0}, {0, 0, 0, 1, 0}, {-1, 0, 0, 0, 0}})
 
 // to_mv keeps a grade where one of its slots is not (+ or -) zero, NaN
 // included, as from_full does; the generic constants are those conversions.

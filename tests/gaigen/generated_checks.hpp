@@ -20,12 +20,14 @@ using Ref = gaigen_ref::Algebra;
 using RMV = Ref::MV;
 
 // Blade-bitmap coordinates of a generated multivector, and back.
-template <class MV> RMV to_ref(const MV& m, int size) {
+template <class MV>
+RMV to_ref(const MV& m, int size) {
   RMV r(size);
   for (int b = 0; b < size; ++b) r[b] = double(m.get(unsigned(b)));
   return r;
 }
-template <class MV, class Alg> MV from_ref(const RMV& r) {
+template <class MV, class Alg>
+MV from_ref(const RMV& r) {
   using F = std::remove_reference_t<decltype(MV().c[0])>;
   F full[std::size(MV().c)];
   for (size_t i = 0; i < std::size(full); ++i) full[i] = F(r[Alg::blade_at[i]]);
@@ -64,17 +66,23 @@ inline RMV random_mv(const Ref& ref, std::mt19937& rng, const unsigned* blades =
 // of the inverse's checks, since any inverse's error grows with it: the first
 // of up to 100 draws that has it. Above 6 dimensions, where the condition
 // costs a 2^n x 2^n inversion per draw, the first draw.
-inline RMV random_invertible(const Ref& ref, std::mt19937& rng, const unsigned* blades, int count, double max_condition) {
+inline RMV random_invertible(const Ref& ref, std::mt19937& rng, const unsigned* blades, int count,
+                             double max_condition) {
   RMV a = random_mv(ref, rng, blades, count);
   if (ref.dimension() > 6) return a;
-  for (int draw = 1; draw < 100 && !(ref.inverse_condition(a) <= max_condition); ++draw) a = random_mv(ref, rng, blades, count);
+  for (int draw = 1; draw < 100 && !(ref.inverse_condition(a) <= max_condition); ++draw)
+    a = random_mv(ref, rng, blades, count);
   return a;
 }
 // For float type F: values of condition at most 0.01 / epsilon (float keeps
 // two digits), compared within 64 epsilon times the condition, or tol if that
 // is larger (and tol alone above 6 dimensions).
-template <class F> double inverse_max_condition() { return 0.01 / std::numeric_limits<F>::epsilon(); }
-template <class F> double inverse_tolerance(const Ref& ref, const RMV& a, double tol) {
+template <class F>
+double inverse_max_condition() {
+  return 0.01 / std::numeric_limits<F>::epsilon();
+}
+template <class F>
+double inverse_tolerance(const Ref& ref, const RMV& a, double tol) {
   if (ref.dimension() > 6) return tol;
   return std::max(tol, 64 * std::numeric_limits<F>::epsilon() * ref.inverse_condition(a));
 }
@@ -109,13 +117,16 @@ inline RMV random_versor(const Ref& ref, std::mt19937& rng, const unsigned* blad
     for (int i = 0; i < count; ++i) common &= blades[i];
     std::vector<unsigned> span;
     for (int i = 0; i < ref.dimension(); ++i) {
-      if (common & (1u << i)) v = ref.outer(v, ref.basis_blade(1u << i));
-      else if (vectors & (1u << i)) span.push_back(1u << i);
+      if (common & (1u << i))
+        v = ref.outer(v, ref.basis_blade(1u << i));
+      else if (vectors & (1u << i))
+        span.push_back(1u << i);
     }
     for (int k = __builtin_popcount(common); k < __builtin_ctz(grades); ++k)
       v = ref.outer(v, random_mv(ref, rng, span.data(), int(span.size())));
   } else if (!two.empty()) {
-    for (int k = 0; k < 2; ++k) v = ref.gp(v, ref.exp(ref.scale(random_mv(ref, rng, two.data(), int(two.size())), 0.8)));
+    for (int k = 0; k < 2; ++k)
+      v = ref.gp(v, ref.exp(ref.scale(random_mv(ref, rng, two.data(), int(two.size())), 0.8)));
   } else {
     int factors = 1;
     for (int i = 0; i < count; ++i) factors = std::max(factors, __builtin_popcount(blades[i]));
@@ -138,7 +149,7 @@ inline RMV principal_bivector(const Ref& ref, std::mt19937& rng, const unsigned*
     const RMV square = ref.gp(b, b), w = ref.grade(square, 4);
     const std::complex<double> s = square[0], w2 = ref.gp(w, w)[0], root = std::sqrt(s * s - w2);
     const double angles = std::abs(std::sqrt((s + root) / 2.0).imag()) + std::abs(std::sqrt((s - root) / 2.0).imag());
-    if (angles <= 2.5 && max_abs(ref.exp(b)) <= 20) break;   // and no large boost: its log is conditioned like e^(2r)
+    if (angles <= 2.5 && max_abs(ref.exp(b)) <= 20) break;  // and no large boost: its log is conditioned like e^(2r)
   }
   return b;
 }
@@ -188,7 +199,8 @@ inline RMV compared_value(const Ref& ref, const std::string& kind, const RMV& re
 }
 
 // The generic implementation of the same function, on generic multivectors.
-template <class MV, class F> MV generic_call(const std::string& kind, int grade_index, const MV* a, F s) {
+template <class MV, class F>
+MV generic_call(const std::string& kind, int grade_index, const MV* a, F s) {
   if (kind == "gp") return gp(a[0], a[1]);
   if (kind == "op") return op(a[0], a[1]);
   if (kind == "lc") return lc(a[0], a[1]);
@@ -256,16 +268,19 @@ void check_all_functions(const Ref& ref, const Entries& entries, double tol, int
     for (int t = 0; t < trials; ++t) {
       RMV in[2];
       for (int k = 0; k < e.arity; ++k) {
-        bool versor_argument = k == 0 && (kind == "apply_versor" || kind == "apply_unit_versor" || kind == "versor_inverse");
+        bool versor_argument =
+            k == 0 && (kind == "apply_versor" || kind == "apply_unit_versor" || kind == "versor_inverse");
         if (kind == "log" || kind == "sqrt") {
           in[k] = ref.exp(principal_bivector(ref, rng, e.blades[k], e.blade_count[k]));
-          ASSERT_TRUE(in_blades(in[k], e.blades[k], e.blade_count[k])) << "exp of the random bivector is not in the argument type";
+          ASSERT_TRUE(in_blades(in[k], e.blades[k], e.blade_count[k]))
+              << "exp of the random bivector is not in the argument type";
         } else if (versor_argument) {
           in[k] = random_versor(ref, rng, e.blades[k], e.blade_count[k]);
-          ASSERT_TRUE(in_blades(in[k], e.blades[k], e.blade_count[k])) << "the random versor is not in the argument type";
+          ASSERT_TRUE(in_blades(in[k], e.blades[k], e.blade_count[k]))
+              << "the random versor is not in the argument type";
         } else if (kind == "inverse") {
           in[k] = random_invertible(ref, rng, e.blades[k], e.blade_count[k], inverse_max_condition<F>());
-        } else if (kind == "exp") {   // any value of the type: exp is specialized only where its closed form holds
+        } else if (kind == "exp") {  // any value of the type: exp is specialized only where its closed form holds
           in[k] = ref.scale(random_mv(ref, rng, e.blades[k], e.blade_count[k]), 1.5);
         } else {
           in[k] = random_mv(ref, rng, e.blades[k], e.blade_count[k]);
@@ -273,7 +288,7 @@ void check_all_functions(const Ref& ref, const Entries& entries, double tol, int
       }
       MV args[2] = {from_ref<MV, Alg>(in[0]), e.arity > 1 ? from_ref<MV, Alg>(in[1]) : MV()};
       F s = F(0.75);
-      MV specialized = e.call(args, s);   // args now hold the inputs as the type sees them
+      MV specialized = e.call(args, s);  // args now hold the inputs as the type sees them
       RMV effective[2] = {to_ref(args[0], ref.size()), e.arity > 1 ? to_ref(args[1], ref.size()) : RMV()};
       if (kind == "apply_om") {
         ASSERT_TRUE(generic_om) << "no outermorphism given for apply_om";
@@ -281,9 +296,11 @@ void check_all_functions(const Ref& ref, const Entries& entries, double tol, int
       RMV expected = kind == "apply_om" ? reference_outermorphism(ref, om_matrix, effective[0])
                                         : reference_call(ref, kind, e.grade, effective, double(s));
       const double within = kind == "inverse" ? inverse_tolerance<F>(ref, effective[0], tol) : tol;
-      EXPECT_TRUE(close(compared_value(ref, kind, to_ref(specialized, ref.size())), expected, within)) << "specialized, trial " << t;
+      EXPECT_TRUE(close(compared_value(ref, kind, to_ref(specialized, ref.size())), expected, within))
+          << "specialized, trial " << t;
       MV generic = kind == "apply_om" ? generic_om(args[0]) : generic_call<MV, F>(kind, e.grade, args, s);
-      EXPECT_TRUE(close(compared_value(ref, kind, to_ref(generic, ref.size())), expected, within)) << "generic, trial " << t;
+      EXPECT_TRUE(close(compared_value(ref, kind, to_ref(generic, ref.size())), expected, within))
+          << "generic, trial " << t;
     }
     ++checked;
   }
@@ -298,18 +315,23 @@ void check_all_functions(const Ref& ref, const Entries& entries, double tol, int
 template <class Alg, class MV, class F>
 void check_generic_on_full(const Ref& ref, double tol) {
   std::mt19937 rng(7);
-  const char* kinds[] = {"gp", "op", "lc", "rc", "sp", "hip", "add", "sub", "neg", "scale", "reverse",
-                         "involution", "conjugate", "dual", "undual", "norm2", "inverse", "exp",
-                         "complement", "uncomplement", "rp", "cp", "normalize"};
-  const bool degenerate = [&] {   // no I^-1: undual, like dual, is refused (docs/spec-format.md)
-    try { ref.dual(ref.scalar(1)); return false; } catch (const std::domain_error&) { return true; }
+  const char* kinds[] = {"gp",      "op",    "lc",         "rc",           "sp",        "hip",  "add",      "sub",
+                         "neg",     "scale", "reverse",    "involution",   "conjugate", "dual", "undual",   "norm2",
+                         "inverse", "exp",   "complement", "uncomplement", "rp",        "cp",   "normalize"};
+  const bool degenerate = [&] {  // no I^-1: undual, like dual, is refused (docs/spec-format.md)
+    try {
+      ref.dual(ref.scalar(1));
+      return false;
+    } catch (const std::domain_error&) {
+      return true;
+    }
   }();
   for (const char* kind : kinds) {
     SCOPED_TRACE(kind);
     const std::string k = kind;
     for (int t = 0; t < 10; ++t) {
       RMV in[2] = {random_mv(ref, rng), random_mv(ref, rng)};
-      if (k == "exp") in[0] = ref.scale(in[0], 0.2);   // exp grows fast: keep its value well within float
+      if (k == "exp") in[0] = ref.scale(in[0], 0.2);  // exp grows fast: keep its value well within float
       if (k == "inverse") in[0] = random_invertible(ref, rng, nullptr, -1, inverse_max_condition<F>());
       MV args[2] = {from_ref<MV, Alg>(in[0]), from_ref<MV, Alg>(in[1])};
       RMV expected;
@@ -347,7 +369,7 @@ void check_copies(const Ref& ref) {
   for (unsigned grades = 1; grades <= all; grades += 1 + all / 64) {
     F full[std::size(MV().c)];
     for (size_t i = 0; i < std::size(full); ++i) full[i] = F(u(rng));
-    full[0] = -F(0);   // the scalar part, when kept, is -0: not stored
+    full[0] = -F(0);  // the scalar part, when kept, is -0: not stored
     const MV a = MV::from_full(full, grades);
     const MV b(a);
     MV c(F(1));
@@ -406,13 +428,14 @@ void check_single_grade_sandwiches(const Ref& ref, double tol) {
       const RMV rv = to_ref(v, ref.size()), rx = to_ref(x, ref.size());
       const bool invertible = ref.norm2(rv) != 0;
       for (bool unit : {false, true}) {
-        SCOPED_TRACE(std::string(unit ? "apply_unit_versor" : "apply_versor") + " of grades " + std::to_string(r) + " and " +
-                     std::to_string(s));
+        SCOPED_TRACE(std::string(unit ? "apply_unit_versor" : "apply_versor") + " of grades " + std::to_string(r) +
+                     " and " + std::to_string(s));
         if (!unit && !invertible) continue;
         const MV got = unit ? apply_unit_versor(v, x) : apply_versor(v, x);
-        const MV two = gp(gp(v, x), unit ? reverse(v) : versor_inverse(v));   // on grade s below
+        const MV two = gp(gp(v, x), unit ? reverse(v) : versor_inverse(v));  // on grade s below
         for (int blade = 0; blade < ref.size(); ++blade)
-          EXPECT_EQ(got.get(unsigned(blade)), std::popcount(unsigned(blade)) == s ? two.get(unsigned(blade)) : F(0)) << "blade " << blade;
+          EXPECT_EQ(got.get(unsigned(blade)), std::popcount(unsigned(blade)) == s ? two.get(unsigned(blade)) : F(0))
+              << "blade " << blade;
         // V X ~V (/ <V ~V>_0) on grade s: v is any grade part, not only a versor
         const RMV vxw = ref.gp(ref.gp(rv, rx), ref.reverse(rv));
         const RMV expected = ref.grade(unit ? vxw : ref.scale(vxw, 1 / ref.norm2(rv)), s);
@@ -431,7 +454,8 @@ namespace checks {
 
 // Fills the testing header's outermorphism matrix with a fixed well-conditioned
 // map, and returns the same numbers for the reference.
-template <class F, size_t N> std::vector<std::vector<double>> set_om_matrix(F (&m)[N][N]) {
+template <class F, size_t N>
+std::vector<std::vector<double>> set_om_matrix(F (&m)[N][N]) {
   std::mt19937 rng(34);
   std::uniform_real_distribution<double> u(-0.5, 0.5);
   std::vector<std::vector<double>> out(N, std::vector<double>(N));
@@ -448,44 +472,46 @@ template <class F, size_t N> std::vector<std::vector<double>> set_om_matrix(F (&
 // The checks of one generated algebra NAME (its NAME_testing.hpp included),
 // against the reference for the metric given last, written in the test and
 // not read from the spec; FLOAT_TOLERANCE for the float implementations.
-#define GENERATED_ALGEBRA_TESTS(NAME, FLOAT_TOLERANCE, ...)                                               \
-  namespace {                                                                                             \
-  struct NAME##_tables {                                                                                  \
-    static constexpr int dimension = NAME::dimension;                                                     \
-    static constexpr const int* blade_at = NAME::blade_at;                                                \
-  };                                                                                                      \
-  const checks::Ref& NAME##_reference() {                                                                 \
-    static const checks::Ref ref(std::vector<std::vector<double>>__VA_ARGS__);                            \
-    return ref;                                                                                           \
-  }                                                                                                       \
-  TEST(NAME, SpecializedAndGenericDoubleMatchReference) {                                                 \
-    using NAME::f64::mv;                                                                                 \
+#define GENERATED_ALGEBRA_TESTS(NAME, FLOAT_TOLERANCE, ...)                                                          \
+  namespace {                                                                                                        \
+  struct NAME##_tables {                                                                                             \
+    static constexpr int dimension = NAME::dimension;                                                                \
+    static constexpr const int* blade_at = NAME::blade_at;                                                           \
+  };                                                                                                                 \
+  const checks::Ref& NAME##_reference() {                                                                            \
+    static const checks::Ref ref(std::vector<std::vector<double>> __VA_ARGS__);                                      \
+    return ref;                                                                                                      \
+  }                                                                                                                  \
+  TEST(NAME, SpecializedAndGenericDoubleMatchReference) {                                                            \
+    using NAME::f64::mv;                                                                                             \
     auto m = checks::set_om_matrix(NAME::f64::testing::om_matrix);                                                   \
-    checks::check_all_functions<NAME##_tables, mv, double>(NAME##_reference(), NAME::f64::testing::entries, 1e-10, 20, m, \
-        +[](const mv& x) { return apply_om(NAME::f64::make_om(NAME::f64::testing::om_matrix), x); });                           \
-  }                                                                                                       \
-  TEST(NAME, SpecializedAndGenericFloatMatchReference) {                                                  \
-    using NAME::f32::mv;                                                                                 \
+    checks::check_all_functions<NAME##_tables, mv, double>(                                                          \
+        NAME##_reference(), NAME::f64::testing::entries, 1e-10, 20, m,                                               \
+        +[](const mv& x) { return apply_om(NAME::f64::make_om(NAME::f64::testing::om_matrix), x); });                \
+  }                                                                                                                  \
+  TEST(NAME, SpecializedAndGenericFloatMatchReference) {                                                             \
+    using NAME::f32::mv;                                                                                             \
     auto m = checks::set_om_matrix(NAME::f32::testing::om_matrix);                                                   \
-    checks::check_all_functions<NAME##_tables, mv, float>(NAME##_reference(), NAME::f32::testing::entries, FLOAT_TOLERANCE, 20, m, \
-        +[](const mv& x) { return apply_om(NAME::f32::make_om(NAME::f32::testing::om_matrix), x); });                           \
-  }                                                                                                       \
-  TEST(NAME, GenericOnFullMultivectorsDouble) {                                                           \
-    checks::check_generic_on_full<NAME##_tables, NAME::f64::mv, double>(NAME##_reference(), 1e-10);      \
-  }                                                                                                       \
-  TEST(NAME, GenericOnFullMultivectorsFloat) {                                                            \
-    checks::check_generic_on_full<NAME##_tables, NAME::f32::mv, float>(NAME##_reference(), FLOAT_TOLERANCE); \
-  }                                                                                                       \
-  TEST(NAME, GenericProductsDropTheGradesThatComeOutZero) {                                               \
-    checks::check_products_drop_zero_grades<NAME##_tables, NAME::f64::mv, double>(NAME##_reference());    \
-    checks::check_products_drop_zero_grades<NAME##_tables, NAME::f32::mv, float>(NAME##_reference());     \
-  }                                                                                                       \
-  TEST(NAME, GenericSingleGradeSandwiches) {                                                              \
-    checks::check_single_grade_sandwiches<NAME##_tables, NAME::f64::mv, double>(NAME##_reference(), 1e-10);  \
+    checks::check_all_functions<NAME##_tables, mv, float>(                                                           \
+        NAME##_reference(), NAME::f32::testing::entries, FLOAT_TOLERANCE, 20, m,                                     \
+        +[](const mv& x) { return apply_om(NAME::f32::make_om(NAME::f32::testing::om_matrix), x); });                \
+  }                                                                                                                  \
+  TEST(NAME, GenericOnFullMultivectorsDouble) {                                                                      \
+    checks::check_generic_on_full<NAME##_tables, NAME::f64::mv, double>(NAME##_reference(), 1e-10);                  \
+  }                                                                                                                  \
+  TEST(NAME, GenericOnFullMultivectorsFloat) {                                                                       \
+    checks::check_generic_on_full<NAME##_tables, NAME::f32::mv, float>(NAME##_reference(), FLOAT_TOLERANCE);         \
+  }                                                                                                                  \
+  TEST(NAME, GenericProductsDropTheGradesThatComeOutZero) {                                                          \
+    checks::check_products_drop_zero_grades<NAME##_tables, NAME::f64::mv, double>(NAME##_reference());               \
+    checks::check_products_drop_zero_grades<NAME##_tables, NAME::f32::mv, float>(NAME##_reference());                \
+  }                                                                                                                  \
+  TEST(NAME, GenericSingleGradeSandwiches) {                                                                         \
+    checks::check_single_grade_sandwiches<NAME##_tables, NAME::f64::mv, double>(NAME##_reference(), 1e-10);          \
     checks::check_single_grade_sandwiches<NAME##_tables, NAME::f32::mv, float>(NAME##_reference(), FLOAT_TOLERANCE); \
-  }                                                                                                       \
-  TEST(NAME, GenericCopiesKeepEveryStoredGrade) {                                                         \
-    checks::check_copies<NAME##_tables, NAME::f64::mv, double>(NAME##_reference());                       \
-    checks::check_copies<NAME##_tables, NAME::f32::mv, float>(NAME##_reference());                        \
-  }                                                                                                       \
+  }                                                                                                                  \
+  TEST(NAME, GenericCopiesKeepEveryStoredGrade) {                                                                    \
+    checks::check_copies<NAME##_tables, NAME::f64::mv, double>(NAME##_reference());                                  \
+    checks::check_copies<NAME##_tables, NAME::f32::mv, float>(NAME##_reference());                                   \
+  }                                                                                                                  \
   }

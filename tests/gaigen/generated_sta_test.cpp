@@ -12,7 +12,7 @@ namespace {
 // commuting parts (no fallback), with the t^x^y^z term a 2-blade formula misses.
 TEST(sta, ExpOfANonSimpleBivectorHasItsPseudoscalarPart) {
   using namespace sta::f64;
-  const bivector B{0.5, 0, 0, 0.7, 0, 0};   // t^x t^y t^z y^z z^x x^y
+  const bivector B{0.5, 0, 0, 0.7, 0, 0};  // t^x t^y t^z y^z z^x x^y
   sta::reset_fallbacks();
   const mv e = to_mv(exp(B));
   EXPECT_EQ(sta::fallback_total(), 0u) << "exp(bivector) has a closed form";

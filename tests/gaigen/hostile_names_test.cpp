@@ -27,7 +27,12 @@ std::string spec_text(const Names& n) {
          "function gp " + n.type + " " + n.type + "\n";
 }
 
-struct Rejected { const char* role; const char* name; const char* line_column; const char* message; };
+struct Rejected {
+  const char* role;
+  const char* name;
+  const char* line_column;
+  const char* message;
+};
 
 // Each row: the name in one role, where the error is, and what it says.
 const Rejected rejected[] = {
@@ -82,7 +87,8 @@ TEST(HostileNames, ReservedNamesAreRejectedAtTheirLineAndColumn) {
     if (role == "basis") n.type = "vec";
     fs::path dir = temporary("rejected" + std::to_string(i++));
     std::ofstream(dir / "s.gaspec") << spec_text(n);
-    Outcome r = run_command(std::string(GAIGEN_EXE) + " " + (dir / "s.gaspec").string() + " --out " + (dir / "out").string());
+    Outcome r =
+        run_command(std::string(GAIGEN_EXE) + " " + (dir / "s.gaspec").string() + " --out " + (dir / "out").string());
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_NE(r.output.find((dir / "s.gaspec").string() + ":" + row.line_column + ": "), std::string::npos) << r.output;
     EXPECT_NE(r.output.find(row.message), std::string::npos) << r.output;
@@ -181,17 +187,20 @@ TEST(HostileNames, AcceptedNamesCompileWithoutWarnings) {
     SCOPED_TRACE(basis);
     fs::path dir = temporary(std::string("accepted_") + basis[0]);
     std::string text = accepted_spec;
-    if (std::string(basis) == "m r x g") {   // the same spec with locals as basis names and types named a, b, c, s
-      text = "algebra y\nbasis m r x g\nmetric m.m = 1\nmetric r.r = 1\nmetric m.x = 1/2\nmetric x.x = -1\nmetric g.g = 1\n"
-             "float double float\ntype a = m r x g\ntype b = m^r r^x\ntype c = scalar m^r m^x r^x m^g r^g x^g m^r^x^g\n"
-             "type s = m r where m = 1\nconstant sn = 1\n"
-             "function gp a a\nfunction gp c a\nfunction apply_versor c a\nfunction exp b\nfunction scale c\n"
-             "function inverse a\nfunction dual a\nfunction apply_om s\nfunction norm c\nfunction gp s b\n";
+    if (std::string(basis) == "m r x g") {  // the same spec with locals as basis names and types named a, b, c, s
+      text =
+          "algebra y\nbasis m r x g\nmetric m.m = 1\nmetric r.r = 1\nmetric m.x = 1/2\nmetric x.x = -1\nmetric g.g = "
+          "1\n"
+          "float double float\ntype a = m r x g\ntype b = m^r r^x\ntype c = scalar m^r m^x r^x m^g r^g x^g m^r^x^g\n"
+          "type s = m r where m = 1\nconstant sn = 1\n"
+          "function gp a a\nfunction gp c a\nfunction apply_versor c a\nfunction exp b\nfunction scale c\n"
+          "function inverse a\nfunction dual a\nfunction apply_om s\nfunction norm c\nfunction gp s b\n";
     }
     std::ofstream(dir / "s.gaspec") << text;
-    for (const std::string instrument : {"", " --instrument"}) {   // a profiling build too
+    for (const std::string instrument : {"", " --instrument"}) {  // a profiling build too
       SCOPED_TRACE(instrument);
-      Outcome g = run_command(std::string(GAIGEN_EXE) + " " + (dir / "s.gaspec").string() + instrument + " --out " + dir.string());
+      Outcome g = run_command(std::string(GAIGEN_EXE) + " " + (dir / "s.gaspec").string() + instrument + " --out " +
+                              dir.string());
       ASSERT_EQ(g.status, 0) << g.output;
       std::string name = std::string(basis) == "m r x g" ? "y" : "x";
       std::ofstream(dir / "use.cpp") << "#include \"" << name << "_testing.hpp\"\nint main() { return 0; }\n";

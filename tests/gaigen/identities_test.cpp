@@ -10,7 +10,8 @@
 
 namespace {
 
-template <class MV> MV random_full(std::mt19937& rng, unsigned grades) {
+template <class MV>
+MV random_full(std::mt19937& rng, unsigned grades) {
   std::uniform_real_distribution<double> u(-1, 1);
   using F = std::remove_reference_t<decltype(MV().c[0])>;
   F full[std::size(MV().c)];
@@ -18,13 +19,16 @@ template <class MV> MV random_full(std::mt19937& rng, unsigned grades) {
   return MV::from_full(full, grades);
 }
 
-template <class MV> double distance(const MV& a, const MV& b) {
+template <class MV>
+double distance(const MV& a, const MV& b) {
   double d = 0;
-  for (unsigned blade = 0; blade < std::size(MV().c); ++blade) d = std::max(d, std::abs(double(a.get(blade) - b.get(blade))));
+  for (unsigned blade = 0; blade < std::size(MV().c); ++blade)
+    d = std::max(d, std::abs(double(a.get(blade) - b.get(blade))));
   return d;
 }
 
-template <class MV> void check_identities(int dimension) {
+template <class MV>
+void check_identities(int dimension) {
   std::mt19937 rng(42);
   const unsigned all = (1u << (dimension + 1)) - 1;
   for (int t = 0; t < 20; ++t) {
@@ -57,7 +61,7 @@ TEST(Conformal, PointsAreNullAndTheirInnerProductIsMinusHalfSquaredDistance) {
     double p[3] = {u(rng), u(rng), u(rng)}, q[3] = {u(rng), u(rng), u(rng)};
     normalizedPoint P = point(p[0], p[1], p[2]), Q = point(q[0], q[1], q[2]);
     double d2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]);
-    EXPECT_NEAR(double(lc(P, P)), 0.0, 1e-12 * (1 + d2));        // a fallback: lc(normalizedPoint, normalizedPoint)
+    EXPECT_NEAR(double(lc(P, P)), 0.0, 1e-12 * (1 + d2));  // a fallback: lc(normalizedPoint, normalizedPoint)
     EXPECT_NEAR(double(lc(P, Q)), -0.5 * d2, 1e-12 * (1 + d2));
     EXPECT_NEAR(lc(vector{1, p[0], p[1], p[2], P.ni}, vector{1, q[0], q[1], q[2], Q.ni}), -0.5 * d2, 1e-12 * (1 + d2));
   }
@@ -66,28 +70,30 @@ TEST(Conformal, PointsAreNullAndTheirInnerProductIsMinusHalfSquaredDistance) {
 TEST(Fallbacks, AreCorrectAndCounted) {
   c3ga::reset_fallbacks();
   normalizedPoint P = point(1, 2, 3), Q = point(-1, 0, 2);
-  mv generic = lc(P, Q);                 // no specialization for this pair
+  mv generic = lc(P, Q);  // no specialization for this pair
   EXPECT_DOUBLE_EQ(double(generic), -0.5 * (4 + 4 + 1));
   bool found = false;
   for (const auto& r : c3ga::fallback_report())
     if (r.function == "lc" && r.arguments == "normalizedPoint, normalizedPoint") found = r.count == 1;
   EXPECT_TRUE(found);
   EXPECT_EQ(c3ga::fallback_total(), 1u);
-  (void)lc(vector{1, 0, 0, 0, 0}, vector{0, 0, 0, 0, 1});   // specialized: not counted
+  (void)lc(vector{1, 0, 0, 0, 0}, vector{0, 0, 0, 0, 1});  // specialized: not counted
   EXPECT_EQ(c3ga::fallback_total(), 1u);
 }
 
 TEST(Conversions, RoundTripAndConstantCoordinates) {
-  versor V = from_mv<versor>(gp(exp(dualLine{0.1, 0.2, -0.3, 0, 0, 0}), translator{0.5, -1, 2}));  // a fallback: gp(versor, translator)
+  versor V = from_mv<versor>(
+      gp(exp(dualLine{0.1, 0.2, -0.3, 0, 0, 0}), translator{0.5, -1, 2}));  // a fallback: gp(versor, translator)
   mv m = to_mv(V);
   versor back = from_mv<versor>(m);
   for (unsigned b : versor::blades) EXPECT_EQ(back.get(b), V.get(b));
   mv p = to_mv(point(1, 2, 3));
-  EXPECT_EQ(p.get(c3ga::blade::no), 1.0);   // the constant coordinate reaches the generic form
+  EXPECT_EQ(p.get(c3ga::blade::no), 1.0);  // the constant coordinate reaches the generic form
 }
 
 TEST(Versors, TimesInverseIsOneAndApplicationMatchesGeneric) {
-  versor V = from_mv<versor>(gp(exp(dualLine{0.3, -0.2, 0.5, 0, 0, 0}), translator{1.5, -0.5, 2}));  // a fallback: gp(versor, translator)
+  versor V = from_mv<versor>(
+      gp(exp(dualLine{0.3, -0.2, 0.5, 0, 0, 0}), translator{1.5, -0.5, 2}));  // a fallback: gp(versor, translator)
   mv one = gp(to_mv(V), to_mv(versor_inverse(V)));
   EXPECT_NEAR(one.get(0), 1.0, 1e-12);
   for (unsigned b = 1; b < 32; ++b) EXPECT_NEAR(one.get(b), 0.0, 1e-12);
@@ -107,7 +113,8 @@ TEST(Listing, SpecializedFunctionsAreListed) {
 namespace {
 
 // A computation written once against the implementation traits runs in both.
-template <class A> typename A::F point_distance_squared(typename A::F x, typename A::F y, typename A::F z) {
+template <class A>
+typename A::F point_distance_squared(typename A::F x, typename A::F y, typename A::F z) {
   using F = typename A::F;
   using P = typename A::typed::normalizedPoint;
   auto p = A::from(P{x, y, z, F(0.5) * (x * x + y * y + z * z)});

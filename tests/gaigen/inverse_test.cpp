@@ -55,7 +55,8 @@ void expect_inverse(const Ref& ref, const RMV& a, const RMV& x, double ulps, Wor
   EXPECT_TRUE(checks::close(x, expected, ulps * unit));
   const double residual = std::max(distance_to_one(ref.gp(a, x)), distance_to_one(ref.gp(x, a)));
   double error = 0;
-  for (size_t b = 0; b < x.size(); ++b) error = std::max(error, std::abs(x[b] - expected[b]) / (1 + checks::max_abs(expected)));
+  for (size_t b = 0; b < x.size(); ++b)
+    error = std::max(error, std::abs(x[b] - expected[b]) / (1 + checks::max_abs(expected)));
   worst.error = std::max({worst.error, residual / unit, error / unit});
   EXPECT_LE(residual, ulps * unit) << "|a a^-1 - 1| or |a^-1 a - 1|";
 }
@@ -71,7 +72,8 @@ void check_random_full(const Ref& ref) {
   Worst worst;
   for (int t = 0; t < 100; ++t) {
     SCOPED_TRACE("trial " + std::to_string(t));
-    const MV a = checks::from_ref<MV, Alg>(checks::random_invertible(ref, rng, nullptr, -1, checks::inverse_max_condition<F>()));
+    const MV a =
+        checks::from_ref<MV, Alg>(checks::random_invertible(ref, rng, nullptr, -1, checks::inverse_max_condition<F>()));
     const RMV in = checks::to_ref(a, ref.size());
     expect_inverse<F>(ref, in, checks::to_ref(inverse(a), ref.size()), ulps, worst);
     if constexpr (!std::is_void_v<Full>) {
@@ -89,13 +91,14 @@ template <class Alg, class MV, class Full, class F>
 void check_singular(const Ref& ref, int i, F s, F c) {
   F full[std::size(MV().c)] = {};
   full[0] = s;
-  full[1 + i] = c;   // grade 1 starts at 1, in bitmap order
+  full[1 + i] = c;  // grade 1 starts at 1, in bitmap order
   const MV z = MV::from_full(full, 3u);
   EXPECT_THROW(inverse(z), std::domain_error);
   EXPECT_THROW(inverse(MV()), std::domain_error);
   std::mt19937 rng(31);
   for (int t = 0; t < 20; ++t) {
-    const MV x = checks::from_ref<MV, Alg>(checks::random_mv(ref, rng)), y = checks::from_ref<MV, Alg>(checks::random_mv(ref, rng));
+    const MV x = checks::from_ref<MV, Alg>(checks::random_mv(ref, rng)),
+             y = checks::from_ref<MV, Alg>(checks::random_mv(ref, rng));
     EXPECT_THROW(inverse(gp(gp(x, z), y)), std::domain_error) << "trial " << t;
   }
   if constexpr (!std::is_void_v<Full>) {
@@ -114,28 +117,30 @@ void check_singular(const Ref& ref, int i, F s, F c) {
 
 // One algebra: the singular value s + c e_i, its full type (full or none) and
 // its metric (e_i . e_j).
-#define INVERSE_TESTS(NAME, I, S, C, FULL, ...)                               \
-  namespace {                                                                                                  \
-  struct NAME##_inverse_tables {                                                                               \
-    static constexpr int dimension = NAME::dimension;                                                          \
-    static constexpr const int* blade_at = NAME::blade_at;                                                     \
-  };                                                                                                           \
-  const Ref& NAME##_inverse_reference() {                                                                      \
-    static const Ref ref(std::vector<std::vector<double>>__VA_ARGS__);                                         \
-    return ref;                                                                                                \
-  }                                                                                                            \
-  }                                                                                                            \
-  TEST(Inverse, NAME##RandomFullDouble) {                                                                      \
-    check_random_full<NAME##_inverse_tables, NAME::f64::mv, INVERSE_FULL_##FULL(NAME::f64)>(NAME##_inverse_reference()); \
-  }                                                                                                            \
-  TEST(Inverse, NAME##RandomFullFloat) {                                                                       \
-    check_random_full<NAME##_inverse_tables, NAME::f32::mv, INVERSE_FULL_##FULL(NAME::f32)>(NAME##_inverse_reference()); \
-  }                                                                                                            \
-  TEST(Inverse, NAME##Singular) {                                                                              \
-    check_singular<NAME##_inverse_tables, NAME::f64::mv, INVERSE_FULL_##FULL(NAME::f64), double>(               \
-        NAME##_inverse_reference(), I, S, C);                                                                  \
-    check_singular<NAME##_inverse_tables, NAME::f32::mv, INVERSE_FULL_##FULL(NAME::f32), float>(                \
-        NAME##_inverse_reference(), I, S, C);                                                                  \
+#define INVERSE_TESTS(NAME, I, S, C, FULL, ...)                                                   \
+  namespace {                                                                                     \
+  struct NAME##_inverse_tables {                                                                  \
+    static constexpr int dimension = NAME::dimension;                                             \
+    static constexpr const int* blade_at = NAME::blade_at;                                        \
+  };                                                                                              \
+  const Ref& NAME##_inverse_reference() {                                                         \
+    static const Ref ref(std::vector<std::vector<double>> __VA_ARGS__);                           \
+    return ref;                                                                                   \
+  }                                                                                               \
+  }                                                                                               \
+  TEST(Inverse, NAME##RandomFullDouble) {                                                         \
+    check_random_full<NAME##_inverse_tables, NAME::f64::mv, INVERSE_FULL_##FULL(NAME::f64)>(      \
+        NAME##_inverse_reference());                                                              \
+  }                                                                                               \
+  TEST(Inverse, NAME##RandomFullFloat) {                                                          \
+    check_random_full<NAME##_inverse_tables, NAME::f32::mv, INVERSE_FULL_##FULL(NAME::f32)>(      \
+        NAME##_inverse_reference());                                                              \
+  }                                                                                               \
+  TEST(Inverse, NAME##Singular) {                                                                 \
+    check_singular<NAME##_inverse_tables, NAME::f64::mv, INVERSE_FULL_##FULL(NAME::f64), double>( \
+        NAME##_inverse_reference(), I, S, C);                                                     \
+    check_singular<NAME##_inverse_tables, NAME::f32::mv, INVERSE_FULL_##FULL(NAME::f32), float>(  \
+        NAME##_inverse_reference(), I, S, C);                                                     \
   }
 
 // 3D: the zero metric, where 1 + u is invertible and u (null) is not.
@@ -151,16 +156,15 @@ INVERSE_TESTS(skew4, 0, 1, 1, full, {{1, 0.5, 0, 0}, {0.5, 2, 1.0 / 3, 0}, {0, 1
 // 11231 multiplications in the user basis, is checked against the reference
 // in generated_degenerate5_test.cpp; compiling it here too, in both float
 // types, would add the largest function of the tests twice more).
-INVERSE_TESTS(degenerate5, 0, 1, 1, none, {{1, 1, 0, 1, -2},
-    {1, 0, 1, 0, -3},
-    {0, 1, 1, 5, -3},
-    {1, 0, 5, 8, -11},
-    {-2, -3, -3, -11, 23.0 / 2}})
-INVERSE_TESTS(c3ga, 1, 1, 1, none, {{0, 0, 0, 0, -1}, {0, 1, 0, 0, 0}, {0, 0, 1, 0, 0}, {0, 0, 0, 1, 0}, {-1, 0, 0, 0, 0}})
+INVERSE_TESTS(degenerate5, 0, 1, 1, none,
+              {{1, 1, 0, 1, -2}, {1, 0, 1, 0, -3}, {0, 1, 1, 5, -3}, {1, 0, 5, 8, -11}, {-2, -3, -3, -11, 23.0 / 2}})
+INVERSE_TESTS(c3ga, 1, 1, 1, none,
+              {{0, 0, 0, 0, -1}, {0, 1, 0, 0, 0}, {0, 0, 1, 0, 0}, {0, 0, 0, 1, 0}, {-1, 0, 0, 0, 0}})
 // 6D: Gaussian elimination; a.a = 4, so 1 + a/2 is singular.
-INVERSE_TESTS(dense6, 0, 1, 0.5, none, {{4, 1, -5, -1, 2, -5.0 / 2},
-    {1, 2, 1.0 / 3, 1, -4, 4.0 / 3},
-    {-5, 1.0 / 3, -1.0 / 3, 4.0 / 3, -2, -1.0 / 2},
-    {-1, 1, 4.0 / 3, -4, 5.0 / 2, -4},
-    {2, -4, -2, 5.0 / 2, 4, 5.0 / 2},
-    {-5.0 / 2, 4.0 / 3, -1.0 / 2, -4, 5.0 / 2, 2}})
+INVERSE_TESTS(dense6, 0, 1, 0.5, none,
+              {{4, 1, -5, -1, 2, -5.0 / 2},
+               {1, 2, 1.0 / 3, 1, -4, 4.0 / 3},
+               {-5, 1.0 / 3, -1.0 / 3, 4.0 / 3, -2, -1.0 / 2},
+               {-1, 1, 4.0 / 3, -4, 5.0 / 2, -4},
+               {2, -4, -2, 5.0 / 2, 4, 5.0 / 2},
+               {-5.0 / 2, 4.0 / 3, -1.0 / 2, -4, 5.0 / 2, 2}})

@@ -32,7 +32,7 @@ TEST(Output, InterruptedWhileWritingLeavesNothingBehind) {
     std::ofstream(dir / "b.hpp") << "old";
     pid_t child = fork();
     ASSERT_GE(child, 0);
-    if (child == 0) {   // interrupted once the first of three files is complete
+    if (child == 0) {  // interrupted once the first of three files is complete
       gaigen::write_files({{dir / "a.hpp", "new a"}, {dir / "b.hpp", "new b"}, {dir / "c.hpp", "new c"}},
                           [signal] { std::raise(signal); });
       _exit(0);

@@ -15,18 +15,21 @@
 
 namespace {
 
-template <class Plane> Plane plane_of(double a, double b, double c, double d) {
+template <class Plane>
+Plane plane_of(double a, double b, double c, double d) {
   using F = decltype(Plane{}.e0);
   return Plane{F(d), F(a), F(b), F(c)};
 }
 
 // The point (x, y, z): the meet of the planes x' = x, y' = y, z' = z, which
 // is e123 + x e032 + y e013 + z e021 (e123 coordinate 1).
-template <class Plane> auto point_at(double x, double y, double z) {
+template <class Plane>
+auto point_at(double x, double y, double z) {
   return op(op(plane_of<Plane>(1, 0, 0, -x), plane_of<Plane>(0, 1, 0, -y)), plane_of<Plane>(0, 0, 1, -z));
 }
 
-template <class Plane, class Line, class Point> void check_join_and_meet(double tol) {
+template <class Plane, class Line, class Point>
+void check_join_and_meet(double tol) {
   std::mt19937 rng(2929);
   std::uniform_real_distribution<double> u(-2, 2);
   for (int trial = 0; trial < 50; ++trial) {
@@ -35,7 +38,7 @@ template <class Plane, class Line, class Point> void check_join_and_meet(double 
     const Point P = point_at<Plane>(p[0], p[1], p[2]), Q = point_at<Plane>(q[0], q[1], q[2]),
                 R = point_at<Plane>(s[0], s[1], s[2]);
     ASSERT_NEAR(P.e1_e2_e3, 1, tol);
-    ASSERT_NEAR(P.e0_e2_e3, -p[0], tol);   // e032 = -e023: the coordinate on e0^e2^e3 is -x
+    ASSERT_NEAR(P.e0_e2_e3, -p[0], tol);  // e032 = -e023: the coordinate on e0^e2^e3 is -x
     // The join of two points is the line through them, from P to Q: its
     // direction (e23, e31, e12) is Q - P, and both points lie on it (their
     // join with it, a plane, is zero).
@@ -77,13 +80,17 @@ template <class Plane, class Line, class Point> void check_join_and_meet(double 
 // e123, e0123), where the dual of the k-th element is the (15 - k)-th. In
 // pga3's blades: e0 <-> e123, e1 <-> e032 = -e023, e2 <-> e013 = -e031,
 // e3 <-> e021 = -e012, e01 <-> e23, e02 <-> e31 = -e13, e03 <-> e12, 1 <-> e0123.
-template <class MV> MV ganja_dual(const MV& a) {
+template <class MV>
+MV ganja_dual(const MV& a) {
   using F = decltype(a.get(0));
   namespace b = pga3::blade;
-  struct Pair { unsigned x, y; int sign; };
-  const Pair pairs[] = {{b::scalar, b::e0_e1_e2_e3, 1}, {b::e0, b::e1_e2_e3, 1}, {b::e1, b::e0_e2_e3, -1},
-                        {b::e2, b::e0_e1_e3, 1},          {b::e3, b::e0_e1_e2, -1}, {b::e0_e1, b::e2_e3, 1},
-                        {b::e0_e2, b::e1_e3, -1},         {b::e0_e3, b::e1_e2, 1}};
+  struct Pair {
+    unsigned x, y;
+    int sign;
+  };
+  const Pair pairs[] = {{b::scalar, b::e0_e1_e2_e3, 1}, {b::e0, b::e1_e2_e3, 1},  {b::e1, b::e0_e2_e3, -1},
+                        {b::e2, b::e0_e1_e3, 1},        {b::e3, b::e0_e1_e2, -1}, {b::e0_e1, b::e2_e3, 1},
+                        {b::e0_e2, b::e1_e3, -1},       {b::e0_e3, b::e1_e2, 1}};
   F full[16] = {};
   for (const Pair& p : pairs) {
     full[pga3::index_in_grade[p.y] + pga3::grade_start[pga3::grade_of_blade[p.y]]] = F(p.sign) * a.get(p.x);
@@ -94,7 +101,8 @@ template <class MV> MV ganja_dual(const MV& a) {
 
 // rp(a, b) = sign J(J(a) ^ J(b)) for a of grade r and b of grade s, with sign
 // (-1)^([r = 3] + [s = 3] + [r + s = 7]) (docs/spec-format.md).
-template <class MV> void check_against_ganja(double tol) {
+template <class MV>
+void check_against_ganja(double tol) {
   std::mt19937 rng(2930);
   std::uniform_real_distribution<double> u(-2, 2);
   for (int r = 0; r <= 4; ++r)

@@ -64,8 +64,9 @@ struct ProfileTest : ::testing::Test {
   // Compiles the program against the generation in gen, into gen/main.
   void build_program(const fs::path& gen) {
     std::ofstream(gen / "main.cpp") << program;
-    Outcome c = run_command(std::string(CXX_COMPILER) + " -std=c++20 -O0 -Wall -Wextra -Wshadow -Werror -I" + gen.string() + " " +
-                            (gen / "main.cpp").string() + " " + (gen / "prof.cpp").string() + " -o " + (gen / "main").string());
+    Outcome c = run_command(std::string(CXX_COMPILER) + " -std=c++20 -O0 -Wall -Wextra -Wshadow -Werror -I" +
+                            gen.string() + " " + (gen / "main.cpp").string() + " " + (gen / "prof.cpp").string() +
+                            " -o " + (gen / "main").string());
     EXPECT_EQ(c.status, 0) << c.output.substr(0, 3000);
   }
   // Builds the program against an instrumented generation and runs it; returns the profile.
@@ -101,7 +102,7 @@ TEST_F(ProfileTest, ProfileRecordsCallsFallbacksAndSuggestsSpecLines) {
   EXPECT_EQ(p.find("suggest function dual"), std::string::npos) << p;
   EXPECT_NE(p.find("generic 1 float e1^e2^e3\n"), std::string::npos) << p;
   EXPECT_NE(p.find("suggest function op bivector vector\n"), std::string::npos) << p;
-  EXPECT_NE(p.find("same 2 double vector e2 0x1p+1\n"), std::string::npos) << p;   // v = {1, 2, 3}, twice an argument
+  EXPECT_NE(p.find("same 2 double vector e2 0x1p+1\n"), std::string::npos) << p;  // v = {1, 2, 3}, twice an argument
   EXPECT_EQ(p.substr(p.size() - 4), "end\n");
 }
 
@@ -111,7 +112,7 @@ TEST_F(ProfileTest, RegenerationAddsFallbacksAndOnlyUsedKeepsWhatWasCalled) {
   ASSERT_EQ(added.status, 0) << added.output;
   EXPECT_NE(added.output.find("op(bivector, vector) ->"), std::string::npos) << added.output;
   EXPECT_NE(added.output.find("dual(bivector) ->"), std::string::npos);
-  EXPECT_NE(added.output.find("dual(grades_3) -> F"), std::string::npos) << added.output;   // @2, on @1's result type
+  EXPECT_NE(added.output.find("dual(grades_3) -> F"), std::string::npos) << added.output;  // @2, on @1's result type
   EXPECT_EQ(added.output.find("lc(vector, bivector)"), std::string::npos);
   // Two profiles merge: the union of their fallbacks.
   Outcome merged = gaigen("--profile " + one.string() + " --profile " + two.string() + " --summary");
@@ -125,7 +126,9 @@ TEST_F(ProfileTest, RegenerationAddsFallbacksAndOnlyUsedKeepsWhatWasCalled) {
   EXPECT_EQ(only.output.find("dual(bivector)"), std::string::npos);
   // The regenerated code runs the program without any fallback left.
   fs::path gen = dir / "regenerated";
-  ASSERT_EQ(gaigen("--instrument --profile " + one.string() + " --profile " + two.string() + " --out " + gen.string()).status, 0);
+  ASSERT_EQ(
+      gaigen("--instrument --profile " + one.string() + " --profile " + two.string() + " --out " + gen.string()).status,
+      0);
   build_program(gen);
   ASSERT_EQ(run_command("cd " + gen.string() + " && GAIGEN_PROFILE_OUT=again.profile ./main x").status, 0);
   EXPECT_EQ(read(gen / "again.profile").find("fallback "), std::string::npos) << read(gen / "again.profile");
@@ -149,36 +152,59 @@ int main() {
   return 0;
 }
 )";
-  Outcome c = run_command(std::string(CXX_COMPILER) + " -std=c++20 -O0 -Wall -Wextra -Werror -I" + gen.string() + " " +
-                          (gen / "lossy.cpp").string() + " " + (gen / "prof.cpp").string() + " -o " + (gen / "lossy").string());
+  Outcome c =
+      run_command(std::string(CXX_COMPILER) + " -std=c++20 -O0 -Wall -Wextra -Werror -I" + gen.string() + " " +
+                  (gen / "lossy.cpp").string() + " " + (gen / "prof.cpp").string() + " -o " + (gen / "lossy").string());
   ASSERT_EQ(c.status, 0) << c.output.substr(0, 3000);
   Outcome r = run_command((gen / "lossy").string());
   EXPECT_EQ(r.output, "1 0 1\n");
 }
 
-struct BadProfile { const char* name; const char* text; const char* line_column; const char* message; };
+struct BadProfile {
+  const char* name;
+  const char* text;
+  const char* line_column;
+  const char* message;
+};
 
 const BadProfile bad_profiles[] = {
     {"empty", "", "1:1", "the profile is empty"},
     {"not a profile", "hello\n", "1:1", "not a gaigen profile"},
     {"old version", "gaigen-profile 1\nalgebra prof\n", "1:1", "the first line must be 'gaigen-profile 2'"},
-    {"other algebra", "gaigen-profile 2\nalgebra c3ga\n", "2:9", "the profile is of algebra 'c3ga', the spec of 'prof'"},
-    {"other spec", "gaigen-profile 2\nalgebra prof\nspec-hash fnv1a64:0000000000000000\n", "3:11", "from another version of the spec"},
+    {"other algebra", "gaigen-profile 2\nalgebra c3ga\n", "2:9",
+     "the profile is of algebra 'c3ga', the spec of 'prof'"},
+    {"other spec", "gaigen-profile 2\nalgebra prof\nspec-hash fnv1a64:0000000000000000\n", "3:11",
+     "from another version of the spec"},
     {"truncated", "gaigen-profile 2\nalgebra prof\nSPEC\ncalled 3 double gp vector vector\n", "4:1", "no 'end' line"},
-    {"malformed", "gaigen-profile 2\nalgebra prof\nSPEC\nfallbak 3 double gp vector vector\nend\n", "4:1", "unknown profile line 'fallbak'"},
-    {"unknown type", "gaigen-profile 2\nalgebra prof\nSPEC\nfallback 3 double @1 gp vector rotor\nend\n", "4:32", "unknown type 'rotor'"},
-    {"unknown function", "gaigen-profile 2\nalgebra prof\nSPEC\nfallback 3 double @1 wedge vector vector\nend\n", "4:22", "unknown function 'wedge'"},
-    {"bad count", "gaigen-profile 2\nalgebra prof\nSPEC\nfallback 3x double @1 gp vector vector\nend\n", "4:10", "count '3x' is not a number"},
-    {"count overflow", "gaigen-profile 2\nalgebra prof\nSPEC\nfallback 18446744073709551616 double @1 gp vector vector\nend\n", "4:10", "overflows 64 bits"},
-    {"bad id", "gaigen-profile 2\nalgebra prof\nSPEC\nfallback 3 double 1 gp vector vector\nend\n", "4:19", "'1' is not a fallback id"},
-    {"id twice", "gaigen-profile 2\nalgebra prof\nSPEC\nfallback 3 double @1 gp vector vector\nfallback 3 double @1 op vector vector\nend\n", "5:19",
-     "fallback @1 is defined twice (first at line 4)"},
-    {"unknown reference", "gaigen-profile 2\nalgebra prof\nSPEC\nfallback 3 double @1 dual @9\nend\n", "4:27", "no fallback @9 in this profile"},
-    {"reference outside a fallback", "gaigen-profile 2\nalgebra prof\nSPEC\ncalled 3 double dual @1\nend\n", "4:22", "can only be an argument in a 'fallback' line"},
-    {"lossy of mv", "gaigen-profile 2\nalgebra prof\nSPEC\nlossy 3 double mv\nend\n", "4:16", "'mv' is not a specialized type"},
-    {"bad float", "gaigen-profile 2\nalgebra prof\nSPEC\ncalled 1 half gp vector vector\nend\n", "4:10", "float type 'half'"},
-    {"missing type", "gaigen-profile 2\nalgebra prof\nSPEC\ncalled 1 double gp vector\nend\n", "4:26", "the line is incomplete"},
-    {"before header", "gaigen-profile 2\ncalled 1 double gp vector vector\nend\n", "2:1", "before the profile's 'algebra' and 'spec-hash' lines"},
+    {"malformed", "gaigen-profile 2\nalgebra prof\nSPEC\nfallbak 3 double gp vector vector\nend\n", "4:1",
+     "unknown profile line 'fallbak'"},
+    {"unknown type", "gaigen-profile 2\nalgebra prof\nSPEC\nfallback 3 double @1 gp vector rotor\nend\n", "4:32",
+     "unknown type 'rotor'"},
+    {"unknown function", "gaigen-profile 2\nalgebra prof\nSPEC\nfallback 3 double @1 wedge vector vector\nend\n",
+     "4:22", "unknown function 'wedge'"},
+    {"bad count", "gaigen-profile 2\nalgebra prof\nSPEC\nfallback 3x double @1 gp vector vector\nend\n", "4:10",
+     "count '3x' is not a number"},
+    {"count overflow",
+     "gaigen-profile 2\nalgebra prof\nSPEC\nfallback 18446744073709551616 double @1 gp vector vector\nend\n", "4:10",
+     "overflows 64 bits"},
+    {"bad id", "gaigen-profile 2\nalgebra prof\nSPEC\nfallback 3 double 1 gp vector vector\nend\n", "4:19",
+     "'1' is not a fallback id"},
+    {"id twice",
+     "gaigen-profile 2\nalgebra prof\nSPEC\nfallback 3 double @1 gp vector vector\nfallback 3 double @1 op vector "
+     "vector\nend\n",
+     "5:19", "fallback @1 is defined twice (first at line 4)"},
+    {"unknown reference", "gaigen-profile 2\nalgebra prof\nSPEC\nfallback 3 double @1 dual @9\nend\n", "4:27",
+     "no fallback @9 in this profile"},
+    {"reference outside a fallback", "gaigen-profile 2\nalgebra prof\nSPEC\ncalled 3 double dual @1\nend\n", "4:22",
+     "can only be an argument in a 'fallback' line"},
+    {"lossy of mv", "gaigen-profile 2\nalgebra prof\nSPEC\nlossy 3 double mv\nend\n", "4:16",
+     "'mv' is not a specialized type"},
+    {"bad float", "gaigen-profile 2\nalgebra prof\nSPEC\ncalled 1 half gp vector vector\nend\n", "4:10",
+     "float type 'half'"},
+    {"missing type", "gaigen-profile 2\nalgebra prof\nSPEC\ncalled 1 double gp vector\nend\n", "4:26",
+     "the line is incomplete"},
+    {"before header", "gaigen-profile 2\ncalled 1 double gp vector vector\nend\n", "2:1",
+     "before the profile's 'algebra' and 'spec-hash' lines"},
 };
 
 TEST_F(ProfileTest, BadProfilesAreLocatedErrorsAndLeaveTheOutputUntouched) {

@@ -57,7 +57,7 @@ TEST(ResultTypes, SyntheticTypesAreExactlyTheResultsBlades) {
     if (t == e.types.end() || !t->synthetic) continue;
     for (const gaigen::Terms& field : f.result_fields)
       EXPECT_FALSE(field.empty()) << f.name << "(" << f.argument_types[0] << ", " << f.argument_types[1] << ") -> "
-                               << f.result_type;
+                                  << f.result_type;
   }
 }
 

@@ -7,7 +7,10 @@
 #include <cstdio>
 #include <string>
 
-struct Outcome { int status; std::string output; };
+struct Outcome {
+  int status;
+  std::string output;
+};
 
 inline Outcome run_command(const std::string& command) {
   Outcome r{-1, ""};

@@ -36,8 +36,12 @@ TEST(Runtime, RatioIsTheNearestFloat) {
   EXPECT_EQ((ratio_<double, std::numeric_limits<long long>::min(), 1>), -9223372036854775808.0);
 }
 
-struct vector_type { static constexpr const char* name = "vector"; };
-struct rotor_type { static constexpr const char* name = "rotor"; };
+struct vector_type {
+  static constexpr const char* name = "vector";
+};
+struct rotor_type {
+  static constexpr const char* name = "rotor";
+};
 
 TEST(Runtime, FallbacksCountPerSiteInTheSpecsWords) {
   reset_fallbacks();
@@ -64,12 +68,13 @@ TEST(Runtime, FallbacksCountPerSiteInTheSpecsWords) {
   EXPECT_EQ(fallback_total(), 0u);
 }
 
-template <class F> void check_grade_bits(bool (*range)(const F*, int, int)) {
+template <class F>
+void check_grade_bits(bool (*range)(const F*, int, int)) {
   const F c[] = {F(0), -F(0), F(1e-30), std::numeric_limits<F>::quiet_NaN()};
-  EXPECT_FALSE(range(c, 0, 2));    // +0 and -0 are zero
-  EXPECT_TRUE(range(c, 1, 3));     // a tiny value is not
-  EXPECT_TRUE(range(c, 3, 4));     // nor is a NaN
-  EXPECT_FALSE(range(c, 2, 2));    // an empty range
+  EXPECT_FALSE(range(c, 0, 2));  // +0 and -0 are zero
+  EXPECT_TRUE(range(c, 1, 3));   // a tiny value is not
+  EXPECT_TRUE(range(c, 3, 4));   // nor is a NaN
+  EXPECT_FALSE(range(c, 2, 2));  // an empty range
 }
 
 TEST(Runtime, GradeBitsTellZeroFromNonzero) {

@@ -26,7 +26,10 @@ const checks::Ref& pga_reference() {
   return ref;
 }
 
-template <class T> RMV ref_of(const T& x) { return checks::to_ref(to_mv(x), 16); }
+template <class T>
+RMV ref_of(const T& x) {
+  return checks::to_ref(to_mv(x), 16);
+}
 RMV ref_of(const pgau::f64::mv& x) { return checks::to_ref(x, 16); }
 
 double max_difference(const RMV& a, const RMV& b) {
@@ -46,15 +49,15 @@ pgau::f64::line random_line(std::mt19937& rng, double angle) {
 // ---- pgau: the spec ----
 
 TEST(pgau, SummaryShowsNoFallback) {
-  const Outcome r = run_command(std::string(GAIGEN_EXE) + " " + PGAU_SPEC + " --out " + TEST_TMP_DIR + "/pgau_summary --summary");
+  const Outcome r =
+      run_command(std::string(GAIGEN_EXE) + " " + PGAU_SPEC + " --out " + TEST_TMP_DIR + "/pgau_summary --summary");
   ASSERT_EQ(r.status, 0) << r.output;
-  for (const char* f : {"exp(line)", "log(motor)", "sqrt(motor)", "normalize(motor)", "cp(line, line)", "rp(point, point)",
-                        "complement(point)"})
+  for (const char* f : {"exp(line)", "log(motor)", "sqrt(motor)", "normalize(motor)", "cp(line, line)",
+                        "rp(point, point)", "complement(point)"})
     EXPECT_NE(r.output.find(f), std::string::npos) << f << " is not in the summary:\n" << r.output;
   EXPECT_EQ(r.output.find("not specialized"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("falls back"), std::string::npos) << r.output;
 }
-
 
 // ---- exp: the closed form against the two commuting parts' exponentials ----
 
@@ -64,13 +67,14 @@ TEST(pgau, SummaryShowsNoFallback) {
 // differences and sin(x) / x would cancel if taken naively.
 TEST(versor_calculus, ExpOfA4DRotationInTwoPlanes) {
   using h3ga::f64::mv;
-  const double cases[][2] = {{0.7, 0.7}, {0.7, 0.7 + 1e-9}, {0.7, 0.7 + 1e-5}, {1.3, 0.2}, {2.9, 0}, {1e-9, 3e-9},
-                             {1e-5, 1e-5}, {3.0, 3.0}, {0, 0}};
+  const double cases[][2] = {{0.7, 0.7},   {0.7, 0.7 + 1e-9}, {0.7, 0.7 + 1e-5}, {1.3, 0.2}, {2.9, 0},
+                             {1e-9, 3e-9}, {1e-5, 1e-5},      {3.0, 3.0},        {0, 0}};
   for (const auto& [a, b] : cases) {
     SCOPED_TRACE(std::to_string(a) + ", " + std::to_string(b));
     const mv e01 = to_mv(h3ga::f64::line{1, 0, 0, 0, 0, 0}), e23 = to_mv(h3ga::f64::line{0, 0, 0, 1, 0, 0});
     const mv B = add(scale(e01, a), scale(e23, b));
-    const mv expected = gp(add(mv(std::cos(a)), scale(e01, std::sin(a))), add(mv(std::cos(b)), scale(e23, std::sin(b))));
+    const mv expected =
+        gp(add(mv(std::cos(a)), scale(e01, std::sin(a))), add(mv(std::cos(b)), scale(e23, std::sin(b))));
     EXPECT_LE(max_difference(checks::to_ref(exp(B), 16), checks::to_ref(expected, 16)), 4e-16);
   }
 }
@@ -83,10 +87,13 @@ TEST(versor_calculus, ExpOfALorentzBivector) {
   for (const auto& [a, b] : cases) {
     SCOPED_TRACE(std::to_string(a) + ", " + std::to_string(b));
     const mv tx = to_mv(bivector{1, 0, 0, 0, 0, 0}), yz = to_mv(bivector{0, 0, 0, 1, 0, 0});
-    const mv expected = gp(add(mv(std::cosh(a)), scale(tx, std::sinh(a))), add(mv(std::cos(b)), scale(yz, std::sin(b))));
+    const mv expected =
+        gp(add(mv(std::cosh(a)), scale(tx, std::sinh(a))), add(mv(std::cos(b)), scale(yz, std::sin(b))));
     const double size = 1 + std::cosh(a);
-    EXPECT_LE(max_difference(checks::to_ref(to_mv(exp(bivector{a, 0, 0, b, 0, 0})), 16), checks::to_ref(expected, 16)), 4e-16 * size);
-    EXPECT_LE(max_difference(checks::to_ref(exp(add(scale(tx, a), scale(yz, b))), 16), checks::to_ref(expected, 16)), 4e-16 * size);
+    EXPECT_LE(max_difference(checks::to_ref(to_mv(exp(bivector{a, 0, 0, b, 0, 0})), 16), checks::to_ref(expected, 16)),
+              4e-16 * size);
+    EXPECT_LE(max_difference(checks::to_ref(exp(add(scale(tx, a), scale(yz, b))), 16), checks::to_ref(expected, 16)),
+              4e-16 * size);
   }
 }
 
@@ -96,7 +103,7 @@ TEST(versor_calculus, ExpOfALineNearZero) {
   using namespace pgau::f64;
   const line L{1e-9, -2e-9, 3e-9, 0.5e-9, 1e-9, -1e-9};
   const RMV l = ref_of(L), expected = pga_reference().add(pga_reference().add(pga_reference().scalar(1), l),
-                                                        pga_reference().scale(pga_reference().gp(l, l), 0.5));
+                                                          pga_reference().scale(pga_reference().gp(l, l), 0.5));
   EXPECT_LE(max_difference(ref_of(exp(L)), expected), 1e-24 + 2e-16 * 1e-9);
   EXPECT_LE(max_difference(ref_of(exp(to_mv(L))), expected), 1e-24 + 2e-16 * 1e-9);
 }
@@ -149,7 +156,8 @@ TEST(versor_calculus, LogAtAnglesNearZero) {
 TEST(versor_calculus, LogOfANonVersorIsNaNInTheGeneric) {
   using namespace pgau::f64;
   const mv odd = to_mv(point{1, 2, 3, 1});
-  const mv not_versor = add(to_mv(motor{1, 0, 0, 0, 0.5, 0, 0, 0}), to_mv(motor{0, 0, 0, 0, 0, 0, 0, 0.7}));   // ~V V = 1.25 + 1.4 I
+  const mv not_versor =
+      add(to_mv(motor{1, 0, 0, 0, 0.5, 0, 0, 0}), to_mv(motor{0, 0, 0, 0, 0, 0, 0, 0.7}));  // ~V V = 1.25 + 1.4 I
   for (const mv& x : {odd, add(odd, mv(1.0))}) {
     EXPECT_TRUE(std::isnan(log(x).get(0)));
     EXPECT_TRUE(std::isnan(sqrt(x).get(0)));

@@ -62,7 +62,7 @@ struct Algebra::Cache {
   std::vector<double> Winv;
 
   std::mutex mutex;
-  std::unordered_map<std::string, Combo> reduced;     // word -> sorted words
+  std::unordered_map<std::string, Combo> reduced;    // word -> sorted words
   std::vector<std::optional<Combo>> word_products;   // sorted u * sorted v
   std::vector<std::optional<Combo>> blade_products;  // blade a * blade b
 
@@ -132,16 +132,14 @@ struct Algebra::Cache {
       for (std::size_t v = 0; v < N; ++v) {
         if (bw[v] == 0.0) continue;
         const double f = aw[u] * bw[v];
-        for (const auto& [word, c] :
-             word_product_locked(static_cast<unsigned>(u), static_cast<unsigned>(v)))
+        for (const auto& [word, c] : word_product_locked(static_cast<unsigned>(u), static_cast<unsigned>(v)))
           cw[word] += f * c;
       }
     }
     MV result(N, 0.0);
     for (std::size_t word = 0; word < N; ++word) {
       if (cw[word] == 0.0) continue;
-      for (std::size_t blade = 0; blade < N; ++blade)
-        result[blade] += Winv[blade * N + word] * cw[word];
+      for (std::size_t blade = 0; blade < N; ++blade) result[blade] += Winv[blade * N + word] * cw[word];
     }
     return result;
   }
@@ -165,11 +163,9 @@ Algebra::Algebra(std::vector<std::vector<double>> metric) : g_(std::move(metric)
   if (n_ > 8) throw std::invalid_argument("gaigen_ref::Algebra: dimension > 8");
   double scale = 0.0;
   for (const auto& row : g_) {
-    if (static_cast<int>(row.size()) != n_)
-      throw std::invalid_argument("gaigen_ref::Algebra: metric is not square");
+    if (static_cast<int>(row.size()) != n_) throw std::invalid_argument("gaigen_ref::Algebra: metric is not square");
     for (double x : row) {
-      if (!std::isfinite(x))
-        throw std::invalid_argument("gaigen_ref::Algebra: metric not finite");
+      if (!std::isfinite(x)) throw std::invalid_argument("gaigen_ref::Algebra: metric not finite");
       scale = std::max(scale, std::abs(x));
     }
   }
@@ -226,15 +222,13 @@ Algebra::Algebra(std::vector<std::vector<double>> metric) : g_(std::move(metric)
   //   word_w = blade_w - sum_{c != w} W[c][w] word_c     (c of lower grade)
   std::vector<std::size_t> order(N);
   for (std::size_t i = 0; i < N; ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t x, std::size_t y) { return grade_[x] < grade_[y]; });
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return grade_[x] < grade_[y]; });
   for (std::size_t w : order) {
     C.Winv[w * N + w] = 1.0;
     for (std::size_t c = 0; c < N; ++c) {
       const double f = C.W[c * N + w];
       if (c == w || f == 0.0) continue;
-      for (std::size_t blade = 0; blade < N; ++blade)
-        C.Winv[blade * N + w] -= f * C.Winv[blade * N + c];
+      for (std::size_t blade = 0; blade < N; ++blade) C.Winv[blade * N + w] -= f * C.Winv[blade * N + c];
     }
   }
 }
@@ -352,36 +346,35 @@ Algebra::MV Algebra::graded_product(const MV& a, const MV& b, GradeRule rule) co
       const int sb = grade_[j];
       int target = -1;
       switch (rule) {
-        case GradeRule::Outer: target = ra + sb; break;
-        case GradeRule::Left: target = (sb >= ra) ? sb - ra : -1; break;
-        case GradeRule::Right: target = (ra >= sb) ? ra - sb : -1; break;
-        case GradeRule::Scalar: target = 0; break;
+        case GradeRule::Outer:
+          target = ra + sb;
+          break;
+        case GradeRule::Left:
+          target = (sb >= ra) ? sb - ra : -1;
+          break;
+        case GradeRule::Right:
+          target = (ra >= sb) ? ra - sb : -1;
+          break;
+        case GradeRule::Scalar:
+          target = 0;
+          break;
         case GradeRule::Hestenes:
           target = (ra > 0 && sb > 0) ? std::abs(ra - sb) : -1;
           break;
       }
       if (target < 0 || target > n_) continue;
       const double f = a[i] * b[j];
-      for (const auto& [k, c] : cache_->blade_product_locked(static_cast<unsigned>(i),
-                                                             static_cast<unsigned>(j)))
+      for (const auto& [k, c] : cache_->blade_product_locked(static_cast<unsigned>(i), static_cast<unsigned>(j)))
         if (grade_[k] == target) r[k] += f * c;
     }
   }
   return r;
 }
 
-Algebra::MV Algebra::outer(const MV& a, const MV& b) const {
-  return graded_product(a, b, GradeRule::Outer);
-}
-Algebra::MV Algebra::lc(const MV& a, const MV& b) const {
-  return graded_product(a, b, GradeRule::Left);
-}
-Algebra::MV Algebra::rc(const MV& a, const MV& b) const {
-  return graded_product(a, b, GradeRule::Right);
-}
-double Algebra::scalar_product(const MV& a, const MV& b) const {
-  return graded_product(a, b, GradeRule::Scalar)[0];
-}
+Algebra::MV Algebra::outer(const MV& a, const MV& b) const { return graded_product(a, b, GradeRule::Outer); }
+Algebra::MV Algebra::lc(const MV& a, const MV& b) const { return graded_product(a, b, GradeRule::Left); }
+Algebra::MV Algebra::rc(const MV& a, const MV& b) const { return graded_product(a, b, GradeRule::Right); }
+double Algebra::scalar_product(const MV& a, const MV& b) const { return graded_product(a, b, GradeRule::Scalar)[0]; }
 Algebra::MV Algebra::hestenes_inner(const MV& a, const MV& b) const {
   return graded_product(a, b, GradeRule::Hestenes);
 }
@@ -445,7 +438,7 @@ void solve(std::vector<long double> L, std::vector<long double>& B, std::size_t 
     }
 }
 
-long double norm1(const std::vector<long double>& A, std::size_t N) {   // the largest column sum of |A|
+long double norm1(const std::vector<long double>& A, std::size_t N) {  // the largest column sum of |A|
   long double m = 0.0L;
   for (std::size_t j = 0; j < N; ++j) {
     long double s = 0.0L;
@@ -495,7 +488,7 @@ Algebra::MV Algebra::complement(const MV& a) const {
   const unsigned top = static_cast<unsigned>(size_ - 1);
   MV r = zero();
   for (unsigned b = 0; b <= top; ++b) {
-    const double sign = outer(basis_blade(b), basis_blade(top & ~b))[top];   // e_b ^ e_~b = sign I
+    const double sign = outer(basis_blade(b), basis_blade(top & ~b))[top];  // e_b ^ e_~b = sign I
     r[top & ~b] += a[b] * sign;
   }
   return r;
@@ -505,13 +498,15 @@ Algebra::MV Algebra::uncomplement(const MV& a) const {
   const unsigned top = static_cast<unsigned>(size_ - 1);
   MV r = zero();
   for (unsigned b = 0; b <= top; ++b) {
-    const double sign = complement(basis_blade(b))[top & ~b];   // complement(e_b) = sign e_~b, sign = +-1
+    const double sign = complement(basis_blade(b))[top & ~b];  // complement(e_b) = sign e_~b, sign = +-1
     r[b] += a[top & ~b] / sign;
   }
   return r;
 }
 
-Algebra::MV Algebra::regressive(const MV& a, const MV& b) const { return uncomplement(outer(complement(a), complement(b))); }
+Algebra::MV Algebra::regressive(const MV& a, const MV& b) const {
+  return uncomplement(outer(complement(a), complement(b)));
+}
 Algebra::MV Algebra::commutator(const MV& a, const MV& b) const { return scale(sub(gp(a, b), gp(b, a)), 0.5); }
 
 double Algebra::norm2(const MV& a) const { return scalar_product(a, reverse(a)); }
@@ -523,9 +518,7 @@ Algebra::MV Algebra::versor_inverse(const MV& a) const {
   return scale(reverse(a), 1.0 / n2);
 }
 
-Algebra::MV Algebra::apply_versor(const MV& V, const MV& X) const {
-  return gp(gp(V, X), inverse_general(V));
-}
+Algebra::MV Algebra::apply_versor(const MV& V, const MV& X) const { return gp(gp(V, X), inverse_general(V)); }
 
 // exp in long double, up to 6 dimensions: the products from the basis blades'
 // products (the table of structure constants, nonzeros only), the Taylor
@@ -533,7 +526,10 @@ Algebra::MV Algebra::apply_versor(const MV& V, const MV& X) const {
 // the reference is more accurate than the double functions it checks.
 static Algebra::MV exp_long_double(const Algebra& alg, const Algebra::MV& a) {
   const int n = alg.size();
-  struct Term { int i, j, k; long double c; };
+  struct Term {
+    int i, j, k;
+    long double c;
+  };
   std::vector<Term> table;
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
@@ -546,7 +542,7 @@ static Algebra::MV exp_long_double(const Algebra& alg, const Algebra::MV& a) {
     for (const Term& t : table) r[t.k] += t.c * x[t.i] * y[t.j];
     return r;
   };
-  long double opnorm = 0;   // the induced 1-norm of the left multiplication, as in exp
+  long double opnorm = 0;  // the induced 1-norm of the left multiplication, as in exp
   for (int j = 0; j < n; ++j) {
     long double s = 0;
     for (const Term& t : table)
@@ -612,9 +608,7 @@ Algebra::MV Algebra::normalize(const MV& a) const {
 }
 
 // ---- low-level access ------------------------------------------------------
-Algebra::MV Algebra::blade_product(unsigned a, unsigned b) const {
-  return gp(basis_blade(a), basis_blade(b));
-}
+Algebra::MV Algebra::blade_product(unsigned a, unsigned b) const { return gp(basis_blade(a), basis_blade(b)); }
 
 Algebra::MV Algebra::blade_to_words(unsigned bitmap) const {
   basis_blade(bitmap);  // range check

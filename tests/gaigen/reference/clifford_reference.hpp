@@ -75,10 +75,10 @@ class Algebra {
   MV conjugate(const MV& a) const;   // (-1)^{k(k+1)/2} (reverse o involution)
 
   // ---- products --------------------------------------------------------
-  MV gp(const MV& a, const MV& b) const;     // geometric product
-  MV outer(const MV& a, const MV& b) const;  // sum <<a>_r <b>_s>_{r+s}
-  MV lc(const MV& a, const MV& b) const;     // sum_{s>=r} <<a>_r <b>_s>_{s-r}
-  MV rc(const MV& a, const MV& b) const;     // sum_{r>=s} <<a>_r <b>_s>_{r-s}
+  MV gp(const MV& a, const MV& b) const;                  // geometric product
+  MV outer(const MV& a, const MV& b) const;               // sum <<a>_r <b>_s>_{r+s}
+  MV lc(const MV& a, const MV& b) const;                  // sum_{s>=r} <<a>_r <b>_s>_{s-r}
+  MV rc(const MV& a, const MV& b) const;                  // sum_{r>=s} <<a>_r <b>_s>_{r-s}
   double scalar_product(const MV& a, const MV& b) const;  // <a b>_0
   // sum_{r,s>0} <<a>_r <b>_s>_{|r-s|}; grade-0 parts contribute nothing
   MV hestenes_inner(const MV& a, const MV& b) const;
@@ -98,8 +98,8 @@ class Algebra {
   // = I (the sign from outer() alone); uncomplement is its inverse map.
   MV complement(const MV& a) const;
   MV uncomplement(const MV& a) const;
-  MV regressive(const MV& a, const MV& b) const;   // uncomplement(complement(a) ^ complement(b))
-  MV commutator(const MV& a, const MV& b) const;   // (a b - b a) / 2
+  MV regressive(const MV& a, const MV& b) const;  // uncomplement(complement(a) ^ complement(b))
+  MV commutator(const MV& a, const MV& b) const;  // (a b - b a) / 2
 
   double norm2(const MV& a) const;  // scalar_product(a, reverse(a))
   double norm(const MV& a) const;   // sqrt(|norm2(a)|)

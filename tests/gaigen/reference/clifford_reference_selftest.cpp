@@ -282,9 +282,7 @@ TEST(CliffordReference, ContractionIdentities) {
 TEST(CliffordReference, ConformalPoints) {
   const Metric g = conformal();
   Algebra A(g);
-  auto point = [&](double x, double y, double z) {
-    return A.vector({1.0, x, y, z, 0.5 * (x * x + y * y + z * z)});
-  };
+  auto point = [&](double x, double y, double z) { return A.vector({1.0, x, y, z, 0.5 * (x * x + y * y + z * z)}); };
   const MV no = A.basis_blade(kNo), ni = A.basis_blade(kNi);
   EXPECT_TRUE(mv_near(A.gp(no, no), A.zero(), 0.0));
   EXPECT_TRUE(mv_near(A.gp(ni, ni), A.zero(), 0.0));
@@ -367,7 +365,8 @@ TEST(CliffordReference, Complement) {
     SCOPED_TRACE(name);
     Algebra A(g);
     for (unsigned b = 0; b < unsigned(A.size()); ++b)
-      EXPECT_TRUE(mv_near(A.outer(A.basis_blade(b), A.complement(A.basis_blade(b))), A.pseudoscalar(), 0.0)) << "blade " << b;
+      EXPECT_TRUE(mv_near(A.outer(A.basis_blade(b), A.complement(A.basis_blade(b))), A.pseudoscalar(), 0.0))
+          << "blade " << b;
     for (int trial = 0; trial < 3; ++trial) {
       const MV x = random_mv(A, rng), y = random_mv(A, rng);
       EXPECT_TRUE(mv_near(A.uncomplement(A.complement(x)), x, 0.0));
@@ -419,11 +418,9 @@ TEST(CliffordReference, ExpOfEuclideanBivectorIsRotor) {
     // R = exp(theta/2 e12): R e1 R^-1 = cos(theta) e1 - sin(theta) e2, i.e.
     // rotation by theta in the e2 -> e1 sense; exp(-theta/2 e12) rotates e1
     // towards e2.
-    EXPECT_TRUE(mv_near(A.apply_versor(R, e1),
-                        A.vector({std::cos(theta), -std::sin(theta), 0.0}), 1e-13));
+    EXPECT_TRUE(mv_near(A.apply_versor(R, e1), A.vector({std::cos(theta), -std::sin(theta), 0.0}), 1e-13));
     const MV Rm = A.exp(A.scale(e12, -theta / 2));
-    EXPECT_TRUE(mv_near(A.apply_versor(Rm, e1),
-                        A.vector({std::cos(theta), std::sin(theta), 0.0}), 1e-13));
+    EXPECT_TRUE(mv_near(A.apply_versor(Rm, e1), A.vector({std::cos(theta), std::sin(theta), 0.0}), 1e-13));
     EXPECT_TRUE(mv_near(A.apply_versor(R, e3), e3, 1e-13));
   }
   (void)e2;
