@@ -5,19 +5,19 @@
 #include <cstdio>
 #include <limits>
 
+#include "assets/detail/vec_ops.hpp"
+
 namespace rt::embree_bench {
 
 namespace {
 
 constexpr uint32_t kNone = 0xffffffffu;
 
-using V = std::array<double, 3>;
-V sub(const V& a, const V& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(const V& a, const V& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-V cross(const V& a, const V& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double norm(const V& a) { return std::sqrt(dot(a, a)); }
+using detail::cross;
+using detail::dot;
+using detail::length;
+using detail::madd;
+using detail::sub;
 
 // The ray against one triangle in double (no inside test): t and the signed
 // distance of the hit point to the triangle's boundary (negative outside).
@@ -28,11 +28,11 @@ struct EdgeProbe {
 
 EdgeProbe probe(const RayRecord& r, const MeshVertices& m, uint32_t tri) {
   const auto& ix = m.triangles[tri];
-  const V &p0 = m.positions[ix[0]], &p1 = m.positions[ix[1]], &p2 = m.positions[ix[2]];
-  V o{r.origin[0], r.origin[1], r.origin[2]}, d{r.direction[0], r.direction[1], r.direction[2]};
-  V e1 = sub(p1, p0), e2 = sub(p2, p0);
-  V N = cross(e1, e2);
-  double area2 = norm(N);
+  const Vec3d &p0 = m.positions[ix[0]], &p1 = m.positions[ix[1]], &p2 = m.positions[ix[2]];
+  Vec3d o{r.origin[0], r.origin[1], r.origin[2]}, d{r.direction[0], r.direction[1], r.direction[2]};
+  Vec3d e1 = sub(p1, p0), e2 = sub(p2, p0);
+  Vec3d N = cross(e1, e2);
+  double area2 = length(N);
   EdgeProbe p;
   double dn = dot(d, N);
   if (!(std::abs(dn) > 1e-12 * area2)) {
@@ -40,12 +40,12 @@ EdgeProbe probe(const RayRecord& r, const MeshVertices& m, uint32_t tri) {
     return p;
   }
   p.t = dot(sub(p0, o), N) / dn;
-  V q{o[0] + p.t * d[0], o[1] + p.t * d[1], o[2] + p.t * d[2]};
+  Vec3d q = madd(o, p.t, d);
   // Barycentric weights by sub-areas, then distance to each edge = weight x height.
   double b0 = dot(cross(sub(p1, q), sub(p2, q)), N) / (area2 * area2);
   double b1 = dot(cross(sub(p2, q), sub(p0, q)), N) / (area2 * area2);
   double b2 = 1 - b0 - b1;
-  double h0 = area2 / norm(sub(p2, p1)), h1 = area2 / norm(sub(p0, p2)), h2 = area2 / norm(e1);
+  double h0 = area2 / length(sub(p2, p1)), h1 = area2 / length(sub(p0, p2)), h2 = area2 / length(e1);
   p.edge_distance = std::min({b0 * h0, b1 * h1, b2 * h2});
   return p;
 }
@@ -99,8 +99,8 @@ Agreement compare(const std::vector<RayRecord>& rays, const std::vector<Answer>&
     const Answer& n = x_nearer ? x : y;
     const Answer& o = x_nearer ? y : x;
     EdgeProbe p = probe(r, geometry[n.face >> 24], n.face & 0xffffffu);
-    auto real = [&](const EdgeProbe& q, const Answer& a) {
-      return q.parallel || (q.edge_distance >= -tol.edge && std::abs(q.t - a.t) <= tol.t);
+    auto real = [&](const EdgeProbe& q, const Answer& answer) {
+      return q.parallel || (q.edge_distance >= -tol.edge && std::abs(q.t - answer.t) <= tol.t);
     };
     bool n_real = real(p, n);
     bool o_real = true;

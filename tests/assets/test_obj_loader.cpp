@@ -37,7 +37,7 @@ TEST(Obj, LoadsACubeAndTriangulates) {
   for (std::size_t v = 0; v < cube.positions.size(); ++v) {
     const Vec3d& p = cube.positions[v];
     const Vec3d from_centre{p[0] - 0.5, p[1] - 0.5, p[2] - 0.5};
-    EXPECT_GT(test::dot3(cube.normals[v], from_centre), 0);  // computed smooth normals face out
+    EXPECT_GT(detail::dot(cube.normals[v], from_centre), 0);  // computed smooth normals face out
     EXPECT_EQ(cube.uvs[v], (Vec2d{0, 0}));
   }
 }

@@ -8,8 +8,6 @@
 namespace rt {
 namespace {
 
-using test::dot3;
-
 TEST(Sphere, ClosedOutwardAndOnTheSurface) {
   const Mesh sphere = make_sphere(2.0, 12, 24);
   EXPECT_EQ(sphere.triangles.size(), 2u * 24 * (12 - 1));
@@ -17,12 +15,12 @@ TEST(Sphere, ClosedOutwardAndOnTheSurface) {
   test::expect_closed(sphere);
   for (std::size_t v = 0; v < sphere.positions.size(); ++v) {
     const Vec3d& p = sphere.positions[v];
-    EXPECT_NEAR(std::sqrt(dot3(p, p)), 2.0, 1e-12);
-    EXPECT_GT(dot3(sphere.normals[v], p), 0);
+    EXPECT_NEAR(detail::length(p), 2.0, 1e-12);
+    EXPECT_GT(detail::dot(sphere.normals[v], p), 0);
   }
   for (const auto& t : sphere.triangles) {
     const Vec3d& p = sphere.positions[t[0]];
-    EXPECT_GT(dot3(test::face_normal(sphere, t), p), 0);
+    EXPECT_GT(detail::dot(test::face_normal(sphere, t), p), 0);
   }
 }
 
@@ -41,7 +39,7 @@ TEST(Box, FlatShadedClosedAndOutward) {
   for (const auto& t : box.triangles) {
     const Vec3d n = test::face_normal(box, t);
     const Vec3d& p = box.positions[t[0]];
-    EXPECT_GT(dot3(n, p), 0);
+    EXPECT_GT(detail::dot(n, p), 0);
     for (uint32_t v : t) EXPECT_EQ(box.normals[v], box.normals[t[0]]);  // flat
   }
 }

@@ -10,6 +10,7 @@
 #include <string>
 #include <unistd.h>
 
+#include "assets/detail/vec_ops.hpp"
 #include "assets/mesh.hpp"
 
 namespace rt::test {
@@ -71,24 +72,21 @@ inline void expect_closed(const Mesh& mesh) {
 
 inline Vec3d face_normal(const Mesh& mesh, const std::array<uint32_t, 3>& t) {
   const Vec3d &a = mesh.positions[t[0]], &b = mesh.positions[t[1]], &c = mesh.positions[t[2]];
-  const Vec3d e1{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  return {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+  return detail::cross(detail::sub(b, a), detail::sub(c, a));
 }
-
-inline double dot3(const Vec3d& a, const Vec3d& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 // Arrays consistent, normals unit, and each triangle's winding agreeing with
 // its vertex normals (counter-clockwise seen from the side they face).
 inline void expect_well_formed(const Mesh& mesh) {
   ASSERT_EQ(mesh.normals.size(), mesh.positions.size());
   ASSERT_EQ(mesh.uvs.size(), mesh.positions.size());
-  for (const Vec3d& n : mesh.normals) ASSERT_NEAR(std::sqrt(dot3(n, n)), 1.0, 1e-9);
+  for (const Vec3d& n : mesh.normals) ASSERT_NEAR(detail::length(n), 1.0, 1e-9);
   int disagreeing = 0;
   for (const auto& t : mesh.triangles) {
     for (uint32_t v : t) ASSERT_LT(v, mesh.positions.size());
     const Vec3d n = face_normal(mesh, t);
     for (uint32_t v : t)
-      if (dot3(n, mesh.normals[v]) <= 0) ++disagreeing;
+      if (detail::dot(n, mesh.normals[v]) <= 0) ++disagreeing;
   }
   EXPECT_EQ(disagreeing, 0) << "triangle windings against their vertex normals";
 }

@@ -17,6 +17,7 @@
 
 #include "../traversal_checks.hpp"
 #include "../motion_chains.hpp"
+#include "assets/detail/vec_ops.hpp"
 #include "models/ga3d.hpp"
 #include "models/la3d.hpp"
 
@@ -27,7 +28,13 @@ static_assert(rt::Model<rt::GA3D<double, e3ga::impl<double>::generic>>);
 static_assert(rt::Model<rt::GA3D<float, e3ga::impl<float>::specialized>>);
 static_assert(rt::Model<rt::GA3D<float, e3ga::impl<float>::generic>>);
 
-using V3 = std::array<double, 3>;
+using V3 = rt::Vec3d;
+using rt::detail::add;
+using rt::detail::cross;
+using rt::detail::dot;
+using rt::detail::length;
+using rt::detail::madd;
+using rt::detail::sub;
 
 template <class F_, class A_, bool Specialized>
 struct Config {
@@ -48,19 +55,12 @@ struct ConfigNames {
   }
 };
 
-double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double len(const V3& a) { return std::sqrt(dot(a, a)); }
-V3 crs(const V3& a, const V3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-V3 madd(const V3& a, double s, const V3& b) { return {a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]}; }
-
 template <class C>
 class GA3DvsLA3D : public ::testing::Test {
  protected:
-  using F = typename C::F;
-  using GA = typename C::GA;
-  using LA = typename C::LA;
+  using Scalar = typename C::F;
+  using Model = typename C::GA;
+  using Reference = typename C::LA;
   static constexpr double tol = C::tol;
 
   void SetUp() override { e3ga::reset_fallbacks(); }
@@ -73,14 +73,14 @@ class GA3DvsLA3D : public ::testing::Test {
     }
   }
 
-  std::mt19937_64 g{12345};
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(g); }
+  std::mt19937_64 rng{12345};
+  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
   V3 rpoint(double r = 5) { return {uniform(-r, r), uniform(-r, r), uniform(-r, r)}; }
   V3 runit() {
     std::normal_distribution<double> n;
     for (;;) {
-      V3 d{n(g), n(g), n(g)};
-      double l = len(d);
+      V3 d{n(rng), n(rng), n(rng)};
+      double l = length(d);
       if (l > 1e-3) return {d[0] / l, d[1] / l, d[2] / l};
     }
   }
@@ -90,29 +90,35 @@ class GA3DvsLA3D : public ::testing::Test {
     return m;
   }
 
-  static typename GA::Point gP(const V3& p) { return GA::point(F(p[0]), F(p[1]), F(p[2])); }
-  static typename LA::Point lP(const V3& p) { return LA::point(F(p[0]), F(p[1]), F(p[2])); }
-  static typename GA::Direction gD(const V3& p) { return GA::direction(F(p[0]), F(p[1]), F(p[2])); }
-  static typename LA::Direction lD(const V3& p) { return LA::direction(F(p[0]), F(p[1]), F(p[2])); }
+  static typename Model::Point gP(const V3& p) { return Model::point(Scalar(p[0]), Scalar(p[1]), Scalar(p[2])); }
+  static typename Reference::Point lP(const V3& p) {
+    return Reference::point(Scalar(p[0]), Scalar(p[1]), Scalar(p[2]));
+  }
+  static typename Model::Direction gD(const V3& p) {
+    return Model::direction(Scalar(p[0]), Scalar(p[1]), Scalar(p[2]));
+  }
+  static typename Reference::Direction lD(const V3& p) {
+    return Reference::direction(Scalar(p[0]), Scalar(p[1]), Scalar(p[2]));
+  }
 
   // The plane's normal b* and distance, in plain numbers.
-  static V3 normal(const typename GA::Plane& p) { return GA::coordinates(dual(p.b)); }
-  static V3 normal(const typename LA::Plane& p) { return LA::coordinates(p.n); }
+  static V3 normal(const typename Model::Plane& p) { return Model::coordinates(dual(p.b)); }
+  static V3 normal(const typename Reference::Plane& p) { return Reference::coordinates(p.n); }
 
   static void near(double ga, double la, double scale, const char* what, int i) {
     double s = std::max({1.0, scale, std::abs(la)});
     ASSERT_LE(std::abs(ga - la), tol * s) << what << " (case " << i << "): ga " << ga << " la " << la;
   }
   static void near3(const V3& ga, const V3& la, double scale, const char* what, int i) {
-    for (int k = 0; k < 3; ++k) near(ga[k], la[k], std::max(scale, len(la)), what, i);
+    for (int k = 0; k < 3; ++k) near(ga[k], la[k], std::max(scale, length(la)), what, i);
   }
 };
 TYPED_TEST_SUITE(GA3DvsLA3D, Configs, ConfigNames);
 
 // Equations (13)-(15): points, directions, lines and planes moved by R x R~ + t.
 TYPED_TEST(GA3DvsLA3D, TransformedPointsLinesPlanes) {
-  using GA = typename TestFixture::GA;
-  using LA = typename TestFixture::LA;
+  using GA = typename TypeParam::GA;
+  using LA = typename TypeParam::LA;
   for (int i = 0; i < 2000; ++i) {
     rt::Motion m = this->rmotion();
     auto Tg = GA::transform(m);
@@ -138,8 +144,8 @@ TYPED_TEST(GA3DvsLA3D, TransformedPointsLinesPlanes) {
 }
 
 TYPED_TEST(GA3DvsLA3D, PrimitivesFromCoordinates) {
-  using GA = typename TestFixture::GA;
-  using LA = typename TestFixture::LA;
+  using GA = typename TypeParam::GA;
+  using LA = typename TypeParam::LA;
   for (int i = 0; i < 2000; ++i) {
     V3 a = this->rpoint(), b = this->rpoint(), c = this->rpoint(), n = this->rpoint(2);
     this->near3(GA::coordinates(GA::line(this->gP(a), this->gP(b)).u),
@@ -151,7 +157,7 @@ TYPED_TEST(GA3DvsLA3D, PrimitivesFromCoordinates) {
     auto tg = GA::triangle(this->gP(a), this->gP(b), this->gP(c));
     auto tl = LA::triangle(this->lP(a), this->lP(b), this->lP(c));
     // The condition number of the face normal is about |e1| |e2| / |e1 x e2|.
-    double cond = len(madd(b, -1, a)) * len(madd(c, -1, a)) / len(crs(madd(b, -1, a), madd(c, -1, a)));
+    double cond = length(sub(b, a)) * length(sub(c, a)) / length(cross(sub(b, a), sub(c, a)));
     this->near3(this->normal(GA::plane_of(tg)), this->normal(LA::plane_of(tl)), cond, "face normal", i);
     this->near(GA::plane_of(tg).delta, LA::plane_of(tl).delta, 10 * cond, "face distance", i);
     V3 w{this->uniform(-1, 1), this->uniform(-1, 1), this->uniform(-1, 1)};
@@ -162,15 +168,15 @@ TYPED_TEST(GA3DvsLA3D, PrimitivesFromCoordinates) {
 
 // Equation (16) as the BSP uses it: crossing parameter and side.
 TYPED_TEST(GA3DvsLA3D, CrossingParameters) {
-  using GA = typename TestFixture::GA;
-  using LA = typename TestFixture::LA;
+  using GA = typename TypeParam::GA;
+  using LA = typename TypeParam::LA;
   for (int i = 0; i < 5000; ++i) {
     V3 a = this->rpoint(), b = this->rpoint(), at = this->rpoint(), n = this->runit();
     auto lg = GA::line(this->gP(a), this->gP(b));
     auto ll = LA::line(this->lP(a), this->lP(b));
     auto pg = GA::plane(this->gP(at), this->gD(n));
     auto pl = LA::plane(this->lP(at), this->lD(n));
-    rt::Crossing<typename TestFixture::F> cg = GA::cross(lg, pg), cl = LA::cross(ll, pl);
+    rt::Crossing<typename TypeParam::F> cg = GA::cross(lg, pg), cl = LA::cross(ll, pl);
     double un = std::abs(dot(LA::coordinates(ll.u), n));
     if (un < 1e-3) continue;  // ill-conditioned; the parallel case is tested below
     this->near(cg.t, cl.t, 20 / un, "crossing t", i);
@@ -183,14 +189,14 @@ TYPED_TEST(GA3DvsLA3D, CrossingParameters) {
 
 // Line-triangle: (16) and the barycentric inside test.
 TYPED_TEST(GA3DvsLA3D, TriangleHits) {
-  using F = typename TestFixture::F;
-  using GA = typename TestFixture::GA;
-  using LA = typename TestFixture::LA;
+  using F = typename TypeParam::F;
+  using GA = typename TypeParam::GA;
+  using LA = typename TypeParam::LA;
   int hits = 0, compared = 0;
   for (int i = 0; i < 5000; ++i) {
     V3 A = this->rpoint(), B = this->rpoint(), C = this->rpoint();
-    V3 e1 = madd(B, -1, A), e2 = madd(C, -1, A);
-    double area2 = len(crs(e1, e2));
+    V3 e1 = sub(B, A), e2 = sub(C, A);
+    double area2 = length(cross(e1, e2));
     if (area2 < 0.5) continue;  // keep the inside test well conditioned
     double w1 = this->uniform(-0.2, 1.0), w2 = this->uniform(-0.2, 1.0);
     V3 target = madd(madd(A, w1, e1), w2, e2);
@@ -212,7 +218,7 @@ TYPED_TEST(GA3DvsLA3D, TriangleHits) {
     ASSERT_EQ(okg, okl) << "case " << i << " margin " << margin;
     if (!okl) continue;
     ++hits;
-    double cond = 10 * len(e1) * len(e2) / area2 / un;
+    double cond = 10 * length(e1) * length(e2) / area2 / un;
     this->near(hg.t, hl.t, cond, "hit t", i);
     this->near(hg.b1, hl.b1, cond, "hit b1", i);
     this->near(hg.b2, hl.b2, cond, "hit b2", i);
@@ -227,12 +233,12 @@ TYPED_TEST(GA3DvsLA3D, TriangleHits) {
 
 // Line-sphere: (7)-(9).
 TYPED_TEST(GA3DvsLA3D, SphereIntervals) {
-  using F = typename TestFixture::F;
-  using GA = typename TestFixture::GA;
-  using LA = typename TestFixture::LA;
+  using F = typename TypeParam::F;
+  using GA = typename TypeParam::GA;
+  using LA = typename TypeParam::LA;
   int hits = 0;
   for (int i = 0; i < 5000; ++i) {
-    V3 c = this->rpoint(), a = this->rpoint(10), b = madd(c, 1, this->rpoint(3));
+    V3 c = this->rpoint(), a = this->rpoint(10), b = add(c, this->rpoint(3));
     double rho = this->uniform(0.2, 3);
     auto sg = GA::sphere(this->gP(c), F(rho));
     auto sl = LA::sphere(this->lP(c), F(rho));
@@ -241,14 +247,14 @@ TYPED_TEST(GA3DvsLA3D, SphereIntervals) {
     F g0 = 0, g1 = 0, l0 = 0, l1 = 0;
     bool okg = GA::intersect(lg, sg, g0, g1), okl = LA::intersect(ll, sl, l0, l1);
     // How far from tangent: 1 - dn^2, in plain numbers.
-    V3 u = LA::coordinates(ll.u), ac = madd(c, -1, a);
+    V3 u = LA::coordinates(ll.u), ac = sub(c, a);
     V3 dc = madd(ac, -dot(ac, u), u);
     double slack = 1 - dot(dc, dc) / (rho * rho);
     if (std::abs(slack) < 1e3 * this->tol) continue;  // the tangent case is tested below
     ASSERT_EQ(okg, okl) << "case " << i << " slack " << slack;
     if (!okl) continue;
     ++hits;
-    double cond = 20 * (1 + len(ac) * len(ac) / (rho * rho)) / std::sqrt(std::abs(slack));
+    double cond = 20 * (1 + length(ac) * length(ac) / (rho * rho)) / std::sqrt(std::abs(slack));
     this->near(g0, l0, cond, "sphere t0", i);
     this->near(g1, l1, cond, "sphere t1", i);
   }
@@ -257,9 +263,9 @@ TYPED_TEST(GA3DvsLA3D, SphereIntervals) {
 
 // Reflection (17), refraction (12) through n = b*, and the angles.
 TYPED_TEST(GA3DvsLA3D, ReflectedAndRefractedLines) {
-  using F = typename TestFixture::F;
-  using GA = typename TestFixture::GA;
-  using LA = typename TestFixture::LA;
+  using F = typename TypeParam::F;
+  using GA = typename TypeParam::GA;
+  using LA = typename TypeParam::LA;
   int refracted = 0, total_internal = 0;
   for (int i = 0; i < 5000; ++i) {
     V3 at = this->rpoint(), n = this->runit(), d = this->runit();
@@ -296,8 +302,8 @@ TYPED_TEST(GA3DvsLA3D, ReflectedAndRefractedLines) {
 }
 
 TYPED_TEST(GA3DvsLA3D, Distances) {
-  using GA = typename TestFixture::GA;
-  using LA = typename TestFixture::LA;
+  using GA = typename TypeParam::GA;
+  using LA = typename TypeParam::LA;
   for (int i = 0; i < 2000; ++i) {
     V3 a = this->rpoint(), b = this->rpoint();
     this->near(GA::distance(this->gP(a), this->gP(b)), LA::distance(this->lP(a), this->lP(b)), 10, "distance", i);
@@ -308,9 +314,9 @@ TYPED_TEST(GA3DvsLA3D, Distances) {
 // ---- degenerate and near-degenerate cases: 3D LA's verdict ----
 
 TYPED_TEST(GA3DvsLA3D, LineParallelToAPlane) {
-  using F = typename TestFixture::F;
-  using GA = typename TestFixture::GA;
-  using LA = typename TestFixture::LA;
+  using F = typename TypeParam::F;
+  using GA = typename TypeParam::GA;
+  using LA = typename TypeParam::LA;
   const F inf = std::numeric_limits<F>::infinity();
   for (double z : {1.0, -1.0, 0.0}) {
     for (int axis = 0; axis < 3; ++axis) {
@@ -321,8 +327,8 @@ TYPED_TEST(GA3DvsLA3D, LineParallelToAPlane) {
       // The BSP's splitting planes: through (2, 2, 2), normal +axis.
       auto pg = GA::plane(this->gP({2, 2, 2}), this->gD(n));
       auto pl = LA::plane(this->lP({2, 2, 2}), this->lD(n));
-      auto lg = GA::line(this->gP(q), this->gP(madd(q, 1, u)));
-      auto ll = LA::line(this->lP(q), this->lP(madd(q, 1, u)));
+      auto lg = GA::line(this->gP(q), this->gP(add(q, u)));
+      auto ll = LA::line(this->lP(q), this->lP(add(q, u)));
       auto cg = GA::cross(lg, pg), cl = LA::cross(ll, pl);
       EXPECT_EQ(cl.t, inf);
       EXPECT_EQ(cg.t, inf) << "axis " << axis << " side " << z;
@@ -341,9 +347,9 @@ TYPED_TEST(GA3DvsLA3D, LineParallelToAPlane) {
 }
 
 TYPED_TEST(GA3DvsLA3D, LineTangentToOrMissingASphere) {
-  using F = typename TestFixture::F;
-  using GA = typename TestFixture::GA;
-  using LA = typename TestFixture::LA;
+  using F = typename TypeParam::F;
+  using GA = typename TypeParam::GA;
+  using LA = typename TypeParam::LA;
   // Sphere of radius 2 around (1, 1, 1); lines along x at height 1 + y.
   for (double y : {2.0, 2.0 - 1e-3, 2.0 + 1e-3, 2.5, 10.0, 0.0, -2.0}) {
     V3 c{1, 1, 1}, a{-5, 1 + y, 1}, b{5, 1 + y, 1};
@@ -370,9 +376,9 @@ TYPED_TEST(GA3DvsLA3D, LineTangentToOrMissingASphere) {
 }
 
 TYPED_TEST(GA3DvsLA3D, TotalInternalReflection) {
-  using F = typename TestFixture::F;
-  using GA = typename TestFixture::GA;
-  using LA = typename TestFixture::LA;
+  using F = typename TypeParam::F;
+  using GA = typename TypeParam::GA;
+  using LA = typename TypeParam::LA;
   auto pg = GA::plane(this->gP({0, 0, 0}), this->gD({0, 0, 1}));
   auto pl = LA::plane(this->lP({0, 0, 0}), this->lD({0, 0, 1}));
   double eta = 1.5;  // glass to air
@@ -398,9 +404,9 @@ TYPED_TEST(GA3DvsLA3D, TotalInternalReflection) {
 }
 
 TYPED_TEST(GA3DvsLA3D, DegenerateTrianglesNeverHit) {
-  using F = typename TestFixture::F;
-  using GA = typename TestFixture::GA;
-  using LA = typename TestFixture::LA;
+  using F = typename TypeParam::F;
+  using GA = typename TypeParam::GA;
+  using LA = typename TypeParam::LA;
   const F inf = std::numeric_limits<F>::infinity();
   const std::array<std::array<V3, 3>, 3> cases{{{{{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}},    // collinear
                                                 {{{1, 2, 3}, {1, 2, 3}, {0, 1, 0}}},    // two corners equal
@@ -409,7 +415,7 @@ TYPED_TEST(GA3DvsLA3D, DegenerateTrianglesNeverHit) {
     auto tg = GA::triangle(this->gP(c[0]), this->gP(c[1]), this->gP(c[2]));
     auto tl = LA::triangle(this->lP(c[0]), this->lP(c[1]), this->lP(c[2]));
     for (int i = 0; i < 200; ++i) {
-      V3 target = madd(c[0], this->uniform(0, 1), madd(c[2], -1, c[0]));
+      V3 target = madd(c[0], this->uniform(0, 1), sub(c[2], c[0]));
       V3 from = madd(target, 3, this->runit());
       rt::TriangleHit<GA> hg;
       rt::TriangleHit<LA> hl;
@@ -424,7 +430,7 @@ TYPED_TEST(GA3DvsLA3D, DegenerateTrianglesNeverHit) {
 
 // compose and renormalize: R_B R_A and R / |R|.
 TYPED_TEST(GA3DvsLA3D, ComposedAndRenormalizedMotions) {
-  rt::test::expect_motion_chains<typename TestFixture::GA, typename TestFixture::LA>(TestFixture::tol);
+  rt::test::expect_motion_chains<typename TypeParam::GA, typename TypeParam::LA>(TestFixture::tol);
 }
 
 }  // namespace
@@ -432,10 +438,10 @@ TYPED_TEST(GA3DvsLA3D, ComposedAndRenormalizedMotions) {
 // The traversal form and the axis-plane crossing against 3D LA's,
 // and watertightness through shared edges and vertices (../traversal_checks.hpp).
 TYPED_TEST(GA3DvsLA3D, AxisCrossings) {
-  rt::test::expect_axis_crossings_match_la3d<typename TestFixture::GA>(10, TestFixture::tol);
+  rt::test::expect_axis_crossings_match_la3d<typename TypeParam::GA>(10, TestFixture::tol);
 }
-TYPED_TEST(GA3DvsLA3D, Lanes) { rt::test::expect_lanes_keep_every_hit<typename TestFixture::GA>(12, TestFixture::tol); }
+TYPED_TEST(GA3DvsLA3D, Lanes) { rt::test::expect_lanes_keep_every_hit<typename TypeParam::GA>(12, TestFixture::tol); }
 TYPED_TEST(GA3DvsLA3D, Watertight) {
-  using GA = typename TestFixture::GA;
+  using GA = typename TypeParam::GA;
   rt::test::expect_watertight<GA>(11, rt::test::watertight_jitters<typename GA::Scalar>());
 }

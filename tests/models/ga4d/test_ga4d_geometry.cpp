@@ -13,16 +13,20 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <random>
 
 #include "../traversal_checks.hpp"
 #include "core/model.hpp"
+#include "assets/detail/vec_ops.hpp"
 #include "models/ga4d.hpp"
 #include "models/la3d.hpp"
 
 namespace {
 
-using V3 = std::array<double, 3>;
+using V3 = rt::Vec3d;
+using rt::detail::cross;
+using rt::detail::length;
 using LA = rt::LA3D<double>;
 
 template <class M>
@@ -49,28 +53,25 @@ struct Ga {  // plain numbers out of a GA4D value, for comparison only
 };
 
 V3 la(const LA::Vec& v) { return {v.x, v.y, v.z}; }
-V3 cross3(const V3& a, const V3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
 
 template <class M>
 struct Fixture : ::testing::Test {
-  using F = typename M::Scalar;
-  static constexpr bool is_double = std::is_same_v<F, double>;
+  using Scalar = typename M::Scalar;
+  static constexpr bool is_double = std::is_same_v<Scalar, double>;
   static constexpr double tol = is_double ? 1e-9 : 2e-4;   // primitives, transformations
   static constexpr double tol2 = is_double ? 1e-9 : 1e-3;  // derived quantities
   std::mt19937 rng{12345};
-  double uni(double lo, double hi) { return double(F(std::uniform_real_distribution<double>(lo, hi)(rng))); }
+  double uni(double lo, double hi) { return double(Scalar(std::uniform_real_distribution<double>(lo, hi)(rng))); }
   V3 rnd(double r = 10) { return {uni(-r, r), uni(-r, r), uni(-r, r)}; }
   V3 rnd_unit() {
     for (;;) {
       V3 v = rnd(1);
-      double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-      if (n > 0.1 && n < 1) return {double(F(v[0] / n)), double(F(v[1] / n)), double(F(v[2] / n))};
+      double n = length(v);
+      if (n > 0.1 && n < 1) return {double(Scalar(v[0] / n)), double(Scalar(v[1] / n)), double(Scalar(v[2] / n))};
     }
   }
-  static typename M::Point gp(const V3& v) { return M::point(F(v[0]), F(v[1]), F(v[2])); }
-  static typename M::Direction gd(const V3& v) { return M::direction(F(v[0]), F(v[1]), F(v[2])); }
+  static typename M::Point gp(const V3& v) { return M::point(Scalar(v[0]), Scalar(v[1]), Scalar(v[2])); }
+  static typename M::Direction gd(const V3& v) { return M::direction(Scalar(v[0]), Scalar(v[1]), Scalar(v[2])); }
   static LA::Vec lv(const V3& v) { return {v[0], v[1], v[2]}; }
   static void near(double a, double b, double t, const char* what) {
     EXPECT_LE(std::abs(a - b), t * std::max(1.0, std::abs(b))) << what << ": " << a << " vs " << b;
@@ -83,7 +84,7 @@ struct Fixture : ::testing::Test {
   static void near_line(const typename M::Line& g, const LA::Line& l, double t, const char* what) {
     near(Ga<M>::p(g.r), la(l.q), t, what);
     near(Ga<M>::u(g), la(l.u), t, what);
-    near(Ga<M>::m(g), cross3(la(l.q), la(l.u)), t * 10, what);
+    near(Ga<M>::m(g), cross(la(l.q), la(l.u)), t * 10, what);
   }
   static void near_plane(const typename M::Plane& g, const LA::Plane& p, double t, const char* what) {
     near(Ga<M>::n(g), la(p.n), t, what);
@@ -306,7 +307,7 @@ TYPED_TEST(Fixture, TotalInternalReflection) {
   using M = TypeParam;
   using F = typename M::Scalar;
   // leaving glass (eta = 1.5) at 60 degrees from the normal: sin 60 * 1.5 > 1
-  F s = F(std::sin(60 * M_PI / 180)), c = F(std::cos(60 * M_PI / 180));
+  F s = F(std::sin(60 * std::numbers::pi / 180)), c = F(std::cos(60 * std::numbers::pi / 180));
   auto at = M::point(0, 0, 0);
   auto p = M::plane(at, M::direction(0, 0, 1));
   auto l = M::line(M::point(-s, 0, c), at);
@@ -318,7 +319,7 @@ TYPED_TEST(Fixture, TotalInternalReflection) {
   EXPECT_FALSE(LA::refract(LA::line({-double(s), 0, double(c)}, {0, 0, 0}), LA::plane({0, 0, 0}, {0, 0, 1}), {0, 0, 0},
                            1.5, lout));
   // at 30 degrees it refracts, away from the normal
-  auto l30 = M::line(M::point(-F(0.5), 0, F(std::cos(M_PI / 6))), at);
+  auto l30 = M::line(M::point(-F(0.5), 0, F(std::cos(std::numbers::pi / 6))), at);
   ASSERT_TRUE(M::refract(l30, p, at, F(1.5), out));
   V3 u = Ga<M>::u(out);
   EXPECT_NEAR(u[0], 0.75, 1e-5);

@@ -14,12 +14,14 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <random>
 #include <string>
 #include <type_traits>
 
 #include "../traversal_checks.hpp"
 #include "../motion_chains.hpp"
+#include "assets/detail/vec_ops.hpp"
 #include "models/ga5d.hpp"
 #include "models/la3d.hpp"
 
@@ -30,7 +32,14 @@ static_assert(rt::Model<rt::GA5D<double, c3ga::impl<double>::generic>>);
 static_assert(rt::Model<rt::GA5D<float, c3ga::impl<float>::specialized>>);
 static_assert(rt::Model<rt::GA5D<float, c3ga::impl<float>::generic>>);
 
-using V3 = std::array<double, 3>;
+using V3 = rt::Vec3d;
+using rt::detail::cross;
+using rt::detail::dot;
+using rt::detail::length;
+using rt::detail::madd;
+using rt::detail::normalized;
+using rt::detail::scale;
+using rt::detail::sub;
 
 template <class F_, class A_, bool Specialized>
 struct Config {
@@ -51,20 +60,12 @@ struct ConfigNames {
   }
 };
 
-double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double len(const V3& a) { return std::sqrt(dot(a, a)); }
-V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-V3 crs(const V3& a, const V3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-V3 madd(const V3& a, double s, const V3& b) { return {a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]}; }
-
 template <class C>
 class GA5DvsLA3D : public ::testing::Test {
  protected:
-  using F = typename C::F;
-  using GA = typename C::GA;
-  using LA = typename C::LA;
+  using Scalar = typename C::F;
+  using Model = typename C::GA;
+  using Reference = typename C::LA;
   static constexpr double tol = C::tol;
 
   void SetUp() override { c3ga::reset_fallbacks(); }
@@ -76,14 +77,14 @@ class GA5DvsLA3D : public ::testing::Test {
     }
   }
 
-  std::mt19937_64 g{2003};
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(g); }
+  std::mt19937_64 rng{2003};
+  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
   V3 rpoint(double r = 5) { return {uniform(-r, r), uniform(-r, r), uniform(-r, r)}; }
   V3 runit() {
     std::normal_distribution<double> n;
     for (;;) {
-      V3 d{n(g), n(g), n(g)};
-      double l = len(d);
+      V3 d{n(rng), n(rng), n(rng)};
+      double l = length(d);
       if (l > 1e-3) return {d[0] / l, d[1] / l, d[2] / l};
     }
   }
@@ -93,57 +94,63 @@ class GA5DvsLA3D : public ::testing::Test {
     return m;
   }
 
-  static typename GA::Point gP(const V3& p) { return GA::point(F(p[0]), F(p[1]), F(p[2])); }
-  static typename LA::Point lP(const V3& p) { return LA::point(F(p[0]), F(p[1]), F(p[2])); }
-  static typename GA::Direction gD(const V3& p) { return GA::direction(F(p[0]), F(p[1]), F(p[2])); }
-  static typename LA::Direction lD(const V3& p) { return LA::direction(F(p[0]), F(p[1]), F(p[2])); }
+  static typename Model::Point gP(const V3& p) { return Model::point(Scalar(p[0]), Scalar(p[1]), Scalar(p[2])); }
+  static typename Reference::Point lP(const V3& p) {
+    return Reference::point(Scalar(p[0]), Scalar(p[1]), Scalar(p[2]));
+  }
+  static typename Model::Direction gD(const V3& p) {
+    return Model::direction(Scalar(p[0]), Scalar(p[1]), Scalar(p[2]));
+  }
+  static typename Reference::Direction lD(const V3& p) {
+    return Reference::direction(Scalar(p[0]), Scalar(p[1]), Scalar(p[2]));
+  }
 
   // Plain numbers out of the conformal objects (test only).
   // A free vector d ^ e_inf = d_i ni^e_i: its e_i^ni coordinates are -d_i.
-  static V3 dir(const typename GA::Direction& d) {
+  static V3 dir(const typename Model::Direction& d) {
     return {-double(d.get(c3ga::blade::e1_ni)), -double(d.get(c3ga::blade::e2_ni)), -double(d.get(c3ga::blade::e3_ni))};
   }
   // A unit line l = e0 ^ u ^ e_inf + q ^ u ^ e_inf: u on e0^e_i^e_inf = -no^e_i^ni, and
   // q ^ u ^ e_inf = -(q x u) . (e2^e3^ni, e3^e1^ni, e1^e2^ni).
-  static V3 udir(const typename GA::Line& l) {
+  static V3 udir(const typename Model::Line& l) {
     return {-double(l.l.get(c3ga::blade::no_e1_ni)), -double(l.l.get(c3ga::blade::no_e2_ni)),
             -double(l.l.get(c3ga::blade::no_e3_ni))};
   }
-  static V3 moment(const typename GA::Line& l) {  // u x q for any point q on the line
+  static V3 moment(const typename Model::Line& l) {  // u x q for any point q on the line
     return {double(l.l.get(c3ga::blade::e2_e3_ni)), -double(l.l.get(c3ga::blade::e1_e3_ni)),
             double(l.l.get(c3ga::blade::e1_e2_ni))};
   }
-  static V3 normal(const typename GA::Plane& p) {
+  static V3 normal(const typename Model::Plane& p) {
     return {double(p.dual.get(c3ga::blade::e1)), double(p.dual.get(c3ga::blade::e2)),
             double(p.dual.get(c3ga::blade::e3))};
   }
-  static double delta(const typename GA::Plane& p) { return double(p.dual.get(c3ga::blade::ni)); }
-  static V3 normal(const typename LA::Plane& p) { return LA::coordinates(p.n); }
-  static double delta(const typename LA::Plane& p) { return double(p.delta); }
+  static double delta(const typename Model::Plane& p) { return double(p.dual.get(c3ga::blade::ni)); }
+  static V3 normal(const typename Reference::Plane& p) { return Reference::coordinates(p.n); }
+  static double delta(const typename Reference::Plane& p) { return double(p.delta); }
 
   static void near(double ga, double la, double scale, const char* what, int i) {
     double s = std::max({1.0, scale, std::abs(la)});
     ASSERT_LE(std::abs(ga - la), tol * s) << what << " (case " << i << "): ga " << ga << " la " << la;
   }
   static void near3(const V3& ga, const V3& la, double scale, const char* what, int i) {
-    for (int k = 0; k < 3; ++k) near(ga[k], la[k], std::max(scale, len(la)), what, i);
+    for (int k = 0; k < 3; ++k) near(ga[k], la[k], std::max(scale, length(la)), what, i);
   }
   // The GA line is the LA line: same reference point, same unit direction,
   // and its blade is that of the line through the reference point.
-  static void same_line(const typename GA::Line& lg, const typename LA::Line& ll, double scale, const char* what,
-                        int i) {
-    V3 q = LA::coordinates(ll.q), u = LA::coordinates(ll.u);
-    near3(GA::coordinates(lg.q), q, scale, what, i);
+  static void same_line(const typename Model::Line& lg, const typename Reference::Line& ll, double scale,
+                        const char* what, int i) {
+    V3 q = Reference::coordinates(ll.q), u = Reference::coordinates(ll.u);
+    near3(Model::coordinates(lg.q), q, scale, what, i);
     near3(udir(lg), u, 1, what, i);
-    near3(moment(lg), crs(u, q), scale, what, i);
+    near3(moment(lg), cross(u, q), scale, what, i);
   }
 };
 TYPED_TEST_SUITE(GA5DvsLA3D, Configs, ConfigNames);
 
 // Equations (49), (50) and the planes, spheres, triangles and blends built from coordinates.
 TYPED_TEST(GA5DvsLA3D, PrimitivesFromCoordinates) {
-  using GA = typename TestFixture::GA;
-  using LA = typename TestFixture::LA;
+  using GA = typename TypeParam::GA;
+  using LA = typename TypeParam::LA;
   for (int i = 0; i < 2000; ++i) {
     V3 a = this->rpoint(), b = this->rpoint(), c = this->rpoint(), n = this->rpoint(2);
     this->near3(GA::coordinates(this->gP(a)), a, 5, "point", i);
@@ -154,7 +161,7 @@ TYPED_TEST(GA5DvsLA3D, PrimitivesFromCoordinates) {
     this->near(this->delta(pg), this->delta(pl), 10, "plane distance", i);
     auto tg = GA::triangle(this->gP(a), this->gP(b), this->gP(c));
     auto tl = LA::triangle(this->lP(a), this->lP(b), this->lP(c));
-    double cond = len(sub(b, a)) * len(sub(c, a)) / len(crs(sub(b, a), sub(c, a)));
+    double cond = length(sub(b, a)) * length(sub(c, a)) / length(cross(sub(b, a), sub(c, a)));
     this->near3(this->normal(GA::plane_of(tg)), this->normal(LA::plane_of(tl)), cond, "face normal", i);
     this->near(this->delta(GA::plane_of(tg)), this->delta(LA::plane_of(tl)), 10 * cond, "face distance", i);
     V3 w{this->uniform(-1, 1), this->uniform(-1, 1), this->uniform(-1, 1)};
@@ -165,8 +172,8 @@ TYPED_TEST(GA5DvsLA3D, PrimitivesFromCoordinates) {
 
 // Equations (53)-(54): one versor V = T R moves points, directions, lines and planes.
 TYPED_TEST(GA5DvsLA3D, TransformedPointsLinesPlanes) {
-  using GA = typename TestFixture::GA;
-  using LA = typename TestFixture::LA;
+  using GA = typename TypeParam::GA;
+  using LA = typename TypeParam::LA;
   for (int i = 0; i < 2000; ++i) {
     rt::Motion m = this->rmotion();
     auto Tg = GA::transform(m);
@@ -196,8 +203,8 @@ TYPED_TEST(GA5DvsLA3D, TransformedPointsLinesPlanes) {
 // Line-plane (56) as the BSP uses it: crossing parameter and side; the
 // signed distance and the angle with the normal.
 TYPED_TEST(GA5DvsLA3D, CrossingParameters) {
-  using GA = typename TestFixture::GA;
-  using LA = typename TestFixture::LA;
+  using GA = typename TypeParam::GA;
+  using LA = typename TypeParam::LA;
   for (int i = 0; i < 5000; ++i) {
     V3 a = this->rpoint(), b = this->rpoint(), at = this->rpoint(), n = this->runit();
     auto lg = GA::line(this->gP(a), this->gP(b));
@@ -217,14 +224,14 @@ TYPED_TEST(GA5DvsLA3D, CrossingParameters) {
 
 // Line-triangle: the flat point (56)-(57) and the inside test by the edge planes.
 TYPED_TEST(GA5DvsLA3D, TriangleHits) {
-  using F = typename TestFixture::F;
-  using GA = typename TestFixture::GA;
-  using LA = typename TestFixture::LA;
+  using F = typename TypeParam::F;
+  using GA = typename TypeParam::GA;
+  using LA = typename TypeParam::LA;
   int hits = 0, compared = 0;
   for (int i = 0; i < 5000; ++i) {
     V3 A = this->rpoint(), B = this->rpoint(), C = this->rpoint();
     V3 e1 = sub(B, A), e2 = sub(C, A);
-    double area2 = len(crs(e1, e2));
+    double area2 = length(cross(e1, e2));
     if (area2 < 0.5) continue;  // keep the inside test well conditioned
     double w1 = this->uniform(-0.2, 1.0), w2 = this->uniform(-0.2, 1.0);
     V3 target = madd(madd(A, w1, e1), w2, e2);
@@ -241,7 +248,7 @@ TYPED_TEST(GA5DvsLA3D, TriangleHits) {
     bool g = GA::intersect(lg, tg, F(1e-3), tmax, hg), l = LA::intersect(ll, tl, F(1e-3), tmax, hl);
     // Skip verdicts decided by rounding: the weights near an edge, t near tmax.
     double margin = 1e-6 * (std::is_same_v<F, float> ? 1e4 : 1);
-    double tl_exact = len(sub(target, from));
+    double tl_exact = length(sub(target, from));
     bool edge = std::abs(w1) < margin || std::abs(w2) < margin || std::abs(1 - w1 - w2) < margin ||
                 std::abs(tl_exact - double(tmax)) < margin * 10;
     if (edge) continue;
@@ -249,7 +256,7 @@ TYPED_TEST(GA5DvsLA3D, TriangleHits) {
     ASSERT_EQ(g, l) << "verdict, case " << i << " w1 " << w1 << " w2 " << w2;
     if (!g) continue;
     ++hits;
-    double cond = len(e1) * len(e2) / area2;
+    double cond = length(e1) * length(e2) / area2;
     this->near(hg.t, hl.t, 10 / un, "t", i);
     this->near(hg.b1, hl.b1, 10 * cond / un, "b1", i);
     this->near(hg.b2, hl.b2, 10 * cond / un, "b2", i);
@@ -263,17 +270,17 @@ TYPED_TEST(GA5DvsLA3D, TriangleHits) {
 
 // Line-sphere (61)-(63): the point pair's square decides, its points bound the interval.
 TYPED_TEST(GA5DvsLA3D, SphereIntervals) {
-  using F = typename TestFixture::F;
-  using GA = typename TestFixture::GA;
-  using LA = typename TestFixture::LA;
+  using F = typename TypeParam::F;
+  using GA = typename TypeParam::GA;
+  using LA = typename TypeParam::LA;
   int hits = 0, misses = 0;
   for (int i = 0; i < 5000; ++i) {
     V3 c = this->rpoint(3), u = this->runit();
     double rho = this->uniform(0.2, 3);
     double d = this->uniform(0, 1.6) * rho;  // distance of the line from the centre
-    V3 side = crs(u, this->runit());
-    if (len(side) < 0.1) continue;
-    side = madd({0, 0, 0}, 1 / len(side), side);
+    V3 side = cross(u, this->runit());
+    if (length(side) < 0.1) continue;
+    side = normalized(side);
     V3 closest = madd(c, d, side);
     V3 from = madd(closest, -this->uniform(-6, 6), u);
     V3 to = madd(from, this->uniform(0.5, 3), u);
@@ -292,7 +299,7 @@ TYPED_TEST(GA5DvsLA3D, SphereIntervals) {
     }
     ++hits;
     // The half chord h = rho sqrt(1 - dn^2) is ill-conditioned near the tangent: dh ~ eps S^2 / h.
-    double S = len(sub(c, from)) + rho + 1, h = rho * std::sqrt(1 - dn * dn);
+    double S = length(sub(c, from)) + rho + 1, h = rho * std::sqrt(1 - dn * dn);
     this->near(g0, l0, S * S / h, "t0", i);
     this->near(g1, l1, S * S / h, "t1", i);
   }
@@ -302,15 +309,15 @@ TYPED_TEST(GA5DvsLA3D, SphereIntervals) {
 
 // Reflection (64) of the line itself, and refraction (65)-(66) through the normal line.
 TYPED_TEST(GA5DvsLA3D, ReflectedAndRefractedLines) {
-  using F = typename TestFixture::F;
-  using GA = typename TestFixture::GA;
-  using LA = typename TestFixture::LA;
+  using F = typename TypeParam::F;
+  using GA = typename TypeParam::GA;
+  using LA = typename TypeParam::LA;
   int refracted = 0, total_internal = 0;
   for (int i = 0; i < 5000; ++i) {
     V3 at = this->rpoint(), n = this->runit(), u = this->runit();
     if (std::abs(dot(u, n)) < 0.02) continue;
     V3 from = madd(at, -this->uniform(0.5, 6), u);
-    auto pg = GA::plane(this->gP(at), this->gD(madd({0, 0, 0}, this->uniform(0.5, 2), n)));  // n need not be unit
+    auto pg = GA::plane(this->gP(at), this->gD(scale(n, this->uniform(0.5, 2))));  // n need not be unit
     auto pl = LA::plane(this->lP(at), this->lD(n));
     auto lg = GA::line(this->gP(from), this->gP(at));
     auto ll = LA::line(this->lP(from), this->lP(at));
@@ -337,15 +344,15 @@ TYPED_TEST(GA5DvsLA3D, ReflectedAndRefractedLines) {
 }
 
 TYPED_TEST(GA5DvsLA3D, AnglesAndDistances) {
-  using GA = typename TestFixture::GA;
-  using LA = typename TestFixture::LA;
+  using GA = typename TypeParam::GA;
+  using LA = typename TypeParam::LA;
   for (int i = 0; i < 5000; ++i) {
     V3 a = this->rpoint(), b = this->rpoint(), c = this->rpoint(), d = this->rpoint();
     auto lg = GA::line(this->gP(a), this->gP(b)), mg = GA::line(this->gP(c), this->gP(d));
     auto ll = LA::line(this->lP(a), this->lP(b)), ml = LA::line(this->lP(c), this->lP(d));
     this->near(GA::cos_angle(lg, mg), LA::cos_angle(ll, ml), 1, "cos_angle(line, line)", i);
     // -2 X . Y = |x|^2 + |y|^2 - 2 x . y loses (|x|^2 + |y|^2) / d^2 in relative precision.
-    double dist = len(sub(a, b));
+    double dist = length(sub(a, b));
     this->near(GA::distance(this->gP(a), this->gP(b)), LA::distance(this->lP(a), this->lP(b)),
                (dot(a, a) + dot(b, b)) / (dist * dist), "distance", i);
   }
@@ -354,9 +361,9 @@ TYPED_TEST(GA5DvsLA3D, AnglesAndDistances) {
 // ---- degenerate and near-degenerate cases: the same verdict as 3D LA ----
 
 TYPED_TEST(GA5DvsLA3D, LineParallelToAPlane) {
-  using F = typename TestFixture::F;
-  using GA = typename TestFixture::GA;
-  using LA = typename TestFixture::LA;
+  using F = typename TypeParam::F;
+  using GA = typename TypeParam::GA;
+  using LA = typename TypeParam::LA;
   // Planes z = 1 (normal +z) and lines in z = const, directions in the xy plane.
   for (double z : {0.0, 0.5, 1.0, 2.0, -3.0}) {
     for (int i = 0; i < 50; ++i) {
@@ -381,9 +388,9 @@ TYPED_TEST(GA5DvsLA3D, LineParallelToAPlane) {
 }
 
 TYPED_TEST(GA5DvsLA3D, LineTangentToAndMissingASphere) {
-  using F = typename TestFixture::F;
-  using GA = typename TestFixture::GA;
-  using LA = typename TestFixture::LA;
+  using F = typename TypeParam::F;
+  using GA = typename TypeParam::GA;
+  using LA = typename TypeParam::LA;
   struct Case {
     V3 c;
     double rho;
@@ -412,13 +419,13 @@ TYPED_TEST(GA5DvsLA3D, LineTangentToAndMissingASphere) {
 }
 
 TYPED_TEST(GA5DvsLA3D, TotalInternalReflection) {
-  using F = typename TestFixture::F;
-  using GA = typename TestFixture::GA;
-  using LA = typename TestFixture::LA;
+  using F = typename TypeParam::F;
+  using GA = typename TypeParam::GA;
+  using LA = typename TypeParam::LA;
   // Leaving glass (eta = 1.5) at angles from the normal of 0..89 degrees: the critical angle is 41.8 degrees.
   for (int deg = 0; deg < 90; ++deg) {
     if (deg == 41 || deg == 42) continue;
-    double a = deg * 3.14159265358979323846 / 180;
+    double a = deg * std::numbers::pi / 180;
     V3 from{-std::sin(a), std::cos(a), 0};                           // coming down onto the plane y = 0 ...
     auto pg = GA::plane(this->gP({0, 0, 0}), this->gD({0, -1, 0}));  // ... through its negative side
     auto pl = LA::plane(this->lP({0, 0, 0}), this->lD({0, -1, 0}));
@@ -440,9 +447,9 @@ TYPED_TEST(GA5DvsLA3D, TotalInternalReflection) {
 // A line in the plane (no intersection point, the weight of p* . l is 0): the
 // normal line of (65) is taken through `at`, and (66) gives eq. (12)'s answer.
 TYPED_TEST(GA5DvsLA3D, RefractionOfALineInThePlane) {
-  using F = typename TestFixture::F;
-  using GA = typename TestFixture::GA;
-  using LA = typename TestFixture::LA;
+  using F = typename TypeParam::F;
+  using GA = typename TypeParam::GA;
+  using LA = typename TypeParam::LA;
   for (double eta : {0.5, 0.8, 0.99, 1.01, 1.5}) {
     V3 a{-1, 0, 2}, b{3, 0, -1}, at{1, 0, 0.5};  // in the plane y = 0
     auto pg = GA::plane(this->gP({0, 0, 0}), this->gD({0, 1, 0}));
@@ -457,8 +464,8 @@ TYPED_TEST(GA5DvsLA3D, RefractionOfALineInThePlane) {
 }
 
 TYPED_TEST(GA5DvsLA3D, DegenerateTriangleNeverHitsNorMakesNaN) {
-  using F = typename TestFixture::F;
-  using GA = typename TestFixture::GA;
+  using F = typename TypeParam::F;
+  using GA = typename TypeParam::GA;
   const std::array<V3, 3> degenerate[] = {
       {{{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}},  // collinear
       {{{1, 2, 3}, {1, 2, 3}, {4, 0, 1}}},  // a repeated corner
@@ -479,7 +486,7 @@ TYPED_TEST(GA5DvsLA3D, DegenerateTriangleNeverHitsNorMakesNaN) {
 
 // compose and renormalize: V_B V_A and V / sqrt(<V ~V>_0).
 TYPED_TEST(GA5DvsLA3D, ComposedAndRenormalizedMotions) {
-  rt::test::expect_motion_chains<typename TestFixture::GA, typename TestFixture::LA>(TestFixture::tol);
+  rt::test::expect_motion_chains<typename TypeParam::GA, typename TypeParam::LA>(TestFixture::tol);
 }
 
 }  // namespace
@@ -487,10 +494,10 @@ TYPED_TEST(GA5DvsLA3D, ComposedAndRenormalizedMotions) {
 // The traversal form and the axis-plane crossing against 3D LA's,
 // and watertightness through shared edges and vertices (../traversal_checks.hpp).
 TYPED_TEST(GA5DvsLA3D, AxisCrossings) {
-  rt::test::expect_axis_crossings_match_la3d<typename TestFixture::GA>(10, TestFixture::tol);
+  rt::test::expect_axis_crossings_match_la3d<typename TypeParam::GA>(10, TestFixture::tol);
 }
-TYPED_TEST(GA5DvsLA3D, Lanes) { rt::test::expect_lanes_keep_every_hit<typename TestFixture::GA>(12, TestFixture::tol); }
+TYPED_TEST(GA5DvsLA3D, Lanes) { rt::test::expect_lanes_keep_every_hit<typename TypeParam::GA>(12, TestFixture::tol); }
 TYPED_TEST(GA5DvsLA3D, Watertight) {
-  using GA = typename TestFixture::GA;
+  using GA = typename TypeParam::GA;
   rt::test::expect_watertight<GA>(11, rt::test::watertight_jitters<typename GA::Scalar>());
 }
