@@ -1,5 +1,6 @@
 #pragma once
-// Cases 2-8 of the stability suite: small seeded scenes and rays
+// Cases 2-8 of the stability suite (one file each in cases/, their shared
+// part in case_support.hpp, their list in cases.cpp): small seeded scenes and rays
 // at the edges of each computation, and long chains of motions, run through
 // every configuration and checked against the analytic answer (and the long
 // double reference where there is none). Each case reports counts per configuration and the
