@@ -33,6 +33,7 @@
 #include <thread>
 #include <vector>
 
+#include "assets/detail/vec_ops.hpp"
 #include "command.hpp"
 #include "core/bsp_build.hpp"
 #include "core/scene.hpp"
@@ -78,12 +79,13 @@ std::vector<RayRecord> view_rays(const std::vector<MeshVertices>& meshes, int w,
   for (int k = 0; k < 3; ++k) c[k] = (lo[k] + hi[k]) / 2, r += (hi[k] - lo[k]) * (hi[k] - lo[k]) / 4;
   r = std::sqrt(r);
   // Eye on (0.4, 0.5, 1) from the centre at 2.5 radii; right = up x back, up = back x right.
-  double back[3] = {0.4, 0.5, 1}, bl = std::hypot(back[0], back[1], back[2]);
+  Vec3d back{0.4, 0.5, 1};
+  const double bl = std::hypot(back[0], back[1], back[2]);
   for (double& x : back) x /= bl;
-  double right[3] = {back[2], 0, -back[0]}, rl = std::hypot(right[0], right[2]);
+  Vec3d right{back[2], 0, -back[0]};
+  const double rl = std::hypot(right[0], right[2]);
   for (double& x : right) x /= rl;
-  double up[3] = {back[1] * right[2] - back[2] * right[1], back[2] * right[0] - back[0] * right[2],
-                  back[0] * right[1] - back[1] * right[0]};
+  const Vec3d up = detail::cross(back, right);
   double eye[3], half = 0.45;  // tan of half the field of view: the box's sphere fills it
   for (int k = 0; k < 3; ++k) eye[k] = c[k] + 2.5 * r * back[k];
   std::vector<RayRecord> rays;
@@ -266,8 +268,8 @@ PixelsAndThreads pixels_and_threads(const std::vector<Engine>& engines, const Em
   return p;
 }
 
-std::string report(const std::vector<Engine>& engines, const std::vector<SizeRow>& sizes, const PixelsAndThreads& p) {
-  std::ostringstream md;
+// The title and how the figures were made.
+void write_method(std::ostream& md) {
   md << "# The cost curve: triangles, pixels, threads\n\n"
      << "Made by `build/bin/scaling --markdown docs/results/scaling.md --plot docs/results/scaling.png` "
         "(bench/scaling/scaling.cpp). Newell's teapot (`scenes/data/teapot.bpt`, 32 patches) tessellated at s "
@@ -283,6 +285,10 @@ std::string report(const std::vector<Engine>& engines, const std::vector<SizeRow
         "counts it (its BVH and its copies of the vertices and indices). Tree build 1 / 2 thr: the tree alone "
         "(`build_bsp<double>`, the same tree on both) and Embree's scene on a device of 1 and 2 threads, wall "
         "clock, median of 3. Tests and crossings per ray: 3dla double's counted traversal.\n\n";
+}
+
+// Per teapot size: the traversal counts, and per engine build, memory and rays/s.
+void write_triangles(std::ostream& md, const std::vector<Engine>& engines, const std::vector<SizeRow>& sizes) {
   md << "## Triangles (320x240 rays)\n\n| s | triangles | tests/ray | crossings/ray |";
   for (const auto& e : engines) md << " " << e.name << " build s | MB | B/tri | Mrays/s |";
   md << " tree build 1 thr s | 2 thr s | embree build 1 thr s | 2 thr s |\n|---:|---:|---:|---:|";
@@ -297,7 +303,10 @@ std::string report(const std::vector<Engine>& engines, const std::vector<SizeRow
     md << " " << fmt("%.3f", r.tree_s[0]) << " | " << fmt("%.3f", r.tree_s[1]) << " | " << fmt("%.3f", r.embree_s[0])
        << " | " << fmt("%.3f", r.embree_s[1]) << " |\n";
   }
-  // Growth: build / (n log2 n) and rays/s * log2 n over the sizes, for 3dla double and Embree.
+}
+
+// How well build / (n log2 n), build / n, rays/s x log2 n and rays/s stay constant over the sizes.
+void write_growth(std::ostream& md, const std::vector<Engine>& engines, const std::vector<SizeRow>& sizes) {
   md << "\nGrowth over the sizes (max ÷ min over the rows; 1 = exactly that law):\n\n"
      << "| engine | build ÷ (n log n) | build ÷ n | Mrays/s × log n | Mrays/s |\n|---|---:|---:|---:|---:|\n";
   for (std::size_t k = 0; k < engines.size(); ++k) {
@@ -308,6 +317,9 @@ std::string report(const std::vector<Engine>& engines, const std::vector<SizeRow
        << fmt("%.2f", spread(sizes, [&](const SizeRow& r) { return r.mrays[k] * lg(r); })) << " | "
        << fmt("%.2f", spread(sizes, [&](const SizeRow& r) { return r.mrays[k]; })) << " |\n";
   }
+}
+
+void write_pixels(std::ostream& md, const std::vector<Engine>& engines, const PixelsAndThreads& p) {
   md << "\n## Pixels (s = 8, " << p.triangles << " triangles, 1 thread), Mrays/s\n\n| engine |";
   for (const auto& wh : kResolutions) md << " " << wh[0] << "x" << wh[1] << " |";
   md << "\n|---|---:|---:|---:|---:|\n";
@@ -316,11 +328,23 @@ std::string report(const std::vector<Engine>& engines, const std::vector<SizeRow
     for (double v : p.by_res[k]) md << " " << fmt("%.3f", v) << " |";
     md << "\n";
   }
+}
+
+void write_threads(std::ostream& md, const std::vector<Engine>& engines, const PixelsAndThreads& p) {
   md << "\n## Threads (s = 8, 640x480), Mrays/s\n\n| engine | 1 thread | 2 threads | speed-up "
         "|\n|---|---:|---:|---:|\n";
   for (std::size_t k = 0; k < engines.size(); ++k)
     md << "| " << engines[k].name << " | " << fmt("%.3f", p.by_threads[k][0]) << " | "
        << fmt("%.3f", p.by_threads[k][1]) << " | " << fmt("%.2f", p.by_threads[k][1] / p.by_threads[k][0]) << " |\n";
+}
+
+std::string report(const std::vector<Engine>& engines, const std::vector<SizeRow>& sizes, const PixelsAndThreads& p) {
+  std::ostringstream md;
+  write_method(md);
+  write_triangles(md, engines, sizes);
+  write_growth(md, engines, sizes);
+  write_pixels(md, engines, p);
+  write_threads(md, engines, p);
   return md.str();
 }
 
