@@ -17,6 +17,7 @@
 
 #include "../traversal_checks.hpp"
 #include "../motion_chains.hpp"
+#include "../vs_la3d.hpp"
 #include "assets/detail/vec_ops.hpp"
 #include "models/ga3d.hpp"
 #include "models/la3d.hpp"
@@ -47,21 +48,13 @@ struct Config {
 using Configs = ::testing::Types<
     Config<double, e3ga::impl<double>::specialized, true>, Config<double, e3ga::impl<double>::generic, false>,
     Config<float, e3ga::impl<float>::specialized, true>, Config<float, e3ga::impl<float>::generic, false>>;
-struct ConfigNames {
-  template <class C>
-  static std::string GetName(int) {
-    return std::string(std::is_same_v<typename C::F, double> ? "double_" : "float_") +
-           (C::specialized ? "specialized" : "generic");
-  }
-};
 
 template <class C>
-class GA3DvsLA3D : public ::testing::Test {
+class GA3DvsLA3D : public rt::test::VsLA3D<C, 12345> {
  protected:
-  using Scalar = typename C::F;
-  using Model = typename C::GA;
-  using Reference = typename C::LA;
-  static constexpr double tol = C::tol;
+  using Base = rt::test::VsLA3D<C, 12345>;
+  using typename Base::Model;
+  using typename Base::Reference;
 
   void SetUp() override { e3ga::reset_fallbacks(); }
   void TearDown() override {
@@ -73,47 +66,11 @@ class GA3DvsLA3D : public ::testing::Test {
     }
   }
 
-  std::mt19937_64 rng{12345};
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
-  V3 rpoint(double r = 5) { return {uniform(-r, r), uniform(-r, r), uniform(-r, r)}; }
-  V3 runit() {
-    std::normal_distribution<double> n;
-    for (;;) {
-      V3 d{n(rng), n(rng), n(rng)};
-      double l = length(d);
-      if (l > 1e-3) return {d[0] / l, d[1] / l, d[2] / l};
-    }
-  }
-  rt::Motion rmotion() {
-    rt::Motion m = rt::Motion::rotation(runit(), uniform(-3.2, 3.2));
-    m.t = rpoint(4);
-    return m;
-  }
-
-  static typename Model::Point gP(const V3& p) { return Model::point(Scalar(p[0]), Scalar(p[1]), Scalar(p[2])); }
-  static typename Reference::Point lP(const V3& p) {
-    return Reference::point(Scalar(p[0]), Scalar(p[1]), Scalar(p[2]));
-  }
-  static typename Model::Direction gD(const V3& p) {
-    return Model::direction(Scalar(p[0]), Scalar(p[1]), Scalar(p[2]));
-  }
-  static typename Reference::Direction lD(const V3& p) {
-    return Reference::direction(Scalar(p[0]), Scalar(p[1]), Scalar(p[2]));
-  }
-
   // The plane's normal b* and distance, in plain numbers.
   static V3 normal(const typename Model::Plane& p) { return Model::coordinates(dual(p.b)); }
   static V3 normal(const typename Reference::Plane& p) { return Reference::coordinates(p.n); }
-
-  static void near(double ga, double la, double scale, const char* what, int i) {
-    double s = std::max({1.0, scale, std::abs(la)});
-    ASSERT_LE(std::abs(ga - la), tol * s) << what << " (case " << i << "): ga " << ga << " la " << la;
-  }
-  static void near3(const V3& ga, const V3& la, double scale, const char* what, int i) {
-    for (int k = 0; k < 3; ++k) near(ga[k], la[k], std::max(scale, length(la)), what, i);
-  }
 };
-TYPED_TEST_SUITE(GA3DvsLA3D, Configs, ConfigNames);
+TYPED_TEST_SUITE(GA3DvsLA3D, Configs, rt::test::ConfigNames);
 
 // Equations (13)-(15): points, directions, lines and planes moved by R x R~ + t.
 TYPED_TEST(GA3DvsLA3D, TransformedPointsLinesPlanes) {

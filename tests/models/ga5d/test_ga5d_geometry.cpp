@@ -21,6 +21,7 @@
 
 #include "../traversal_checks.hpp"
 #include "../motion_chains.hpp"
+#include "../vs_la3d.hpp"
 #include "assets/detail/vec_ops.hpp"
 #include "models/ga5d.hpp"
 #include "models/la3d.hpp"
@@ -52,21 +53,13 @@ struct Config {
 using Configs = ::testing::Types<
     Config<double, c3ga::impl<double>::specialized, true>, Config<double, c3ga::impl<double>::generic, false>,
     Config<float, c3ga::impl<float>::specialized, true>, Config<float, c3ga::impl<float>::generic, false>>;
-struct ConfigNames {
-  template <class C>
-  static std::string GetName(int) {
-    return std::string(std::is_same_v<typename C::F, double> ? "double_" : "float_") +
-           (C::specialized ? "specialized" : "generic");
-  }
-};
 
 template <class C>
-class GA5DvsLA3D : public ::testing::Test {
+class GA5DvsLA3D : public rt::test::VsLA3D<C, 2003> {
  protected:
-  using Scalar = typename C::F;
-  using Model = typename C::GA;
-  using Reference = typename C::LA;
-  static constexpr double tol = C::tol;
+  using Base = rt::test::VsLA3D<C, 2003>;
+  using typename Base::Model;
+  using typename Base::Reference;
 
   void SetUp() override { c3ga::reset_fallbacks(); }
   void TearDown() override {
@@ -75,34 +68,6 @@ class GA5DvsLA3D : public ::testing::Test {
       for (const auto& r : c3ga::fallback_report())
         if (r.count) ADD_FAILURE() << "fallback " << r.function << "(" << r.arguments << ") x" << r.count;
     }
-  }
-
-  std::mt19937_64 rng{2003};
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
-  V3 rpoint(double r = 5) { return {uniform(-r, r), uniform(-r, r), uniform(-r, r)}; }
-  V3 runit() {
-    std::normal_distribution<double> n;
-    for (;;) {
-      V3 d{n(rng), n(rng), n(rng)};
-      double l = length(d);
-      if (l > 1e-3) return {d[0] / l, d[1] / l, d[2] / l};
-    }
-  }
-  rt::Motion rmotion() {
-    rt::Motion m = rt::Motion::rotation(runit(), uniform(-3.2, 3.2));
-    m.t = rpoint(4);
-    return m;
-  }
-
-  static typename Model::Point gP(const V3& p) { return Model::point(Scalar(p[0]), Scalar(p[1]), Scalar(p[2])); }
-  static typename Reference::Point lP(const V3& p) {
-    return Reference::point(Scalar(p[0]), Scalar(p[1]), Scalar(p[2]));
-  }
-  static typename Model::Direction gD(const V3& p) {
-    return Model::direction(Scalar(p[0]), Scalar(p[1]), Scalar(p[2]));
-  }
-  static typename Reference::Direction lD(const V3& p) {
-    return Reference::direction(Scalar(p[0]), Scalar(p[1]), Scalar(p[2]));
   }
 
   // Plain numbers out of the conformal objects (test only).
@@ -128,24 +93,17 @@ class GA5DvsLA3D : public ::testing::Test {
   static V3 normal(const typename Reference::Plane& p) { return Reference::coordinates(p.n); }
   static double delta(const typename Reference::Plane& p) { return double(p.delta); }
 
-  static void near(double ga, double la, double scale, const char* what, int i) {
-    double s = std::max({1.0, scale, std::abs(la)});
-    ASSERT_LE(std::abs(ga - la), tol * s) << what << " (case " << i << "): ga " << ga << " la " << la;
-  }
-  static void near3(const V3& ga, const V3& la, double scale, const char* what, int i) {
-    for (int k = 0; k < 3; ++k) near(ga[k], la[k], std::max(scale, length(la)), what, i);
-  }
   // The GA line is the LA line: same reference point, same unit direction,
   // and its blade is that of the line through the reference point.
   static void same_line(const typename Model::Line& lg, const typename Reference::Line& ll, double scale,
                         const char* what, int i) {
     V3 q = Reference::coordinates(ll.q), u = Reference::coordinates(ll.u);
-    near3(Model::coordinates(lg.q), q, scale, what, i);
-    near3(udir(lg), u, 1, what, i);
-    near3(moment(lg), cross(u, q), scale, what, i);
+    Base::near3(Model::coordinates(lg.q), q, scale, what, i);
+    Base::near3(udir(lg), u, 1, what, i);
+    Base::near3(moment(lg), cross(u, q), scale, what, i);
   }
 };
-TYPED_TEST_SUITE(GA5DvsLA3D, Configs, ConfigNames);
+TYPED_TEST_SUITE(GA5DvsLA3D, Configs, rt::test::ConfigNames);
 
 // Equations (49), (50) and the planes, spheres, triangles and blends built from coordinates.
 TYPED_TEST(GA5DvsLA3D, PrimitivesFromCoordinates) {
