@@ -20,6 +20,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <numbers>
 #include <stdexcept>
 #include <vector>
 
@@ -85,7 +86,7 @@ class Renderer {
     const SceneDesc& d = scene.desc;
     eps_ = F(world_.radius * (sizeof(F) >= 8 ? 1e-7 : 1e-4));
     double aspect = double(s.width) / s.height;
-    tan_y_ = std::tan(d.camera.fov_degrees * 3.14159265358979323846 / 360);
+    tan_y_ = std::tan(d.camera.fov_degrees * std::numbers::pi / 360);
     tan_x_ = tan_y_ * aspect;
     ambient_ = Color(d.ambient);
     background_ = Color(d.background);
@@ -140,8 +141,8 @@ class Renderer {
   // thread cannot start.
   RayCounts prepass(int threads, const std::function<void(int)>& on_tile = {}) {
     replay_ = false;
-    RayCounts c =
-        for_tiles(threads, on_tile, nullptr, [&](const Tile& t, RayCounts& c) { prepass_tile(t, nullptr, c); });
+    RayCounts c = for_tiles(threads, on_tile, nullptr,
+                            [&](const Tile& t, RayCounts& counts) { prepass_tile(t, nullptr, counts); });
     replay_ = true;
     return c;
   }
