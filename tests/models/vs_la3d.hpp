@@ -1,5 +1,5 @@
 #pragma once
-// What the GA model tests against 3D LA share (tests/models/ga3d, ga5d): a
+// What the GA model tests against 3D LA share (each derives its fixture from it): a
 // configuration's name, and a fixture base with seeded random points, unit
 // vectors and motions, each model's primitives from the same double numbers,
 // and comparisons within the configuration's tolerance. C is a configuration:
