@@ -154,6 +154,6 @@ TEST_P(ThinLoop, RegenerationFromProfilesLeavesNoFallbackAndTheSameImages) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, ThinLoop, ::testing::ValuesIn(ga_models()),
-                         [](const auto& info) { return "m" + info.param.name; });
+                         [](const auto& param) { return "m" + param.param.name; });
 
 }  // namespace

@@ -324,7 +324,7 @@ TEST(RayPaths, RequestedOffTheCallingThread) {
   EXPECT_EQ(r->x, 32);
   EXPECT_TRUE(r->error.empty()) << r->error;
   EXPECT_EQ(r->paths.size(), rt::models().size());  // one per model of the registry
-  EXPECT_FALSE(s.take_ray_paths());  // handed over once
+  EXPECT_FALSE(s.take_ray_paths());                 // handed over once
   s.request_ray_paths(99, 0);
   for (int i = 0; i < 6000 && !(r = s.take_ray_paths()); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));

@@ -61,22 +61,22 @@ V3 cross3(const V3& a, const V3& b) {
 
 template <class M>
 struct Fixture : ::testing::Test {
-  using F = typename M::Scalar;
-  static constexpr bool is_double = std::is_same_v<F, double>;
+  using Scalar = typename M::Scalar;
+  static constexpr bool is_double = std::is_same_v<Scalar, double>;
   static constexpr double tol = is_double ? 1e-9 : 2e-4;   // primitives, transformations
   static constexpr double tol2 = is_double ? 1e-9 : 1e-3;  // derived quantities
   std::mt19937 rng{12345};
-  double uni(double lo, double hi) { return double(F(std::uniform_real_distribution<double>(lo, hi)(rng))); }
+  double uni(double lo, double hi) { return double(Scalar(std::uniform_real_distribution<double>(lo, hi)(rng))); }
   V3 rnd(double r = 10) { return {uni(-r, r), uni(-r, r), uni(-r, r)}; }
   V3 rnd_unit() {
     for (;;) {
       V3 v = rnd(1);
       double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-      if (n > 0.1 && n < 1) return {double(F(v[0] / n)), double(F(v[1] / n)), double(F(v[2] / n))};
+      if (n > 0.1 && n < 1) return {double(Scalar(v[0] / n)), double(Scalar(v[1] / n)), double(Scalar(v[2] / n))};
     }
   }
-  static typename M::Point gp(const V3& v) { return M::point(F(v[0]), F(v[1]), F(v[2])); }
-  static typename M::Direction gd(const V3& v) { return M::direction(F(v[0]), F(v[1]), F(v[2])); }
+  static typename M::Point gp(const V3& v) { return M::point(Scalar(v[0]), Scalar(v[1]), Scalar(v[2])); }
+  static typename M::Direction gd(const V3& v) { return M::direction(Scalar(v[0]), Scalar(v[1]), Scalar(v[2])); }
   static LA::Vec lv(const V3& v) { return {v[0], v[1], v[2]}; }
   static void near(double a, double b, double t, const char* what) {
     EXPECT_LE(std::abs(a - b), t * std::max(1.0, std::abs(b))) << what << ": " << a << " vs " << b;
