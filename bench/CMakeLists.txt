@@ -1,6 +1,10 @@
 # Google Benchmark microbenchmarks and report drivers.
-add_executable(bench_products products_bench.cpp)
-target_link_libraries(bench_products PRIVATE c3ga benchmark::benchmark)
+# bench_products: c3ga's products, and a PGA section on the spec a klein or
+# ganja.js user writes (tests/gaigen/specs/pgau.gaspec), generated here at
+# the build type's optimization.
+gaigen_add_algebra(TARGET pgau_bench SPEC ${PROJECT_SOURCE_DIR}/tests/gaigen/specs/pgau.gaspec FLOATS double)
+add_executable(bench_products products_bench.cpp products_pga.cpp)
+target_link_libraries(bench_products PRIVATE c3ga pgau_bench benchmark::benchmark)
 
 # gnuplot draws the plots at run time (Debian package gnuplot-nox, in deps.sh; bench/gnuplot.hpp).
 find_program(GNUPLOT_EXECUTABLE gnuplot)

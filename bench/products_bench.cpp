@@ -3,7 +3,8 @@
 // pre-generated seeded inputs: the products the paper names, the flat point and
 // point pair of the 5D GA model, and ga-benchmark's products of random
 // 1- and 2-blades (gp, op, lc for every pair of grades 1 and 2; a 2-blade is
-// the outer product of two random vectors, in a pointPair).
+// the outer product of two random vectors, in a pointPair); then the PGA
+// section (products_pga.cpp).
 // Run: build/bin/bench_products
 #include <benchmark/benchmark.h>
 
@@ -16,11 +17,15 @@
 #include <vector>
 
 #include "c3ga.hpp"
+#include "products_bench.hpp"
 
 namespace {
 
 using namespace c3ga::f64;
-constexpr int count = 1024;   // inputs cycled through, so no single value is folded
+using bench_products::count;
+using bench_products::generic;
+using bench_products::run;
+using bench_products::shifted;
 
 struct Inputs {
   std::vector<vector> vectors;
@@ -43,7 +48,7 @@ struct Inputs {
       q.ni = 0.5 * (q.e1 * q.e1 + q.e2 * q.e2 + q.e3 * q.e3);
       lines.push_back(op(op(p, q), niType{}));
       double nx = u(rng), ny = u(rng), nz = u(rng), n = std::sqrt(nx * nx + ny * ny + nz * nz);
-      planes.push_back(dualPlane{nx / n, ny / n, nz / n, u(rng)});   // p* = n + delta ni
+      planes.push_back(dualPlane{nx / n, ny / n, nz / n, u(rng)});  // p* = n + delta ni
       dualSphere s{u(rng), u(rng), u(rng), 0};                      // s* = c + 1/2 (c^2 - rho^2) ni
       s.ni = 0.5 * (s.e1 * s.e1 + s.e2 * s.e2 + s.e3 * s.e3 - 0.25);
       spheres.push_back(s);
@@ -56,27 +61,9 @@ struct Inputs {
     }
   }
 };
-const Inputs& inputs() { static const Inputs in; return in; }
-
-// Times op(a[i], b[i]) over the pre-generated input arrays.
-template <class A, class B, class Op> void run(benchmark::State& state, const std::vector<A>& a, const std::vector<B>& b, Op op) {
-  size_t i = 0;
-  for (auto _ : state) {
-    auto r = op(a[i], b[i]);
-    benchmark::DoNotOptimize(r);
-    i = (i + 1) % count;
-  }
-  state.SetItemsProcessed(state.iterations());
-}
-
-template <class T> std::vector<mv> generic(const std::vector<T>& v) {
-  std::vector<mv> out;
-  for (const T& x : v) out.push_back(to_mv(x));
-  return out;
-}
-template <class T> std::vector<T> shifted(std::vector<T> v) {
-  std::rotate(v.begin(), v.begin() + 1, v.end());
-  return v;
+const Inputs& inputs() {
+  static const Inputs in;
+  return in;
 }
 
 const auto gp_op = [](const auto& a, const auto& b) { return gp(a, b); };
@@ -85,11 +72,17 @@ const auto lc_op = [](const auto& a, const auto& b) { return lc(a, b); };
 const auto apply_op = [](const auto& v, const auto& x) { return apply_versor(v, x); };
 
 void VectorTimesVector_Specialized(benchmark::State& s) { run(s, inputs().vectors, shifted(inputs().vectors), gp_op); }
-void VectorTimesVector_Generic(benchmark::State& s) { run(s, generic(inputs().vectors), generic(shifted(inputs().vectors)), gp_op); }
+void VectorTimesVector_Generic(benchmark::State& s) {
+  run(s, generic(inputs().vectors), generic(shifted(inputs().vectors)), gp_op);
+}
 void RotorTimesRotor_Specialized(benchmark::State& s) { run(s, inputs().rotors, shifted(inputs().rotors), gp_op); }
-void RotorTimesRotor_Generic(benchmark::State& s) { run(s, generic(inputs().rotors), generic(shifted(inputs().rotors)), gp_op); }
+void RotorTimesRotor_Generic(benchmark::State& s) {
+  run(s, generic(inputs().rotors), generic(shifted(inputs().rotors)), gp_op);
+}
 void VersorAppliedToLine_Specialized(benchmark::State& s) { run(s, inputs().versors, inputs().lines, apply_op); }
-void VersorAppliedToLine_Generic(benchmark::State& s) { run(s, generic(inputs().versors), generic(inputs().lines), apply_op); }
+void VersorAppliedToLine_Generic(benchmark::State& s) {
+  run(s, generic(inputs().versors), generic(inputs().lines), apply_op);
+}
 
 // The paper's intersections: the flat point p* . l (eq. 56), the point pair s* . l (eq. 61).
 void FlatPoint_Specialized(benchmark::State& s) { run(s, inputs().planes, inputs().lines, lc_op); }
@@ -137,6 +130,7 @@ int main(int argc, char** argv) {
   register_blades("gp", gp_op);
   register_blades("op", op_op);
   register_blades("lc", lc_op);
+  bench_products::register_pga();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
