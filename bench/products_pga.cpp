@@ -61,7 +61,8 @@ void register_pga() {
   register_unary("sqrt_motor", motors, [](const auto& m) { return sqrt(m); });
   register_binary("point_rp_point", points, points, [](const auto& p, const auto& q) { return rp(p, q); });
   register_binary("motor_gp_motor", motors, motors, [](const auto& m, const auto& n) { return gp(m, n); });
-  register_binary("motor_to_point", motors, points, [](const auto& m, const auto& p) { return apply_unit_versor(m, p); });
+  register_binary("motor_to_point", motors, points,
+                  [](const auto& m, const auto& p) { return apply_unit_versor(m, p); });
 }
 
 }  // namespace bench_products
