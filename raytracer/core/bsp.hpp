@@ -21,6 +21,15 @@
 
 namespace rt {
 
+// Whether a hit at t on face f replaces the nearest so far (at best_t, on
+// best_face): it is nearer by more than `tie`, or within `tie` of it (one
+// surface) on a lower face. Faces are a tree's indices or the world's
+// packed ones.
+template <class F>
+constexpr bool replaces(F t, uint32_t f, F best_t, uint32_t best_face, F tie) {
+  return t < best_t - tie || f < best_face;
+}
+
 template <Model M>
 class Bsp {
  public:
@@ -75,7 +84,10 @@ class Bsp {
 
   // Nearest hit along `line` with tmin < t < best.t (best.t is the incoming
   // upper bound and, on return, the nearest hit's t). Triangles `skip` is
-  // ignored (the face a secondary ray leaves from). The traversal starts
+  // ignored (the face a secondary ray leaves from). Hits within tmin of each
+  // other are one surface (coincident faces, as real meshes have): of those
+  // the lower face wins, so that every model takes the same face whatever
+  // its rounding. The traversal starts
   // with the parameter interval [t0, t1] of the mesh's bounding sphere;
   // `axes` is M::axis_line(line) (computed once per line by the caller).
   bool nearest(const Line& line, const AxisLine<F>& axes, const Triangle* tris, F tmin, F t0, F t1, uint32_t skip,
@@ -154,12 +166,13 @@ class Bsp {
           for (int j = 0; j < n; ++j) four[j] = &forms_[ids[i + j]];
           for (unsigned keep = candidate_lanes(axes, four, n, window); keep; keep &= keep - 1) {
             uint32_t f = ids[i + std::countr_zero(keep)];
-            if (f == skip || !M::intersect(line, tris[f], tmin, best.t, h)) continue;
+            if (f == skip || !M::intersect(line, tris[f], tmin, reach(found, best.t, tmin), h)) continue;
+            if (!AnyHit && found && !replaces(h.t, f, best.t, face, tmin)) continue;
             best = h;
             face = f;
             found = true;
             if constexpr (AnyHit) return true;
-            window = lane_window(axes, extent_, tmin, best.t);
+            window = lane_window(axes, extent_, tmin, best.t + tmin);
           }
         }
       } else {
@@ -168,7 +181,8 @@ class Bsp {
         for (uint32_t i = 0; i < cnt; ++i) {
           uint32_t f = ids[i];
           if (f == skip) continue;
-          if (M::intersect(line, tris[f], tmin, best.t, h)) {
+          if (M::intersect(line, tris[f], tmin, reach(found, best.t, tmin), h)) {
+            if (!AnyHit && found && !replaces(h.t, f, best.t, face, tmin)) continue;
             best = h;
             face = f;
             found = true;
@@ -182,10 +196,13 @@ class Bsp {
         node = stack[top].node;
         lo = stack[top].lo;
         hi = stack[top].hi;
-      } while (best.t < lo);
+      } while (best.t + tmin < lo);
     }
     return found;
   }
+  // How far a hit may lie: the bound, and past the nearest hit so far by
+  // the tie tolerance (tmin).
+  static F reach(bool found, F t, F tmin) { return found ? t + tmin : t; }
 
   static constexpr int kStackSize = kBspStackSize;
   Box3 bounds_;

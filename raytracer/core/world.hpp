@@ -163,7 +163,9 @@ struct World {
   bool nearest(const Line& line, F tmin, uint32_t skip, TriangleHit<M>& hit, uint32_t& packed) const {
     return nearest(line, tmin, std::numeric_limits<F>::infinity(), skip, hit, packed);
   }
-  // The same, bounded: the nearest hit with tmin < t < tmax.
+  // The same, bounded: the nearest hit with tmin < t < tmax. Hits within
+  // tmin of each other are one surface, in one mesh or across meshes: the
+  // lower packed face wins (Bsp::nearest, replaces()).
   bool nearest(const Line& line, F tmin, F tmax, uint32_t skip, TriangleHit<M>& hit, uint32_t& packed) const {
     hit.t = tmax;
     bool found = false;
@@ -185,15 +187,18 @@ struct World {
     }
     if (n == 0) return false;
     const AxisLine<F> axes = M::axis_line(line);  // the traversal form, once per line
-    for (std::size_t i = 0; i < n && order[i].t0 < hit.t; ++i) {
+    TriangleHit<M> h;
+    for (std::size_t i = 0; i < n && order[i].t0 < (found ? hit.t + tmin : hit.t); ++i) {
       uint32_t k = order[i].k;
       const MeshData& md = meshes[k];
       uint32_t skip_face = face_mesh(skip) == k ? face_index(skip) : kNoFace;
       uint32_t f;
-      if (md.bsp.nearest(line, axes, md.tris.data(), tmin, order[i].t0, order[i].t1, skip_face, hit, f)) {
-        found = true;
-        packed = pack_face(k, f);
-      }
+      h.t = found ? hit.t + tmin : hit.t;
+      if (!md.bsp.nearest(line, axes, md.tris.data(), tmin, order[i].t0, order[i].t1, skip_face, h, f)) continue;
+      if (found && !replaces(h.t, pack_face(k, f), hit.t, packed, tmin)) continue;
+      hit = h;
+      packed = pack_face(k, f);
+      found = true;
     }
     return found;
   }

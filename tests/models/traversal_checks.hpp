@@ -9,14 +9,18 @@
 //    shared edges and vertices, jittered across them, must all hit it in the
 //    model's BSP (a miss is reported with whether brute force over the
 //    model's triangles misses it too: a leak of the tree or of the test);
-//  * the four-at-a-time filter of core/lanes.hpp (expect_lanes_keep_every_hit).
+//  * the four-at-a-time filter of core/lanes.hpp (expect_lanes_keep_every_hit);
+//  * coincident faces: the nearest hit is the lower face whatever the
+//    model's rounding (expect_coincident_faces_take_the_lower).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "assets/primitives.hpp"
@@ -201,6 +205,92 @@ void expect_lanes_keep_every_hit(uint64_t seed, double tol) {
     }
     EXPECT_GT(hits, 2000) << M::name;
   }
+}
+
+// Coincident faces, as real meshes have (a wall's two sides, a face written
+// twice): small random triangles, each given twice (the copy's corners
+// rotated and, every other time, reversed) at shuffled places in the mesh.
+// Rays from random origins at interior points of each: the model's BSP
+// finds the lower face of the nearest pair, the pair found in double by
+// brute force (within the tie tolerance tmin of the nearest hit).
+template <Model M>
+void expect_coincident_faces_take_the_lower(uint64_t seed) {
+  using F = typename M::Scalar;
+  // The renderer's tolerance (World::radius times 1e-7 or 1e-4) for the
+  // radius of the rays' origins, about 8; and the margin within which the
+  // model's rounding, not the tie rule, decides.
+  const double tie = 8 * (sizeof(F) >= 8 ? 1e-7 : 1e-4), margin = 20 * tie;
+  std::mt19937_64 g(seed);
+  std::uniform_real_distribution<double> u(-1, 1), w(0.1, 0.45);
+  std::normal_distribution<double> n;
+  const int pairs = 300;
+  std::vector<TriangleCorners> corners(2 * pairs);
+  std::vector<int> slot(2 * pairs);
+  for (int i = 0; i < 2 * pairs; ++i) slot[i] = i;
+  std::shuffle(slot.begin(), slot.end(), g);
+  for (int p = 0; p < pairs; ++p) {
+    std::array<double, 3> c{u(g), u(g), u(g)};
+    TriangleCorners t;
+    for (auto& v : t)
+      for (int k = 0; k < 3; ++k) v[k] = c[k] + 0.2 * n(g);
+    corners[slot[2 * p]] = t;
+    corners[slot[2 * p + 1]] = p % 2 ? TriangleCorners{t[1], t[2], t[0]} : TriangleCorners{t[2], t[1], t[0]};
+  }
+  auto pm = [](const std::array<double, 3>& p) { return M::point(F(p[0]), F(p[1]), F(p[2])); };
+  std::vector<typename M::Triangle> tris;
+  for (const auto& t : corners) tris.push_back(M::triangle(pm(t[0]), pm(t[1]), pm(t[2])));
+  Bsp<M> bsp;
+  bsp.build(corners, tris.data());
+  // The truth, in double by Cramer's rule: where the line o + t d crosses
+  // the triangle's plane, and the smallest of the three barycentric weights.
+  auto crossing = [](const TriangleCorners& c, const std::array<double, 3>& o, const std::array<double, 3>& d) {
+    std::array<double, 3> e1, e2, s;
+    for (int k = 0; k < 3; ++k) e1[k] = c[1][k] - c[0][k], e2[k] = c[2][k] - c[0][k], s[k] = o[k] - c[0][k];
+    auto det = [](const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& e) {
+      return a[0] * (b[1] * e[2] - b[2] * e[1]) - a[1] * (b[0] * e[2] - b[2] * e[0]) +
+             a[2] * (b[0] * e[1] - b[1] * e[0]);
+    };
+    std::array<double, 3> md{-d[0], -d[1], -d[2]};
+    double D = det(e1, e2, md), b1 = det(s, e2, md) / D, b2 = det(e1, s, md) / D, t = det(e1, e2, s) / D;
+    return std::pair{t, std::min({b1, b2, 1 - b1 - b2})};
+  };
+  const F inf = std::numeric_limits<F>::infinity();
+  int checked = 0;
+  for (int r = 0; r < 3000; ++r) {
+    const TriangleCorners& t = corners[std::size_t(r) % corners.size()];
+    double b1 = w(g), b2 = w(g);
+    std::array<double, 3> x, o, d;
+    for (int k = 0; k < 3; ++k) x[k] = t[0][k] + b1 * (t[1][k] - t[0][k]) + b2 * (t[2][k] - t[0][k]);
+    for (int k = 0; k < 3; ++k) o[k] = 4 * n(g), d[k] = x[k] - o[k];
+    const double dl = std::hypot(d[0], d[1], d[2]);  // t as a distance, as the models' is
+    for (double& dk : d) dk /= dl;
+    std::vector<std::pair<double, double>> cross;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const auto& c : corners) {
+      cross.push_back(crossing(c, o, d));
+      if (cross.back().first > 0 && cross.back().second >= 0) nearest = std::min(nearest, cross.back().first);
+    }
+    // The lower face of the nearest pair; a ray that passes within the
+    // margin of another face's edge in front of it, or crosses another
+    // face just behind it, is not a case.
+    uint32_t expected = kNoFace;
+    bool clear = true;
+    for (std::size_t f = 0; f < corners.size(); ++f) {
+      auto [tf, bf] = cross[f];
+      bool in_tie = bf >= 0 && std::abs(tf - nearest) <= 0.5 * tie;
+      if (in_tie && expected == kNoFace) expected = uint32_t(f);
+      if (!in_tie && tf > 0 && tf < nearest + margin && bf > -margin) clear = false;
+    }
+    if (expected == kNoFace || !clear) continue;
+    ++checked;
+    TriangleHit<M> best;
+    best.t = inf;
+    uint32_t face = kNoFace;
+    ASSERT_TRUE(bsp.nearest(M::line(pm(o), pm(x)), tris.data(), F(tie), -inf, inf, kNoFace, best, face))
+        << M::name << " ray " << r;
+    ASSERT_EQ(face, expected) << M::name << " ray " << r << ": t " << best.t << ", nearest " << nearest;
+  }
+  EXPECT_GT(checked, 2000) << M::name;
 }
 
 // The jitter scales each precision is held to.

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "../models/traversal_checks.hpp"
 #include "assets/primitives.hpp"
@@ -142,6 +143,8 @@ TEST(Bsp, AxisCrossingsFloat) { rt::test::expect_axis_crossings_match_la3d<rt::L
 TEST(Bsp, WatertightDouble) {
   rt::test::expect_watertight<rt::LA3D<double>>(11, rt::test::watertight_jitters<double>());
 }
+TEST(Bsp, CoincidentFacesDouble) { rt::test::expect_coincident_faces_take_the_lower<rt::LA3D<double>>(13); }
+TEST(Bsp, CoincidentFacesFloat) { rt::test::expect_coincident_faces_take_the_lower<rt::LA3D<float>>(13); }
 TEST(Bsp, WatertightFloat) { rt::test::expect_watertight<rt::LA3D<float>>(11, rt::test::watertight_jitters<float>()); }
 
 // The four-at-a-time filter (core/lanes.hpp) keeps every hit of 3D LA's own test.
@@ -265,6 +268,39 @@ TEST(Bsp, TreeHashTellsTreesApart) {
   EXPECT_NE(tree_hash(rt::build_bsp<double>(soup.corners, small, 2)), h);
   for (auto& c : soup.corners[1234]) c[0] += 20;
   EXPECT_NE(tree_hash(rt::build_bsp<double>(soup.corners, {}, 2)), h);
+}
+
+// Two meshes with the same faces (one sphere given twice, the second turned
+// a whole turn about a skew axis, so that its points differ by rounding):
+// every hit is the first mesh's, as the tie rule across meshes says
+// (World::nearest).
+TEST(World, CoincidentMeshesTakeTheLower) {
+  using M = rt::LA3D<double>;
+  auto object = [](const char* name, const char* turn) {
+    return std::string("object ") + name + "\n  sphere 1 12 16\n  material m\n" + turn +
+           "  translate 0.1 0.2 0.3\nend\n";
+  };
+  rt::LoadedScene scene =
+      rt::load_scene(rt::parse_scene("camera\n  position 0 0 5\n  look_at 0 0 0\nend\nlight\n  position 3 3 "
+                                     "3\nend\nmaterial m\n  diffuse 1 1 1\nend\n" +
+                                         object("a", "") + object("b", "  rotate 1 2 3 360\n"),
+                                     "twice.scene"));
+  rt::World<M> w(scene);
+  ASSERT_EQ(w.meshes.size(), 2u);
+  std::mt19937_64 g(22);
+  std::normal_distribution<double> n;
+  int hits = 0;
+  for (int i = 0; i < 5000; ++i) {
+    rt::Vec3d o = w.frame.point({4 * n(g), 4 * n(g), 4 * n(g)}),
+              x = w.frame.point({0.5 * n(g), 0.5 * n(g), 0.5 * n(g)});
+    rt::TriangleHit<M> best;
+    uint32_t face = rt::kNoFace;
+    if (!w.nearest(M::line(M::point(o[0], o[1], o[2]), M::point(x[0], x[1], x[2])), 1e-7, rt::kNoFace, best, face))
+      continue;
+    ++hits;
+    ASSERT_EQ(rt::face_mesh(face), 0u) << i;
+  }
+  EXPECT_GT(hits, 1000);
 }
 
 TEST(World, NearestMatchesBruteForceOverAllMeshes) {

@@ -351,6 +351,7 @@ TYPED_TEST(Fixture, DegenerateTriangles) {
 // and watertightness through shared edges and vertices (../traversal_checks.hpp).
 TYPED_TEST(Fixture, AxisCrossings) { rt::test::expect_axis_crossings_match_la3d<TypeParam>(10, TestFixture::tol2); }
 TYPED_TEST(Fixture, Lanes) { rt::test::expect_lanes_keep_every_hit<TypeParam>(12, TestFixture::tol2); }
+TYPED_TEST(Fixture, CoincidentFaces) { rt::test::expect_coincident_faces_take_the_lower<TypeParam>(13); }
 TYPED_TEST(Fixture, Watertight) {
   rt::test::expect_watertight<TypeParam>(11, rt::test::watertight_jitters<typename TypeParam::Scalar>());
 }

@@ -455,6 +455,9 @@ TYPED_TEST(GA5DvsLA3D, AxisCrossings) {
   rt::test::expect_axis_crossings_match_la3d<typename TypeParam::GA>(10, TestFixture::tol);
 }
 TYPED_TEST(GA5DvsLA3D, Lanes) { rt::test::expect_lanes_keep_every_hit<typename TypeParam::GA>(12, TestFixture::tol); }
+TYPED_TEST(GA5DvsLA3D, CoincidentFaces) {
+  rt::test::expect_coincident_faces_take_the_lower<typename TypeParam::GA>(13);
+}
 TYPED_TEST(GA5DvsLA3D, Watertight) {
   using GA = typename TypeParam::GA;
   rt::test::expect_watertight<GA>(11, rt::test::watertight_jitters<typename GA::Scalar>());

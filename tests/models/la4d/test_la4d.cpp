@@ -442,6 +442,7 @@ TYPED_TEST(LA4D, AxisCrossings) {
   rt::test::expect_axis_crossings_match_la3d<typename TestFixture::LA4>(10, TestFixture::tol);
 }
 TYPED_TEST(LA4D, Lanes) { rt::test::expect_lanes_keep_every_hit<typename TestFixture::LA4>(12, TestFixture::tol); }
+TYPED_TEST(LA4D, CoincidentFaces) { rt::test::expect_coincident_faces_take_the_lower<typename TestFixture::LA4>(13); }
 TYPED_TEST(LA4D, Watertight) {
   rt::test::expect_watertight<typename TestFixture::LA4>(11, rt::test::watertight_jitters<TypeParam>());
 }
