@@ -35,6 +35,14 @@
 //    u = (b - a) / |b - a| beside L = (a v b) / |a v b|. |a v b| is the norm
 //    of the line, the Euclidean distance |b - a| (an ideal point's own norm
 //    is 0 in the degenerate metric).
+//  * Joins of points far from the origin: a v b carries the moment a x b,
+//    of the size of |a| |b|, where the line needs only |a| |b - a|; its
+//    rounding grows with the square of the distance from the origin (and a
+//    v b v c's with the cube). Every join of two points is therefore taken
+//    as a v (b - a), a point with an ideal point (equal, as a v a = 0): the
+//    weights cancel exactly in b - a, and the moment's rounding stays
+//    linear in the distance, as 3D LA's is (each model in the scene's own
+//    coordinates: stability --world-frame).
 //  * Line-plane (P8), as a parameter (BSP crossing and triangle test). The
 //    meet of L = r v u with a is the point (a ^ r) u - (a ^ u) r (coefficients
 //    of I), of weight -(a ^ u): the point r + t u with
@@ -74,7 +82,7 @@
 //    n: the plane through the origin with normal n), made unit, minus
 //    (its meet with at) e0: the same plane moved to pass through at.
 //  * The cosine between two lines is -<L1 L2>_0 (their direction parts
-//    square to -1), the distance of two points |a v b|.
+//    square to -1), the distance of two points |a v (b - a)|.
 //  * A moved point comes back from M X ~M as a trivector of any weight
 //    (the generator cannot know M is unit); its Euclidean coordinates are
 //    read into a point, the weight taken as 1 (M is kept unit by normalize,
@@ -124,9 +132,10 @@ struct PGA4D {
   static Point point(F x, F y, F z) { return A::from(typename typed::point{x, y, z}); }              // (P2)
   static Direction direction(F x, F y, F z) { return A::from(typename typed::direction{x, y, z}); }  // (P3)
   static Line line(const Point& a, const Point& b) {
-    Blade2 l = rp(a, b);  // (P4) a v b
+    Direction d = sub(b, a);
+    Blade2 l = rp(a, d);  // (P4) a v b, as a v (b - a)
     F s = F(1) / F(norm(l));
-    return {a, scale(sub(b, a), s), scale(l, s)};
+    return {a, scale(d, s), scale(l, s)};
   }
   static Plane plane(const Point& at, const Direction& n) {
     auto a0 = uncomplement(n);  // the plane through the origin with normal n
@@ -135,7 +144,8 @@ struct PGA4D {
   }
   static Sphere sphere(const Point& c, F rho) { return {c, rho, rho * rho}; }
   static Triangle triangle(const Point& a, const Point& b, const Point& c) {
-    Plane p = rp(rp(a, b), c);  // (P1) a v b v c, normal (b - a) x (c - a)
+    Direction ab = sub(b, a), ac = sub(c, a);
+    Plane p = rp(rp(a, ab), ac);  // (P1) a v b v c, as a v (b - a) v (c - a): normal (b - a) x (c - a)
     F N = F(norm(p));
     Triangle tri;
     if (!(N > 0) || !std::isfinite(N)) {  // degenerate: the zero plane, which no line meets (t = 0/0)
@@ -146,8 +156,8 @@ struct PGA4D {
     F s = F(1) / N;
     tri.p = scale(p, s);
     Direction n = normal(tri.p);         // (P6) a I, unit
-    tri.w1 = rp(n, scale(rp(c, a), s));  // (P9) n v E1, E1 = (c v a) / |N|
-    tri.w2 = rp(n, scale(rp(a, b), s));  // n v E2, E2 = (a v b) / |N|
+    tri.w1 = rp(n, scale(rp(c, sub(a, c)), s));  // (P9) n v E1, E1 = (c v a) / |N|, as c v (a - c)
+    tri.w2 = rp(n, scale(rp(a, ab), s));         // n v E2, E2 = (a v b) / |N|, as a v (b - a)
     return tri;
   }
   static const Plane& plane_of(const Triangle& tri) { return tri.p; }
@@ -273,7 +283,7 @@ struct PGA4D {
   // ---- angles and distances ----
   static F cos_angle(const Line& l, const Plane& p) { return meet(p, l.u); }  // (P5) n . u
   static F cos_angle(const Line& a, const Line& b) { return -F(sp(a.l, b.l)); }
-  static F distance(const Point& a, const Point& b) { return F(norm(rp(a, b))); }
+  static F distance(const Point& a, const Point& b) { return F(norm(rp(a, sub(b, a)))); }  // |a v b|
   static F signed_distance(const Point& q, const Plane& p) { return meet(p, q); }  // (P5)
 
   static std::array<double, 3> coordinates(const Point& q) {
