@@ -155,7 +155,7 @@ struct PGA4D {
     }
     F s = F(1) / N;
     tri.p = scale(p, s);
-    Direction n = normal(tri.p);         // (P6) a I, unit
+    Direction n = normal(tri.p);                 // (P6) a I, unit
     tri.w1 = rp(n, scale(rp(c, sub(a, c)), s));  // (P9) n v E1, E1 = (c v a) / |N|, as c v (a - c)
     tri.w2 = rp(n, scale(rp(a, ab), s));         // n v E2, E2 = (a v b) / |N|, as a v (b - a)
     return tri;
@@ -284,7 +284,7 @@ struct PGA4D {
   static F cos_angle(const Line& l, const Plane& p) { return meet(p, l.u); }  // (P5) n . u
   static F cos_angle(const Line& a, const Line& b) { return -F(sp(a.l, b.l)); }
   static F distance(const Point& a, const Point& b) { return F(norm(rp(a, sub(b, a)))); }  // |a v b|
-  static F signed_distance(const Point& q, const Plane& p) { return meet(p, q); }  // (P5)
+  static F signed_distance(const Point& q, const Plane& p) { return meet(p, q); }          // (P5)
 
   static std::array<double, 3> coordinates(const Point& q) {
     auto [x, y, z] = xyz(q);
