@@ -3,8 +3,9 @@
 # table and its instruction counts, the microbenchmarks, error against run time, and the Embree
 # comparison, the profile-guided loop from the thin specs (scripts/pgo.sh); then
 # docs/results/README.md, which holds them all with the commands that made them.
-# Takes about 13-15 minutes on 2 cores after the build (14 min 2 s with a cached build on a fresh
-# clone, 2026-12-22; the instruction counts are about 3 of them).
+# Takes about 25-35 minutes on 2 cores after the build (24.8 min with --runs 3 on 2026-12-24,
+# before the --world-frame sweeps, which took 10 min more on a loaded machine; the instruction
+# counts are about 3 of them).
 #   scripts/results.sh [--runs N]     (Figure 4 rounds, default 5)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -57,13 +58,19 @@ scripts/pgo.sh --from-thin --runs "$runs" --markdown "$out/pgo.md" >/dev/null
 echo "== accuracy" >&2
 "$bin/accuracy" --scene scenes/paper.scene --markdown "$out/accuracy.md" --plot "$out/accuracy.png" >/dev/null
 
-# Stability: the break-points with World's local frame, beside those of the
-# commit before it (stability-before.json: the same tool built on commit
-# b2b6caf, where each model computed in the scene's own coordinates; this
-# commit's --world-frame measures that too, less the old radius floor).
+# Stability: the break-points with World's local frame, beside (1) those of
+# the commit before it (stability-before.json: the same tool built on commit
+# b2b6caf, where each model computed in the scene's own coordinates) and (2)
+# this build's --world-frame sweeps (each model in the scene's own
+# coordinates, every model of the registry: where each model's own digits
+# end, which the local frame hides).
 echo "== stability" >&2
+"$bin/stability" --world-frame --no-cases --scene scenes/paper.scene --scene scenes/meshes.scene \
+  --json "$out/stability-world.json" --quiet >/dev/null
 "$bin/stability" --scene scenes/paper.scene --scene scenes/meshes.scene --before "$out/stability-before.json" \
   --before-label "commit b2b6caf, before the local frame (each model in the scene's own coordinates)" \
+  --before "$out/stability-world.json" \
+  --before-label "this build with --world-frame (each model in the scene's own coordinates)" \
   --json "$out/stability.json" --markdown "$out/stability.md" --plot "$out/stability.png" >/dev/null
 
 cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
@@ -116,7 +123,8 @@ commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
   echo "## Numerical stability"
   echo
   echo "[stability.md](stability.md), made by \`build/bin/stability\` (its command is in its header): where each"
-  echo "configuration breaks when the scene is moved or scaled, before and after the local frame, and the stiff cases."
+  echo "configuration breaks when the scene is moved or scaled: in the local frame, (1) before it, (2) in each"
+  echo "model's own coordinates (--world-frame); and the stiff cases."
   echo
   sed -n '/^## Break-points: scenes.paper.scene/,/^!\[/p' "$out/stability.md" | sed '1d;$d'
   echo
