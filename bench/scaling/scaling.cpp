@@ -8,6 +8,8 @@
 //    ray (3dla's counted traversal; the trees are the same in every model up
 //    to rounding), and the tree build alone on 1 and 2 threads beside
 //    Embree's on 1 and 2;
+//    and the same for a real mesh, scenes/engine.scene's (skipped, saying so,
+//    without Debian's assimp-testmodels);
 //  * pixels: the paper-sized teapot (8 subdivisions) at 160x120 .. 1280x960;
 //  * threads: 1 and 2, the rays split by alternate rows, at 640x480.
 // Rays per second by the thread's CPU time (one thread) or the wall clock
@@ -28,6 +30,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -139,6 +142,7 @@ struct Engine {
 };
 
 struct SizeRow {
+  std::string label;  // the teapot's subdivisions, or the real mesh's scene
   int subdivisions = 0;
   std::size_t triangles = 0;
   double tests_per_ray = 0, crossings_per_ray = 0;
@@ -197,11 +201,11 @@ void build_alone(const std::vector<MeshVertices>& verts, int threads, double& tr
   tree_s = median(tree), embree_s = median(embree);
 }
 
-// One row of the triangles table: the teapot at `s` subdivisions, every engine.
-SizeRow size_row(int s, const std::vector<Engine>& engines, const EmbreeDevice& device) {
-  LoadedScene scene = teapot_scene(s);
+// One row of the triangles table: `scene`'s meshes, every engine.
+SizeRow scene_row(const LoadedScene& scene, const std::string& label, const std::vector<Engine>& engines,
+                  const EmbreeDevice& device) {
   SizeRow row;
-  row.subdivisions = s;
+  row.label = label;
   row.triangles = scene.triangles();
   std::vector<RayRecord> rays;
   std::vector<MeshVertices> verts;  // the first model's triangles, for Embree
@@ -234,6 +238,31 @@ SizeRow size_row(int s, const std::vector<Engine>& engines, const EmbreeDevice& 
                "scaling: %7zu triangles  tree build alone %.3f / %.3f s, embree %.3f / %.3f s (1 / 2 threads)\n",
                row.triangles, row.tree_s[0], row.tree_s[1], row.embree_s[0], row.embree_s[1]);
   return row;
+}
+
+// The teapot at `s` subdivisions.
+SizeRow size_row(int s, const std::vector<Engine>& engines, const EmbreeDevice& device) {
+  SizeRow row = scene_row(teapot_scene(s), std::to_string(s), engines, device);
+  row.subdivisions = s;
+  return row;
+}
+
+// The real mesh: scenes/engine.scene's (the Khronos glTF sample "2 Cylinder
+// Engine", from Debian's assimp-testmodels). Without that package's file,
+// no row and `skipped` says why.
+std::optional<SizeRow> real_mesh_row(const std::vector<Engine>& engines, const EmbreeDevice& device,
+                                     std::string& skipped) {
+  const std::string file = std::string(RT_SOURCE_ROOT) + "/scenes/engine.scene";
+  SceneDesc desc = parse_scene_file(file);
+  for (const ObjectDesc& o : desc.objects)
+    if (!fs::exists(o.mesh.file)) {
+      skipped = "The real-mesh row is skipped: " + o.mesh.file +
+                " (scenes/engine.scene) is not installed (./deps.sh "
+                "installs Debian's assimp-testmodels).";
+      std::fprintf(stderr, "scaling: %s\n", skipped.c_str());
+      return std::nullopt;
+    }
+  return scene_row(load_scene(std::move(desc)), "engine.scene", engines, device);
 }
 
 // Mrays/s per engine against the image size and the threads, on the paper-sized teapot.
@@ -288,14 +317,19 @@ void write_method(std::ostream& md) {
 }
 
 // Per teapot size: the traversal counts, and per engine build, memory and rays/s.
-void write_triangles(std::ostream& md, const std::vector<Engine>& engines, const std::vector<SizeRow>& sizes) {
-  md << "## Triangles (320x240 rays)\n\n| s | triangles | tests/ray | crossings/ray |";
+void write_triangles(std::ostream& md, const std::vector<Engine>& engines, const std::vector<SizeRow>& sizes,
+                     const std::optional<SizeRow>& real, const std::string& skipped) {
+  md << "## Triangles (320x240 rays)\n\nThe teapot at s subdivisions, and a real mesh: `scenes/engine.scene`'s "
+        "(the Khronos glTF sample \"2 Cylinder Engine\", CAD, in Debian's assimp-testmodels), read through "
+        "Assimp.\n\n| s | triangles | tests/ray | crossings/ray |";
   for (const auto& e : engines) md << " " << e.name << " build s | MB | B/tri | Mrays/s |";
   md << " tree build 1 thr s | 2 thr s | embree build 1 thr s | 2 thr s |\n|---:|---:|---:|---:|";
   for (std::size_t k = 0; k < engines.size(); ++k) md << "---:|---:|---:|---:|";
   md << "---:|---:|---:|---:|\n";
-  for (const auto& r : sizes) {
-    md << "| " << r.subdivisions << " | " << r.triangles << " | " << fmt("%.1f", r.tests_per_ray) << " | "
+  std::vector<SizeRow> rows = sizes;
+  if (real) rows.push_back(*real);
+  for (const auto& r : rows) {
+    md << "| " << r.label << " | " << r.triangles << " | " << fmt("%.1f", r.tests_per_ray) << " | "
        << fmt("%.1f", r.crossings_per_ray) << " |";
     for (std::size_t k = 0; k < engines.size(); ++k)
       md << " " << fmt("%.3f", r.build_s[k]) << " | " << fmt("%.2f", double(r.bytes[k]) / 1e6) << " | "
@@ -303,6 +337,7 @@ void write_triangles(std::ostream& md, const std::vector<Engine>& engines, const
     md << " " << fmt("%.3f", r.tree_s[0]) << " | " << fmt("%.3f", r.tree_s[1]) << " | " << fmt("%.3f", r.embree_s[0])
        << " | " << fmt("%.3f", r.embree_s[1]) << " |\n";
   }
+  if (!skipped.empty()) md << "\n" << skipped << "\n";
 }
 
 // How well build / (n log2 n), build / n, rays/s x log2 n and rays/s stay constant over the sizes.
@@ -338,10 +373,11 @@ void write_threads(std::ostream& md, const std::vector<Engine>& engines, const P
        << fmt("%.3f", p.by_threads[k][1]) << " | " << fmt("%.2f", p.by_threads[k][1] / p.by_threads[k][0]) << " |\n";
 }
 
-std::string report(const std::vector<Engine>& engines, const std::vector<SizeRow>& sizes, const PixelsAndThreads& p) {
+std::string report(const std::vector<Engine>& engines, const std::vector<SizeRow>& sizes,
+                   const std::optional<SizeRow>& real, const std::string& skipped, const PixelsAndThreads& p) {
   std::ostringstream md;
   write_method(md);
-  write_triangles(md, engines, sizes);
+  write_triangles(md, engines, sizes, real, skipped);
   write_growth(md, engines, sizes);
   write_pixels(md, engines, p);
   write_threads(md, engines, p);
@@ -407,8 +443,10 @@ int run(int argc, char** argv) {
   std::vector<SizeRow> sizes;
   for (int s : {4, 8, 16, 32, 64, 125})
     if (s <= max_sub) sizes.push_back(size_row(s, engines, device));
+  std::string skipped;
+  const std::optional<SizeRow> real = real_mesh_row(engines, device, skipped);
   const PixelsAndThreads p = pixels_and_threads(engines, device);
-  const std::string md = report(engines, sizes, p);
+  const std::string md = report(engines, sizes, real, skipped, p);
   if (!markdown.empty()) {
     std::ofstream f(markdown);
     f << md;
