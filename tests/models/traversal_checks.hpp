@@ -160,10 +160,7 @@ void expect_lanes_keep_every_hit(uint64_t seed, double tol) {
       typename LA::Triangle tl = LA::triangle(pl(c[0]), pl(c[1]), pl(c[2]));
       TriangleForm<F> fm = M::triangle_form(tm), fl = LA::triangle_form(tl);
       const Affine<F>*am[3] = {&fm.plane, &fm.b1, &fm.b2}, *al[3] = {&fl.plane, &fl.b1, &fl.b2};
-      // (Not for the tiny far triangles, whose planes the conformal and
-      // projective models compute to about 1e-5 only: the filter is checked
-      // on them against the model's own form and test.)
-      for (int f = 0; f < 3 && !small; ++f) {
+      for (int f = 0; f < 3; ++f) {
         double scale = 1;
         for (int k = 0; k < 4; ++k) scale = std::max(scale, std::abs(double(al[f]->c[k])));
         for (int k = 0; k < 4; ++k)
