@@ -43,46 +43,11 @@ class Bsp {
     indices_ = std::move(tree.indices);
     nodes_.shrink_to_fit();
     indices_.shrink_to_fit();
-    // A lane model's leaves of several triangles: their forms in packs of
-    // four (core/lanes.hpp), a leaf's adjacent, its node's `a` the first,
-    // relative to the leaf's origin, the point of a grid of 256 steps a side
-    // over the tree's box nearest its triangles' centre (its code, below
-    // 2^24, in the leaf's unused `split`).
-    packs_.clear();
-    for (int k = 0; k < 3; ++k) {
-      grid_lo_[k] = bounds_.lo[k], grid_step_[k] = (bounds_.hi[k] - bounds_.lo[k]) / 256;
-      if (!std::isfinite(grid_lo_[k]) || !std::isfinite(grid_step_[k])) grid_lo_[k] = grid_step_[k] = 0;
-    }
+    // The leaves' triangles' forms, once per triangle (a leaf gathers them four at a time).
+    forms_.clear();
     if constexpr (LaneModel<M>) {
-      std::vector<TriangleForm<F>> forms(corners.size());
-      for (std::size_t i = 0; i < corners.size(); ++i) forms[i] = unit_form(M::triangle_form(tris[i]));
-      std::size_t count = 0;
-      for (const Node& nd : nodes_) count += nd.leaf() && nd.count() > 1 ? (nd.count() + 3) / 4 : 0;
-      packs_.reserve(count);
-      for (Node& nd : nodes_) {
-        if (!nd.leaf() || nd.count() <= 1) continue;
-        const uint32_t* ids = indices_.data() + nd.a;
-        Box3 box;
-        for (uint32_t i = 0; i < nd.count(); ++i)
-          for (const auto& c : corners[ids[i]]) box.add(c);
-        uint32_t code = 0;
-        for (int k = 0; k < 3; ++k) {
-          double q = grid_step_[k] > 0 ? std::floor(((box.lo[k] + box.hi[k]) / 2 - grid_lo_[k]) / grid_step_[k]) : 0;
-          code |= uint32_t(std::clamp(q, 0.0, 255.0)) << (8 * k);
-        }
-        nd.split = F(code);
-        double o[3];
-        leaf_origin(nd, o);
-        nd.a = uint32_t(packs_.size());
-        for (uint32_t i = 0; i < nd.count(); i += 4) {
-          LanePack& pack = packs_.emplace_back();
-          for (uint32_t j = 0; j < 4; ++j) {
-            uint32_t f = ids[std::min(i + j, nd.count() - 1)];  // unused lanes repeat the last, masked off
-            set_lane(pack, o, int(j), f, forms[f]);
-          }
-        }
-      }
-      std::vector<uint32_t>().swap(indices_);
+      forms_.resize(corners.size());
+      for (std::size_t i = 0; i < corners.size(); ++i) forms_[i] = unit_form(M::triangle_form(tris[i]));
     }
     // The box the traversal clips each line to, in the model's float type:
     // widened by 1e-4 of its diagonal, so that the rounding of the box to F
@@ -105,7 +70,7 @@ class Bsp {
   std::size_t node_count() const { return nodes_.size(); }
   std::size_t memory_bytes() const {
     return nodes_.capacity() * sizeof(Node) + indices_.capacity() * sizeof(uint32_t) +
-           packs_.capacity() * sizeof(LanePack);
+           forms_.capacity() * sizeof(TriangleForm<F>);
   }
 
   // Nearest hit along `line` with tmin < t < best.t (best.t is the incoming
@@ -156,8 +121,8 @@ class Bsp {
     bool found = false;
     uint32_t node = 0;
     TriangleHit<M> h;
-    LaneRay ray{};
-    if constexpr (LaneModel<M>) ray = lane_ray(axes, extent_, tmin, best.t);
+    LaneWindow<F> window{};
+    if constexpr (LaneModel<M>) window = lane_window(axes, extent_, tmin, best.t);
     for (;;) {
       const Node& nd = nodes_[node];
       if (!nd.leaf()) {
@@ -182,19 +147,19 @@ class Bsp {
       if (LaneModel<M> && cnt > 1) {
         // Four triangles at a time through the filter; the model's own test
         // decides on each triangle the filter keeps.
-        const LanePack* pack = packs_.data() + nd.a;
-        double o[3];
-        leaf_origin(nd, o);
-        for (uint32_t i = 0; i < cnt; i += 4, ++pack) {
+        const uint32_t* ids = indices_.data() + nd.a;
+        for (uint32_t i = 0; i < cnt; i += 4) {
+          const TriangleForm<F>* four[4];
           int n = int(std::min<uint32_t>(4, cnt - i));
-          for (unsigned keep = candidate_lanes<F>(ray, *pack, o, n); keep; keep &= keep - 1) {
-            uint32_t f = pack->id[std::countr_zero(keep)];
+          for (int j = 0; j < n; ++j) four[j] = &forms_[ids[i + j]];
+          for (unsigned keep = candidate_lanes(axes, four, n, window); keep; keep &= keep - 1) {
+            uint32_t f = ids[i + std::countr_zero(keep)];
             if (f == skip || !M::intersect(line, tris[f], tmin, best.t, h)) continue;
             best = h;
             face = f;
             found = true;
             if constexpr (AnyHit) return true;
-            lane_window(ray, axes, extent_, tmin, best.t);
+            window = lane_window(axes, extent_, tmin, best.t);
           }
         }
       } else {
@@ -222,20 +187,13 @@ class Bsp {
     return found;
   }
 
-  // A lane leaf's origin, from the code in its `split`.
-  void leaf_origin(const Node& nd, double o[3]) const {
-    const uint32_t code = uint32_t(nd.split);
-    for (int k = 0; k < 3; ++k) o[k] = grid_lo_[k] + (double((code >> (8 * k)) & 255) + 0.5) * grid_step_[k];
-  }
-
   static constexpr int kStackSize = kBspStackSize;
   Box3 bounds_;
-  F box_lo_[3] = {}, box_hi_[3] = {};           // bounds_, widened (build)
-  F extent_ = 0;                                // the largest magnitude of a coordinate in bounds_
-  double grid_lo_[3] = {}, grid_step_[3] = {};  // the lane leaves' origins' grid (build)
+  F box_lo_[3] = {}, box_hi_[3] = {};  // bounds_, widened (build)
+  F extent_ = 0;                       // the largest magnitude of a coordinate in bounds_
   std::vector<Node> nodes_;
-  std::vector<uint32_t> indices_;  // the leaves' triangles (a LaneModel's are in packs_)
-  std::vector<LanePack> packs_;    // LaneModel: the leaves' triangles' forms
+  std::vector<uint32_t> indices_;
+  std::vector<TriangleForm<F>> forms_;  // LaneModel: each triangle's unit_form
 };
 
 }  // namespace rt
