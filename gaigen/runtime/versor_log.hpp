@@ -46,7 +46,7 @@ inline std::complex<F> log1p_complex_(std::complex<F> z) {
 inline log_terms_ log_coefficients_(F v0, F p, F q) {
   using C = std::complex<F>;
   const F rho2 = versor_norm2_(v0, p, q), rho = std::sqrt(rho2);
-  v0 /= rho, p /= rho2, q /= rho2 * rho2;
+  v0 /= rho, p /= rho2, q /= rho2;  // p and q are quadratic in V
   if (v0 < F(0) && p == F(0) && q == F(0)) return {F(0), F(0), F(3.14159265358979323846264338327950288L)};
   const C half = C(p - F(2) * q) / F(2);
   C root = std::sqrt(half * half - q);
@@ -67,7 +67,31 @@ inline log_terms_ log_coefficients_(F v0, F p, F q) {
   const F s = std::real(l1 + l2), w2 = std::real(F(4) * l1 * l2);
   const exp_terms_ k = exp_coefficients_(s, w2, F(0));
   const F d = k.cb * k.cb - w2 * k.cbw * k.cbw;
-  return {k.cb / (d * rho), -k.cbw / (k.cw * d * rho * rho2), F(0)};
+  return {k.cb / (d * rho), -k.cbw / (k.cw * d * rho2), F(0)};  // <V2 V4>_2 scales as rho^2
+}
+
+// The same coefficients where V4 V4 is identically 0 (no 4-vector part, or
+// PGA's b I with I I = 0), V = rho (cos t + sin t P) (1 + e I) with P P = -1:
+// a Study number, whose log is real. With sigma = sqrt(-p) = rho sin t and
+// t = atan2(sigma, V0), the dual-number derivative of t / sin t gives
+// a = t / sigma, x = (t V0 - sigma) / sigma^3, both of V alone (no rho).
+// Near t = 0, with r = sigma / V0 <= 1/16: a = (1 + r^2 c) / V0 and
+// x = c / V0^2, c = (atan r - r) / r^3 by its series. p > 0 (a boost) is
+// the general form's.
+inline log_terms_ log_coefficients_q_zero_(F v0, F p) {
+  if (p > F(0)) return log_coefficients_(v0, p, F(0));
+  const F sigma = std::sqrt(-p);
+  if (v0 > F(0) && sigma <= v0 / F(16)) {
+    const F inv = F(1) / v0, r = sigma * inv, r2 = r * r;
+    F c = F(0);  // Horner: the terms (-1)^(k+1) r^(2k) / (2k + 3) down to 2^-(8k) < epsilon
+    for (int k = std::numeric_limits<F>::digits / 8; k >= 0; --k) c = c * r2 + F(k % 2 ? 1 : -1) / F(2 * k + 3);
+    return {(F(1) + r2 * c) * inv, c * inv * inv, F(0)};
+  }
+  if (sigma == F(0))  // V0 < 0: V = -rho, no unique plane; V0 = 0: V = 0, no log
+    return v0 < F(0) ? log_terms_{F(0), F(0), F(3.14159265358979323846264338327950288L)}
+                     : log_terms_{std::numeric_limits<F>::quiet_NaN(), std::numeric_limits<F>::quiet_NaN(), F(0)};
+  const F t = std::atan2(sigma, v0), inv = F(1) / sigma;  // one division
+  return {t * inv, (t * v0 - sigma) * (inv * inv * inv), F(0)};
 }
 
 // sqrt V = sqrt(rho) normalize(rho + V) for an even versor with no 4-vector
@@ -84,8 +108,9 @@ inline sqrt_terms_ sqrt_coefficients_(F v0, F p, F q, F b) {
   const F rho2 = versor_norm2_(v0, p, q), rho = std::sqrt(rho2);
   const F sum = v0 >= F(0) ? rho + v0 : (q - p) / (rho - v0);  // rho + V0
   if (sum == F(0)) return {F(0), F(0), F(0), F(0), std::sqrt(rho)};
-  // sqrt(rho) / sqrt(a) (1 - 2 rho b I / (2 a)) (rho + V), a = 2 rho (rho + V0)
-  const F a = F(2) * rho * sum, k = std::sqrt(rho / a), g = k * rho * b / a;
+  // sqrt(rho) / sqrt(a) (1 - 2 rho b I / (2 a)) (rho + V), a = 2 rho (rho + V0):
+  // k = sqrt(rho / a) = 1 / sqrt(2 (rho + V0)), g = k rho b / a = k^3 b
+  const F k = F(1) / std::sqrt(F(2) * sum), g = k * k * k * b;
   return {k * sum, k, g, g * sum, F(0)};
 }
 

@@ -208,7 +208,8 @@ class Expander {
   }
 
   // log and sqrt of an even versor V0 + V2 + V4 up to 5 dimensions, from the
-  // runtime coefficients of V0, p = <V2 V2>_0, q = V4 V4 (versor_log.hpp).
+  // runtime coefficients of V0, p = <V2 V2>_0, q = V4 V4 (versor_log.hpp);
+  // q identically 0 (PGA's motors, rotors) calls the real closed-form log.
   // False where V has other grades or V4 V4 is not a scalar.
   bool versor_function(FunctionKind kind, const SymMV& v, ExpandedFunction& f, SymMV& r) {
     if ((grade_mask(v) & ~21u) || alg_.dimension() > 5) return false;
@@ -224,7 +225,9 @@ class Expander {
     const Poly q = scalar_statement("q_", q4.count(0) ? q4[0] : Poly{}, f);
     const Blade pi = pi_plane(alg_);
     if (kind == FunctionKind::log) {
-      const std::vector<Poly> k = coefficients(f, "log_terms_", "log_coefficients_", {v0, p, q}, {"a", "x", "pi_e"});
+      const std::vector<Poly> k =
+          q.empty() ? coefficients(f, "log_terms_", "log_coefficients_q_zero_", {v0, p}, {"a", "x", "pi_e"})
+                    : coefficients(f, "log_terms_", "log_coefficients_", {v0, p, q}, {"a", "x", "pi_e"});
       r = times(v2, k[0]);
       add_scaled(r, select_grades(product(alg_, Product::geometric, v2, v4), 4u), k[1]);
       if (pi) add_to(r[pi], k[2]);

@@ -204,6 +204,55 @@ TEST(versor_calculus, ExpOfLogAndSquareOfSqrtAreTheMotor) {
   }
 }
 
+// The specialized log of a motor is the real closed form (V4 V4 = 0: a
+// Study number, atan2 and its dual-number derivative); the generic log is
+// the general decomposition in complex arithmetic. They agree on random
+// motors of every size of angle: near 0 on both sides of the closed form's
+// series (r = 1/16), near pi, and scaled by rho (log(rho M) = log(M)); in
+// float, the closed form against the double generic, to float's rounding of
+// the input times the log's condition.
+TEST(versor_calculus, ClosedFormLogOfAMotorIsTheGeneralLog) {
+  std::mt19937 rng(37);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (double angle : {1e-9, 1e-3, 0.12, 0.13, 1.0, 3.0, 3.14}) {
+    SCOPED_TRACE(angle);
+    for (int trial = 0; trial < 50; ++trial) {
+      const pgau::f64::motor unit = pgau::f64::exp(random_line(rng, angle));
+      const double rho = trial % 2 ? 1.0 : 0.25 + 4 * std::abs(u(rng));
+      const pgau::f64::mv M = pgau::f64::scale(to_mv(unit), rho);
+      const RMV general = ref_of(log(M)), size = ref_of(log(unit));
+      const double tolerance = 1e-12 * (1 + max_difference(size, RMV(size.size(), 0.0)));
+      EXPECT_LE(max_difference(ref_of(log(pgau::f64::from_mv<pgau::f64::motor>(M))), general), tolerance);
+      // float: to the float rounding of M times the log's condition, theta / sin theta
+      const double theta = std::atan2(std::hypot(unit.e2_e3, unit.e3_e1, unit.e1_e2), unit.scalar),
+                   condition = theta > 0 ? theta / std::max(std::sin(theta), 1e-3 * theta) : 1;
+      const pgau::f64::motor m = pgau::f64::from_mv<pgau::f64::motor>(M);
+      const pgau::f32::line l =
+          log(pgau::f32::motor{float(m.scalar), float(m.e0_e1), float(m.e0_e2), float(m.e0_e3), float(m.e2_e3),
+                               float(m.e3_e1), float(m.e1_e2), float(m.e0_e1_e2_e3)});
+      EXPECT_LE(max_difference(ref_of(pgau::f64::line{l.e0_e1, l.e0_e2, l.e0_e3, l.e2_e3, l.e3_e1, l.e1_e2}), general),
+                1e6 * tolerance * condition);
+    }
+  }
+}
+
+// log(rho V) = log(V) for a versor of any norm rho: the 4-vector term's
+// coefficient x scales as 1 / rho^2. PGA motors (generic) and 4D rotations
+// in two planes (h3ga, generic, V4 V4 != 0).
+TEST(versor_calculus, LogOfAScaledVersorIsTheLogOfItsUnit) {
+  std::mt19937 rng(41);
+  for (double rho : {0.1, 3.0, 1e3}) {
+    SCOPED_TRACE(rho);
+    for (int trial = 0; trial < 20; ++trial) {
+      const pgau::f64::motor M = gp(pgau::f64::exp(random_line(rng, 3.0)), pgau::f64::exp(random_line(rng, 3.0)));
+      EXPECT_LE(max_difference(ref_of(log(pgau::f64::scale(to_mv(M), rho))), ref_of(log(to_mv(M)))), 1e-12);
+    }
+    using h3ga::f64::mv;
+    const mv V = exp(to_mv(h3ga::f64::line{0.7, 0.1, -0.3, 0.4, 0.2, 0.5}));
+    EXPECT_LE(max_difference(checks::to_ref(log(scale(V, rho)), 16), checks::to_ref(log(V), 16)), 1e-13);
+  }
+}
+
 // Near V = -1: sqrt(exp(t e1^e2)) = exp(t / 2 e1^e2) for t up to pi - 1e-12,
 // without the cancellation of 1 + cos t.
 TEST(versor_calculus, SqrtNearARotationByPi) {
