@@ -5,6 +5,7 @@
 // tested in every generated algebra (tests/gaigen, versor_calculus_test.cpp).
 #include <cmath>
 #include <complex>
+#include <limits>
 
 // gaigen-embed-begin
 // exp(B) = c0 + cb B + cbw B W + cw W for a bivector B with W = <B B>_4 whose
@@ -42,25 +43,41 @@ inline std::complex<F> sinhc_sqrt_(std::complex<F> z) {
   for (int k = 1; k <= 12; ++k) sum += term *= z / F((2 * k) * (2 * k + 1));
   return sum;
 }
+// The series of C(s) = sum s^k / (2k)!, S(s) = sum s^k / (2k+1)! and
+// S'(s) = sum (k+1) s^k / (2k+3)! up to |s| = 1, to the float type's
+// precision (the first term left out below epsilon / 2 there): their
+// coefficients, computed once at compile time, for Horner's rule.
+inline constexpr int exp_series_terms_ = std::numeric_limits<F>::digits > 24 ? 10 : 6;
+struct exp_series_ {
+  F c[exp_series_terms_], s[exp_series_terms_], d[exp_series_terms_];
+};
+constexpr exp_series_ make_exp_series_() {
+  exp_series_ t{};
+  long double factorial = 1;  // (2k)!
+  for (int k = 0; k < exp_series_terms_; ++k) {
+    if (k > 0) factorial *= (2 * k - 1) * (2 * k);
+    t.c[k] = F(1 / factorial);
+    t.s[k] = F(1 / (factorial * (2 * k + 1)));
+    t.d[k] = F((k + 1) / (factorial * (2 * k + 1) * (2 * k + 2) * (2 * k + 3)));
+  }
+  return t;
+}
+inline constexpr exp_series_ exp_series_coefficients_ = make_exp_series_();
 // The coefficients where w2 = 0 (a simple bivector; every bivector of a
 // degenerate metric whose pseudoscalar squares to 0, such as PGA's lines):
-// l2 = 0, u = v = s, so cw = S(s) / 2 and cbw = S'(s) = (C(s) - S(s)) / (2 s).
+// l2 = 0, u = v = s, so cw = S(s) / 2 and cbw = S'(s) = (C(s) - S(s)) / (2 s),
+// by the series up to |s| = 1, where that difference would cancel.
 inline exp_terms_ exp_coefficients_w2_zero_(F s, F a0) {
-  F c, sn, d;
-  if (std::abs(s) <= F(1)) {  // the series of C, S and S' = sum of k s^(k-1) / (2k+1)!
-    F term = F(1), power = F(1);
-    c = F(1), sn = F(1), d = F(0);
-    for (int k = 1; k <= 12; ++k) {  // power = s^(k-1), then s^k; term = (2k)!
-      term *= F(2 * k - 1) * F(2 * k);
-      d += F(k) * power / (term * F(2 * k + 1));
-      power *= s;
-      c += power / term;
-      sn += power / (term * F(2 * k + 1));
-    }
+  F c = F(0), sn = F(0), d = F(0);
+  if (std::abs(s) <= F(1)) {
+    const exp_series_& t = exp_series_coefficients_;
+    for (int k = exp_series_terms_ - 1; k >= 0; --k) c = c * s + t.c[k], sn = sn * s + t.s[k], d = d * s + t.d[k];
   } else {
     const F x = std::sqrt(std::abs(s));
-    c = s < F(0) ? std::cos(x) : std::cosh(x);
-    sn = (s < F(0) ? std::sin(x) : std::sinh(x)) / x;
+    if (s < F(0))
+      c = std::cos(x), sn = std::sin(x) / x;
+    else
+      c = std::cosh(x), sn = std::sinh(x) / x;
     d = (c - sn) / (F(2) * s);
   }
   const F e = a0 == F(0) ? F(1) : std::exp(a0);
