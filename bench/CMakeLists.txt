@@ -26,3 +26,8 @@ add_subdirectory(embree)
 add_subdirectory(accuracy)
 add_subdirectory(scaling)
 add_subdirectory(stability)
+# bench_klein (bench/klein/): only with -DKLEIN_DIR=<a checkout of jeremyong/klein>.
+set(KLEIN_DIR "" CACHE PATH "A checkout of jeremyong/klein: builds bench/klein/ (scripts/klein.sh)")
+if(KLEIN_DIR)
+  add_subdirectory(klein)
+endif()
