@@ -3,13 +3,14 @@
 #   scripts/klein.sh KLEIN_DIR [--repetitions N] [--calls N] [--markdown FILE]
 # KLEIN_DIR is a checkout of jeremyong/klein (git clone
 # https://github.com/jeremyong/klein, outside this tree). Builds bench_klein's
-# four variants (bench/klein/CMakeLists.txt) in build-klein/ (Release, -DKLEIN_DIR), each of which first
-# checks every operation's results against klein's (a mismatch stops here),
-# times them on one core (Google Benchmark, N repetitions, default 5, both
-# sides interleaved at random; real time), counts each side's instructions
-# per call under callgrind (--calls N per function, default 20480), and
-# writes the table (default docs/results/klein.md) with the date, machine,
-# compiler, and both commits.
+# four variants (bench/klein/CMakeLists.txt) in build-klein/ (Release,
+# -DKLEIN_DIR), each of which first checks every operation's results against
+# klein's (a mismatch stops here); times them on one core (Google Benchmark,
+# N repetitions of at least 0.2 s each, default 5, both sides interleaved at
+# random; real time); counts each side's instructions per call under
+# callgrind (--calls N per function, default 20480); and writes the table
+# (default docs/results/klein.md) with the date, machine, compiler and both
+# commits (scripts/klein_report.py). About 5 minutes on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -45,6 +46,7 @@ command -v taskset > /dev/null && pin=(taskset -c 0)
 for v in $variants; do
   start=$SECONDS
   "${pin[@]}" "build-klein/bin/$v" --benchmark_repetitions="$repetitions" --benchmark_enable_random_interleaving=true \
+    --benchmark_min_time=0.2 \
     --benchmark_out="$out/$v.json" --benchmark_out_format=json --benchmark_format=console > "$out/$v.txt" 2> "$out/$v.check"
   valgrind --tool=callgrind --callgrind-out-file="$out/$v.callgrind" "build-klein/bin/$v" --calls "$calls" \
     2> "$out/$v.valgrind" > /dev/null

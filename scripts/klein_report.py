@@ -119,15 +119,19 @@ Why, from the counts and the machine code below:
   with `rcpps`/`rsqrtps` and one Newton step; ours is the square root of a
   motor of any norm (rho = sqrt|<M ~M>_0| first), without cancellation near
   M = -rho, with the rotation by pi's plane, in exact `sqrtss` and `divss`.
-- log(motor) and exp(line): the same instructions as klein's or fewer (both
-  call libm's atan2, or sin and cos); a time ratio above 1.2 there is the
-  latency of an exact `sqrtss` and `divss` against klein's approximations.
-- The SLP vectorizer (`bench_klein` against `bench_klein_slp`): turning it
-  off, as the tree does on GCC 12.2, costs nothing here; on, it makes our
-  products longer. The defect it is off for (a double's rounding to float
-  dropped) cannot touch this code: the timed functions convert no double to
-  float (the conversions column below).
+- log(motor) and exp(line): about klein's instructions (both call libm's
+  atan2, or sin and cos); a time ratio above 1.2 there is the latency of
+  an exact `sqrtss` and `divss` against klein's approximations.
+- The SLP vectorizer, off in the tree on GCC 12.2 (`bench_klein` against
+  `bench_klein_slp`, our instructions per call below): it packs some of our
+  short products and lengthens others. The defect it is off for (a
+  double's rounding to float dropped) cannot touch this code: the timed
+  functions convert no double to float (the conversions column below).
 """)
+    if "bench_klein" in table and "bench_klein_slp" in table:
+        off, on = table["bench_klein"][1], table["bench_klein_slp"][1]
+        print("SLP off -> on, our instructions per call: " + "; ".join(
+            f"{op} {off[(op, 'gaigen')]:.0f} -> {on[(op, 'gaigen')]:.0f}" for op, _ in OPERATIONS) + "\n")
 
 
 def command(*args):
