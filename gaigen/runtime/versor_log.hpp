@@ -104,14 +104,24 @@ inline log_terms_ log_coefficients_q_zero_(F v0, F p) {
 struct sqrt_terms_ {
   F s0, f, g, h, e;
 };
-inline sqrt_terms_ sqrt_coefficients_(F v0, F p, F q, F b) {
-  const F rho2 = versor_norm2_(v0, p, q), rho = std::sqrt(rho2);
-  const F sum = v0 >= F(0) ? rho + v0 : (q - p) / (rho - v0);  // rho + V0
+// From rho and rho + V0 (0: V = -rho): sqrt(rho) / sqrt(a) (1 - 2 rho b I / (2 a))
+// (rho + V), a = 2 rho (rho + V0), so k = sqrt(rho / a) = 1 / sqrt(2 (rho + V0))
+// and g = k rho b / a = k^3 b.
+inline sqrt_terms_ sqrt_terms_of_(F rho, F sum, F b) {
   if (sum == F(0)) return {F(0), F(0), F(0), F(0), std::sqrt(rho)};
-  // sqrt(rho) / sqrt(a) (1 - 2 rho b I / (2 a)) (rho + V), a = 2 rho (rho + V0):
-  // k = sqrt(rho / a) = 1 / sqrt(2 (rho + V0)), g = k rho b / a = k^3 b
   const F k = F(1) / std::sqrt(F(2) * sum), g = k * k * k * b;
   return {k * sum, k, g, g * sum, F(0)};
+}
+inline sqrt_terms_ sqrt_coefficients_(F v0, F p, F q, F b) {
+  const F rho2 = versor_norm2_(v0, p, q), rho = std::sqrt(rho2);
+  return sqrt_terms_of_(rho, v0 >= F(0) ? rho + v0 : (q - p) / (rho - v0), b);  // rho + V0
+}
+// The same where V4 V4 is identically 0 and p <= 0 (PGA's motors, rotors):
+// rho^2 = V0^2 - p is a sum of squares, with no cancellation to take care of.
+inline sqrt_terms_ sqrt_coefficients_q_zero_(F v0, F p, F b) {
+  if (p > F(0)) return sqrt_coefficients_(v0, p, F(0), b);
+  const F rho = std::sqrt(v0 * v0 - p);
+  return sqrt_terms_of_(rho, v0 >= F(0) ? rho + v0 : -p / (rho - v0), b);
 }
 
 // gaigen-embed-end

@@ -209,7 +209,8 @@ class Expander {
 
   // log and sqrt of an even versor V0 + V2 + V4 up to 5 dimensions, from the
   // runtime coefficients of V0, p = <V2 V2>_0, q = V4 V4 (versor_log.hpp);
-  // q identically 0 (PGA's motors, rotors) calls the real closed-form log.
+  // q identically 0 (PGA's motors, rotors) calls the real closed-form log and
+  // the simpler sqrt.
   // False where V has other grades or V4 V4 is not a scalar.
   bool versor_function(FunctionKind kind, const SymMV& v, ExpandedFunction& f, SymMV& r) {
     if ((grade_mask(v) & ~21u) || alg_.dimension() > 5) return false;
@@ -234,7 +235,8 @@ class Expander {
     } else {
       const Poly b = v4.count(top) ? v4.at(top) : Poly{};
       const std::vector<Poly> k =
-          coefficients(f, "sqrt_terms_", "sqrt_coefficients_", {v0, p, q, b}, {"s0", "f", "g", "h", "e"});
+          q.empty() ? coefficients(f, "sqrt_terms_", "sqrt_coefficients_q_zero_", {v0, p, b}, {"s0", "f", "g", "h", "e"})
+                    : coefficients(f, "sqrt_terms_", "sqrt_coefficients_", {v0, p, q, b}, {"s0", "f", "g", "h", "e"});
       const SymMV parts = linear_combination(v2, 1, v4, 1);
       r = times(parts, k[1]);
       add_to(r[0], k[0]);
