@@ -65,7 +65,7 @@ model_tests=() && while read -r name algebra is_baseline stem class; do
 done < <(registry_models)
 config_exes=() && while read -r name rest; do config_exes+=("rt-$name"); done < <(registry_configs)
 TARGETS=(
-  gaigen gaigen_tests gaigen_reference_selftest
+  gaigen gaigen_tests gaigen_reference_selftest klein_ours_test
   raytrace "${config_exes[@]}" imgdiff rt_textures
   raytracer_tests raytracer_bad_inputs assets_tests image_compare_tests
   "${model_tests[@]}" float_round_trip
