@@ -10,6 +10,7 @@ packages=(
   libassimp-dev          # mesh files in every format but OBJ (raytracer/assets/mesh_file.cpp)
   assimp-testmodels      # real mesh files for ctest -L assimp_models and scenes/engine.scene
   libembree-dev gnuplot-nox
+  libeigen3-dev   # Garamon's and TbGAL's, for scripts/ga-benchmark.sh only
   valgrind   # callgrind, for scripts/instruction_counts.py
   clang-14 libclang-rt-14-dev clang-format-14   # the sanitizer and fuzz builds; scripts/format.sh
   xvfb xauth x11-apps   # the viewer tests' X server, and xwd for their screenshots (tests/viewer)

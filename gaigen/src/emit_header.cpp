@@ -142,6 +142,12 @@ std::string result_field(const ExpandedFunction& f, size_t i) {
   return f.result_op == Op::sqrt_abs ? "std::sqrt(std::abs(" + value + "))" : value;
 }
 
+// Field i of the result times the common factor of every field, if any.
+std::string factored_result_field(const ExpandedFunction& f, size_t i) {
+  if (!f.result_factor) return result_field(f, i);
+  return "(" + result_field(f, i) + ")*" + to_cpp(*f.result_factor, f.vars);
+}
+
 // With 'profiled' (gaigen --instrument), the function counts its call as
 // number 'index' and shows its arguments and result to the profile.
 void emit_function(std::ostringstream& o, const ExpandedFunction& f, size_t index, bool profiled) {
@@ -160,15 +166,11 @@ void emit_function(std::ostringstream& o, const ExpandedFunction& f, size_t inde
   for (const Statement& s : f.body)
     for (const std::string& line : statement_lines(s, f.vars)) o << "  " << line << "\n";
   if (f.result_type == "F") {
-    o << "  return " << result_field(f, 0) << ";\n";
+    o << "  return " << factored_result_field(f, 0) << ";\n";
   } else {
     o << (profiled ? "  const " + f.result_type + " r_" : "  return " + f.result_type) << "{";
     for (size_t i = 0; i < f.result_fields.size(); ++i) {
-      o << (i ? ",\n      " : "");
-      if (!f.result_factor)
-        o << result_field(f, i);
-      else
-        o << "(" << result_field(f, i) << ")*" << to_cpp(*f.result_factor, f.vars);
+      o << (i ? ",\n      " : "") << factored_result_field(f, i);
     }
     o << "};\n";
     if (profiled) o << "  observe_(r_);\n  return r_;\n";

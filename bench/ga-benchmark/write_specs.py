@@ -1,0 +1,89 @@
+#!/usr/bin/env python3
+"""Writes gaigen specs for ga-benchmark's models, in the suite's basis orders
+and metrics (its vector_coords_t index i is basis vector i):
+
+  Euclidean   eD ga (D 2-5): e1 .. eD,        e_i.e_i = 1
+  conformal   cD ga (D 2-3): e1 .. eD no ni,  no.ni = -1
+  Minkowski   mD ga (D 2-3): e1 .. eD ep em,  ep.ep = 1, em.em = -1
+  homogeneous hD ga (D 2-4): e1 .. eD e0,     e0.e0 = 1
+
+Each spec has one type per grade (kvector0 .. kvectorN) and, for every grade
+and pair of grades, the functions the suite's operations call through
+common/operations.hpp; conformal D3 also has the types and functions of the
+inverse kinematics algorithm.
+
+usage: write_specs.py OUT_DIR [--models NAME ...]   (NAME: e3ga, c3ga, ...)
+Writes OUT_DIR/gabm_NAME.gaspec and prints the names written."""
+import argparse
+import itertools
+import pathlib
+import sys
+
+MODELS = {  # name: (base dimensions D, extra basis vectors, their metric entries)
+    **{f"e{d}ga": (d, [], []) for d in range(2, 6)},
+    **{f"c{d}ga": (d, ["no", "ni"], ["no.ni = -1"]) for d in range(2, 4)},
+    **{f"m{d}ga": (d, ["ep", "em"], ["ep.ep = 1", "em.em = -1"]) for d in range(2, 4)},
+    **{f"h{d}ga": (d, ["e0"], ["e0.e0 = 1"]) for d in range(2, 5)},
+}
+
+BINARY = ["add", "sub", "cp", "gp", "hip", "lc", "rc", "op", "rp", "sp"]
+UNARY = ["conjugate", "dual", "undual", "involution", "versor_inverse", "normalize",
+         "reverse", "norm2", "neg"]
+
+
+def blades(basis, grade):
+    if grade == 0:
+        return ["scalar"]
+    return ["^".join(c) for c in itertools.combinations(basis, grade)]
+
+
+def inverse_kinematics(basis):
+    """The types and functions of the suite's inverse kinematics in c3ga."""
+    even = [b for g in (0, 2, 4) for b in blades(basis, g)]
+    lines = [f"type even = {' '.join(even)}"]
+    for kind, a, b in [("gp", "even", "even"), ("gp", "kvector2", "even"),
+                       ("add", "kvector2", "even"), ("add", "even", "kvector0"),
+                       ("scale", "kvector2", ""), ("scale", "even", ""),
+                       ("apply_unit_versor", "even", "kvector1"),
+                       ("apply_unit_versor", "even", "kvector2")]:
+        lines.append(f"function {kind} {a} {b}".rstrip())
+    return lines
+
+
+def spec(name):
+    d, extra, metric = MODELS[name]
+    basis = [f"e{i}" for i in range(1, d + 1)] + extra
+    n = len(basis)
+    out = [f"# ga-benchmark's {name} (bench/ga-benchmark/write_specs.py)",
+           f"algebra gabm_{name}",
+           f"basis {' '.join(basis)}"]
+    out += [f"metric e{i}.e{i} = 1" for i in range(1, d + 1)]
+    out += [f"metric {m}" for m in metric]
+    out.append("float double")
+    out += [f"type kvector{g} = {' '.join(blades(basis, g))}" for g in range(n + 1)]
+    for g in range(n + 1):
+        out += [f"function {kind} kvector{g}" for kind in UNARY]
+    for r, s in itertools.product(range(n + 1), repeat=2):
+        out += [f"function {kind} kvector{r} kvector{s}" for kind in BINARY]
+    if name == "c3ga":
+        out += inverse_kinematics(basis)
+    return "\n".join(out) + "\n"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("out_dir", type=pathlib.Path)
+    parser.add_argument("--models", nargs="+", choices=sorted(MODELS), default=sorted(MODELS))
+    args = parser.parse_args()
+    args.out_dir.mkdir(parents=True, exist_ok=True)
+    for name in args.models:
+        path = args.out_dir / f"gabm_{name}.gaspec"
+        text = spec(name)
+        if not path.exists() or path.read_text() != text:  # keep the build's timestamps
+            path.write_text(text)
+        print(name)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
