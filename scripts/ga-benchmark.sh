@@ -15,7 +15,9 @@
 #      the suite's programs of the chosen subset (-j N, default 1),
 #   4. runs each on one core (taskset -c C, default 1), every solution of a
 #      case one after the other, and
-#   5. writes the report (default docs/results/ga-benchmark.md, and its plot
+#   5. runs the correctness check (bench/ga-benchmark/check/Check.cpp) for
+#      Gaigen and GATL on the subset's cases, unless --no-check, and
+#   6. writes the report (default docs/results/ga-benchmark.md, and its plot
 #      beside it): bench/ga-benchmark/report.py.
 # Everything it builds goes to GABM_DIR/gaigen-work/. Nothing of the suite or
 # the peers is needed by this tree's build or tests.
@@ -23,6 +25,9 @@
 #   --dims        base space dimensions D (default: 3); a model runs those in its range
 #   --solutions   default: Gaigen GaigenGeneric GATL Versor Garamon TbGAL
 #   --operations  BinaryOperations UnaryOperations AlgorithmInverseKinematics (default: all)
+#   --no-check      leave out step 5
+#   --no-benchmark  leave out steps 3 and 4: a check of its own subset, reported
+#                   beside the last run's times (each part's subset is stated)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 usage() { sed -n '2,3p' "$0" | sed 's/^# //' >&2; exit 2; }
@@ -31,7 +36,7 @@ usage() { sed -n '2,3p' "$0" | sed 's/^# //' >&2; exit 2; }
 [ -d "$2" ] || { echo "$2: no such directory" >&2; exit 2; }
 gabm=$(cd "$1" && pwd) peers=$(cd "$2" && pwd)
 shift 2
-models=(conformal euclidean) dims=(3) jobs=1 cpu=1 out=$root/docs/results/ga-benchmark.md
+models=(conformal euclidean) dims=(3) jobs=1 cpu=1 out=$root/docs/results/ga-benchmark.md check=yes benchmark=yes
 solutions=(Gaigen GaigenGeneric GATL Versor Garamon TbGAL)
 operations=(BinaryOperations UnaryOperations AlgorithmInverseKinematics)
 list_of() {  # the words after an option, up to the next option
@@ -50,6 +55,8 @@ while [ $# -gt 0 ]; do
     --jobs) jobs=${2:?}; shift 2 ;;
     --cpu) cpu=${2:?}; shift 2 ;;
     --out) out=${2:?}; shift 2 ;;
+    --no-check) check=no; shift ;;
+    --no-benchmark) benchmark=no; shift ;;
     *) echo "unknown option '$1'" >&2; usage ;;
   esac
 done
@@ -64,7 +71,8 @@ done
 work=$gabm/gaigen-work
 mkdir -p "$work/results"
 times=$work/times.txt
-: > "$times"
+[ $benchmark = no ] || : > "$times"
+subset="models ${models[*]}; dims ${dims[*]}; solutions ${solutions[*]}; operations ${operations[*]}"
 step() {  # step NAME COMMAND...: runs and times one part
   local name=$1 t0
   shift
@@ -101,8 +109,7 @@ build_peers() {
     peer_options+=(-DTbGAL_INCLUDE_DIR="$peers/tbgal/cpp/include")
   fi
   if wanted Versor && [ -d "$peers/versor/include" ]; then
-    cmake -S "$peers/versor" -B "$work/versor-build" -DCMAKE_BUILD_TYPE=Release > "$work/versor.log" 2>&1 &&
-      cmake --build "$work/versor-build" --target vsr -j "$jobs" >> "$work/versor.log" 2>&1 &&
+    build_versor > "$work/versor.log" 2>&1 &&
       peer_options+=(-DVersor_INCLUDE_DIR="$peers/versor/include" -DVersor_LIBRARY="$work/versor-build/libvsr.a") ||
       echo "Versor did not build: $work/versor.log" >&2
   fi
@@ -111,27 +118,43 @@ build_peers() {
   fi
 }
 
+# Versor's libvsr with the flags of its CMakeLists.txt (which needs its git
+# submodules for its tests; the library needs nothing).
+build_versor() {
+  local b=$work/versor-build f
+  mkdir -p "$b"
+  for f in "$peers"/versor/src/space/*.cpp; do
+    c++ -std=c++11 -O3 -DNDEBUG -DVSR_PRECISION_DOUBLE -ftemplate-depth-1200 -Wno-switch \
+      -Wno-deprecated-declarations -I"$peers/versor/include" -c "$f" -o "$b/$(basename "$f" .cpp).o"
+  done
+  rm -f "$b/libvsr.a"
+  ar rcs "$b/libvsr.a" "$b"/*.o
+}
+
 # Garamon generates a library per algebra from the suite's .conf files. The
 # suite's Garamon solution looks for every model's library, enabled or not:
 # those outside the subset are given one that was built (never linked).
 build_garamon() {
-  local g=$work/garamon-build a lib built=
-  cmake -S "$peers/garamon" -B "$g" -DCMAKE_BUILD_TYPE=Release > "$work/garamon.log" 2>&1
-  cmake --build "$g" -j "$jobs" >> "$work/garamon.log" 2>&1
+  # the generator reads ../data/ and writes output/, relative to where it runs
+  local g=$work/garamon a lib built=
+  mkdir -p "$g/build/output"
+  ln -sfn "$peers/garamon/data" "$g/data"
+  cmake -S "$peers/garamon" -B "$g/build" -DCMAKE_BUILD_TYPE=Release > "$work/garamon.log" 2>&1
+  cmake --build "$g/build" -j "$jobs" >> "$work/garamon.log" 2>&1
   for a in "${algebras[@]}"; do
-    (cd "$g" && ./garamon_generator "$gabm/source/Garamon/algebras/$a.conf") >> "$work/garamon.log" 2>&1
-    cmake -S "$g/output/garamon_$a" -B "$g/output/garamon_$a/build" -DCMAKE_BUILD_TYPE=Release \
-      -DCMAKE_INSTALL_PREFIX="$work/garamon-install" > "$work/garamon-$a.log" 2>&1
-    cmake --build "$g/output/garamon_$a/build" -j "$jobs" >> "$work/garamon-$a.log" 2>&1
-    cmake --install "$g/output/garamon_$a/build" >> "$work/garamon-$a.log" 2>&1
-    lib=$(ls "$work"/garamon-install/lib*/lib$a.* | head -1)
+    (cd "$g/build" && ./garamon_generator "$gabm/source/Garamon/algebras/$a.conf") >> "$work/garamon.log" 2>&1
+    cmake -S "$g/build/output/garamon_$a" -B "$g/build/output/garamon_$a/build" -DCMAKE_BUILD_TYPE=Release \
+      > "$work/garamon-$a.log" 2>&1
+    cmake --build "$g/build/output/garamon_$a/build" -j "$jobs" >> "$work/garamon-$a.log" 2>&1
+    DESTDIR=$work/garamon-install cmake --install "$g/build/output/garamon_$a/build" >> "$work/garamon-$a.log" 2>&1
+    lib=$(ls "$work"/garamon-install/usr/local/lib/lib$a.* | head -1)
     peer_options+=(-DGaramon_${a}_LIBRARY="$lib")
     built=$lib
   done
   for a in c2ga c3ga e2ga e3ga e4ga e5ga h2ga h3ga h4ga m2ga m3ga; do
     [[ " ${algebras[*]} " == *" $a "* ]] || peer_options+=(-DGaramon_${a}_LIBRARY="$built")
   done
-  peer_options+=(-DGaramon_INCLUDE_DIR="$work/garamon-install/include")
+  peer_options+=(-DGaramon_INCLUDE_DIR="$work/garamon-install/usr/local/include")
 }
 
 suite=$work/suite-build
@@ -149,21 +172,26 @@ configure_suite() {
   done
   for s in "$gabm"/source/*/; do
     s=$(basename "$s")
-    wanted "$s" || options+=(-D${s}_ENABLED=OFF)
+    wanted "$s" && options+=(-D${s}_ENABLED=ON) || options+=(-D${s}_ENABLED=OFF)
   done
   cmake -S "$gabm" -B "$suite" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$work/prefix" \
     "${options[@]}" "${peer_options[@]}" > "$work/suite-configure.log"
   grep -A12 'Detected geometric' "$work/suite-configure.log" >&2
 }
 
-# The suite's programs of the subset: GABenchmark_OPERATION_MODEL_DD_..._SOLUTION.
+# The programs of the subset: PREFIX_OPERATION_MODEL_DD_..._SOLUTION, with
+# PREFIX GABenchmark (the suite's) or GaigenCheck (check/Check.cpp).
+subset_targets() {  # subset_targets PREFIX SOLUTION...
+  local prefix=$1 m names=() pattern
+  shift
+  for m in "${models[@]}"; do names+=("${model_name[$m]}"); done
+  pattern="^${prefix}_($(IFS='|'; echo "${operations[*]}"))_($(IFS='|'; echo "${names[*]}"))"
+  pattern+="_D($(IFS='|'; echo "${dims[*]}"))(_[A-Z0-9]+)*_($(IFS='|'; echo "$*")):"
+  ninja -C "$suite" -t targets all | grep -E "$pattern" | cut -d: -f1 | sort -u || true
+}
 targets=()
 select_targets() {
-  local pattern="^GABenchmark_($(IFS='|'; echo "${operations[*]}"))_("
-  local m names=()
-  for m in "${models[@]}"; do names+=("${model_name[$m]}"); done
-  pattern+="$(IFS='|'; echo "${names[*]}"))_D($(IFS='|'; echo "${dims[*]}"))(_[A-Z0-9]+)*_($(IFS='|'; echo "${solutions[*]}")):"
-  mapfile -t targets < <(ninja -C "$suite" -t targets all | grep -E "$pattern" | cut -d: -f1 | sort -u)
+  mapfile -t targets < <(subset_targets GABenchmark "${solutions[@]}")
   [ ${#targets[@]} -gt 0 ] || { echo "no program in the subset" >&2; exit 1; }
   echo "${#targets[@]} programs" >&2
 }
@@ -179,6 +207,7 @@ build_suite() {
 run_suite() {
   local t exe
   rm -f "$work"/results/*.json
+  echo "$subset" > "$work/benchmark-subset.txt"
   for t in "${targets[@]}"; do
     exe=$suite/$t
     [ -x "$exe" ] || continue
@@ -187,13 +216,35 @@ run_suite() {
   done
 }
 
-t_start=$(date +%s)
-step install install_gaigen
-step peers build_peers
-step configure configure_suite
-select_targets
-step build build_suite
-step run run_suite
-python3 "$root/bench/ga-benchmark/report.py" --work "$work" --gabm "$gabm" --peers "$peers" --out "$out" \
-  --subset "models ${models[*]}; dims ${dims[*]}; solutions ${solutions[*]}; operations ${operations[*]}" \
-  --total $(($(date +%s) - t_start))
+# Gaigen's results and GATL's on the suite's inputs, for report.py to compare.
+check_results() {
+  local checks t
+  mapfile -t checks < <(subset_targets GaigenCheck Gaigen GATL)
+  [ ${#checks[@]} -gt 0 ] || { echo "no check programs (GATL not found?)" >&2; return; }
+  ninja -C "$suite" -j "$jobs" -k 0 "${checks[@]}" > "$work/check-build.log" 2>&1 ||
+    echo "some checks did not build: $work/check-build.log" >&2
+  rm -rf "$work/check"
+  mkdir -p "$work/check"
+  echo "${subset/solutions*; operations/operations}" > "$work/check-subset.txt"
+  for t in "${checks[@]}"; do
+    if [ -x "$suite/$t" ]; then "$suite/$t" > "$work/check/$t.txt"; fi
+  done
+}
+
+# One function, read whole before it runs (an edit of this file during a run
+# cannot change the run).
+run_all() {
+  t_start=$(date +%s)
+  step install install_gaigen
+  step peers build_peers
+  step configure configure_suite
+  if [ $benchmark = yes ]; then
+    select_targets
+    step build build_suite
+    step run run_suite
+  fi
+  [ $check = no ] || step check check_results
+  python3 "$root/bench/ga-benchmark/report.py" --work "$work" --gabm "$gabm" --peers "$peers" --out "$out"
+}
+run_all
+exit $?

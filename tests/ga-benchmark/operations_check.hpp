@@ -142,7 +142,8 @@ void check_specialized(const Ref& ref, std::mt19937& rng) {
           }
         }(),
         ...);
-  }(std::make_index_sequence<(N + 1) * (N + 1)>{});
+  }
+  (std::make_index_sequence<(N + 1) * (N + 1)>{});
 }
 
 // The generic mv: one type for every grade, so one instance of each

@@ -50,8 +50,8 @@ struct inverse_kinematics {
 
     // sp(X, e_i) is X's e_i coordinate (blade bitmaps 1, 2, 4)
     const auto J2_rot1 = apply_unit_versor(R1, J2);
-    const auto t2 = euclidean_vector(J2_f.get(1) - J2_rot1.get(1), J2_f.get(2) - J2_rot1.get(2),
-                                     J2_f.get(4) - J2_rot1.get(4));
+    const auto t2 =
+        euclidean_vector(J2_f.get(1) - J2_rot1.get(1), J2_f.get(2) - J2_rot1.get(2), J2_f.get(4) - J2_rot1.get(4));
     const auto T2 = expp(scale(op(t2, ni()), F(-1) / 2));
 
     const auto R3T2R1 = gp(gp(R3, T2), R1);

@@ -34,9 +34,8 @@ auto lift(const T& x) {
 
 template <class A, std::size_t N>
 auto make_vector(const std::array<double, N>& c) {
-  return [&]<std::size_t... I>(std::index_sequence<I...>) {
-    return A::from(typename A::typed::kvector1{c[I]...});
-  }(std::make_index_sequence<N>{});
+  return [&]<std::size_t... I>(std::index_sequence<I...>) { return A::from(typename A::typed::kvector1{c[I]...}); }
+  (std::make_index_sequence<N>{});
 }
 
 template <class A, std::size_t J, std::size_t K, class B, std::size_t N>
