@@ -81,13 +81,27 @@ void print(const char* operation, const char* grades, int index, const auto& x) 
 }
 
 // The operations on the suite's blades (the invertible ones come apart).
-#define GAIGEN_BINARY_OPERATIONS(X)                                                                                 \
-  X(Addition)                                                                                                       \
-  X(CommutatorProduct) X(DotProduct) X(GeometricProduct) X(HestenesInnerProduct) X(LeftContraction) X(OuterProduct) \
-      X(RegressiveProduct) X(RightContraction) X(ScalarProduct) X(Subtraction)
+#define GAIGEN_BINARY_OPERATIONS(X) \
+  X(Addition);                      \
+  X(CommutatorProduct);             \
+  X(DotProduct);                    \
+  X(GeometricProduct);              \
+  X(HestenesInnerProduct);          \
+  X(LeftContraction);               \
+  X(OuterProduct);                  \
+  X(RegressiveProduct);             \
+  X(RightContraction);              \
+  X(ScalarProduct);                 \
+  X(Subtraction);
 #define GAIGEN_UNARY_OPERATIONS(X) \
-  X(CliffordConjugation)           \
-  X(Dualization) X(GradeInvolution) X(Reversion) X(SquaredReverseNorm) X(UnaryMinus) X(UnaryPlus) X(Undualization)
+  X(CliffordConjugation);          \
+  X(Dualization);                  \
+  X(GradeInvolution);              \
+  X(Reversion);                    \
+  X(SquaredReverseNorm);           \
+  X(UnaryMinus);                   \
+  X(UnaryPlus);                    \
+  X(Undualization);
 
 #define GABM_STRINGIZE_(x) #x
 #define GABM_STRINGIZE(x) GABM_STRINGIZE_(x)
@@ -102,8 +116,8 @@ void run() {
     const auto& a = left_random_blades[i];
     const auto& b = right_random_blades[i];
     const auto& c = right_random_invertible_blades[i];
-#define GAIGEN_CHECK(OPERATION) print(#OPERATION, g, i, check_##OPERATION(a, b));
-    GAIGEN_BINARY_OPERATIONS(GAIGEN_CHECK)
+#define GAIGEN_CHECK(OPERATION) print(#OPERATION, g, i, check_##OPERATION(a, b))
+    GAIGEN_BINARY_OPERATIONS(GAIGEN_CHECK);
 #undef GAIGEN_CHECK
     print("InverseGeometricProduct", g, i, check_InverseGeometricProduct(a, c));
   }
@@ -116,8 +130,8 @@ void run() {
   for (int i = 0; i < shown; ++i) {
     const auto& a = random_blades[i];
     const auto& c = random_invertible_blades[i];
-#define GAIGEN_CHECK(OPERATION) print(#OPERATION, g, i, check_##OPERATION(a));
-    GAIGEN_UNARY_OPERATIONS(GAIGEN_CHECK)
+#define GAIGEN_CHECK(OPERATION) print(#OPERATION, g, i, check_##OPERATION(a))
+    GAIGEN_UNARY_OPERATIONS(GAIGEN_CHECK);
 #undef GAIGEN_CHECK
     print("Inversion", g, i, check_Inversion(c));
     print("Normalization", g, i, check_Normalization(c));
