@@ -26,8 +26,9 @@
 #   --solutions   default: Gaigen GaigenGeneric GATL Versor Garamon TbGAL
 #   --operations  BinaryOperations UnaryOperations AlgorithmInverseKinematics (default: all)
 #   --no-check      leave out step 5
-#   --no-benchmark  leave out steps 3 and 4: a check of its own subset, reported
-#                   beside the last run's times (each part's subset is stated)
+#   --no-benchmark  leave out steps 3 and 4: a check of its own subset, added to
+#                   the last runs' checks and reported beside the last benchmark
+#                   (the report states each part's subset)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 usage() { sed -n '2,3p' "$0" | sed 's/^# //' >&2; exit 2; }
@@ -223,9 +224,8 @@ check_results() {
   [ ${#checks[@]} -gt 0 ] || { echo "no check programs (GATL not found?)" >&2; return; }
   ninja -C "$suite" -j "$jobs" -k 0 "${checks[@]}" > "$work/check-build.log" 2>&1 ||
     echo "some checks did not build: $work/check-build.log" >&2
-  rm -rf "$work/check"
-  mkdir -p "$work/check"
-  echo "${subset/solutions*; operations/operations}" > "$work/check-subset.txt"
+  mkdir -p "$work/check"  # cumulative: a run adds its cases to the last runs'
+  echo "${subset/solutions*; operations/operations}" >> "$work/check-subset.txt"
   for t in "${checks[@]}"; do
     if [ -x "$suite/$t" ]; then "$suite/$t" > "$work/check/$t.txt"; fi
   done

@@ -32,6 +32,10 @@
 #    gaigen-ui are not among the TARGETS); the renders below and the model tests already run every
 #    configuration's code under the sanitizers (each configuration's viewer
 #    engine is in its rtm_ library, which raytrace links, so it compiles here).
+#  - ga_benchmark_tests (tests/ga-benchmark): ga-benchmark's operations on
+#    eleven more generated algebras against the reference, a check of the
+#    adapter's expressions, not of memory (gaigen_tests runs the same kinds
+#    of generated code under the sanitizers);
 #  - the raytrace_moved.* tests (tests/raytracer): images of every
 #    configuration at the origin and far from it, a check of the numbers, not
 #    of memory (the renders below run every configuration);
@@ -72,7 +76,7 @@ TARGETS=(
 )
 # The test executables not built: ctest lists each as NAME_NOT_BUILT. Any other
 # NOT_BUILT test (a new test target missing from TARGETS) fails the run.
-skipped="^((accuracy_tests|embree_tests|pgo_tests|stability_tests)(_NOT_BUILT)?|viewer[._].*|package\..*|raytrace_moved\..*|cli\.(figure4|accuracy|record_rays|embree_compare|rtview|gaigen-ui|stability)\..*|figure4\..*)$"
+skipped="^((accuracy_tests|embree_tests|pgo_tests|stability_tests|ga_benchmark_tests)(_NOT_BUILT)?|viewer[._].*|package\..*|raytrace_moved\..*|cli\.(figure4|accuracy|record_rays|embree_compare|rtview|gaigen-ui|stability)\..*|figure4\..*)$"
 start=$SECONDS
 cmake --build "$dir" --parallel "$(nproc)" --target "${TARGETS[@]}" >> "$log" 2>&1 || { tail -50 "$log"; exit 1; }
 echo "== build: $((SECONDS - start)) s (log: $log)"

@@ -141,7 +141,8 @@ def main():
 
     def subset_of(part):
         path = os.path.join(a.work, f"{part}-subset.txt")
-        return open(path).read().strip() if os.path.exists(path) else "none"
+        lines = [line for line in open(path).read().splitlines() if line.strip()] if os.path.exists(path) else []
+        return "; and ".join(lines) or "none"
     benchmark_subset = a.subset or subset_of("benchmark")
 
     tally = {peer: collections.Counter() for peer in peers + ["fastest peer"]}
