@@ -19,16 +19,18 @@
 #      Gaigen and GATL on the subset's cases, unless --no-check, and
 #   6. writes the report (default docs/results/ga-benchmark.md, and its plot
 #      beside it): bench/ga-benchmark/report.py.
-# Everything it builds goes to GABM_DIR/gaigen-work/. Nothing of the suite or
-# the peers is needed by this tree's build or tests.
+# Everything it builds goes to GABM_DIR/gaigen-work/, where the results of
+# successive runs accumulate (a case run again replaces its old result; the
+# report lists each run's subset and times): remove it to start afresh.
+# Nothing of the suite or the peers is needed by this tree's build or tests.
+# The suite's Versor adapter needs Versor's 3-argument metric<P, Q, conformal>,
+# before its commit 5e70aa5 (2019): check out 5e70aa5^ in PEERS_DIR/versor.
 #   --models      conformal euclidean minkowski homogeneous (default: conformal euclidean)
 #   --dims        base space dimensions D (default: 3); a model runs those in its range
 #   --solutions   default: Gaigen GaigenGeneric GATL Versor Garamon TbGAL
 #   --operations  BinaryOperations UnaryOperations AlgorithmInverseKinematics (default: all)
 #   --no-check      leave out step 5
-#   --no-benchmark  leave out steps 3 and 4: a check of its own subset, added to
-#                   the last runs' checks and reported beside the last benchmark
-#                   (the report states each part's subset)
+#   --no-benchmark  leave out steps 3 and 4 (a check of its own subset)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 usage() { sed -n '2,3p' "$0" | sed 's/^# //' >&2; exit 2; }
@@ -72,7 +74,6 @@ done
 work=$gabm/gaigen-work
 mkdir -p "$work/results"
 times=$work/times.txt
-[ $benchmark = no ] || : > "$times"
 subset="models ${models[*]}; dims ${dims[*]}; solutions ${solutions[*]}; operations ${operations[*]}"
 step() {  # step NAME COMMAND...: runs and times one part
   local name=$1 t0
@@ -207,8 +208,7 @@ build_suite() {
 # change of the machine's load touches all solutions of a case alike.
 run_suite() {
   local t exe
-  rm -f "$work"/results/*.json
-  echo "$subset" > "$work/benchmark-subset.txt"
+  echo "$subset" >> "$work/benchmark-subset.txt"
   for t in "${targets[@]}"; do
     exe=$suite/$t
     [ -x "$exe" ] || continue
@@ -224,7 +224,7 @@ check_results() {
   [ ${#checks[@]} -gt 0 ] || { echo "no check programs (GATL not found?)" >&2; return; }
   ninja -C "$suite" -j "$jobs" -k 0 "${checks[@]}" > "$work/check-build.log" 2>&1 ||
     echo "some checks did not build: $work/check-build.log" >&2
-  mkdir -p "$work/check"  # cumulative: a run adds its cases to the last runs'
+  mkdir -p "$work/check"
   echo "${subset/solutions*; operations/operations}" >> "$work/check-subset.txt"
   for t in "${checks[@]}"; do
     if [ -x "$suite/$t" ]; then "$suite/$t" > "$work/check/$t.txt"; fi
@@ -246,5 +246,4 @@ run_all() {
   [ $check = no ] || step check check_results
   python3 "$root/bench/ga-benchmark/report.py" --work "$work" --gabm "$gabm" --peers "$peers" --out "$out"
 }
-run_all
-exit $?
+run_all; exit $?

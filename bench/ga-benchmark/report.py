@@ -136,7 +136,11 @@ def main():
     solutions = sorted({s for _, s in list(medians) + list(errors)}, key=lambda s: (s not in OURS, s))
     peers = [s for s in solutions if s not in OURS]
     cases = sorted({c for c, _ in list(medians) + list(errors)})
-    parts = dict(line.split() for line in open(os.path.join(a.work, "times.txt")) if line.strip())
+    parts = collections.Counter()
+    for line in open(os.path.join(a.work, "times.txt")):
+        if line.strip():
+            name, seconds = line.split()
+            parts[name] += int(seconds)
     total = a.total if a.total is not None else sum(int(v) for v in parts.values())
 
     def subset_of(part):
@@ -185,7 +189,7 @@ def main():
         [f"ga-benchmark {commit(a.gabm)}", f"gaigen (this tree) {commit(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))}"]
         + [f"{name} {commit(os.path.join(a.peers, name))}" for name in ("gatl", "versor", "garamon", "tbgal")
            if os.path.isdir(os.path.join(a.peers, name))]) + ".\n")
-    out.append("Time of each part: " + ", ".join(f"{k} {int(v) // 60} min {int(v) % 60} s" for k, v in parts.items())
+    out.append("Time of each part, summed over the runs: " + ", ".join(f"{k} {int(v) // 60} min {int(v) % 60} s" for k, v in parts.items())
                + f"; in all {total // 60} min {total % 60} s.\n")
     out.append("## Tally: Gaigen (specialized) against each peer\n")
     out.append("| against | cases | wins | ties | losses |\n|---|---|---|---|---|")
