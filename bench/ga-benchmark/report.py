@@ -243,16 +243,18 @@ def plot(ratios, png, work):
     if not ratios:
         return
     data = os.path.join(work, "ratios.dat")
-    with open(data, "w") as f:
+    with open(data, "w") as f:  # one label per operation, at its first case
+        last = None
         for i, (c, r) in enumerate(sorted(ratios)):
-            f.write(f"{i} {r:.4f} \"{c[0]} {c[1][0]}{c[2]} {c[3]}\"\n")
+            f.write(f"{i} {r:.4f} \"{c[0] if c[0] != last else ''}\"\n")
+            last = c[0]
     script = os.path.join(work, "ratios.gp")
     with open(script, "w") as f:
         f.write(f"""set terminal pngcairo size 1400,600 noenhanced
 set output '{png}'
 set logscale y 2
-set ylabel 'Gaigen / fastest peer (median time)'
-set xtics rotate by 90 font ',6'
+set ylabel 'Gaigen / fastest peer (median time)'\nset xlabel 'cases by operation (model, dimension, grades within)'
+set xtics rotate by 60 right font ',8'\nset bmargin 9
 set grid ytics
 set key off
 set title 'ga-benchmark: below 1, Gaigen is faster than every peer'
