@@ -1,0 +1,10 @@
+# ga-benchmark's solution Gaigen (bench/ga-benchmark/common/gaigen_solution.cmake).
+get_filename_component(here "${CMAKE_CURRENT_LIST_DIR}" REALPATH)
+include(${here}/../common/gaigen_solution.cmake)
+gaigen_solution(Gaigen)
+if(Gaigen_ENABLED)
+  gaigen_check_targets(Gaigen)
+  if(GATL_ENABLED)
+    gaigen_check_targets(GATL)
+  endif()
+endif()
