@@ -80,7 +80,7 @@ commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
   echo
   echo "Measured on $(date -u +%Y-%m-%d), $cpu, $(nproc) cores (shared, noisy: ratios within one"
   echo "run, alternating configurations, medians), commit $commit, Release build."
-  echo "Regenerate everything with \`scripts/results.sh\` (about 15 minutes after the build)."
+  echo "Regenerate everything with \`scripts/results.sh\` (about 25-35 minutes after the build)."
   echo
   echo "## The paper's Figure 4"
   echo
@@ -161,5 +161,12 @@ commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
   echo
   echo "[per-scene.md](per-scene.md), made by \`scripts/scene-sizes.sh scenes/paper.scene scenes/spheres.scene scenes/meshes.scene\`"
   echo "(about 20 minutes; not rerun here): each scene's build against the full build."
+  echo
+  echo "## Against the peers (not rerun here: they need the peers checked out beside the tree)"
+  echo
+  echo "- [ga-benchmark.md](ga-benchmark.md), made by \`scripts/ga-benchmark.sh GABM_DIR PEERS_DIR\` (about 70 minutes on"
+  echo "  2 cores): gaigen in the field's shared suite beside GATL, Versor and Garamon, and checked against GATL."
+  echo "- [klein.md](klein.md), made by \`scripts/klein.sh KLEIN_DIR\` (about 13 minutes): our 3D PGA in float against"
+  echo "  klein's hand-written SSE, in one process, each result checked against klein's first."
 } >"$out/README.md"
 echo "wrote $out/README.md" >&2
