@@ -235,8 +235,9 @@ class Expander {
     } else {
       const Poly b = v4.count(top) ? v4.at(top) : Poly{};
       const std::vector<Poly> k =
-          q.empty() ? coefficients(f, "sqrt_terms_", "sqrt_coefficients_q_zero_", {v0, p, b}, {"s0", "f", "g", "h", "e"})
-                    : coefficients(f, "sqrt_terms_", "sqrt_coefficients_", {v0, p, q, b}, {"s0", "f", "g", "h", "e"});
+          q.empty()
+              ? coefficients(f, "sqrt_terms_", "sqrt_coefficients_q_zero_", {v0, p, b}, {"s0", "f", "g", "h", "e"})
+              : coefficients(f, "sqrt_terms_", "sqrt_coefficients_", {v0, p, q, b}, {"s0", "f", "g", "h", "e"});
       const SymMV parts = linear_combination(v2, 1, v4, 1);
       r = times(parts, k[1]);
       add_to(r[0], k[0]);
