@@ -29,6 +29,12 @@ template <class F>
 constexpr bool replaces(F t, uint32_t f, F best_t, uint32_t best_face, F tie) {
   return t < best_t - tie || f < best_face;
 }
+// How far a hit may lie: the bound t, and once a hit is found (at t), past
+// it by the tie tolerance.
+template <class F>
+constexpr F reach(bool found, F t, F tie) {
+  return found ? t + tie : t;
+}
 
 template <Model M>
 class Bsp {
@@ -200,9 +206,6 @@ class Bsp {
     }
     return found;
   }
-  // How far a hit may lie: the bound, and past the nearest hit so far by
-  // the tie tolerance (tmin).
-  static F reach(bool found, F t, F tmin) { return found ? t + tmin : t; }
 
   static constexpr int kStackSize = kBspStackSize;
   Box3 bounds_;

@@ -188,12 +188,12 @@ struct World {
     if (n == 0) return false;
     const AxisLine<F> axes = M::axis_line(line);  // the traversal form, once per line
     TriangleHit<M> h;
-    for (std::size_t i = 0; i < n && order[i].t0 < (found ? hit.t + tmin : hit.t); ++i) {
+    for (std::size_t i = 0; i < n && order[i].t0 < reach(found, hit.t, tmin); ++i) {
       uint32_t k = order[i].k;
       const MeshData& md = meshes[k];
       uint32_t skip_face = face_mesh(skip) == k ? face_index(skip) : kNoFace;
       uint32_t f;
-      h.t = found ? hit.t + tmin : hit.t;
+      h.t = reach(found, hit.t, tmin);
       if (!md.bsp.nearest(line, axes, md.tris.data(), tmin, order[i].t0, order[i].t1, skip_face, h, f)) continue;
       if (found && !replaces(h.t, pack_face(k, f), hit.t, packed, tmin)) continue;
       hit = h;
