@@ -67,6 +67,9 @@ struct RenderSettings {
   int build_threads = 1;    // the trees' build's threads (World)
 };
 
+// The members that trace are defined below the class, not inline, so that
+// each configuration's Renderer compiles once: in its rtm_ library, which
+// instances/MODEL.hpp declares to the files that use it.
 template <Model M>
 class Renderer {
  public:
@@ -77,26 +80,7 @@ class Renderer {
 
   // `scene` must outlive the renderer (materials and textures are used from it).
   // Throws std::invalid_argument for sizes or a depth over limits.hpp's.
-  Renderer(const LoadedScene& scene, RenderSettings s)
-      : scene_(scene), world_(scene, s.local_frame, s.build_threads), s_(s) {
-    if (std::string problem = limits::image_size_problem(s.width, s.height); !problem.empty())
-      throw std::invalid_argument(problem);
-    if (s.max_depth < 0 || s.max_depth > limits::kMaxDepth || s.tile_size < 1)
-      throw std::invalid_argument("depth must be in 0.." + std::to_string(limits::kMaxDepth));
-    const SceneDesc& d = scene.desc;
-    eps_ = F(world_.radius * (sizeof(F) >= 8 ? 1e-7 : 1e-4));
-    double aspect = double(s.width) / s.height;
-    tan_y_ = std::tan(d.camera.fov_degrees * std::numbers::pi / 360);
-    tan_x_ = tan_y_ * aspect;
-    ambient_ = Color(d.ambient);
-    background_ = Color(d.background);
-    for (const LightDesc& l : d.lights) light_colors_.push_back(Color(l.color));
-    for (int y = 0; y < s.height; y += s.tile_size)
-      for (int x = 0; x < s.width; x += s.tile_size)
-        tiles_.push_back(
-            {x, y, std::min(x + s.tile_size, s.width), std::min(y + s.tile_size, s.height), int(tiles_.size())});
-    records_.resize(tiles_.size());
-  }
+  Renderer(const LoadedScene& scene, RenderSettings s);
 
   const World<M>& world() const { return world_; }
   const std::vector<Tile>& tiles() const { return tiles_; }
@@ -117,21 +101,9 @@ class Renderer {
 
   // Renders one tile into `image` (which must be width x height). Returns
   // false if cancelled (the tile is then partly written).
-  bool render_tile(const Tile& tile, Image& image, const std::atomic<bool>* cancel, RayCounts& counts) const {
-    if (has_prepass()) {
-      Ctx ctx{counts, nullptr, &records_[tile.index], 0, nullptr};
-      return run_tile<Pass::Replay>(tile, &image, cancel, ctx);
-    }
-    Ctx ctx{counts, nullptr, nullptr, 0, nullptr};
-    return run_tile<Pass::Direct>(tile, &image, cancel, ctx);
-  }
+  bool render_tile(const Tile& tile, Image& image, const std::atomic<bool>* cancel, RayCounts& counts) const;
   // Records the first faces for one tile (tiles may be done concurrently).
-  bool prepass_tile(const Tile& tile, const std::atomic<bool>* cancel, RayCounts& counts) {
-    std::vector<uint32_t>& rec = records_[tile.index];
-    rec.clear();
-    Ctx ctx{counts, &rec, nullptr, 0, nullptr};
-    return run_tile<Pass::Record>(tile, nullptr, cancel, ctx);
-  }
+  bool prepass_tile(const Tile& tile, const std::atomic<bool>* cancel, RayCounts& counts);
 
   // All tiles on worker_count(threads, tiles) threads (0 = all cores).
   // on_tile is called after each tile (from worker threads) with the number
@@ -139,40 +111,18 @@ class Renderer {
   // rendering threads, summed (CLOCK_THREAD_CPUTIME_ID: what another process
   // takes of the machine is not counted). Throws std::runtime_error if a
   // thread cannot start.
-  RayCounts prepass(int threads, const std::function<void(int)>& on_tile = {}) {
-    replay_ = false;
-    RayCounts c = for_tiles(threads, on_tile, nullptr,
-                            [&](const Tile& t, RayCounts& tile_counts) { prepass_tile(t, nullptr, tile_counts); });
-    replay_ = true;
-    return c;
-  }
+  RayCounts prepass(int threads, const std::function<void(int)>& on_tile = {});
   RayCounts render(Image& image, int threads, const std::function<void(int)>& on_tile = {},
-                   double* cpu_seconds = nullptr) const {
-    image = make_image(s_.width, s_.height);
-    return for_tiles(threads, on_tile, cpu_seconds,
-                     [&](const Tile& t, RayCounts& c) { render_tile(t, image, nullptr, c); });
-  }
+                   double* cpu_seconds = nullptr) const;
 
   // Traces every tile in order on the calling thread, as render() does
   // without a prepass, and reports every ray to `observer` in spawn order
   // (core/ray_record.hpp). `image`, if not null, gets the render.
-  RayCounts observe(RayObserver<M>& observer, Image* image = nullptr) const {
-    if (image) *image = make_image(s_.width, s_.height);
-    RayCounts counts;
-    for (const Tile& t : tiles_) {
-      Ctx ctx{counts, nullptr, nullptr, 0, &observer};
-      run_tile<Pass::Direct>(t, image, nullptr, ctx);
-    }
-    return counts;
-  }
+  RayCounts observe(RayObserver<M>& observer, Image* image = nullptr) const;
 
   // Traces pixel (x, y) alone, as render() does without a prepass, and
   // reports its rays to `observer` in spawn order (a viewer's ray path).
-  Color observe_pixel(int x, int y, RayObserver<M>& observer) const {
-    RayCounts counts;
-    Ctx ctx{counts, nullptr, nullptr, 0, &observer};
-    return trace<Pass::Direct>(primary_ray(x, y), 0, 1.f, kNoFace, ctx, RayKind::Primary);
-  }
+  Color observe_pixel(int x, int y, RayObserver<M>& observer) const;
 
   // The primary ray through pixel (x, y): made in camera space and moved by
   // the camera's transformation, both in the model.
@@ -372,5 +322,81 @@ class Renderer {
   std::vector<std::vector<uint32_t>> records_;  // per tile, for the prepass
   bool replay_ = false;
 };
+
+template <Model M>
+Renderer<M>::Renderer(const LoadedScene& scene, RenderSettings s)
+    : scene_(scene), world_(scene, s.local_frame, s.build_threads), s_(s) {
+  if (std::string problem = limits::image_size_problem(s.width, s.height); !problem.empty())
+    throw std::invalid_argument(problem);
+  if (s.max_depth < 0 || s.max_depth > limits::kMaxDepth || s.tile_size < 1)
+    throw std::invalid_argument("depth must be in 0.." + std::to_string(limits::kMaxDepth));
+  const SceneDesc& d = scene.desc;
+  eps_ = F(world_.radius * (sizeof(F) >= 8 ? 1e-7 : 1e-4));
+  double aspect = double(s.width) / s.height;
+  tan_y_ = std::tan(d.camera.fov_degrees * std::numbers::pi / 360);
+  tan_x_ = tan_y_ * aspect;
+  ambient_ = Color(d.ambient);
+  background_ = Color(d.background);
+  for (const LightDesc& l : d.lights) light_colors_.push_back(Color(l.color));
+  for (int y = 0; y < s.height; y += s.tile_size)
+    for (int x = 0; x < s.width; x += s.tile_size)
+      tiles_.push_back(
+          {x, y, std::min(x + s.tile_size, s.width), std::min(y + s.tile_size, s.height), int(tiles_.size())});
+  records_.resize(tiles_.size());
+}
+
+template <Model M>
+bool Renderer<M>::render_tile(const Tile& tile, Image& image, const std::atomic<bool>* cancel,
+                              RayCounts& counts) const {
+  if (has_prepass()) {
+    Ctx ctx{counts, nullptr, &records_[tile.index], 0, nullptr};
+    return run_tile<Pass::Replay>(tile, &image, cancel, ctx);
+  }
+  Ctx ctx{counts, nullptr, nullptr, 0, nullptr};
+  return run_tile<Pass::Direct>(tile, &image, cancel, ctx);
+}
+
+template <Model M>
+bool Renderer<M>::prepass_tile(const Tile& tile, const std::atomic<bool>* cancel, RayCounts& counts) {
+  std::vector<uint32_t>& rec = records_[tile.index];
+  rec.clear();
+  Ctx ctx{counts, &rec, nullptr, 0, nullptr};
+  return run_tile<Pass::Record>(tile, nullptr, cancel, ctx);
+}
+
+template <Model M>
+RayCounts Renderer<M>::prepass(int threads, const std::function<void(int)>& on_tile) {
+  replay_ = false;
+  RayCounts c = for_tiles(threads, on_tile, nullptr,
+                          [&](const Tile& t, RayCounts& tile_counts) { prepass_tile(t, nullptr, tile_counts); });
+  replay_ = true;
+  return c;
+}
+
+template <Model M>
+RayCounts Renderer<M>::render(Image& image, int threads, const std::function<void(int)>& on_tile,
+                              double* cpu_seconds) const {
+  image = make_image(s_.width, s_.height);
+  return for_tiles(threads, on_tile, cpu_seconds,
+                   [&](const Tile& t, RayCounts& c) { render_tile(t, image, nullptr, c); });
+}
+
+template <Model M>
+RayCounts Renderer<M>::observe(RayObserver<M>& observer, Image* image) const {
+  if (image) *image = make_image(s_.width, s_.height);
+  RayCounts counts;
+  for (const Tile& t : tiles_) {
+    Ctx ctx{counts, nullptr, nullptr, 0, &observer};
+    run_tile<Pass::Direct>(t, image, nullptr, ctx);
+  }
+  return counts;
+}
+
+template <Model M>
+Color Renderer<M>::observe_pixel(int x, int y, RayObserver<M>& observer) const {
+  RayCounts counts;
+  Ctx ctx{counts, nullptr, nullptr, 0, &observer};
+  return trace<Pass::Direct>(primary_ray(x, y), 0, 1.f, kNoFace, ctx, RayKind::Primary);
+}
 
 }  // namespace rt

@@ -15,7 +15,7 @@
 #include "compare.hpp"
 #include "core/render.hpp"
 #include "embree_scene.hpp"
-#include "models/la3d.hpp"
+#include "instances/3dla.hpp"
 #include "ray_file.hpp"
 #include "record.hpp"
 #include "replay.hpp"

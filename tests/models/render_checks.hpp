@@ -19,7 +19,7 @@
 #include "core/motion.hpp"
 #include "core/render.hpp"
 #include "core/scene.hpp"
-#include "models/la3d.hpp"
+#include "instances/3dla.hpp"
 #include "tools/image_compare.hpp"
 
 namespace rt::test {

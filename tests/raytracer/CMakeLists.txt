@@ -1,6 +1,7 @@
 # Tests: raytracer (core, 3D LA model, scene format, command line).
 add_executable(raytracer_tests test_la3d.cpp test_bsp.cpp test_parser.cpp test_render.cpp test_workers.cpp)
-target_link_libraries(raytracer_tests PRIVATE rt_core GTest::gtest_main)
+rt_config_libraries(rt_libraries 3dla)  # the renders' World and Renderer, compiled once
+target_link_libraries(raytracer_tests PRIVATE rt_core ${rt_libraries} GTest::gtest_main)
 get_target_property(rt_scene_data rt_assets RT_SCENE_DATA_DIR)
 target_compile_definitions(raytracer_tests PRIVATE
   RT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

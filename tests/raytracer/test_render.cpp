@@ -9,7 +9,7 @@
 #include "assets/image.hpp"
 #include "core/render.hpp"
 #include "core/scene.hpp"
-#include "models/la3d.hpp"
+#include "instances/3dla.hpp"
 
 namespace {
 

@@ -3,7 +3,8 @@
 # tests/raytracer/data/small.scene, and no generic fallback in the
 # specialized implementation.
 add_executable(ga3d_tests test_ga3d_geometry.cpp test_ga3d_render.cpp)
-target_link_libraries(ga3d_tests PRIVATE rt_core rt_image_compare e3ga GTest::gtest_main)
+rt_config_libraries(rt_libraries 3dga 3dla)  # the renders' World and Renderer, compiled once
+target_link_libraries(ga3d_tests PRIVATE rt_core rt_image_compare e3ga ${rt_libraries} GTest::gtest_main)
 target_compile_definitions(ga3d_tests PRIVATE RT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/raytracer/data")
 add_dependencies(ga3d_tests rt_textures)
 gtest_discover_tests(ga3d_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS models)

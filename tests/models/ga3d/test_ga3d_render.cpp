@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "../render_checks.hpp"
-#include "models/ga3d.hpp"
+#include "instances/3dga.hpp"
 
 namespace {
 

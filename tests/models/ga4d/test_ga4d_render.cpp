@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "../render_checks.hpp"
-#include "models/ga4d.hpp"
+#include "instances/4dga.hpp"
 
 namespace {
 

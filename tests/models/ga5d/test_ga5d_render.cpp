@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "../render_checks.hpp"
-#include "models/ga5d.hpp"
+#include "instances/5dga.hpp"
 
 namespace {
 

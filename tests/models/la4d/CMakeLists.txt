@@ -9,7 +9,8 @@ gtest_discover_tests(image_compare_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS 
 
 # The 4D LA model against 3D LA: computations, degenerate cases, renders.
 add_executable(la4d_tests test_la4d.cpp test_render_la4d.cpp)
-target_link_libraries(la4d_tests PRIVATE rt_core rt_image_compare GTest::gtest_main)
+rt_config_libraries(rt_libraries 4dla 3dla)  # the renders' World and Renderer, compiled once
+target_link_libraries(la4d_tests PRIVATE rt_core rt_image_compare ${rt_libraries} GTest::gtest_main)
 target_compile_definitions(la4d_tests PRIVATE RT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/raytracer/data")
 add_dependencies(la4d_tests rt_textures)
 gtest_discover_tests(la4d_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS la4d)

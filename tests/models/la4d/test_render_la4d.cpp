@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "../render_checks.hpp"
-#include "models/la4d.hpp"
+#include "instances/4dla.hpp"
 
 namespace {
 
