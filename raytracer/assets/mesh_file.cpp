@@ -27,6 +27,7 @@
 #include "assets/input_file.hpp"
 #include "assets/limits.hpp"
 #include "assets/obj_loader.hpp"
+#include "assets/sanitizer.hpp"
 
 namespace rt {
 
@@ -173,20 +174,6 @@ rlim_t reader_cpu_seconds(std::int64_t file_bytes) {
   return kReaderBaseSeconds + rlim_t(file_bytes / kReaderBytesPerSecond);
 }
 
-// AddressSanitizer reserves terabytes of address space at start, so under it
-// the reader gets no address-space limit, only the CPU limit.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-
 // A byte count as the limits are written: "2 GiB", "300 MiB", or bytes.
 std::string memory_text(std::uint64_t bytes) {
   if (bytes > 0 && bytes % (std::uint64_t(1) << 30) == 0) return std::to_string(bytes >> 30) + " GiB";
@@ -244,7 +231,7 @@ bool write_vector(int fd, const std::vector<T>& v) {
   set_limit(RLIMIT_CPU, seconds, seconds + 1);  // SIGXCPU at the soft limit
   const rlim_t before = address_space_bytes();
   std::uint64_t allowed = kNoMemoryLimit;  // the address space the import may add
-  if (!kAddressSanitizer) {
+  if (!kAddressSanitizer) {                // under it, only the CPU limit
     set_limit(RLIMIT_AS, before + kReaderMemoryBytes, before + kReaderMemoryBytes);
     rlimit now{};
     getrlimit(RLIMIT_AS, &now);

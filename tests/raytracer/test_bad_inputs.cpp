@@ -23,22 +23,12 @@
 #include <vector>
 
 #include "app/config.hpp"
+#include "assets/sanitizer.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;  // reserves terabytes: no address-space limit
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
+using rt::kAddressSanitizer;
 
 // The child's peak RSS bound. Under AddressSanitizer the child also holds its
 // shadow memory (an eighth of what it maps) and up to 256 MiB of freed blocks
