@@ -21,7 +21,7 @@ add_library(gaigen_core STATIC
   src/rational.cpp src/algebra.cpp src/function_kinds.cpp src/congruence.cpp src/spec_parser.cpp src/names.cpp
   src/symbolic.cpp src/expand.cpp src/orthogonal_product.cpp src/emit_common.cpp src/emit_generic.cpp
   src/emit_generic_products.cpp src/emit_generic_sums.cpp src/emit_change_of_basis.cpp src/emit_outermorphism.cpp
-  src/emit_exp_inverse.cpp src/emit_header.cpp src/emit_profile.cpp
+  src/emit_exp_inverse.cpp src/emit_header.cpp src/emit_lanes.cpp src/emit_profile.cpp
   src/summary.cpp src/output.cpp src/profile.cpp src/generate.cpp src/term_order.cpp ${gaigen_runtime_text})
 target_include_directories(gaigen_core PUBLIC src PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/runtime_text)
 target_compile_definitions(gaigen_core PUBLIC GAIGEN_VERSION="${PROJECT_VERSION}")

@@ -38,6 +38,7 @@ std::string factor_text(const Rational& m);  // a positive coefficient as a fact
 std::string replace_all(std::string s, const std::string& from, const std::string& to);
 
 // ---- the specialized header (emit_header.cpp) and its instrumentation (emit_profile.cpp) ----
+std::vector<std::string> statement_lines(const Statement& s, const Variables& v);  // a body statement as C++ lines
 std::string function_spec_line(const ExpandedFunction& f);  // "gp vector vector", "grade rotor 2"
 std::string emit_profile_runtime(const Spec& spec);
 std::string emit_profile_record(const Algebra& alg, const Expansion& e, const std::string& float_type);

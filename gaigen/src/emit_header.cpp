@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "emit.hpp"
+#include "lanes.hpp"
 #include "runtime_text.hpp"
 
 namespace gaigen {
@@ -95,6 +96,8 @@ void emit_conversions(std::ostringstream& o, const TypeSpec& t) {
   o << "  return r_;\n}\n\n";
 }
 
+}  // namespace
+
 // A statement as C++ lines.
 std::vector<std::string> statement_lines(const Statement& s, const Variables& v) {
   switch (s.kind) {
@@ -136,6 +139,8 @@ std::vector<std::string> statement_lines(const Statement& s, const Variables& v)
   throw std::logic_error("unknown statement kind");
 }
 
+namespace {
+
 // Result field i as a C++ expression.
 std::string result_field(const ExpandedFunction& f, size_t i) {
   const std::string value = to_cpp(f.result_fields[i], f.vars);
@@ -150,7 +155,10 @@ std::string factored_result_field(const ExpandedFunction& f, size_t i) {
 
 // With 'profiled' (gaigen --instrument), the function counts its call as
 // number 'index' and shows its arguments and result to the profile.
-void emit_function(std::ostringstream& o, const ExpandedFunction& f, size_t index, bool profiled) {
+// With `lanes` above 1, the result is computed that many fields at a time
+// where the lane code is cheaper (lanes.hpp).
+void emit_function(std::ostringstream& o, const Expansion& e, const ExpandedFunction& f, size_t index, bool profiled,
+                   int lanes) {
   const char* names[] = {"a_", "b_"};
   o << "// " << signature(f) << " -> " << f.result_type << "  (" << info(f.kind).meaning << ", " << f.multiplications
     << " multiplications)\n";
@@ -162,6 +170,17 @@ void emit_function(std::ostringstream& o, const ExpandedFunction& f, size_t inde
   if (profiled) {
     o << "  profile_::call(" << index << ");\n";
     for (size_t i = 0; i < f.argument_types.size(); ++i) o << "  observe_(" << names[i] << ");\n";
+  }
+  std::optional<std::vector<std::string>> laned;
+  if (lanes > 1 && f.result_type != "F") {
+    std::vector<const TypeSpec*> arguments;
+    for (const std::string& t : f.argument_types) arguments.push_back(&find_type(e, t));
+    laned = laned_body(f, arguments, find_type(e, f.result_type), lanes);
+  }
+  if (laned) {
+    for (const std::string& line : *laned) o << "  " << line << "\n";
+    o << (profiled ? "  observe_(r_);\n" : "") << "  return r_;\n}\n\n";
+    return;
   }
   for (const Statement& s : f.body)
     for (const std::string& line : statement_lines(s, f.vars)) o << "  " << line << "\n";
@@ -272,7 +291,8 @@ std::string emit_float_namespace(const Spec& spec, const Algebra& alg, const Exp
     << pi_plane(alg) << "u;\n";
   o << runtime_text::bivector_exp << runtime_text::versor_log;
   o << "// ---- specialized functions ----\n\n";
-  for (size_t i = 0; i < e.functions.size(); ++i) emit_function(o, e.functions[i], i, profiled);
+  if (spec.lanes > 1) o << lane_types(spec.lanes);
+  for (size_t i = 0; i < e.functions.size(); ++i) emit_function(o, e, e.functions[i], i, profiled, spec.lanes);
   for (const auto& note : e.not_specialized) o << "// Not specialized: " << note << "\n";
   emit_fallbacks(o, alg.dimension(), ftype, profiled);
   o << "// ---- what was generated: the specialized functions, listable ----\n\n";
@@ -441,6 +461,7 @@ GeneratedCode emit(const Spec& spec, const Algebra& alg, const Expansion& e, con
   h << "\n#pragma once\n#include <algorithm>\n#include <atomic>\n#include <cmath>\n#include <complex>\n#include "
        "<cstdint>\n#include <limits>\n#include <stdexcept>\n#include <string>\n#include <type_traits>\n#include "
        "<vector>\n";
+  if (spec.lanes > 1) h << "#include <cstring>\n";
   if (options.instrument)
     h << "#include <array>\n#include <cstdio>\n#include <cstdlib>\n#include <fstream>\n#include <map>\n#include "
          "<mutex>\n#include <ostream>\n";

@@ -63,6 +63,7 @@ struct Spec {
   Location metric_where;  // the largest metric entry (the basis statement if none): where an overflow of the algebra's
                           // constants is reported
   std::vector<std::string> float_types;  // "double", "float"
+  int lanes = 1;                         // `lanes N`: specialized functions N coordinates at a time (lanes.hpp)
   std::vector<TypeSpec> types;
   std::vector<ConstantSpec> constants;
   std::vector<FunctionSpec> functions;

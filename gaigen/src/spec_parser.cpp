@@ -87,6 +87,8 @@ class Parser {
       metric();
     else if (k == "float")
       floats();
+    else if (k == "lanes")
+      lanes();
     else if (k == "type")
       type();
     else if (k == "constant")
@@ -331,6 +333,15 @@ class Parser {
     if (spec_.float_types.empty()) fail(peek(), "syntax error: expected double or float" + found());
   }
 
+  void lanes() {
+    if (peek().kind != Token::number) fail(peek(), "syntax error: expected the number of lanes, 1 or 4" + found());
+    Token t = next();
+    if (t.text != "1" && t.text != "4") fail(t, "unknown number of lanes '" + t.text + "': expected 1 or 4");
+    if (lanes_given_) fail(t, "the number of lanes is given twice");
+    lanes_given_ = true;
+    spec_.lanes = std::stoi(t.text);
+  }
+
   void type() {
     need_basis(tokens_[0]);
     Token name = expect_identifier("a type name");
@@ -436,6 +447,7 @@ class Parser {
   std::vector<Token> tokens_;
   size_t pos_ = 0;
   std::vector<std::vector<bool>> given_;
+  bool lanes_given_ = false;
   std::unordered_map<std::string, std::pair<std::string, int>> declared_;  // type and constant names: kind, line
   std::unordered_set<std::string> blade_identifiers_;
   std::int64_t largest_entry_ = -1;

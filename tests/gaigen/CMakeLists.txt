@@ -12,7 +12,7 @@ add_subdirectory(reference)
 # checks need no speed, and -O1 keeps GCC's flow-based warnings, such as
 # -Wmaybe-uninitialized, that -O0 turns off); scripts/sanitize.sh: -O0.
 set(GAIGEN_TESTS_COMPILE_OPTIONS "-O1" CACHE STRING "Extra compile options of the test algebras and gaigen_tests")
-set(test_algebras skew4 pga3 cga2 sta cl22 grassmann3 complex1 exactness dense6 cl33 degenerate5 pgau)
+set(test_algebras skew4 pga3 cga2 sta cl22 grassmann3 complex1 exactness dense6 cl33 degenerate5 pgau lanes)
 foreach(name IN LISTS test_algebras)
   # both float types, for pgau too: the issue's PGA spec as a user writes it, with no float statement
   gaigen_add_algebra(TARGET ${name} SPEC specs/${name}.gaspec FLOATS double float)
@@ -38,7 +38,7 @@ endforeach()
 add_executable(gaigen_tests
   generated_e3ga_test.cpp generated_h3ga_test.cpp generated_c3ga_test.cpp generated_skew4_test.cpp
   generated_pga3_test.cpp generated_cga2_test.cpp generated_sta_test.cpp generated_cl22_test.cpp
-  generated_grassmann3_test.cpp generated_complex1_test.cpp exactness_test.cpp
+  generated_grassmann3_test.cpp generated_complex1_test.cpp generated_lanes_test.cpp exactness_test.cpp
   generated_dense6_test.cpp generated_cl33_test.cpp generated_degenerate5_test.cpp ${tests_8d}
   inverse_test.cpp pga_join_meet_test.cpp versor_calculus_test.cpp identities_test.cpp bad_spec_test.cpp hostile_names_test.cpp output_test.cpp profile_test.cpp rational_test.cpp
   result_types_test.cpp runtime_test.cpp)
@@ -50,6 +50,7 @@ target_compile_definitions(gaigen_tests PRIVATE
   CXX_COMPILER="${CMAKE_CXX_COMPILER}"
   BAD_SPEC_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad"
   PGAU_SPEC="${CMAKE_CURRENT_SOURCE_DIR}/specs/pgau.gaspec"
+  LANES_HEADER="${CMAKE_BINARY_DIR}/generated/lanes/lanes.hpp"
   TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 add_dependencies(gaigen_tests gaigen)
 gtest_discover_tests(gaigen_tests DISCOVERY_TIMEOUT 60)
