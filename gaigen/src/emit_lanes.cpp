@@ -181,12 +181,14 @@ class Laner {
       source_of[l] = int(it - sources.begin());
       if (it == sources.end()) sources.push_back(v);
     }
-    if (sources.empty() && scalars.size() == 1) return 1;  // a broadcast
-    if (!scalars.empty() || sources.size() > 2) return int(sources.size() + scalars.size()) + 1;
-    if (sources.size() == 1) return 1;
-    // Two vectors in one shufps: lanes 0 and 1 from the first, 2 and 3 from the second.
+    if (sources.empty() && scalars.size() == 1) return 2;  // a broadcast: a load and a shuffle
+    if (!scalars.empty() || sources.size() > 2) return 2 * int(sources.size() + scalars.size());
+    if (sources.size() == 1) return 1;  // pshufd
+    // Two vectors in one shufps (lanes 0 and 1 from the first, 2 and 3 from
+    // the second) and the copy its two-operand form needs; any other
+    // two-vector pattern takes GCC two or three shuffles and copies.
     const bool halves = source_of[0] != 1 && source_of[1] != 1 && source_of[2] != 0 && source_of[3] != 0;
-    return halves ? 1 : 2;
+    return halves ? 2 : 4;
   }
 
   // The name of a vector holding pattern p, emitting its gather if needed.
@@ -512,8 +514,10 @@ Run run_at(const ExpandedFunction& f, size_t begin) {
 // The scalar code's instructions over its arithmetic (scalar_cost): with SSE's
 // two-operand forms it copies a register before most multiplications and
 // loads each coordinate; bench_klein's scalar gp(motor, motor) ran 165
-// instructions per call for an arithmetic of 88.
-constexpr double scalar_overhead = 1.5;
+// instructions per call for an arithmetic of 88. At 1.5, bench_klein's
+// projection, op(rc(x, p), p), kept rc scalar, whose result then reached the
+// laned op through the stack (1.81 times klein's instructions; 1.49 both laned).
+constexpr double scalar_overhead = 2.2;
 
 // Evaluations of the order search of one run's locals (each plans the rest
 // of the function once).
