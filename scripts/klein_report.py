@@ -102,19 +102,23 @@ def losses(table, variants):
 Why, from the counts and the machine code below:
 
 - The products and sandwiches (compositions, a motor applied to a point, a
-  plane, a line; the join, the meet, the projection): gaigen emits
-  straight-line scalar code, one `mulss` and one `addss` or `subss` per term
-  of the expanded product (motor * motor: 48 multiplications), where klein
-  holds four coordinates in one SSE register and multiplies four at a time
-  (its instructions are half packed; ours none). In SSE's two-operand
-  encoding the scalar code also copies a register (`movaps`) before most
-  multiplications. The x86-64-v3 build (AVX's three-operand forms, FMA)
-  drops the copies and fuses the multiply-adds on both sides, which narrows
-  the ratio. GCC's SLP vectorizer does not pack our terms (it adds shuffles:
-  more instructions, not fewer). Closing the gap needs the generator to emit
-  code in four-lane groups (the result's coordinates four at a time, the
-  operands' coordinates shuffled into place, the signs as a vector), as klein
-  is written by hand: not done yet.
+  plane, a line; the join, the meet, the projection): with `lanes 4` in
+  bench/klein/pga_klein.gaspec, gaigen emits them in four-lane vector code
+  (gaigen/src/emit_lanes.cpp, docs/generator.md's "Lane code"), as klein is
+  written by hand: each group of four result coordinates a sum of columns,
+  one term per coordinate, the operands' coordinates shuffled into place,
+  the signs as an `xor` mask. The compositions and the join come out near
+  klein's instructions. The sandwiches stay above: gaigen computes
+  `V X ~V` in two stages (`V X`, then times `~V`) from the expanded
+  polynomials, and the shuffles that line the intermediate's coordinates up
+  with `~V`'s are two-vector patterns that GCC builds from two or three
+  shuffles and register copies at SSE (motor on point: about 40 shuffles
+  and 37 `movaps` for 13 packed multiplications), where klein's sandwiches
+  are formulas arranged by hand around few shuffles. The x86-64-v3 build
+  (AVX's three-operand forms, FMA) drops the copies and fuses the
+  multiply-adds on both sides. exp, log and sqrt stay scalar: their fields
+  are one or two terms times runtime coefficients, which the model finds
+  cheaper without lanes.
 - sqrt(motor): klein's is `normalize(1 + m)`, right for a unit motor only,
   with `rcpps`/`rsqrtps` and one Newton step; ours is the square root of a
   motor of any norm (rho = sqrt|<M ~M>_0| first), without cancellation near
@@ -126,7 +130,9 @@ Why, from the counts and the machine code below:
   `bench_klein_slp`, our instructions per call below): it packs some of our
   short products and lengthens others. The defect it is off for (a
   double's rounding to float dropped) cannot touch this code: the timed
-  functions convert no double to float (the conversions column below).
+  functions convert no double to float (the conversions column below), and
+  the lane code is explicit vector code, which the SLP vectorizer does not
+  rewrite.
 """)
     if "bench_klein" in table and "bench_klein_slp" in table:
         off, on = table["bench_klein"][1], table["bench_klein_slp"][1]

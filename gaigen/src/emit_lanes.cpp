@@ -63,9 +63,23 @@ class Laner {
       const size_t count = std::min(ids.size() - start, size_t(n_));
       Vector v{"lv_" + prefix.substr(0, 1) + std::to_string(start / size_t(n_)) + "_", Pattern(size_t(n_), any), ""};
       for (size_t l = 0; l < count; ++l) v.vars[l] = ids[start + l];
-      v.load = "lanes_f_ " + v.name + (count < size_t(n_) ? "{}" : "") + "; std::memcpy(&" + v.name +
-               ", reinterpret_cast<const char*>(&" + prefix + ") + " + std::to_string(start) + " * sizeof(F), " +
-               std::to_string(count) + " * sizeof(F));";
+      // Four fields by one memcpy, two by a half vector widened with zeros
+      // (a memcpy into part of a zeroed vector goes through the stack, and
+      // its load waits on two stores), one or three by name.
+      const std::string from =
+          "reinterpret_cast<const char*>(&" + prefix + ") + " + std::to_string(start) + " * sizeof(F)";
+      if (count == size_t(n_)) {
+        v.load = "lanes_f_ " + v.name + "; std::memcpy(&" + v.name + ", " + from + ", sizeof " + v.name + ");";
+      } else if (count == 2) {
+        v.load = "lanes_h_ " + v.name + "h; std::memcpy(&" + v.name + "h, " + from + ", sizeof " + v.name +
+                 "h); const lanes_f_ " + v.name + " = __builtin_shufflevector(" + v.name +
+                 "h, lanes_h_{}, 0, 1, 2, 3);";
+      } else {
+        v.load = "const lanes_f_ " + v.name + "{";
+        for (size_t l = 0; l < size_t(n_); ++l)
+          v.load += (l ? ", " : "") + (l < count ? f_->vars.name(v.vars[l]) : std::string("F(0)"));
+        v.load += "};";
+      }
       add_vector(std::move(v));
     }
   }
@@ -479,6 +493,7 @@ std::string lane_types(int lanes) {
          "using lanes_f_ = F __attribute__((vector_size(" +
          bytes +
          ")));\n"
+         "using lanes_h_ = F __attribute__((vector_size(2 * sizeof(F))));   // half a lanes_f_\n"
          "using lanes_u_ = lane_bits_ __attribute__((vector_size(" +
          bytes +
          ")));\n"
