@@ -33,6 +33,7 @@ struct Vector {
   std::string name;
   Pattern vars;
   std::string load;  // the line that loads it, if not yet emitted; empty once emitted or for locals
+  int load_cost = 1;  // its instructions: one load, or one per field read by name
 };
 
 // The scalar code's instructions for these polynomials: a multiplication per
@@ -75,6 +76,7 @@ class Laner {
                  "h); const lanes_f_ " + v.name + " = __builtin_shufflevector(" + v.name +
                  "h, lanes_h_{}, 0, 1, 2, 3);";
       } else {
+        v.load_cost = int(count);
         v.load = "const lanes_f_ " + v.name + "{";
         for (size_t l = 0; l < size_t(n_); ++l)
           v.load += (l ? ", " : "") + (l < count ? f_->vars.name(v.vars[l]) : std::string("F(0)"));
@@ -156,7 +158,7 @@ class Laner {
     if (!w.load.empty()) {
       lines_.push_back(w.load);
       w.load.clear();
-      ++cost_;
+      cost_ += w.load_cost;
     }
     return w.name;
   }
