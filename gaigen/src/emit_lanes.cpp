@@ -32,7 +32,7 @@ struct Column {
 struct Vector {
   std::string name;
   Pattern vars;
-  std::string load;  // the line that loads it, if not yet emitted; empty once emitted or for locals
+  std::string load;   // the line that loads it, if not yet emitted; empty once emitted or for locals
   int load_cost = 1;  // its instructions: one load, or one per field read by name
 };
 
