@@ -18,6 +18,9 @@ foreach(name IN LISTS test_algebras)
   gaigen_add_algebra(TARGET ${name} SPEC specs/${name}.gaspec FLOATS double float)
   target_compile_options(${name} PRIVATE -Wshadow -Werror ${GAIGEN_TESTS_COMPILE_OPTIONS})
 endforeach()
+# lanes's generic source is pga3's in another namespace: -O0, for time (its
+# lane code is in the header, which gaigen_tests compiles with the options above).
+target_compile_options(lanes PRIVATE -O0)
 # The 8D algebras, a random dense metric (rand8) and Cl(4,4) with off-diagonal
 # entries (cl44): their megabytes of generated code compile at -O0 (under a
 # minute rather than many at -O3); their checks need no speed.
