@@ -101,6 +101,10 @@ std::vector<std::string> statement_lines(const Statement& s, const Variables& v)
     case Statement::Kind::define:
       if (s.op == Op::inverse_sqrt_abs)
         return {"const F " + v.name(s.local) + " = F(1) / std::sqrt(std::abs(" + to_cpp(s.values[0], v) + "));"};
+      if (s.op == Op::over_abs) {
+        const std::string x = to_cpp(s.values[0], v);
+        return {"const F " + v.name(s.local) + " = " + x + " / std::abs(" + x + ");"};
+      }
       return {"const F " + v.name(s.local) + " = " + (s.op == Op::reciprocal ? "F(1) / " : "") +
               to_cpp(s.values[0], v) + ";"};
     case Statement::Kind::array: {
@@ -139,7 +143,8 @@ std::vector<std::string> statement_lines(const Statement& s, const Variables& v)
 // Result field i as a C++ expression.
 std::string result_field(const ExpandedFunction& f, size_t i) {
   const std::string value = to_cpp(f.result_fields[i], f.vars);
-  return f.result_op == Op::sqrt_abs ? "std::sqrt(std::abs(" + value + "))" : value;
+  if (f.result_op == Op::sqrt_abs) return "std::sqrt(std::abs(" + value + "))";
+  return f.result_op == Op::abs ? "std::abs(" + value + ")" : value;
 }
 
 // Field i of the result times the common factor of every field, if any.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <optional>
 #include <set>
 
 #include "orthogonal_product.hpp"
@@ -64,6 +66,32 @@ SymMV map_blades(const Algebra& alg, const SymMV& a, BladeSum (*image)(const Alg
 
 Statement define(int local, Poly value, Op op = Op::value) {
   return Statement{Statement::Kind::define, local, op, "", 0, {}, {std::move(value)}};
+}
+
+// The rational q >= 0 with q q = c, where c is the square of one.
+std::optional<Rational> exact_sqrt(Rational c) {
+  auto root = [](std::int64_t n) -> std::optional<std::int64_t> {
+    if (n < 0) return {};
+    auto r = std::int64_t(std::sqrt(double(n)));
+    while (r > 0 && __int128(r) * r > n) --r;
+    while (__int128(r + 1) * (r + 1) <= n) ++r;
+    if (__int128(r) * r != n) return {};
+    return r;
+  };
+  const auto n = root(c.num()), d = root(c.den());
+  if (!n || !d) return {};
+  return Rational(*n, *d);
+}
+
+// x and q where p = c x x for one variable x, with |c| = q q for a rational
+// q: then sqrt|p| = q |x| exactly (a one-coordinate value's <X ~X>_0).
+std::optional<std::pair<int, Rational>> one_square(const Poly& p) {
+  if (p.size() != 1) return {};
+  const auto& [m, c] = *p.begin();
+  if (m.size() != 2 || m[0] != m[1]) return {};
+  const auto q = exact_sqrt(c < Rational(0) ? -c : c);
+  if (!q) return {};
+  return std::pair{m[0], *q};
 }
 
 int count_multiplications(const Poly& p) {
@@ -192,18 +220,37 @@ class Expander {
     SymMV n = product(alg_, Product::geometric, v, sign_by_grade(v, reverse_sign));
     if (!n.count(0))
       throw SpecError(at.where, "the argument of 'normalize' has <X ~X> identically zero: it has no norm");
+    const Blade top = alg_.size() - 1;
+    const bool dual_number = null_pseudoscalar(alg_) && n.count(top);
+    if (!dual_number)
+      if (auto r = normalized_one_coordinate(v, n[0], f)) return *r;
     const Poly n2 = scalar_statement("n2_", n[0], f);
     const int k = vars_.add("k_");
     f.body.push_back(define(k, n2, Op::inverse_sqrt_abs));
     SymMV r = times(v, variable_poly(k));
-    const Blade top = alg_.size() - 1;
-    if (!null_pseudoscalar(alg_) || !n.count(top)) return r;
+    if (!dual_number) return r;
     const Poly b = scalar_statement("b_", n[top], f);
     const int inv = vars_.add("inv_n2_");
     f.body.push_back(define(inv, n2, Op::reciprocal));
     const Poly t =
         scalar_statement("t_", variable_poly(k) * b * variable_poly(inv) * constant_poly(Rational(-1, 2)), f);
     add_scaled(r, product(alg_, Product::geometric, constant_mv(pseudoscalar(alg_)), v), t);
+    return r;
+  }
+
+  // Where <V ~V>_0 = c x x with |c| = q q (one_square) and every coordinate
+  // of V a multiple of x (V has one coordinate): V / sqrt|<V ~V>_0| =
+  // (V / x) (x / |x|) / q, with no square root and exactly +-1 / q per blade.
+  std::optional<SymMV> normalized_one_coordinate(const SymMV& v, const Poly& n2, ExpandedFunction& f) {
+    const auto square = one_square(n2);
+    if (!square) return {};
+    const auto [x, q] = *square;
+    for (const auto& [blade, p] : v)
+      if (p.size() != 1 || p.begin()->first != Monomial{x}) return {};
+    const int u = vars_.add("u_");
+    f.body.push_back(define(u, variable_poly(x), Op::over_abs));
+    SymMV r;
+    for (const auto& [blade, p] : v) r[blade] = variable_poly(u, p.begin()->second / q);
     return r;
   }
 
@@ -420,6 +467,12 @@ class Expander {
       case FunctionKind::norm: {
         auto square = product(alg_, Product::scalar, a, sign_by_grade(a, reverse_sign));
         scalar = square.count(0) ? square[0] : Poly{};
+        if (fs.kind != FunctionKind::norm) break;
+        f.result_op = Op::sqrt_abs;
+        if (const auto one = one_square(*scalar)) {  // sqrt(c x x) = q |x|, exactly
+          scalar = variable_poly(one->first, one->second);
+          f.result_op = Op::abs;
+        }
         break;
       }
       case FunctionKind::inverse:
@@ -524,7 +577,6 @@ class Expander {
       f.result_type = "F";
       f.multiplications += count_multiplications(*scalar);
       f.result_fields = {Terms(scalar->begin(), scalar->end())};
-      if (fs.kind == FunctionKind::norm) f.result_op = Op::sqrt_abs;
     } else {
       f.result_type = fit_type(r, true);
       if (f.result_type == "F") {

@@ -12,7 +12,8 @@ namespace gaigen {
 
 // What a value applies to its polynomial p: p itself, F(1) / p,
 // std::sqrt(std::abs(p)) (norm's result), or F(1) / std::sqrt(std::abs(p)).
-enum class Op { value, reciprocal, sqrt_abs, inverse_sqrt_abs };
+// over_abs: x / |x| (exactly +-1, NaN for 0); abs: |x|.
+enum class Op { value, reciprocal, sqrt_abs, inverse_sqrt_abs, over_abs, abs };
 
 // One statement of a specialized function's body, on its variables (the
 // arguments' coordinates and the locals, ExpandedFunction::vars).
@@ -53,7 +54,7 @@ struct ExpandedFunction {
   std::vector<Statement> body;              // statements before the return
   std::string result_type;                  // a type name, or "F" for a scalar
   std::vector<Terms> result_fields;         // one per non-constant slot (or the scalar)
-  Op result_op = Op::value;                 // applied to each field: value, or sqrt_abs (norm)
+  Op result_op = Op::value;                 // applied to each field: value, or sqrt_abs or abs (norm)
   std::optional<Poly> result_factor;        // a common factor of every field (inv_n2_), if any
   int multiplications = 0;                  // cost figure for the summary
 };
