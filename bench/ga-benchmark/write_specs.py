@@ -9,11 +9,14 @@ and metrics (its vector_coords_t index i is basis vector i):
 
 Each spec has one type per grade (kvector0 .. kvectorN) and, for every grade
 and pair of grades, the functions the suite's operations call through
-common/operations.hpp; conformal D3 also has the types and functions of the
-inverse kinematics algorithm.
+common/operations.hpp. The inverse kinematics algorithm (conformal D3) has an
+algebra of its own, c3ga_ik: c3ga's basis and metric, the types of its inputs
+and no functions; its profiles (ik-profiles/) add the functions it calls, on
+the tight types the generator works out for their results.
 
 usage: write_specs.py OUT_DIR [--models NAME ...]   (NAME: e3ga, c3ga, ...)
-Writes OUT_DIR/gabm_NAME.gaspec and prints the names written."""
+Writes OUT_DIR/gabm_NAME.gaspec (and gabm_c3ga_ik.gaspec with c3ga) and
+prints the names written."""
 import argparse
 import itertools
 import pathlib
@@ -37,37 +40,42 @@ def blades(basis, grade):
     return ["^".join(c) for c in itertools.combinations(basis, grade)]
 
 
-def inverse_kinematics(basis):
-    """The types and functions of the suite's inverse kinematics in c3ga."""
-    even = [b for g in (0, 2, 4) for b in blades(basis, g)]
-    lines = [f"type even = {' '.join(even)}"]
-    for kind, a, b in [("gp", "even", "even"), ("gp", "kvector2", "even"),
-                       ("add", "kvector2", "even"), ("add", "even", "kvector0"),
-                       ("scale", "kvector2", ""), ("scale", "even", ""),
-                       ("apply_unit_versor", "even", "kvector1"),
-                       ("apply_unit_versor", "even", "kvector2")]:
-        lines.append(f"function {kind} {a} {b}".rstrip())
-    return lines
+def inverse_kinematics():
+    """The types the suite's inverse kinematics (common/inverse_kinematics.hpp)
+    builds its inputs in, in c3ga; its functions, and the types of their
+    results, come from its profiles (ik-profiles/, made by ik-profile.sh)."""
+    return ["type point = e1 e2 e3 no ni where no = 1",
+            "type direction = e1 e2 e3",
+            "type noType = no where no = 1",
+            "type niType = ni where ni = 1"]
 
 
-def spec(name):
+def spec(name, algorithm=False):
+    """The spec of model NAME: its operations', or (algorithm) its inverse kinematics'."""
     d, extra, metric = MODELS[name]
     basis = [f"e{i}" for i in range(1, d + 1)] + extra
     n = len(basis)
-    out = [f"# ga-benchmark's {name} (bench/ga-benchmark/write_specs.py)",
-           f"algebra gabm_{name}",
+    algebra = f"gabm_{name}_ik" if algorithm else f"gabm_{name}"
+    out = [f"# ga-benchmark's {name}{' inverse kinematics' if algorithm else ''} (bench/ga-benchmark/write_specs.py)",
+           f"algebra {algebra}",
            f"basis {' '.join(basis)}"]
     out += [f"metric e{i}.e{i} = 1" for i in range(1, d + 1)]
     out += [f"metric {m}" for m in metric]
     out.append("float double")
+    if algorithm:  # only the grades its blades are made of (check/Check.cpp's MakeBlade)
+        out += [f"type kvector{g} = {' '.join(blades(basis, g))}" for g in range(2)]
+        return "\n".join(out + inverse_kinematics()) + "\n"
     out += [f"type kvector{g} = {' '.join(blades(basis, g))}" for g in range(n + 1)]
     for g in range(n + 1):
         out += [f"function {kind} kvector{g}" for kind in UNARY]
     for r, s in itertools.product(range(n + 1), repeat=2):
         out += [f"function {kind} kvector{r} kvector{s}" for kind in BINARY]
-    if name == "c3ga":
-        out += inverse_kinematics(basis)
     return "\n".join(out) + "\n"
+
+
+def write(path, text):
+    if not path.exists() or path.read_text() != text:  # keep the build's timestamps
+        path.write_text(text)
 
 
 def main():
@@ -77,11 +85,11 @@ def main():
     args = parser.parse_args()
     args.out_dir.mkdir(parents=True, exist_ok=True)
     for name in args.models:
-        path = args.out_dir / f"gabm_{name}.gaspec"
-        text = spec(name)
-        if not path.exists() or path.read_text() != text:  # keep the build's timestamps
-            path.write_text(text)
+        write(args.out_dir / f"gabm_{name}.gaspec", spec(name))
         print(name)
+        if name == "c3ga":
+            write(args.out_dir / "gabm_c3ga_ik.gaspec", spec(name, algorithm=True))
+            print("c3ga_ik")
     return 0
 
 

@@ -4,7 +4,9 @@
 # blades, equals the brute-force reference: in the generic implementation for
 # every model, in the specialized one for the models of SPECIALIZED (the
 # others' specialized instances take minutes to compile; the benchmark itself
-# compiles them, scripts/ga-benchmark.sh). No network, nothing of the suite.
+# compiles them, scripts/ga-benchmark.sh). The inverse kinematics, in its own
+# algebra specialized from bench/ga-benchmark/ik-profiles/, gives the suite's
+# values with no fallback. No network, nothing of the suite.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(gabm_dir ${PROJECT_SOURCE_DIR}/bench/ga-benchmark)
 set(gabm_models c2ga c3ga e2ga e3ga e4ga e5ga h2ga h3ga h4ga m2ga m3ga)
@@ -25,6 +27,10 @@ foreach(model IN LISTS gabm_models)
   target_compile_options(gabm_${model} PRIVATE -Wshadow -Werror -O0)
   list(APPEND targets gabm_${model})
 endforeach()
+file(GLOB ik_profiles ${gabm_dir}/ik-profiles/*.profile)
+gaigen_add_algebra(TARGET gabm_c3ga_ik SPEC ${CMAKE_CURRENT_BINARY_DIR}/specs/gabm_c3ga_ik.gaspec PROFILE ${ik_profiles})
+target_compile_options(gabm_c3ga_ik PRIVATE -Wshadow -Werror -O0)
+list(APPEND targets gabm_c3ga_ik)
 set(sources)
 set(unit 0)
 foreach(models IN LISTS gabm_units)
@@ -41,10 +47,12 @@ foreach(models IN LISTS gabm_units)
     string(APPEND INCLUDES "#include \"gabm_${model}.hpp\"\n")
     string(APPEND TESTS "TEST(ga_benchmark_operations, ${model}) {\n"
            "  gabm_check::check_model<gabm_${model}::impl<double>, gabm_${model}::dimension, gabm_check::${impls}>(gabm_check::metric('${kind}', ${d}));\n}\n")
-    if(model STREQUAL "c3ga")  # the suite's inverse kinematics is in conformal D3 only
+    if(model STREQUAL "c3ga")  # the suite's inverse kinematics is in conformal D3 only, in its own algebra
+      string(APPEND INCLUDES "#include \"gabm_c3ga_ik.hpp\"\n")
       string(APPEND TESTS "TEST(ga_benchmark_inverse_kinematics, c3ga) {\n"
-             "  gabm_check::check_inverse_kinematics<gabm_c3ga::impl<double>::generic>();\n"
-             "  gabm_check::check_inverse_kinematics<gabm_c3ga::impl<double>::specialized>();\n}\n")
+             "  gabm_check::check_inverse_kinematics<gabm_c3ga_ik::impl<double>::generic>();\n"
+             "  gabm_check::check_inverse_kinematics<gabm_c3ga_ik::impl<double>::specialized>();\n"
+             "  EXPECT_EQ(gabm_c3ga_ik::fallback_total(), 0u);  // every step specialized\n}\n")
     endif()
   endforeach()
   string(REPLACE ";" " " MODELS "${models}")

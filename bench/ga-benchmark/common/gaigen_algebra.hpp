@@ -1,6 +1,7 @@
 // The generated algebra of the suite's model and dimension (GABM_MODEL,
 // GABM_D_DIMENSIONS) as gaigen_algebra: gabm_c3ga for ConformalModel and
-// D = 3, and so on (bench/ga-benchmark/write_specs.py names them).
+// D = 3, and so on, and gabm_c3ga_ik for the inverse kinematics
+// (bench/ga-benchmark/write_specs.py names them).
 #pragma once
 
 #if GABM_CHECK_MODEL(ConformalModel)
@@ -13,7 +14,11 @@
 #define GAIGEN_GABM_KIND m
 #endif
 
+#if GABM_CHECK_OPERATION(AlgorithmInverseKinematics)  // its own algebra (write_specs.py)
+#define GAIGEN_GABM_JOIN(kind, d) gabm_##kind##d##ga_ik
+#else
 #define GAIGEN_GABM_JOIN(kind, d) gabm_##kind##d##ga
+#endif
 #define GAIGEN_GABM_NAME(kind, d) GAIGEN_GABM_JOIN(kind, d)
 #define GAIGEN_GABM_QUOTE(x) #x
 #define GAIGEN_GABM_HEADER(name) GAIGEN_GABM_QUOTE(name.hpp)

@@ -1,30 +1,46 @@
 // The suite's inverse kinematics algorithm (AlgorithmInverseKinematics.cpp)
-// in conformal D3, basis e1 e2 e3 no ni, for A = gabm_c3ga::impl<double>::
+// in conformal D3, basis e1 e2 e3 no ni, for A = gabm_c3ga_ik::impl<double>::
 // specialized or ::generic: the same steps as the suite's GATL, Versor and
 // Garamon solutions, with their expp, the exponential's Taylor series to the
 // fourth power (so that all solutions compute the same, inexact, rotors).
+// Its inputs are built in tight types (a point's no = 1, the constants no and
+// ni), so that the generator, from the profiles of this code (ik-profiles/),
+// works out every step's result type from the operations: a rotor about the
+// z axis is scalar + e1^e2, a translator scalar + t ^ ni.
 #pragma once
 
 #include <tuple>
+#include <type_traits>
+
+#include "operations.hpp"
 
 namespace gaigen_gabm {
 
 template <class A>
 struct inverse_kinematics {
   using F = typename A::F;
-  using vector = typename A::typed::kvector1;
+  using typed = typename A::typed;
 
-  static auto point(F x, F y, F z) { return A::from(vector{x, y, z, 1, (x * x + y * y + z * z) / 2}); }
-  static auto euclidean_vector(F x, F y, F z) { return A::from(vector{x, y, z, 0, 0}); }
-  static auto no() { return A::from(vector{0, 0, 0, 1, 0}); }
-  static auto ni() { return A::from(vector{0, 0, 0, 0, 1}); }
-  static auto one() { return A::from(typename A::typed::kvector0{1}); }
+  static auto point(F x, F y, F z) { return A::from(typename typed::point{x, y, z, (x * x + y * y + z * z) / 2}); }
+  static auto euclidean_vector(F x, F y, F z) { return A::from(typename typed::direction{x, y, z}); }
+  static auto no() { return A::from(typename typed::noType{}); }
+  static auto ni() { return A::from(typename typed::niType{}); }
+  static auto one() { return A::from(typename typed::kvector0{1}); }
+  // x times k, where x may be a plain number.
+  static auto times(const auto& x, F k) {
+    if constexpr (std::is_arithmetic_v<std::decay_t<decltype(x)>>)
+      return x * k;
+    else
+      return scale(x, k);
+  }
 
-  // 1 + x + x^2 / 2 + x^3 / 6 + x^4 / 24, in Horner's form as Garamon's.
+  // 1 + x + x^2 / 2 + x^3 / 6 + x^4 / 24, in Horner's form as Garamon's. Where
+  // x x is a scalar (or zero: a translator's t ^ ni), the specialized
+  // products return plain numbers, which lift makes values of the algebra.
   static auto expp(const auto& x) {
-    const auto inner = add(scale(x, F(1) / 6), scale(gp(x, x), F(1) / 24));
-    const auto middle = add(scale(x, F(1) / 2), gp(x, inner));
-    return add(add(x, gp(x, middle)), one());
+    const auto inner = add(scale(x, F(1) / 6), lift<A>(times(gp(x, x), F(1) / 24)));
+    const auto middle = add(scale(x, F(1) / 2), lift<A>(gp(x, inner)));
+    return add(add(x, lift<A>(gp(x, middle))), one());
   }
   static auto line(const auto& p, const auto& q) { return dual(op(op(p, q), ni())); }
 
