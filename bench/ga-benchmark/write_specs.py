@@ -40,6 +40,21 @@ def blades(basis, grade):
     return ["^".join(c) for c in itertools.combinations(basis, grade)]
 
 
+def type_blades(basis, grade, pairs):
+    """The blades of kvectorGRADE: in the order of the combinations up to
+    half the dimension; above, in the order of their duals in grade N - GRADE
+    (the basis vectors not paired by the metric with theirs), so that dual
+    and undual copy the coordinates in order, up to sign (packed moves)."""
+    n = len(basis)
+    if 2 * grade <= n:
+        return blades(basis, grade)
+    out = []
+    for combo in itertools.combinations(basis, n - grade):
+        image = set(basis) - {pairs.get(v, v) for v in combo}
+        out.append("^".join(v for v in basis if v in image))
+    return out
+
+
 def inverse_kinematics():
     """The types the suite's inverse kinematics (common/inverse_kinematics.hpp)
     builds its inputs in, in c3ga; its functions, and the types of their
@@ -62,10 +77,14 @@ def spec(name, algorithm=False):
     out += [f"metric e{i}.e{i} = 1" for i in range(1, d + 1)]
     out += [f"metric {m}" for m in metric]
     out.append("float double")
+    pairs = {}  # the basis vectors the metric pairs (no.ni): a dual takes the other's place
+    for m in metric:
+        a, b = m.split(" = ")[0].split(".")
+        pairs.update({a: b, b: a})
     if algorithm:  # only the grades its blades are made of (check/Check.cpp's MakeBlade)
         out += [f"type kvector{g} = {' '.join(blades(basis, g))}" for g in range(2)]
         return "\n".join(out + inverse_kinematics()) + "\n"
-    out += [f"type kvector{g} = {' '.join(blades(basis, g))}" for g in range(n + 1)]
+    out += [f"type kvector{g} = {' '.join(type_blades(basis, g, pairs))}" for g in range(n + 1)]
     for g in range(n + 1):
         out += [f"function {kind} kvector{g}" for kind in UNARY]
     for r, s in itertools.product(range(n + 1), repeat=2):

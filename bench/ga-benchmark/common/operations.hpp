@@ -91,7 +91,7 @@ inline auto Normalization(const auto& a) { return normalize(a); }
 inline auto Reversion(const auto& a) { return reverse(a); }
 inline auto SquaredReverseNorm(const auto& a) { return norm2(a); }
 inline auto UnaryMinus(const auto& a) { return neg(a); }
-inline auto UnaryPlus(const auto& a) { return a; }
+inline const auto& UnaryPlus(const auto& a) { return a; }  // by reference, as GATL's adapter returns it
 inline auto Undualization(const auto& a) { return undual(a); }
 
 }  // namespace gaigen_gabm
