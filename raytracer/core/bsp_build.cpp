@@ -11,107 +11,93 @@ namespace rt {
 
 namespace {
 
-// Wald and Havran's sort-once SAH build (2006): the edges of the triangles'
-// boxes are sorted once per axis at the root; a node's sweep reads its
-// sorted edges, and its split hands each child its edges in order: those of
-// the triangles on one side unchanged, those of the triangles that straddle
-// the plane (whose boxes are clipped to the child's cell) sorted on their
-// own and merged in. O(n log n) in all. On several threads the top of the
-// tree is built first, down to cells of a few triangles per thread, then the
-// subtrees below on the threads, each into a tree of its own, spliced in
-// depth-first order: node for node the one-thread build's tree.
+// The SAH build of a kd-tree over the triangles' boxes clipped to each
+// cell ("perfect splits", Havran; Wald and Havran 2006), every node's plane
+// the cheapest over the three axes. A large mesh is binned (Wald 2007;
+// Shevtsov et al. 2007 for kd-trees): a node's candidates are `bins` - 1
+// evenly spaced planes per axis and the two that cut off the empty space
+// beside its triangles, costed from counts of the boxes' starts and ends per
+// bin, in O(n) a node. A small mesh sweeps every box edge instead (the exact
+// SAH; sorted per node): on the paper scene it cuts the rays' crossings and
+// tests, where at 10^6 triangles the bins give as good a tree. The children's
+// triangles go to two buffers per level, kept from node to node (no
+// allocation once warm). On several threads the top of the tree is built
+// first, down to cells of a few triangles per thread, then the subtrees below
+// on the threads, each into a tree of its own, spliced in depth-first order:
+// node for node the one-thread build's tree.
 template <class F>
 class Builder {
  public:
   Builder(const std::vector<TriangleCorners>& corners, const BspParams& params, BspTree<F>& out)
-      : corners_(corners), params_(params), out_(out) {}
+      : corners_(corners), params_(params), out_(out), levels_(kBspStackSize + 1) {}
 
   void build(int threads) {
     std::size_t n = corners_.size();
-    Cell root;
-    root.prims.resize(n);
+    std::vector<Prim>& root = levels_[0][0];
+    root.resize(n);
     out_.bounds = Box3{};
     for (std::size_t i = 0; i < n; ++i) {
-      root.prims[i].id = uint32_t(i);
-      for (const auto& c : corners_[i]) root.prims[i].box.add(c), out_.bounds.add(c);
+      root[i].id = uint32_t(i);
+      for (const auto& c : corners_[i]) root[i].box.add(c), out_.bounds.add(c);
     }
-    root.box = out_.bounds;
-    threads = std::max(threads, 1);
-    std::atomic<bool> stop{false};
-    run_workers(std::min(threads, 3), stop, [&](int w) {
-      for (int axis = w; axis < 3; axis += std::min(threads, 3)) {
-        add_edges(root.prims, 0, axis, root.edges[axis]);
-        std::sort(root.edges[axis].begin(), root.edges[axis].end());
-      }
-    });
     int depth =
         params_.max_depth >= 0 ? params_.max_depth : int(std::lround(8 + 1.3 * std::log2(std::max<std::size_t>(n, 1))));
-    root.depth = std::min(depth, kBspStackSize - 1);
-    if (threads == 1) return build_node(root);
-    // Cells of at most this many triangles become subtrees of their own.
-    task_size_ = std::max<std::size_t>(n / (4 * std::size_t(threads)), 1024);
-    build_node(root);
-    build_tasks(threads);
+    Cell cell{out_.bounds, std::min(depth, kBspStackSize - 1), 0};
+    out_.nodes.reserve(n / 4 + 16);
+    out_.indices.reserve(2 * n);
+    exact_ = n <= std::size_t(params_.exact_up_to);
+    threads = std::max(threads, 1);
+    if (threads > 1) task_size_ = std::max<std::size_t>(n / (4 * std::size_t(threads)), 1024);
+    build_node(root.data(), n, cell, 0);
+    if (threads > 1) build_tasks(threads);
   }
 
  private:
-  struct Edge {
-    double t;
-    uint32_t prim;  // index into the node's prims
-    uint8_t start;  // 1 = start (low side), 0 = end; starts sort before ends at equal t
-    // The split plane at this edge as the node stores it, in the model's
-    // float type, rounded so that the edge's own triangle stays on its side:
-    // down at a start, up at an end.
-    F plane() const {
-      F f = F(t);
-      if (start && double(f) > t) f = std::nextafter(f, -std::numeric_limits<F>::infinity());
-      if (!start && double(f) < t) f = std::nextafter(f, std::numeric_limits<F>::infinity());
-      return f;
-    }
-    bool operator<(const Edge& o) const {
-      if (t != o.t) return t < o.t;
-      if (start != o.start) return start > o.start;
-      return prim < o.prim;
-    }
-  };
+  // The split plane at a box edge at t as the node stores it, in the
+  // model's float type, rounded so that the edge's own triangle stays on its
+  // side: down at a start (a box's low side), up at an end.
+  static double plane_at(double t, bool start) {
+    F f = F(t);
+    if (start && double(f) > t) f = std::nextafter(f, -std::numeric_limits<F>::infinity());
+    if (!start && double(f) < t) f = std::nextafter(f, std::numeric_limits<F>::infinity());
+    return double(f);
+  }
 
   // A triangle in a node: its bounding box clipped to the node's cell, so
   // that long thin triangles (fans around an axis) stop crowding every cell
-  // their unclipped box overlaps ("perfect splits", Havran; Wald & Havran 2006).
+  // their unclipped box overlaps.
   struct Prim {
     uint32_t id;
     Box3 box;
   };
 
-  // A node to build: its cell, its triangles in id order, their edges sorted
-  // on each axis, and the depth left.
+  // A node's cell and the depth left.
   struct Cell {
     Box3 box;
-    std::vector<Prim> prims;
-    std::array<std::vector<Edge>, 3> edges;
     int depth = 0, bad_refines = 0;
   };
 
-  // The edges on `axis` of prims[from ..], unsorted.
-  static void add_edges(const std::vector<Prim>& prims, std::size_t from, int axis, std::vector<Edge>& e) {
-    e.reserve(e.size() + 2 * (prims.size() - from));
-    for (std::size_t i = from; i < prims.size(); ++i) {
-      e.push_back({prims[i].box.lo[axis], uint32_t(i), 1});
-      e.push_back({prims[i].box.hi[axis], uint32_t(i), 0});
-    }
-  }
+  // A subtree left for the threads: its cell and its triangles.
+  struct Task {
+    Cell cell;
+    std::vector<Prim> prims;
+  };
 
   // The bounding box of triangle `id` clipped to `cell` (Sutherland-Hodgman
-  // against the cell's six planes), within `within`. Conservative: when
-  // rounding clips the polygon away, the unclipped box within the cell.
+  // against those of the cell's six planes that cut the triangle's box),
+  // within `within`. Conservative: when rounding clips the polygon away, the
+  // unclipped box within the cell.
   Box3 clipped_box(uint32_t id, const Box3& cell, const Box3& within) const {
-    std::array<std::array<double, 3>, 9> poly, next;
+    std::array<std::array<double, 3>, 9> buffers[2];
+    std::array<double, 3>*poly = buffers[0].data(), *next = buffers[1].data();
+    const TriangleCorners& tri = corners_[id];
     int count = 3;
-    for (int j = 0; j < 3; ++j) poly[j] = corners_[id][j];
+    for (int j = 0; j < 3; ++j) poly[j] = tri[j];
     for (int axis = 0; axis < 3 && count > 0; ++axis)
       for (int side = 0; side < 2 && count > 0; ++side) {
         double bound = side ? cell.hi[axis] : cell.lo[axis];
         auto inside = [&](const std::array<double, 3>& p) { return side ? p[axis] <= bound : p[axis] >= bound; };
+        if (inside(tri[0]) && inside(tri[1]) && inside(tri[2])) continue;  // the plane misses the triangle
         int m = 0;
         for (int j = 0; j < count; ++j) {
           const auto &a = poly[j], &b = poly[(j + 1) % count];
@@ -123,7 +109,7 @@ class Builder {
             next[m++] = x;
           }
         }
-        poly = next;
+        std::swap(poly, next);
         count = m;
       }
     Box3 out;
@@ -137,145 +123,182 @@ class Builder {
     return out;
   }
 
-  void make_leaf(const std::vector<Prim>& prims) {
+  void make_leaf(const Prim* prims, std::size_t n) {
     BspNode<F> nd;
-    nd.b = (uint32_t(prims.size()) << 2) | 3;
-    if (prims.size() == 1) {
+    nd.b = (uint32_t(n) << 2) | 3;
+    if (n == 1) {
       nd.a = prims[0].id;
     } else {
       nd.a = uint32_t(out_.indices.size());
-      for (const Prim& p : prims) out_.indices.push_back(p.id);
+      for (std::size_t i = 0; i < n; ++i) out_.indices.push_back(prims[i].id);
     }
     out_.nodes.push_back(nd);
   }
 
-  // The cheapest split of `c` by the SAH along its longest axis (the others
-  // when that has no plane inside the cell): false when it has none.
-  bool best_split(const Cell& c, int& best_axis, double& best_t, double& best_cost) const {
-    const Box3& box = c.box;
-    std::size_t n = c.prims.size();
-    double total = box.area(), inv_total = total > 0 ? 1 / total : 0;
+  // The SAH cost of the plane x_axis = t in `box` with `below` and `above`
+  // triangles on its sides.
+  struct Sah {
+    double lo, hi, cap, side, scale, empty;  // the children's areas: cap + side * length
+    double traversal;
+    Sah(const Box3& box, int axis, const BspParams& p) {
+      int o0 = (axis + 1) % 3, o1 = (axis + 2) % 3;
+      double d0 = box.hi[o0] - box.lo[o0], d1 = box.hi[o1] - box.lo[o1], total = box.area();
+      lo = box.lo[axis], hi = box.hi[axis], cap = 2 * d0 * d1, side = 2 * (d0 + d1);
+      scale = p.intersect_cost * (total > 0 ? 1 / total : 0), empty = 1 - p.empty_bonus, traversal = p.traversal_cost;
+    }
+    double operator()(double t, std::size_t below, std::size_t above) const {
+      double c = (cap + (t - lo) * side) * double(below) + (cap + (hi - t) * side) * double(above);
+      return traversal + scale * (above == 0 || below == 0 ? empty : 1) * c;
+    }
+  };
+
+  // The exact SAH sweep over the box edges of prims[0 .. n-1] on `axis`:
+  // the starts and the ends sorted apart and merged, a start before an end
+  // at the same t.
+  void sweep(const Prim* prims, std::size_t n, const Box3& box, int axis, int& best_axis, double& best_t,
+             double& best_cost) {
+    starts_.resize(n), ends_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) starts_[i] = prims[i].box.lo[axis], ends_[i] = prims[i].box.hi[axis];
+    std::sort(starts_.begin(), starts_.end());
+    std::sort(ends_.begin(), ends_.end());
+    const Sah sah(box, axis, params_);
+    std::size_t below = 0, above = n;
+    for (std::size_t i = 0, j = 0; j < n;) {
+      const bool start = i < n && starts_[i] <= ends_[j];
+      const double edge = start ? starts_[i++] : ends_[j++];
+      if (!start) --above;
+      double t = plane_at(edge, start);
+      if (t > box.lo[axis] && t < box.hi[axis]) {
+        double cost = sah(t, below, above);
+        if (cost < best_cost) best_cost = cost, best_axis = axis, best_t = t;
+      }
+      if (start) ++below;
+    }
+  }
+
+  // The binned SAH on `axis`: planes p[1 .. B-1] evenly spaced over the cell
+  // (in F); a box [a, b] counts below p when a < p and above when b > p.
+  void binned(const Prim* prims, std::size_t n, const Box3& box, int axis, int& best_axis, double& best_t,
+              double& best_cost) {
+    const int bins = std::clamp(params_.bins, 2, kMaxBins);
+    const double lo = box.lo[axis], hi = box.hi[axis], width = hi - lo;
+    if (!(width > 0)) return;
+    double p[kMaxBins + 1];
+    for (int i = 1; i < bins; ++i) p[i] = double(F(lo + width * i / bins));
+    uint32_t starts[kMaxBins] = {}, ends[kMaxBins] = {};
+    const double scale = bins / width;
+    // The number of planes at or below x (at_or_below) or below x (not).
+    auto bin = [&](double x, bool at_or_below) {
+      int k = std::clamp(int((x - lo) * scale), 0, bins - 1);
+      while (k < bins - 1 && (at_or_below ? p[k + 1] <= x : p[k + 1] < x)) ++k;
+      while (k > 0 && (at_or_below ? p[k] > x : p[k] >= x)) --k;
+      return k;
+    };
+    double first = hi, last = lo;  // the triangles' extent
+    for (std::size_t i = 0; i < n; ++i) {
+      double a = prims[i].box.lo[axis], b = prims[i].box.hi[axis];
+      ++starts[bin(a, true)];
+      ++ends[bin(b, false)];
+      first = std::min(first, a), last = std::max(last, b);
+    }
+    const Sah sah(box, axis, params_);
+    auto consider = [&](double t, std::size_t below, std::size_t above) {
+      if (!(t > lo && t < hi)) return;
+      double cost = sah(t, below, above);
+      if (cost < best_cost) best_cost = cost, best_axis = axis, best_t = t;
+    };
+    // The planes that cut off the empty space on either side, as the exact
+    // sweep finds them.
+    consider(plane_at(first, true), 0, n);
+    std::size_t below = 0, above = n;
+    for (int i = 1; i < bins; ++i) {
+      below += starts[i - 1];
+      above -= ends[i - 1];
+      consider(p[i], below, above);
+    }
+    consider(plane_at(last, false), n, 0);
+  }
+
+  // The cheapest split of the cell by the SAH over the three axes (the
+  // lowest axis of equal cost): false when no plane lies inside the cell.
+  bool best_split(const Prim* prims, std::size_t n, const Box3& box, int& best_axis, double& best_t,
+                  double& best_cost) {
     best_cost = std::numeric_limits<double>::infinity();
     best_axis = -1;
-    double d[3] = {box.hi[0] - box.lo[0], box.hi[1] - box.lo[1], box.hi[2] - box.lo[2]};
-    int axis = box.longest();
-    for (int retries = 0; retries < 3 && best_axis == -1; ++retries, axis = (axis + 1) % 3) {
-      const std::vector<Edge>& e = c.edges[axis];
-      std::size_t below = 0, above = n;
-      int o0 = (axis + 1) % 3, o1 = (axis + 2) % 3;
-      for (std::size_t i = 0; i < 2 * n; ++i) {
-        if (e[i].start == 0) --above;
-        double t = e[i].plane();
-        if (t > box.lo[axis] && t < box.hi[axis]) {
-          double below_area = 2 * (d[o0] * d[o1] + (t - box.lo[axis]) * (d[o0] + d[o1]));
-          double above_area = 2 * (d[o0] * d[o1] + (box.hi[axis] - t) * (d[o0] + d[o1]));
-          double pb = below_area * inv_total, pa = above_area * inv_total;
-          double bonus = (above == 0 || below == 0) ? params_.empty_bonus : 0;
-          double cost =
-              params_.traversal_cost + params_.intersect_cost * (1 - bonus) * (pb * double(below) + pa * double(above));
-          if (cost < best_cost) best_cost = cost, best_axis = axis, best_t = t;
-        }
-        if (e[i].start == 1) ++below;
-      }
+    for (int axis = 0; axis < 3; ++axis) {
+      if (exact_)
+        sweep(prims, n, box, axis, best_axis, best_t, best_cost);
+      else
+        binned(prims, n, box, axis, best_axis, best_t, best_cost);
     }
     return best_axis >= 0;
   }
 
-  // Splits c's triangles and edges into the children below and above the
-  // plane x_axis = split (c is emptied).
-  void split_cell(Cell& c, int axis, double split, Cell& lo, Cell& hi) const {
-    lo.box = c.box, hi.box = c.box;
-    lo.box.hi[axis] = split;
-    hi.box.lo[axis] = split;
-    // Each triangle's index in the children (kNone: not there); the
-    // straddling ones come last in each child's list of new edges.
-    constexpr uint32_t kNone = 0xffffffffu;
-    std::size_t n = c.prims.size();
-    std::vector<uint32_t> to_lo(n, kNone), to_hi(n, kNone);
-    std::vector<uint8_t> straddles(n, 0);
-    uint32_t below_count = 0, above_count = 0;
+  // prims[0 .. n-1] to the children below and above the
+  // plane x_axis = split, into lo and hi (in id order, as they came).
+  void split_prims(const Prim* prims, std::size_t n, int axis, double split, const Box3& lo_box, const Box3& hi_box,
+                   std::vector<Prim>& lo, std::vector<Prim>& hi) const {
+    // A triangle that only touches the plane goes to its own side (a
+    // neighbour through a shared vertex is not duplicated); one flat in the
+    // plane goes below.
+    auto below = [&](const Prim& q) {
+      double a = q.box.lo[axis], b = q.box.hi[axis];
+      return a < split || (a == split && b == split);
+    };
+    auto above = [&](const Prim& q) { return q.box.hi[axis] > split; };
+    std::size_t nl = 0, nh = 0;
+    for (std::size_t i = 0; i < n; ++i) nl += below(prims[i]), nh += above(prims[i]);
+    // The buffers only grow (a fresh allocation each node measured a fifth
+    // of the build in page faults).
+    for (auto [v, need] : {std::pair{&lo, nl}, std::pair{&hi, nh}}) {
+      v->clear();
+      if (v->capacity() < need) v->reserve(std::max(need, 2 * v->capacity()));
+    }
     for (std::size_t i = 0; i < n; ++i) {
-      const Prim& p = c.prims[i];
-      double a = p.box.lo[axis], b = p.box.hi[axis];
-      // A triangle that only touches the plane goes to its own side (a
-      // neighbour through a shared vertex is not duplicated); one flat in
-      // the plane goes below.
-      bool below = a < split || (a == split && b == split), above = b > split;
-      if (below) to_lo[i] = below_count++;
-      if (above) to_hi[i] = above_count++;
-      straddles[i] = below && above;
-    }
-    lo.prims.resize(below_count);
-    hi.prims.resize(above_count);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (to_lo[i] != kNone) lo.prims[to_lo[i]] = c.prims[i];
-      if (to_hi[i] != kNone) hi.prims[to_hi[i]] = c.prims[i];
-    }
-    // The straddling triangles' boxes clipped to the child cells.
-    for (std::size_t i = 0; i < n; ++i)
-      if (straddles[i]) {
-        Prim& l = lo.prims[to_lo[i]];
-        l.box = clipped_box(l.id, lo.box, l.box);
-        Prim& h = hi.prims[to_hi[i]];
-        h.box = clipped_box(h.id, hi.box, h.box);
-      }
-    for (int k = 0; k < 3; ++k) {
-      std::vector<Edge> lo_new, hi_new;
-      for (std::size_t i = 0; i < n; ++i)
-        if (straddles[i]) {
-          const Box3 &bl = lo.prims[to_lo[i]].box, &bh = hi.prims[to_hi[i]].box;
-          lo_new.push_back({bl.lo[k], to_lo[i], 1}), lo_new.push_back({bl.hi[k], to_lo[i], 0});
-          hi_new.push_back({bh.lo[k], to_hi[i], 1}), hi_new.push_back({bh.hi[k], to_hi[i], 0});
-        }
-      // The other triangles' edges, in order, then the new ones merged in.
-      lo.edges[k].reserve(2 * lo.prims.size());
-      hi.edges[k].reserve(2 * hi.prims.size());
-      for (const Edge& e : c.edges[k]) {
-        if (straddles[e.prim]) continue;
-        if (to_lo[e.prim] != kNone) lo.edges[k].push_back({e.t, to_lo[e.prim], e.start});
-        if (to_hi[e.prim] != kNone) hi.edges[k].push_back({e.t, to_hi[e.prim], e.start});
-      }
-      std::vector<Edge>().swap(c.edges[k]);
-      for (auto [child, added] : {std::pair{&lo, &lo_new}, std::pair{&hi, &hi_new}}) {
-        std::vector<Edge>& e = child->edges[k];
-        std::sort(added->begin(), added->end());
-        std::size_t kept = e.size();
-        e.insert(e.end(), added->begin(), added->end());
-        std::inplace_merge(e.begin(), e.begin() + std::ptrdiff_t(kept), e.end());
+      const Prim& q = prims[i];
+      bool b = below(q), a = above(q);
+      if (b && a) {
+        lo.push_back({q.id, clipped_box(q.id, lo_box, q.box)});
+        hi.push_back({q.id, clipped_box(q.id, hi_box, q.box)});
+      } else if (b) {
+        lo.push_back(q);
+      } else {
+        hi.push_back(q);
       }
     }
-    std::vector<Prim>().swap(c.prims);
-    lo.depth = hi.depth = c.depth - 1;
-    lo.bad_refines = hi.bad_refines = c.bad_refines;
   }
 
-  void build_node(Cell& c) {
-    std::size_t n = c.prims.size();
-    if (n <= std::size_t(params_.max_leaf) || c.depth == 0) return make_leaf(c.prims);
+  // The subtree of prims[0 .. n-1] in `cell`, whose triangles lie in
+  // levels_[level] or elsewhere; its children's go to levels_[level + 1].
+  void build_node(const Prim* prims, std::size_t n, const Cell& cell, int level) {
+    if (n <= std::size_t(params_.max_leaf) || cell.depth == 0) return make_leaf(prims, n);
     if (n <= task_size_) {  // a subtree for the threads (build_tasks), its node a placeholder
       task_at_.push_back(uint32_t(out_.nodes.size()));
       out_.nodes.emplace_back();
-      tasks_.push_back(std::move(c));
+      tasks_.push_back({cell, std::vector<Prim>(prims, prims + n)});
       return;
     }
     int axis;
     double t = 0, cost, old_cost = params_.intersect_cost * double(n);
-    bool found = best_split(c, axis, t, cost);
-    if (cost > old_cost) ++c.bad_refines;
-    if ((cost > 4 * old_cost && n < 16) || !found || c.bad_refines == 3) return make_leaf(c.prims);
+    bool found = best_split(prims, n, cell.box, axis, t, cost);
+    int bad_refines = cell.bad_refines + (cost > old_cost);
+    if ((cost > 4 * old_cost && n < 16) || !found || bad_refines == 3) return make_leaf(prims, n);
 
     // The splitting plane x_axis = split, in the model's float type (the
-    // node stores it; the sweep only proposes values inside the cell); the
-    // triangles are sorted to the children by that value, so that what the
-    // traversal crosses is the plane the tree was built on.
-    const F split = F(t);  // exact: t is an Edge::plane()
-    Cell lo, hi;
-    split_cell(c, axis, double(split), lo, hi);
+    // node stores it; the candidates are all values of F inside the cell);
+    // the triangles are sorted to the children by that value, so that what
+    // the traversal crosses is the plane the tree was built on.
+    const F split = F(t);  // exact: t is a value of F
+    Cell lo{cell.box, cell.depth - 1, bad_refines}, hi{cell.box, cell.depth - 1, bad_refines};
+    lo.box.hi[axis] = double(split);
+    hi.box.lo[axis] = double(split);
+    std::vector<Prim>&lo_prims = levels_[level + 1][0], &hi_prims = levels_[level + 1][1];
+    split_prims(prims, n, axis, double(split), lo.box, hi.box, lo_prims, hi_prims);
     uint32_t me = uint32_t(out_.nodes.size());
     out_.nodes.push_back({split, 0, uint32_t(axis)});
-    build_node(lo);
+    build_node(lo_prims.data(), lo_prims.size(), lo, level + 1);
     out_.nodes[me].b = (uint32_t(out_.nodes.size()) << 2) | uint32_t(axis);
-    build_node(hi);
+    build_node(hi_prims.data(), hi_prims.size(), hi, level + 1);
   }
 
   // The subtrees of tasks_ on `threads` threads, the largest first, then
@@ -291,10 +314,12 @@ class Builder {
     run_workers(std::min<int>(threads, int(tasks_.size())), stop, [&](int) {
       for (std::size_t i; !stop && (i = next++) < order.size();) {
         Builder b(corners_, params_, sub[order[i]]);
-        b.build_node(tasks_[order[i]]);
+        b.exact_ = exact_;
+        const Task& task = tasks_[order[i]];
+        b.build_node(task.prims.data(), task.prims.size(), task.cell, 0);
       }
     });
-    std::vector<Cell>().swap(tasks_);
+    std::vector<Task>().swap(tasks_);
     splice(sub);
   }
 
@@ -340,9 +365,13 @@ class Builder {
   const std::vector<TriangleCorners>& corners_;
   const BspParams& params_;
   BspTree<F>& out_;
-  std::size_t task_size_ = 0;      // 0: no tasks (one thread)
-  std::vector<Cell> tasks_;        // the subtrees left for the threads
-  std::vector<uint32_t> task_at_;  // their placeholders in out_.nodes, increasing
+  static constexpr int kMaxBins = 256;
+  bool exact_ = false;                                    // sweep, not bins
+  std::vector<std::array<std::vector<Prim>, 2>> levels_;  // per level: the triangles below and above
+  std::vector<double> starts_, ends_;                     // sweep's
+  std::size_t task_size_ = 0;                             // 0: no tasks (one thread)
+  std::vector<Task> tasks_;                               // the subtrees left for the threads
+  std::vector<uint32_t> task_at_;                         // their placeholders in out_.nodes, increasing
 };
 
 }  // namespace

@@ -2,9 +2,10 @@
 // The BSP (kd) tree's build, model-neutral: from the triangles' corners in
 // plain numbers (Model::coordinates) to axis-aligned splitting planes and
 // leaves of triangle indices, by the surface-area heuristic over the
-// triangles' bounding boxes clipped to each cell, in O(n log n) (Wald and
-// Havran's sort-once sweep, core/bsp_build.cpp). Deterministic: ties are
-// broken by position, edge kind and triangle index. The traversal, in the
+// triangles' bounding boxes clipped to each cell, binned on a large mesh
+// and swept exactly on a small one (core/bsp_build.cpp). Deterministic: the
+// lowest plane and axis of equal cost wins, and a leaf's triangles are in
+// increasing order. The traversal, in the
 // model, is core/bsp.hpp's.
 #include <algorithm>
 #include <array>
@@ -41,6 +42,10 @@ struct BspParams {
   double traversal_cost = 1, intersect_cost = 80, empty_bonus = 0.1;
   int max_leaf = 24;   // nodes with at most this many triangles become leaves
   int max_depth = -1;  // -1: 8 + 1.3 log2(n)
+  // A mesh of at most exact_up_to triangles chooses each plane among all its
+  // node's box edges; a larger one among bins - 1 evenly spaced planes per
+  // axis (bins at most 256) and the two that cut off empty space.
+  int bins = 32, exact_up_to = 8192;
 };
 
 // The traversal's stack holds one entry per level: the tree's depth is below it.

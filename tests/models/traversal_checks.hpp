@@ -75,9 +75,9 @@ void expect_axis_crossings_match_la3d(uint64_t seed, double tol) {
 // Zero misses through shared edges and vertices of a closed mesh, for every
 // jitter scale in `jitters` (fractions of the radius; the line-triangle test
 // is per triangle, so a hit within rounding of an edge is not guaranteed:
-// the smallest scale is the model's stated limit).
+// the smallest scale is the model's stated limit), on the tree `params` builds.
 template <Model M>
-void expect_watertight(uint64_t seed, const std::vector<double>& jitters) {
+void expect_watertight(uint64_t seed, const std::vector<double>& jitters, const BspParams& params = {}) {
   using F = typename M::Scalar;
   Mesh mesh = make_sphere(1.0, 16, 32);
   const Vec3d centre{0.3, -0.2, 0.1};
@@ -95,7 +95,7 @@ void expect_watertight(uint64_t seed, const std::vector<double>& jitters) {
     corners.push_back({M::coordinates(pts[t[0]]), M::coordinates(pts[t[1]]), M::coordinates(pts[t[2]])});
   }
   Bsp<M> bsp;
-  bsp.build(corners, tris.data());
+  bsp.build(corners, tris.data(), params);
   std::mt19937_64 g(seed);
   std::uniform_real_distribution<double> u(0, 1);
   std::normal_distribution<double> n;

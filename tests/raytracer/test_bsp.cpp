@@ -40,10 +40,11 @@ rt::Mesh teapot() {
 }
 
 template <class F>
-void compare(const Soup<F>& soup, uint64_t seed, int rays, double t_tol, double max_mismatch_fraction) {
+void compare(const Soup<F>& soup, uint64_t seed, int rays, double t_tol, double max_mismatch_fraction,
+             const rt::BspParams& params = {}) {
   using M = rt::LA3D<F>;
   rt::Bsp<M> bsp;
-  bsp.build(soup.corners, soup.tris.data());
+  bsp.build(soup.corners, soup.tris.data(), params);
   const rt::Box3& b = bsp.bounds();
   std::mt19937_64 g(seed);
   std::uniform_real_distribution<double> u(0, 1);
@@ -131,10 +132,16 @@ Soup<F> random_soup(uint64_t seed, int n) {
   return s;
 }
 
-TEST(Bsp, TeapotMatchesBruteForceDouble) { compare(teapot_soup<double>(), 11, 100000, 1e-9, 0); }
+// The tree of a large mesh (bins) on small ones, beside the exact sweep's.
+rt::BspParams binned() {
+  rt::BspParams p;
+  p.exact_up_to = 0;
+  return p;
+}
+TEST(Bsp, TeapotMatchesBruteForceDouble) { compare(teapot_soup<double>(), 11, 100000, 1e-9, 0, binned()); }
 TEST(Bsp, RandomSoupMatchesBruteForceDouble) { compare(random_soup<double>(7, 1500), 12, 100000, 1e-9, 0); }
 // In float a ray grazing a splitting plane may see a tiny difference; allow 0.1%.
-TEST(Bsp, TeapotMatchesBruteForceFloat) { compare(teapot_soup<float>(), 13, 100000, 1e-4, 1e-3); }
+TEST(Bsp, TeapotMatchesBruteForceFloat) { compare(teapot_soup<float>(), 13, 100000, 1e-4, 1e-3, binned()); }
 
 // The traversal form and axis crossing against 3D LA's general crossing
 // (../models/traversal_checks.hpp), and no leak through shared edges.
@@ -142,10 +149,14 @@ TEST(Bsp, AxisCrossingsDouble) { rt::test::expect_axis_crossings_match_la3d<rt::
 TEST(Bsp, AxisCrossingsFloat) { rt::test::expect_axis_crossings_match_la3d<rt::LA3D<float>>(10, 1e-4); }
 TEST(Bsp, WatertightDouble) {
   rt::test::expect_watertight<rt::LA3D<double>>(11, rt::test::watertight_jitters<double>());
+  rt::test::expect_watertight<rt::LA3D<double>>(11, rt::test::watertight_jitters<double>(), binned());
 }
 TEST(Bsp, CoincidentFacesDouble) { rt::test::expect_coincident_faces_take_the_lower<rt::LA3D<double>>(13); }
 TEST(Bsp, CoincidentFacesFloat) { rt::test::expect_coincident_faces_take_the_lower<rt::LA3D<float>>(13); }
-TEST(Bsp, WatertightFloat) { rt::test::expect_watertight<rt::LA3D<float>>(11, rt::test::watertight_jitters<float>()); }
+TEST(Bsp, WatertightFloat) {
+  rt::test::expect_watertight<rt::LA3D<float>>(11, rt::test::watertight_jitters<float>());
+  rt::test::expect_watertight<rt::LA3D<float>>(11, rt::test::watertight_jitters<float>(), binned());
+}
 
 // The four-at-a-time filter (core/lanes.hpp) keeps every hit of 3D LA's own test.
 TEST(Bsp, LanesKeepEveryHitDouble) { rt::test::expect_lanes_keep_every_hit<rt::LA3D<double>>(12, 1e-9); }
