@@ -33,7 +33,7 @@ class Builder {
 
   void build(int threads) {
     std::size_t n = corners_.size();
-    std::vector<Prim>& root = levels_[0][0];
+    std::vector<Prim>& root = levels_[0];
     root.resize(n);
     out_.bounds = Box3{};
     for (std::size_t i = 0; i < n; ++i) {
@@ -234,10 +234,11 @@ class Builder {
     return best_axis >= 0;
   }
 
-  // prims[0 .. n-1] to the children below and above the
-  // plane x_axis = split, into lo and hi (in id order, as they came).
-  void split_prims(const Prim* prims, std::size_t n, int axis, double split, const Box3& lo_box, const Box3& hi_box,
-                   std::vector<Prim>& lo, std::vector<Prim>& hi) const {
+  // Splits prims[0 .. n-1] by the plane x_axis = split: those below stay
+  // in prims, compacted (the first nl), those above go to `hi`, each in id
+  // order, as they came. Returns nl.
+  std::size_t split_prims(Prim* prims, std::size_t n, int axis, double split, const Box3& lo_box, const Box3& hi_box,
+                          std::vector<Prim>& hi) const {
     // A triangle that only touches the plane goes to its own side (a
     // neighbour through a shared vertex is not duplicated); one flat in the
     // plane goes below.
@@ -246,31 +247,32 @@ class Builder {
       return a < split || (a == split && b == split);
     };
     auto above = [&](const Prim& q) { return q.box.hi[axis] > split; };
-    std::size_t nl = 0, nh = 0;
-    for (std::size_t i = 0; i < n; ++i) nl += below(prims[i]), nh += above(prims[i]);
-    // The buffers only grow (a fresh allocation each node measured a fifth
+    std::size_t nh = 0;
+    for (std::size_t i = 0; i < n; ++i) nh += above(prims[i]);
+    // The buffer only grows (a fresh allocation each node measured a fifth
     // of the build in page faults).
-    for (auto [v, need] : {std::pair{&lo, nl}, std::pair{&hi, nh}}) {
-      v->clear();
-      if (v->capacity() < need) v->reserve(std::max(need, 2 * v->capacity()));
-    }
+    hi.clear();
+    if (hi.capacity() < nh) hi.reserve(std::max(nh, 2 * hi.capacity()));
+    std::size_t nl = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const Prim& q = prims[i];
+      const Prim q = prims[i];  // a copy: prims[nl] may be prims[i]
       bool b = below(q), a = above(q);
       if (b && a) {
-        lo.push_back({q.id, clipped_box(q.id, lo_box, q.box)});
+        prims[nl++] = {q.id, clipped_box(q.id, lo_box, q.box)};
         hi.push_back({q.id, clipped_box(q.id, hi_box, q.box)});
       } else if (b) {
-        lo.push_back(q);
+        prims[nl++] = q;
       } else {
         hi.push_back(q);
       }
     }
+    return nl;
   }
 
-  // The subtree of prims[0 .. n-1] in `cell`, whose triangles lie in
-  // levels_[level] or elsewhere; its children's go to levels_[level + 1].
-  void build_node(const Prim* prims, std::size_t n, const Cell& cell, int level) {
+  // The subtree of prims[0 .. n-1] in `cell` (overwritten: the node's
+  // triangles below its plane take their place, and those above go to
+  // levels_[level + 1], untouched while the subtree below is built).
+  void build_node(Prim* prims, std::size_t n, const Cell& cell, int level) {
     if (n <= std::size_t(params_.max_leaf) || cell.depth == 0) return make_leaf(prims, n);
     if (n <= task_size_) {  // a subtree for the threads (build_tasks), its node a placeholder
       task_at_.push_back(uint32_t(out_.nodes.size()));
@@ -292,11 +294,11 @@ class Builder {
     Cell lo{cell.box, cell.depth - 1, bad_refines}, hi{cell.box, cell.depth - 1, bad_refines};
     lo.box.hi[axis] = double(split);
     hi.box.lo[axis] = double(split);
-    std::vector<Prim>&lo_prims = levels_[level + 1][0], &hi_prims = levels_[level + 1][1];
-    split_prims(prims, n, axis, double(split), lo.box, hi.box, lo_prims, hi_prims);
+    std::vector<Prim>& hi_prims = levels_[level + 1];
+    std::size_t nl = split_prims(prims, n, axis, double(split), lo.box, hi.box, hi_prims);
     uint32_t me = uint32_t(out_.nodes.size());
     out_.nodes.push_back({split, 0, uint32_t(axis)});
-    build_node(lo_prims.data(), lo_prims.size(), lo, level + 1);
+    build_node(prims, nl, lo, level + 1);
     out_.nodes[me].b = (uint32_t(out_.nodes.size()) << 2) | uint32_t(axis);
     build_node(hi_prims.data(), hi_prims.size(), hi, level + 1);
   }
@@ -315,7 +317,7 @@ class Builder {
       for (std::size_t i; !stop && (i = next++) < order.size();) {
         Builder b(corners_, params_, sub[order[i]]);
         b.exact_ = exact_;
-        const Task& task = tasks_[order[i]];
+        Task& task = tasks_[order[i]];
         b.build_node(task.prims.data(), task.prims.size(), task.cell, 0);
       }
     });
@@ -366,12 +368,12 @@ class Builder {
   const BspParams& params_;
   BspTree<F>& out_;
   static constexpr int kMaxBins = 256;
-  bool exact_ = false;                                    // sweep, not bins
-  std::vector<std::array<std::vector<Prim>, 2>> levels_;  // per level: the triangles below and above
-  std::vector<double> starts_, ends_;                     // sweep's
-  std::size_t task_size_ = 0;                             // 0: no tasks (one thread)
-  std::vector<Task> tasks_;                               // the subtrees left for the threads
-  std::vector<uint32_t> task_at_;                         // their placeholders in out_.nodes, increasing
+  bool exact_ = false;                     // sweep, not bins
+  std::vector<std::vector<Prim>> levels_;  // per level: the triangles above the parent's plane
+  std::vector<double> starts_, ends_;      // sweep's
+  std::size_t task_size_ = 0;              // 0: no tasks (one thread)
+  std::vector<Task> tasks_;                // the subtrees left for the threads
+  std::vector<uint32_t> task_at_;          // their placeholders in out_.nodes, increasing
 };
 
 }  // namespace
