@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "core/bsp_build.hpp"
@@ -58,11 +59,21 @@ class Bsp {
     indices_ = std::move(tree.indices);
     nodes_.shrink_to_fit();
     indices_.shrink_to_fit();
-    // The leaves' triangles' forms, once per triangle (a leaf gathers them four at a time).
+    // The leaves' triangles' forms, once per triangle (a leaf gathers them
+    // four at a time): in float for a double model's large mesh, where the
+    // gathering is most of the cache misses (measured: 74% of them at 10^6
+    // triangles).
     forms_.clear();
+    lane_forms_.clear();
     if constexpr (LaneModel<M>) {
-      forms_.resize(corners.size());
-      for (std::size_t i = 0; i < corners.size(); ++i) forms_[i] = unit_form(M::triangle_form(tris[i]));
+      if (std::is_same_v<F, double> && corners.size() >= params.float_forms_from) {
+        lane_forms_.resize(corners.size());
+        for (std::size_t i = 0; i < corners.size(); ++i)
+          lane_forms_[i] = form_cast<float>(unit_form(M::triangle_form(tris[i])));
+      } else {
+        forms_.resize(corners.size());
+        for (std::size_t i = 0; i < corners.size(); ++i) forms_[i] = unit_form(M::triangle_form(tris[i]));
+      }
     }
     // The box the traversal clips each line to, in the model's float type:
     // widened by 1e-4 of its diagonal, so that the rounding of the box to F
@@ -85,7 +96,7 @@ class Bsp {
   std::size_t node_count() const { return nodes_.size(); }
   std::size_t memory_bytes() const {
     return nodes_.capacity() * sizeof(Node) + indices_.capacity() * sizeof(uint32_t) +
-           forms_.capacity() * sizeof(TriangleForm<F>);
+           forms_.capacity() * sizeof(TriangleForm<F>) + lane_forms_.capacity() * sizeof(TriangleForm<float>);
   }
 
   // Nearest hit along `line` with tmin < t < best.t (best.t is the incoming
@@ -139,8 +150,18 @@ class Bsp {
     bool found = false;
     uint32_t node = 0;
     TriangleHit<M> h;
+    // The filter in F, or in float over lane_forms_.
+    const bool in_float = !lane_forms_.empty();
+    const AxisLine<float> axes_f = axis_cast<float>(axes);
     LaneWindow<F> window{};
-    if constexpr (LaneModel<M>) window = lane_window(axes, extent_, tmin, best.t);
+    LaneWindow<float> window_f{};
+    auto open_window = [&](F t) {
+      if (in_float)
+        window_f = lane_window(axes_f, float(extent_), float(tmin), float(t));
+      else
+        window = lane_window(axes, extent_, tmin, t);
+    };
+    if constexpr (LaneModel<M>) open_window(best.t);
     for (;;) {
       const Node& nd = nodes_[node];
       if (!nd.leaf()) {
@@ -167,10 +188,18 @@ class Bsp {
         // decides on each triangle the filter keeps.
         const uint32_t* ids = indices_.data() + nd.a;
         for (uint32_t i = 0; i < cnt; i += 4) {
-          const TriangleForm<F>* four[4];
           int n = int(std::min<uint32_t>(4, cnt - i));
-          for (int j = 0; j < n; ++j) four[j] = &forms_[ids[i + j]];
-          for (unsigned keep = candidate_lanes(axes, four, n, window); keep; keep &= keep - 1) {
+          unsigned keep;
+          if (in_float) {
+            const TriangleForm<float>* four[4];
+            for (int j = 0; j < n; ++j) four[j] = &lane_forms_[ids[i + j]];
+            keep = candidate_lanes(axes_f, four, n, window_f);
+          } else {
+            const TriangleForm<F>* four[4];
+            for (int j = 0; j < n; ++j) four[j] = &forms_[ids[i + j]];
+            keep = candidate_lanes(axes, four, n, window);
+          }
+          for (; keep; keep &= keep - 1) {
             uint32_t f = ids[i + std::countr_zero(keep)];
             if (f == skip || !M::intersect(line, tris[f], tmin, reach(found, best.t, tmin), h)) continue;
             if (!AnyHit && found && !replaces(h.t, f, best.t, face, tmin)) continue;
@@ -178,7 +207,7 @@ class Bsp {
             face = f;
             found = true;
             if constexpr (AnyHit) return true;
-            window = lane_window(axes, extent_, tmin, best.t + tmin);
+            open_window(best.t + tmin);
           }
         }
       } else {
@@ -213,7 +242,8 @@ class Bsp {
   F extent_ = 0;                       // the largest magnitude of a coordinate in bounds_
   std::vector<Node> nodes_;
   std::vector<uint32_t> indices_;
-  std::vector<TriangleForm<F>> forms_;  // LaneModel: each triangle's unit_form
+  std::vector<TriangleForm<F>> forms_;           // LaneModel: each triangle's unit_form
+  std::vector<TriangleForm<float>> lane_forms_;  // or those rounded to float (a double model's large mesh)
 };
 
 }  // namespace rt

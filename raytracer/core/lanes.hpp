@@ -49,6 +49,22 @@ TriangleForm<F> unit_form(TriangleForm<F> f) {
   return f;
 }
 
+// The form and the line's traversal form rounded to another float type (a
+// double model's large mesh filters its leaves in float: core/bsp.hpp).
+template <class To, class From>
+TriangleForm<To> form_cast(const TriangleForm<From>& f) {
+  TriangleForm<To> out;
+  for (int k = 0; k < 4; ++k)
+    out.plane.c[k] = To(f.plane.c[k]), out.b1.c[k] = To(f.b1.c[k]), out.b2.c[k] = To(f.b2.c[k]);
+  return out;
+}
+template <class To, class From>
+AxisLine<To> axis_cast(const AxisLine<From>& a) {
+  AxisLine<To> out;
+  for (int k = 0; k < 3; ++k) out.s[k] = To(a.s[k]), out.u[k] = To(a.u[k]), out.w[k] = To(a.w[k]);
+  return out;
+}
+
 // The filter's margins over the rounding by which its t and weights differ
 // from the model's own: on the weights and relative to t, 64 sqrt(epsilon)
 // (1e-6 in double, 0.02 in float); a line within a cosine of 1e-3 of the

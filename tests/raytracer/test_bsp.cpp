@@ -132,10 +132,12 @@ Soup<F> random_soup(uint64_t seed, int n) {
   return s;
 }
 
-// The tree of a large mesh (bins) on small ones, beside the exact sweep's.
+// The tree of a large mesh (bins, and in a double model the leaves' forms
+// in float) on small ones, beside the exact sweep's.
 rt::BspParams binned() {
   rt::BspParams p;
   p.exact_up_to = 0;
+  p.float_forms_from = 0;
   return p;
 }
 TEST(Bsp, TeapotMatchesBruteForceDouble) { compare(teapot_soup<double>(), 11, 100000, 1e-9, 0, binned()); }
