@@ -152,7 +152,8 @@ class Bsp {
     TriangleHit<M> h;
     // The filter in F, or in float over lane_forms_.
     const bool in_float = !lane_forms_.empty();
-    const AxisLine<float> axes_f = axis_cast<float>(axes);
+    AxisLine<float> axes_f{};
+    if (in_float) axes_f = axis_cast<float>(axes);
     LaneWindow<F> window{};
     LaneWindow<float> window_f{};
     auto open_window = [&](F t) {
