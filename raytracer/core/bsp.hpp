@@ -61,7 +61,7 @@ class Bsp {
     indices_.shrink_to_fit();
     // The leaves' triangles' forms, once per triangle (a leaf gathers them
     // four at a time): in float for a double model's large mesh, where the
-    // gathering is most of the cache misses (docs/results/bsp-parameters.md).
+    // gathering is most of the cache misses (docs/raytracer.md, the tree).
     forms_.clear();
     lane_forms_.clear();
     if constexpr (LaneModel<M>) {
