@@ -199,8 +199,10 @@ select_targets() {
 }
 
 build_suite() {
-  # -k 0: a peer's compile error leaves that program out, not the rest
-  ninja -C "$suite" -j "$jobs" -k 0 "${targets[@]}" > "$work/suite-build.log" 2>&1 ||
+  # -k 0: a peer's compile error leaves that program out, not the rest.
+  # CCACHE_DISABLE: the report's compile times are compiles, never cache hits
+  # (the check's programs below may come from a compiler cache).
+  CCACHE_DISABLE=1 ninja -C "$suite" -j "$jobs" -k 0 "${targets[@]}" > "$work/suite-build.log" 2>&1 ||
     echo "some programs did not build: $work/suite-build.log" >&2
 }
 
