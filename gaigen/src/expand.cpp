@@ -652,7 +652,7 @@ class Expander {
     for (const auto& [blade, p] : value) blades.push_back(blade);
     std::stable_sort(blades.begin(), blades.end(), [](Blade x, Blade y) { return grade_of(x) < grade_of(y); });
     synthetic.name = synthetic_type_name(alg_, blades);
-    for (Blade b : blades) synthetic.slots.push_back(Slot{b, 1, alg_.blade_identifier(b), std::nullopt});
+    synthetic.slots = synthetic_type_slots(alg_, out_.types, blades);
     out_.types.push_back(synthetic);
     return synthetic.name;
   }
@@ -687,6 +687,31 @@ std::string synthetic_type_name(const Algebra& alg, const std::vector<Blade>& bl
     digit = "0123456789abcdef"[value];
   }
   return "synthetic_" + bits;
+}
+
+// Grade by grade; inside a grade, like the first spec type whose slots are
+// exactly that grade's blades (their order, signs and spellings), so that a
+// sum of grade types into a synthetic type copies each in order; in bitmap
+// order where no spec type holds the whole grade.
+std::vector<Slot> synthetic_type_slots(const Algebra& alg, const std::vector<TypeSpec>& types,
+                                       const std::vector<Blade>& blades) {
+  std::vector<Slot> slots;
+  for (int g = 0; g <= alg.dimension(); ++g) {
+    const std::vector<Blade> grade = alg.blades_of_grade(g);
+    std::vector<Slot> layout;
+    for (Blade b : grade) layout.push_back(Slot{b, 1, alg.blade_identifier(b), std::nullopt});
+    for (const TypeSpec& t : types) {
+      bool whole_grade = !t.synthetic && t.slots.size() == grade.size();
+      for (const Slot& s : t.slots) whole_grade &= grade_of(s.blade) == g && !s.constant;
+      if (whole_grade) {
+        layout = t.slots;
+        break;
+      }
+    }
+    for (const Slot& s : layout)
+      if (std::find(blades.begin(), blades.end(), s.blade) != blades.end()) slots.push_back(s);
+  }
+  return slots;
 }
 
 std::optional<std::vector<Blade>> synthetic_type_blades(const Algebra& alg, const std::string& name) {

@@ -85,6 +85,11 @@ bool null_pseudoscalar(const Algebra& alg);
 // back: the blades of a synthetic type's name, or nothing for another name.
 std::string synthetic_type_name(const Algebra& alg, const std::vector<Blade>& blades);
 std::optional<std::vector<Blade>> synthetic_type_blades(const Algebra& alg, const std::string& name);
+// The coordinates of the synthetic type of these blades: each grade's laid
+// out like the spec's type of that grade (one of types, not synthetic) if
+// there is one, else in bitmap order.
+std::vector<Slot> synthetic_type_slots(const Algebra& alg, const std::vector<TypeSpec>& types,
+                                       const std::vector<Blade>& blades);
 
 Algebra make_algebra(const Spec& spec);
 Expansion expand(const Spec& spec, const Algebra& alg);

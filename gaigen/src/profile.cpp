@@ -212,7 +212,7 @@ class ProfileReader {
     auto blades = synthetic_type_blades(alg_, w.text);
     if (!blades) fail(w.column, "unknown type '" + w.text + "'");
     TypeSpec t{w.text, {}, true, {at_.file, at_.line, w.column}};
-    for (Blade b : *blades) t.slots.push_back(Slot{b, 1, alg_.blade_identifier(b), std::nullopt});
+    t.slots = synthetic_type_slots(alg_, spec_.types, *blades);
     spec_.types.push_back(std::move(t));
     return true;
   }

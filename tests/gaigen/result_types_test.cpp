@@ -61,4 +61,37 @@ TEST(ResultTypes, SyntheticTypesAreExactlyTheResultsBlades) {
   }
 }
 
+const gaigen::TypeSpec& type_of(const gaigen::Expansion& e, const std::string& name) {
+  auto t =
+      std::find_if(e.types.begin(), e.types.end(), [&](const gaigen::TypeSpec& type) { return type.name == name; });
+  if (t == e.types.end()) throw std::logic_error("no type " + name);
+  return *t;
+}
+
+// Inside a synthetic type, a grade that a spec type holds whole is laid out
+// like that type (its order, signs and spellings: pointPair's e3^e1), so that
+// a sum of it and another grade copies its coordinates in order; a grade no
+// spec type holds whole (the 4-vectors, line's part of grade 3) keeps bitmap
+// order.
+TEST(ResultTypes, SyntheticTypesLayOutEachGradeLikeTheSpecsTypeOfThatGrade) {
+  gaigen::Spec spec = gaigen::parse_spec(kSpec, "result_types.gaspec");
+  gaigen::Algebra alg = gaigen::make_algebra(spec);
+  gaigen::Expansion e = gaigen::expand(spec, alg);
+  const gaigen::TypeSpec& pair = type_of(e, "pointPair");
+  const gaigen::TypeSpec& even = type_of(e, "grades_0_2_4");
+  ASSERT_EQ(even.slots.size(), 1 + 10 + 5u);
+  EXPECT_EQ(even.slots[0].blade, 0u);
+  for (size_t i = 0; i < pair.slots.size(); ++i) {
+    EXPECT_EQ(even.slots[1 + i].blade, pair.slots[i].blade) << i;
+    EXPECT_EQ(even.slots[1 + i].sign, pair.slots[i].sign) << i;
+    EXPECT_EQ(even.slots[1 + i].identifier, pair.slots[i].identifier) << i;
+  }
+  for (size_t i = 12; i < even.slots.size(); ++i) EXPECT_LT(even.slots[i - 1].blade, even.slots[i].blade) << i;
+  const gaigen::TypeSpec& odd = type_of(e, "grades_1_3");
+  const gaigen::TypeSpec& vector = type_of(e, "vector");
+  ASSERT_EQ(odd.slots.size(), 5 + 10u);
+  for (size_t i = 0; i < 5; ++i) EXPECT_EQ(odd.slots[i].blade, vector.slots[i].blade) << i;
+  for (size_t i = 6; i < odd.slots.size(); ++i) EXPECT_LT(odd.slots[i - 1].blade, odd.slots[i].blade) << i;
+}
+
 }  // namespace
