@@ -150,10 +150,28 @@ class Expander {
   // Multiplies the result by 1 / <V ~V>_0: folded when that is a constant,
   // else applied once per result coordinate as a common factor.
   SymMV divide_by_norm2(const SymMV& r, const SymMV& v, ExpandedFunction& f, const FunctionSpec& at) {
+    if (auto one = divided_by_one_square(r, v, f, at)) return *one;
     Poly inv = inverse_norm2(v, f, at);
     if (is_constant(inv)) return times(r, inv);
     f.result_factor = inv;
     return r;
+  }
+
+  // Where <V ~V>_0 = c x x for one variable x and every coordinate of r is
+  // k x (V has one coordinate, r is ~V): r / (c x x) = (k / c) / x, one
+  // division and no product, with no overflow or underflow of x x.
+  std::optional<SymMV> divided_by_one_square(const SymMV& r, const SymMV& v, ExpandedFunction& f,
+                                             const FunctionSpec& at) {
+    const Poly n2 = scalar_part(product(alg_, Product::scalar, v, sign_by_grade(v, reverse_sign)));
+    if (n2.size() != 1 || n2.begin()->first.size() != 2 || n2.begin()->first[0] != n2.begin()->first[1]) return {};
+    const int x = n2.begin()->first[0];
+    const Rational c = n2.begin()->second;
+    for (const auto& [blade, p] : r)
+      if (p.size() != 1 || p.begin()->first != Monomial{x}) return {};
+    const Poly inv = reciprocal(variable_poly(x), "x_", "<X ~X>", f, at);
+    SymMV out;
+    for (const auto& [blade, p] : r) out[blade] = constant_poly(p.begin()->second / c) * inv;
+    return out;
   }
 
   // 1 / <V ~V>_0 as a polynomial: folded when constant, else an intermediate.
