@@ -99,6 +99,10 @@ install_gaigen() {
   fi
   cmake --build "$root/build" --target gaigen -j "$jobs" > "$work/gaigen-build.log"
   cmake --install "$root/build" --prefix "$work/prefix" > "$work/gaigen-install.log"
+  # The install keeps the build's time stamp, which can be older than the
+  # suite's last generation: a new gaigen removes the generated algebras, so
+  # that the suite's build makes them again.
+  if grep -q "^-- Installing: .*/bin/gaigen$" "$work/gaigen-install.log"; then rm -rf "$suite/generated"; fi
 }
 
 wanted() { [[ " ${solutions[*]} " == *" $1 "* ]]; }
