@@ -150,10 +150,28 @@ class Expander {
   // Multiplies the result by 1 / <V ~V>_0: folded when that is a constant,
   // else applied once per result coordinate as a common factor.
   SymMV divide_by_norm2(const SymMV& r, const SymMV& v, ExpandedFunction& f, const FunctionSpec& at) {
+    if (auto one = divided_by_one_square(r, v, f, at)) return *one;
     Poly inv = inverse_norm2(v, f, at);
     if (is_constant(inv)) return times(r, inv);
     f.result_factor = inv;
     return r;
+  }
+
+  // Where <V ~V>_0 = c x x for one variable x and every coordinate of r is
+  // k x (V has one coordinate, r is ~V): r / (c x x) = (k / c) / x, one
+  // division and no product, with no overflow or underflow of x x.
+  std::optional<SymMV> divided_by_one_square(const SymMV& r, const SymMV& v, ExpandedFunction& f,
+                                             const FunctionSpec& at) {
+    const Poly n2 = scalar_part(product(alg_, Product::scalar, v, sign_by_grade(v, reverse_sign)));
+    if (n2.size() != 1 || n2.begin()->first.size() != 2 || n2.begin()->first[0] != n2.begin()->first[1]) return {};
+    const int x = n2.begin()->first[0];
+    const Rational c = n2.begin()->second;
+    for (const auto& [blade, p] : r)
+      if (p.size() != 1 || p.begin()->first != Monomial{x}) return {};
+    const Poly inv = reciprocal(variable_poly(x), "x_", "<X ~X>", f, at);
+    SymMV out;
+    for (const auto& [blade, p] : r) out[blade] = constant_poly(p.begin()->second / c) * inv;
+    return out;
   }
 
   // 1 / <V ~V>_0 as a polynomial: folded when constant, else an intermediate.
@@ -652,7 +670,7 @@ class Expander {
     for (const auto& [blade, p] : value) blades.push_back(blade);
     std::stable_sort(blades.begin(), blades.end(), [](Blade x, Blade y) { return grade_of(x) < grade_of(y); });
     synthetic.name = synthetic_type_name(alg_, blades);
-    for (Blade b : blades) synthetic.slots.push_back(Slot{b, 1, alg_.blade_identifier(b), std::nullopt});
+    synthetic.slots = synthetic_type_slots(alg_, out_.types, blades);
     out_.types.push_back(synthetic);
     return synthetic.name;
   }
@@ -687,6 +705,31 @@ std::string synthetic_type_name(const Algebra& alg, const std::vector<Blade>& bl
     digit = "0123456789abcdef"[value];
   }
   return "synthetic_" + bits;
+}
+
+// Grade by grade; inside a grade, like the first spec type whose slots are
+// exactly that grade's blades (their order, signs and spellings), so that a
+// sum of grade types into a synthetic type copies each in order; in bitmap
+// order where no spec type holds the whole grade.
+std::vector<Slot> synthetic_type_slots(const Algebra& alg, const std::vector<TypeSpec>& types,
+                                       const std::vector<Blade>& blades) {
+  std::vector<Slot> slots;
+  for (int g = 0; g <= alg.dimension(); ++g) {
+    const std::vector<Blade> grade = alg.blades_of_grade(g);
+    std::vector<Slot> layout;
+    for (Blade b : grade) layout.push_back(Slot{b, 1, alg.blade_identifier(b), std::nullopt});
+    for (const TypeSpec& t : types) {
+      bool whole_grade = !t.synthetic && t.slots.size() == grade.size();
+      for (const Slot& s : t.slots) whole_grade &= grade_of(s.blade) == g && !s.constant;
+      if (whole_grade) {
+        layout = t.slots;
+        break;
+      }
+    }
+    for (const Slot& s : layout)
+      if (std::find(blades.begin(), blades.end(), s.blade) != blades.end()) slots.push_back(s);
+  }
+  return slots;
 }
 
 std::optional<std::vector<Blade>> synthetic_type_blades(const Algebra& alg, const std::string& name) {
