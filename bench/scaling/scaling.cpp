@@ -15,7 +15,7 @@
 // Rays per second by the thread's CPU time (one thread) or the wall clock
 // (two), the median of 3 passes. Writes a markdown report and a log-log plot.
 //
-//   scaling [--markdown FILE] [--plot FILE] [--max-subdivisions N]
+//   scaling [--markdown FILE] [--plot FILE] [--min-subdivisions N] [--max-subdivisions N]
 #include <unistd.h>
 
 #include <algorithm>
@@ -427,22 +427,31 @@ void plot_sizes(const std::string& plot, const std::string& gnuplot, const std::
 
 int run(int argc, char** argv) {
   std::string markdown, plot, gnuplot = RT_GNUPLOT;
-  int max_sub = 125;
+  int min_sub = 4, max_sub = 125;
   five_models::cli::Command cmd(
       "scaling", "Cost of the first hit against triangles, pixels and threads (docs/results/scaling.md).");
   cmd.option("--markdown", markdown, "write the report as markdown").type_name("FILE");
   cmd.option("--plot", plot, "write the log-log plot (PNG, gnuplot)").type_name("FILE");
+  cmd.option("--min-subdivisions", min_sub, "the smallest teapot, subdivisions per patch side (N >= 4)")
+      .capture_default()
+      .type_name("N")
+      .at_least(4);
   cmd.option("--max-subdivisions", max_sub, "the largest teapot, subdivisions per patch side (N >= 4)")
       .capture_default()
       .type_name("N")
       .at_least(4);
   if (int status = cmd.parse(argc, argv); status >= 0) return status;
+  std::vector<int> subdivisions;
+  for (int s : {4, 8, 16, 32, 64, 125})
+    if (s >= min_sub && s <= max_sub) subdivisions.push_back(s);
+  if (subdivisions.empty())
+    return cmd.usage_error("no teapot size (4, 8, 16, 32, 64 or 125 subdivisions) within --min-subdivisions " +
+                           std::to_string(min_sub) + " and --max-subdivisions " + std::to_string(max_sub));
 
   const std::vector<Engine> engines = engines_measured();
   EmbreeDevice device;
   std::vector<SizeRow> sizes;
-  for (int s : {4, 8, 16, 32, 64, 125})
-    if (s <= max_sub) sizes.push_back(size_row(s, engines, device));
+  for (int s : subdivisions) sizes.push_back(size_row(s, engines, device));
   std::string skipped;
   const std::optional<SizeRow> real = real_mesh_row(engines, device, skipped);
   const PixelsAndThreads p = pixels_and_threads(engines, device);
