@@ -57,23 +57,45 @@ class Bsp {
     bounds_ = tree.bounds;
     nodes_ = std::move(tree.nodes);
     indices_ = std::move(tree.indices);
+    packs_.clear();
+    float_packs_.clear();
+    if constexpr (LaneModel<M>) {
+      // The leaves' triangles' forms in the leaves' order, four to a pack
+      // (a leaf's triangles from a multiple of four in indices_, the last
+      // pack's unused lanes repeating its first), so that a leaf reads its
+      // forms as they lie, with no index to follow: in float for a double
+      // model's large mesh (docs/raytracer.md, the tree).
+      const bool in_float = std::is_same_v<F, double> && corners.size() >= params.float_forms_from;
+      std::vector<uint32_t> padded;
+      for (Node& nd : nodes_) {
+        if (!nd.leaf() || nd.count() <= 1) continue;
+        const uint32_t from = nd.a, n = nd.count();
+        nd.a = uint32_t(padded.size());
+        for (uint32_t i = 0; i < n; i += 4) {
+          const int used = int(std::min<uint32_t>(4, n - i));
+          TriangleForm<F> unit[4];
+          const TriangleForm<F>* four[4];
+          for (int j = 0; j < 4; ++j) {
+            padded.push_back(indices_[from + i + uint32_t(j < used ? j : 0)]);
+            unit[j] = unit_form(M::triangle_form(tris[padded.back()]));
+            four[j] = &unit[j];
+          }
+          if (in_float) {
+            TriangleForm<float> rounded[4];
+            const TriangleForm<float>* four_f[4];
+            for (int j = 0; j < 4; ++j) rounded[j] = form_cast<float>(unit[j]), four_f[j] = &rounded[j];
+            float_packs_.push_back(pack_forms(four_f, used));
+          } else {
+            packs_.push_back(pack_forms(four, used));
+          }
+        }
+      }
+      indices_ = std::move(padded);
+    }
     nodes_.shrink_to_fit();
     indices_.shrink_to_fit();
-    // The leaves' triangles' forms, once per triangle (a leaf gathers them
-    // four at a time): in float for a double model's large mesh, where the
-    // gathering is most of the cache misses (docs/raytracer.md, the tree).
-    forms_.clear();
-    lane_forms_.clear();
-    if constexpr (LaneModel<M>) {
-      if (std::is_same_v<F, double> && corners.size() >= params.float_forms_from) {
-        lane_forms_.resize(corners.size());
-        for (std::size_t i = 0; i < corners.size(); ++i)
-          lane_forms_[i] = form_cast<float>(unit_form(M::triangle_form(tris[i])));
-      } else {
-        forms_.resize(corners.size());
-        for (std::size_t i = 0; i < corners.size(); ++i) forms_[i] = unit_form(M::triangle_form(tris[i]));
-      }
-    }
+    packs_.shrink_to_fit();
+    float_packs_.shrink_to_fit();
     // The box the traversal clips each line to, in the model's float type:
     // widened by 1e-4 of its diagonal, so that the rounding of the box to F
     // and of the crossings never clips a hit off (a relative margin: the tree
@@ -95,7 +117,7 @@ class Bsp {
   std::size_t node_count() const { return nodes_.size(); }
   std::size_t memory_bytes() const {
     return nodes_.capacity() * sizeof(Node) + indices_.capacity() * sizeof(uint32_t) +
-           forms_.capacity() * sizeof(TriangleForm<F>) + lane_forms_.capacity() * sizeof(TriangleForm<float>);
+           packs_.capacity() * sizeof(FormPack<F>) + float_packs_.capacity() * sizeof(FormPack<float>);
   }
 
   // Nearest hit along `line` with tmin < t < best.t (best.t is the incoming
@@ -149,8 +171,8 @@ class Bsp {
     bool found = false;
     uint32_t node = 0;
     TriangleHit<M> h;
-    // The filter in F, or in float over lane_forms_.
-    const bool in_float = !lane_forms_.empty();
+    // The filter in F, or in float over float_packs_.
+    const bool in_float = !float_packs_.empty();
     AxisLine<float> axes_f{};
     if (in_float) axes_f = axis_cast<float>(axes);
     LaneWindow<F> window{};
@@ -189,16 +211,9 @@ class Bsp {
         const uint32_t* ids = indices_.data() + nd.a;
         for (uint32_t i = 0; i < cnt; i += 4) {
           int n = int(std::min<uint32_t>(4, cnt - i));
-          unsigned keep;
-          if (in_float) {
-            const TriangleForm<float>* four[4];
-            for (int j = 0; j < n; ++j) four[j] = &lane_forms_[ids[i + j]];
-            keep = candidate_lanes(axes_f, four, n, window_f);
-          } else {
-            const TriangleForm<F>* four[4];
-            for (int j = 0; j < n; ++j) four[j] = &forms_[ids[i + j]];
-            keep = candidate_lanes(axes, four, n, window);
-          }
+          const uint32_t pack = (nd.a + i) / 4;
+          unsigned keep = in_float ? candidate_lanes(axes_f, float_packs_[pack], n, window_f)
+                                   : candidate_lanes(axes, packs_[pack], n, window);
           for (; keep; keep &= keep - 1) {
             uint32_t f = ids[i + std::countr_zero(keep)];
             if (f == skip || !M::intersect(line, tris[f], tmin, reach(found, best.t, tmin), h)) continue;
@@ -241,9 +256,9 @@ class Bsp {
   F box_lo_[3] = {}, box_hi_[3] = {};  // bounds_, widened (build)
   F extent_ = 0;                       // the largest magnitude of a coordinate in bounds_
   std::vector<Node> nodes_;
-  std::vector<uint32_t> indices_;
-  std::vector<TriangleForm<F>> forms_;           // LaneModel: each triangle's unit_form
-  std::vector<TriangleForm<float>> lane_forms_;  // or those rounded to float (a double model's large mesh)
+  std::vector<uint32_t> indices_;             // a LaneModel's: each leaf's from a multiple of 4, padded to one
+  std::vector<FormPack<F>> packs_;            // LaneModel: pack k holds indices_[4k .. 4k+3]'s unit forms
+  std::vector<FormPack<float>> float_packs_;  // or those rounded to float (a double model's large mesh)
 };
 
 }  // namespace rt

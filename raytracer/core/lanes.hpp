@@ -3,11 +3,12 @@
 // line-triangle test in coordinates gives, once per triangle at build time,
 // its TriangleForm: the triangle's plane and its two barycentric weights as
 // affine functions of a point's Euclidean coordinates, computed from the
-// model's own representation (M::triangle_form). The tree keeps each
-// triangle's form once, and the traversal gathers a leaf's four at a time
-// and evaluates them on the line's traversal form (AxisLine: the reference
-// point's coordinates s and the direction's u, from M::axis_line) in four
-// SIMD lanes. That is only a
+// model's own representation (M::triangle_form). The tree keeps a leaf's
+// forms packed four at a time in its own order (FormPack: each coefficient's
+// four values side by side), and the traversal evaluates a pack on the
+// line's traversal form (AxisLine: the reference point's coordinates s and
+// the direction's u, from M::axis_line) in four SIMD lanes, loading each
+// coefficient as it lies. That is only a
 // filter: every lane it keeps is tested again by the model's own
 // M::intersect, which alone decides a hit, its t and its weights, so the
 // answers are the model's. The filter keeps a margin so that it never drops
@@ -47,6 +48,28 @@ TriangleForm<F> unit_form(TriangleForm<F> f) {
   if (norm > 0 && std::isfinite(norm))
     for (F& c : f.plane.c) c /= norm;
   return f;
+}
+
+// Four triangles' forms, lane j holding forms[j]'s: c[f][k][j] is
+// coefficient k of function f (0 the plane, 1 b1, 2 b2) of lane j, each
+// c[f][k] aligned to be loaded as one simd value of four.
+template <class F>
+struct alignas(std::experimental::memory_alignment_v<std::experimental::fixed_size_simd<F, 4>>) FormPack {
+  F c[3][4][4];
+};
+
+// The pack of forms[0 .. n-1], n in 1..4; the unused lanes repeat the first
+// (the filter masks them off).
+template <class F>
+FormPack<F> pack_forms(const TriangleForm<F>* const* forms, int n) {
+  FormPack<F> p;
+  for (int j = 0; j < 4; ++j) {
+    const TriangleForm<F>& t = *forms[j < n ? j : 0];
+    const Affine<F>* fn[3] = {&t.plane, &t.b1, &t.b2};
+    for (int f = 0; f < 3; ++f)
+      for (int k = 0; k < 4; ++k) p.c[f][k][j] = fn[f]->c[k];
+  }
+  return p;
 }
 
 // The form and the line's traversal form rounded to another float type (a
@@ -94,10 +117,10 @@ inline LaneWindow<F> lane_window(const AxisLine<F>& a, F extent, F tmin, F tmax)
 }
 
 // The lanes (bit j for lane j < n) whose triangle the line may meet within
-// the window, of the unit forms (unit_form) forms[0 .. n-1], n <= 4, each
-// gathered into its lane: t = -plane(s) / plane'(u), where plane' is the
-// linear part, the point x = s + t u, and b1(x), b2(x) inside the triangle
-// within the margin. The same steps as 3D LA's (6), in four lanes.
+// the window, of the pack of unit forms (unit_form, pack_forms): t =
+// -plane(s) / plane'(u), where plane' is the linear part, the point
+// x = s + t u, and b1(x), b2(x) inside the triangle within the margin. The
+// same steps as 3D LA's (6), in four lanes.
 // With the simd operations it calls inlined ([[gnu::flatten]]): in a large
 // translation unit GCC's inliner leaves them out of line, one call per
 // addition (a full render measured 1.8 times slower so). Not always_inline,
@@ -108,14 +131,10 @@ inline LaneWindow<F> lane_window(const AxisLine<F>& a, F extent, F tmin, F tmax)
 #define RT_LANES_INLINE inline
 #endif
 template <class F>
-RT_LANES_INLINE unsigned candidate_lanes(const AxisLine<F>& a, const TriangleForm<F>* const* forms, int n,
-                                         const LaneWindow<F>& w) {
+RT_LANES_INLINE unsigned candidate_lanes(const AxisLine<F>& a, const FormPack<F>& pack, int n, const LaneWindow<F>& w) {
   namespace sx = std::experimental;
   using V = sx::fixed_size_simd<F, 4>;
-  const TriangleForm<F>* f[4];
-  for (int j = 0; j < 4; ++j) f[j] = forms[j < n ? j : 0];  // unused lanes repeat the first, masked off below
-  auto fn = [](const TriangleForm<F>& t, int i) -> const Affine<F>& { return i == 0 ? t.plane : i == 1 ? t.b1 : t.b2; };
-  auto c = [&](int i, int k) { return V([&](auto j) { return fn(*f[j], i).c[k]; }); };
+  auto c = [&](int f, int k) { return V(pack.c[f][k], sx::vector_aligned); };
   V p0 = c(0, 0), p1 = c(0, 1), p2 = c(0, 2);
   V un = a.u[0] * p0 + a.u[1] * p1 + a.u[2] * p2;  // the cosine with the plane's normal
   V t = -(a.s[0] * p0 + a.s[1] * p1 + a.s[2] * p2 + c(0, 3)) / un;

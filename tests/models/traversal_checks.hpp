@@ -200,7 +200,8 @@ void expect_lanes_keep_every_hit(uint64_t seed, double tol) {
       double extent = 0;  // of the triangle's box, as a tree holding it has
       for (const auto& v : c)
         for (double coordinate : v) extent = std::max(extent, std::abs(coordinate));
-      ASSERT_EQ(candidate_lanes(xm, four, used, lane_window(xm, F(extent), tmin, tmax)), (1u << used) - 1)
+      ASSERT_EQ(candidate_lanes(xm, pack_forms(four, used), used, lane_window(xm, F(extent), tmin, tmax)),
+                (1u << used) - 1)
           << M::name << " case " << i << ": the filter drops a hit at t " << h.t << ", weights " << h.b1 << " " << h.b2;
     }
     EXPECT_GT(hits, 2000) << M::name;
