@@ -66,7 +66,12 @@ class Bsp {
       // forms as they lie, with no index to follow: in float for a double
       // model's large mesh (docs/raytracer.md, the tree).
       const bool in_float = std::is_same_v<F, double> && corners.size() >= params.float_forms_from;
+      std::size_t packs = 0;
+      for (const Node& nd : nodes_)
+        if (nd.leaf() && nd.count() > 1) packs += (nd.count() + 3) / 4;
       std::vector<uint32_t> padded;
+      padded.reserve(4 * packs);
+      in_float ? float_packs_.reserve(packs) : packs_.reserve(packs);
       for (Node& nd : nodes_) {
         if (!nd.leaf() || nd.count() <= 1) continue;
         const uint32_t from = nd.a, n = nd.count();
@@ -74,20 +79,19 @@ class Bsp {
         for (uint32_t i = 0; i < n; i += 4) {
           const int used = int(std::min<uint32_t>(4, n - i));
           TriangleForm<F> unit[4];
+          TriangleForm<float> rounded[4];
           const TriangleForm<F>* four[4];
-          for (int j = 0; j < 4; ++j) {
-            padded.push_back(indices_[from + i + uint32_t(j < used ? j : 0)]);
-            unit[j] = unit_form(M::triangle_form(tris[padded.back()]));
-            four[j] = &unit[j];
+          const TriangleForm<float>* four_f[4];
+          for (int j = 0; j < used; ++j) {
+            unit[j] = unit_form(M::triangle_form(tris[indices_[from + i + uint32_t(j)]]));
+            if (in_float) rounded[j] = form_cast<float>(unit[j]);
+            four[j] = &unit[j], four_f[j] = &rounded[j];
           }
-          if (in_float) {
-            TriangleForm<float> rounded[4];
-            const TriangleForm<float>* four_f[4];
-            for (int j = 0; j < 4; ++j) rounded[j] = form_cast<float>(unit[j]), four_f[j] = &rounded[j];
+          for (int j = 0; j < 4; ++j) padded.push_back(indices_[from + i + uint32_t(j < used ? j : 0)]);
+          if (in_float)
             float_packs_.push_back(pack_forms(four_f, used));
-          } else {
+          else
             packs_.push_back(pack_forms(four, used));
-          }
         }
       }
       indices_ = std::move(padded);
@@ -193,11 +197,13 @@ class Bsp {
         // child's entry is written every time and kept only in the first
         // case, so that the outcome is a selection rather than nested
         // branches (measured: 8% more rays/s). Fully branch-free selection by
-        // masks measured 5% slower than this.
+        // masks measured 5% slower than this. The far child is fetched into
+        // the cache meanwhile, for when it is popped (docs/raytracer.md, the tree).
         Crossing<F> c = M::cross(axes, int(nd.b & 3), nd.split);
         uint32_t below = node + 1, above = nd.above();
         uint32_t first = c.positive_first ? above : below, second = c.positive_first ? below : above;
         bool split = c.t > lo && c.t < hi;
+        __builtin_prefetch(&nodes_[second]);
         stack[top] = {second, c.t, hi};
         top += split;
         node = c.t <= lo ? second : first;
