@@ -64,7 +64,7 @@ class Bsp {
       // (a leaf's triangles from a multiple of four in indices_, the last
       // pack's unused lanes repeating its first), so that a leaf reads its
       // forms as they lie, with no index to follow: in float for a double
-      // model (BspParams::float_forms_from; docs/raytracer.md, the tree).
+      // model's large mesh (docs/raytracer.md, the tree).
       const bool in_float = std::is_same_v<F, double> && corners.size() >= params.float_forms_from;
       std::size_t packs = 0;
       for (const Node& nd : nodes_)
@@ -264,7 +264,7 @@ class Bsp {
   std::vector<Node> nodes_;
   std::vector<uint32_t> indices_;             // a LaneModel's: each leaf's from a multiple of 4, padded to one
   std::vector<FormPack<F>> packs_;            // LaneModel: pack k holds indices_[4k .. 4k+3]'s unit forms
-  std::vector<FormPack<float>> float_packs_;  // or those rounded to float (a double model's)
+  std::vector<FormPack<float>> float_packs_;  // or those rounded to float (a double model's large mesh)
 };
 
 }  // namespace rt

@@ -46,10 +46,9 @@ struct BspParams {
   // node's box edges; a larger one among bins - 1 evenly spaced planes per
   // axis (bins at most 256) and the two that cut off empty space.
   int bins = 32, exact_up_to = 8192;
-  // A double model's mesh of at least this many triangles (by default every
-  // mesh) keeps its leaves' triangle forms in float (core/bsp.hpp): half the
-  // bytes a leaf reads (docs/results/bsp-parameters.md).
-  std::size_t float_forms_from = 0;
+  // A double model's mesh of at least this many triangles keeps its leaves'
+  // triangle forms in float (core/bsp.hpp): half the bytes a leaf gathers.
+  std::size_t float_forms_from = 65536;
 };
 
 // The traversal's stack holds one entry per level: the tree's depth is below it.

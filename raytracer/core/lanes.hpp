@@ -73,7 +73,7 @@ FormPack<F> pack_forms(const TriangleForm<F>* const* forms, int n) {
 }
 
 // The form and the line's traversal form rounded to another float type (a
-// double model filters its leaves in float: core/bsp.hpp).
+// double model's large mesh filters its leaves in float: core/bsp.hpp).
 template <class To, class From>
 TriangleForm<To> form_cast(const TriangleForm<From>& f) {
   TriangleForm<To> out;

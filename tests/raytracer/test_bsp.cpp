@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <limits>
 #include <random>
 #include <string>
 
@@ -133,22 +132,16 @@ Soup<F> random_soup(uint64_t seed, int n) {
   return s;
 }
 
-// The tree of a large mesh (bins) on small ones, beside the exact sweep's.
+// The tree of a large mesh (bins, and in a double model the leaves' forms
+// in float) on small ones, beside the exact sweep's.
 rt::BspParams binned() {
   rt::BspParams p;
   p.exact_up_to = 0;
-  return p;
-}
-// A double model's leaves' forms kept in double (by default it filters in float).
-rt::BspParams double_forms() {
-  rt::BspParams p;
-  p.float_forms_from = std::numeric_limits<std::size_t>::max();
+  p.float_forms_from = 0;
   return p;
 }
 TEST(Bsp, TeapotMatchesBruteForceDouble) { compare(teapot_soup<double>(), 11, 100000, 1e-9, 0, binned()); }
-TEST(Bsp, RandomSoupMatchesBruteForceDouble) {
-  compare(random_soup<double>(7, 1500), 12, 100000, 1e-9, 0, double_forms());
-}
+TEST(Bsp, RandomSoupMatchesBruteForceDouble) { compare(random_soup<double>(7, 1500), 12, 100000, 1e-9, 0); }
 // In float a ray grazing a splitting plane may see a tiny difference; allow 0.1%.
 TEST(Bsp, TeapotMatchesBruteForceFloat) { compare(teapot_soup<float>(), 13, 100000, 1e-4, 1e-3, binned()); }
 
@@ -157,7 +150,7 @@ TEST(Bsp, TeapotMatchesBruteForceFloat) { compare(teapot_soup<float>(), 13, 1000
 TEST(Bsp, AxisCrossingsDouble) { rt::test::expect_axis_crossings_match_la3d<rt::LA3D<double>>(10, 1e-9); }
 TEST(Bsp, AxisCrossingsFloat) { rt::test::expect_axis_crossings_match_la3d<rt::LA3D<float>>(10, 1e-4); }
 TEST(Bsp, WatertightDouble) {
-  rt::test::expect_watertight<rt::LA3D<double>>(11, rt::test::watertight_jitters<double>(), double_forms());
+  rt::test::expect_watertight<rt::LA3D<double>>(11, rt::test::watertight_jitters<double>());
   rt::test::expect_watertight<rt::LA3D<double>>(11, rt::test::watertight_jitters<double>(), binned());
 }
 TEST(Bsp, CoincidentFacesDouble) { rt::test::expect_coincident_faces_take_the_lower<rt::LA3D<double>>(13); }
