@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -163,6 +164,37 @@ TEST(Bsp, WatertightFloat) {
 // The four-at-a-time filter (core/lanes.hpp) keeps every hit of 3D LA's own test.
 TEST(Bsp, LanesKeepEveryHitDouble) { rt::test::expect_lanes_keep_every_hit<rt::LA3D<double>>(12, 1e-9); }
 TEST(Bsp, LanesKeepEveryHitFloat) { rt::test::expect_lanes_keep_every_hit<rt::LA3D<float>>(12, 1e-4); }
+
+// Triangles with edges of 1e-6 seen from 1e3 away (stability's case), in a
+// double model's small mesh: the tree finds every hit the model's own test
+// finds. Float forms (BspParams::float_forms_from) would drop them all.
+TEST(Bsp, TinyTrianglesFromAfarDouble) {
+  using M = rt::LA3D<double>;
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<rt::TriangleCorners> corners;
+  std::vector<M::Triangle> tris;
+  std::vector<M::Line> lines;
+  for (int k = 0; k < 30; ++k) {
+    std::array<double, 3> a{-20 + u(rng), u(rng), u(rng)}, b{a[0] + 1e-6, a[1], a[2]}, c{a[0], a[1] + 1e-6, a[2]};
+    corners.push_back({a, b, c});
+    auto p = [](const std::array<double, 3>& q) { return M::point(q[0], q[1], q[2]); };
+    tris.push_back(M::triangle(p(a), p(b), p(c)));
+    std::array<double, 3> g{a[0] + 1e-6 / 3, a[1] + 1e-6 / 3, a[2]},
+        from{g[0] + 1e3 * 0.2, g[1] + 1e3 * 0.1, g[2] + 1e3};
+    lines.push_back(M::line(p(from), p(g)));
+  }
+  rt::Bsp<M> bsp;
+  bsp.build(corners, tris.data());
+  const double inf = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    rt::TriangleHit<M> own, h;
+    ASSERT_TRUE(M::intersect(lines[i], tris[i], 0, inf, own)) << "triangle " << i;
+    h.t = inf;
+    uint32_t f = rt::kNoFace;
+    EXPECT_TRUE(bsp.nearest(lines[i], tris.data(), 1e-9, -inf, inf, rt::kNoFace, h, f)) << "triangle " << i;
+  }
+}
 
 // 3D LA without its triangle forms: the tree's leaves test triangle by triangle.
 struct LA3DWithoutLanes : rt::LA3D<double> {
