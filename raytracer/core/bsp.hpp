@@ -218,7 +218,7 @@ class Bsp {
         for (uint32_t i = 0; i < cnt; i += 4) {
           int n = int(std::min<uint32_t>(4, cnt - i));
           const uint32_t pack = (nd.a + i) / 4;
-          unsigned keep = in_float ? candidate_lanes(axes_f, float_packs_[pack], n, window_f)
+          unsigned keep = in_float ? candidate_lanes<true>(axes_f, float_packs_[pack], n, window_f)
                                    : candidate_lanes(axes, packs_[pack], n, window);
           for (; keep; keep &= keep - 1) {
             uint32_t f = ids[i + std::countr_zero(keep)];

@@ -120,7 +120,9 @@ inline LaneWindow<F> lane_window(const AxisLine<F>& a, F extent, F tmin, F tmax)
 // the window, of the pack of unit forms (unit_form, pack_forms): t =
 // -plane(s) / plane'(u), where plane' is the linear part, the point
 // x = s + t u, and b1(x), b2(x) inside the triangle within the margin. The
-// same steps as 3D LA's (6), in four lanes.
+// same steps as 3D LA's (6), in four lanes. RoundedForms: the forms and the
+// line were rounded to F from a finer type (form_cast, axis_cast), and the
+// margins grow by bounds on what that rounding and F's arithmetic can move.
 // With the simd operations it calls inlined ([[gnu::flatten]]): in a large
 // translation unit GCC's inliner leaves them out of line, one call per
 // addition (a full render measured 1.8 times slower so). Not always_inline,
@@ -130,7 +132,7 @@ inline LaneWindow<F> lane_window(const AxisLine<F>& a, F extent, F tmin, F tmax)
 #else
 #define RT_LANES_INLINE inline
 #endif
-template <class F>
+template <bool RoundedForms = false, class F>
 RT_LANES_INLINE unsigned candidate_lanes(const AxisLine<F>& a, const FormPack<F>& pack, int n, const LaneWindow<F>& w) {
   namespace sx = std::experimental;
   using V = sx::fixed_size_simd<F, 4>;
@@ -142,7 +144,28 @@ RT_LANES_INLINE unsigned candidate_lanes(const AxisLine<F>& a, const FormPack<F>
   V b1 = c(1, 0) * x + c(1, 1) * y + c(1, 2) * z + c(1, 3);
   V b2 = c(2, 0) * x + c(2, 1) * y + c(2, 2) * z + c(2, 3);
   const F m = lane_margin<F>();
-  auto keep = ((t > w.lo) && (t < w.hi) && (b1 >= -m) && (b2 >= -m) && (b1 + b2 <= F(1) + m)) ||
+  V dt = 0, e1 = 0, e2 = 0;
+  if constexpr (RoundedForms) {
+    // Bounds on the rounding of t and of the weights (the forms' and the
+    // line's rounding to F, and these sums'), from the size of each sum's
+    // terms. They grow with the coordinates' size over the triangle's (a
+    // tiny triangle far from the origin), where the fixed margin alone
+    // would drop hits the model's finer test finds. The plane is unit, so
+    // plane(s)'s terms are within |s|_1 + |c3| and the cosine's within |u|_1.
+    const F eps = F(16) * std::numeric_limits<F>::epsilon();
+    const F s1 = std::abs(a.s[0]) + std::abs(a.s[1]) + std::abs(a.s[2]);
+    const F u1 = std::abs(a.u[0]) + std::abs(a.u[1]) + std::abs(a.u[2]);
+    const V at = sx::abs(t), ax = sx::abs(x), ay = sx::abs(y), az = sx::abs(z);
+    dt = eps * ((s1 + sx::abs(c(0, 3)) + at * u1) / sx::abs(un) + at);
+    auto weight_error = [&](int f) {
+      const V q0 = sx::abs(c(f, 0)), q1 = sx::abs(c(f, 1)), q2 = sx::abs(c(f, 2));
+      return eps * (q0 * ax + q1 * ay + q2 * az + sx::abs(c(f, 3))) +
+             dt * (q0 * std::abs(a.u[0]) + q1 * std::abs(a.u[1]) + q2 * std::abs(a.u[2]));
+    };
+    e1 = weight_error(1), e2 = weight_error(2);
+  }
+  auto keep = ((t > w.lo - dt) && (t < w.hi + dt) && (b1 >= -(m + e1)) && (b2 >= -(m + e2)) &&
+               (b1 + b2 <= F(1) + m + e1 + e2)) ||
               (sx::abs(un) < lane_grazing<F>);
   unsigned bits = 0;
   for (int j = 0; j < 4; ++j) bits |= unsigned(bool(keep[j])) << j;

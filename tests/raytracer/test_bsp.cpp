@@ -3,10 +3,12 @@
 // within tolerance. Also through World (bounding spheres + trees, all meshes).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <string>
+#include <type_traits>
 
 #include "../models/traversal_checks.hpp"
 #include "assets/primitives.hpp"
@@ -165,36 +167,55 @@ TEST(Bsp, WatertightFloat) {
 TEST(Bsp, LanesKeepEveryHitDouble) { rt::test::expect_lanes_keep_every_hit<rt::LA3D<double>>(12, 1e-9); }
 TEST(Bsp, LanesKeepEveryHitFloat) { rt::test::expect_lanes_keep_every_hit<rt::LA3D<float>>(12, 1e-4); }
 
-// Triangles with edges of 1e-6 seen from 1e3 away (stability's case), in a
-// double model's small mesh: the tree finds every hit the model's own test
-// finds. Float forms (BspParams::float_forms_from) would drop them all.
-TEST(Bsp, TinyTrianglesFromAfarDouble) {
-  using M = rt::LA3D<double>;
+// Triangles with edges of `edge` about 20 from the origin, seen from 1e3
+// away (stability's case, 1e-6 in double): the tree finds every hit the
+// model's own test finds, with the leaves' forms in the model's precision
+// and in float (BspParams::float_forms_from), whose rounding the filter's
+// bounds must cover.
+template <class M>
+void expect_tiny_triangles_from_afar_found(double edge, rt::BspParams params = {}) {
+  using F = typename M::Scalar;
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> u(-1, 1);
   std::vector<rt::TriangleCorners> corners;
-  std::vector<M::Triangle> tris;
-  std::vector<M::Line> lines;
+  std::vector<typename M::Triangle> tris;
+  std::vector<typename M::Line> lines;
   for (int k = 0; k < 30; ++k) {
-    std::array<double, 3> a{-20 + u(rng), u(rng), u(rng)}, b{a[0] + 1e-6, a[1], a[2]}, c{a[0], a[1] + 1e-6, a[2]};
+    std::array<double, 3> a{-20 + u(rng), u(rng), u(rng)}, b{a[0] + edge, a[1], a[2]}, c{a[0], a[1] + edge, a[2]};
     corners.push_back({a, b, c});
-    auto p = [](const std::array<double, 3>& q) { return M::point(q[0], q[1], q[2]); };
+    auto p = [](const std::array<double, 3>& q) { return M::point(F(q[0]), F(q[1]), F(q[2])); };
     tris.push_back(M::triangle(p(a), p(b), p(c)));
-    std::array<double, 3> g{a[0] + 1e-6 / 3, a[1] + 1e-6 / 3, a[2]},
+    std::array<double, 3> g{a[0] + edge / 3, a[1] + edge / 3, a[2]},
         from{g[0] + 1e3 * 0.2, g[1] + 1e3 * 0.1, g[2] + 1e3};
     lines.push_back(M::line(p(from), p(g)));
   }
   rt::Bsp<M> bsp;
-  bsp.build(corners, tris.data());
-  const double inf = std::numeric_limits<double>::infinity();
+  bsp.build(corners, tris.data(), params);
+  const F inf = std::numeric_limits<F>::infinity();
+  int own_hits = 0;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     rt::TriangleHit<M> own, h;
-    ASSERT_TRUE(M::intersect(lines[i], tris[i], 0, inf, own)) << "triangle " << i;
+    if (!M::intersect(lines[i], tris[i], 0, inf, own)) continue;
+    ++own_hits;
     h.t = inf;
     uint32_t f = rt::kNoFace;
-    EXPECT_TRUE(bsp.nearest(lines[i], tris.data(), 1e-9, -inf, inf, rt::kNoFace, h, f)) << "triangle " << i;
+    EXPECT_TRUE(bsp.nearest(lines[i], tris.data(), F(1e-9), -inf, inf, rt::kNoFace, h, f)) << "triangle " << i;
+  }
+  EXPECT_GT(own_hits, 0);
+  if constexpr (std::is_same_v<F, double>) {
+    EXPECT_EQ(own_hits, 30);
   }
 }
+rt::BspParams float_forms() {
+  rt::BspParams p;
+  p.float_forms_from = 0;
+  return p;
+}
+TEST(Bsp, TinyTrianglesFromAfarDouble) { expect_tiny_triangles_from_afar_found<rt::LA3D<double>>(1e-6); }
+TEST(Bsp, TinyTrianglesFromAfarDoubleWithFloatForms) {
+  expect_tiny_triangles_from_afar_found<rt::LA3D<double>>(1e-6, float_forms());
+}
+TEST(Bsp, TinyTrianglesFromAfarFloat) { expect_tiny_triangles_from_afar_found<rt::LA3D<float>>(1e-4); }
 
 // 3D LA without its triangle forms: the tree's leaves test triangle by triangle.
 struct LA3DWithoutLanes : rt::LA3D<double> {
