@@ -238,7 +238,7 @@ cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
   echo
   echo "## Against the peers (not rerun here: they need the peers checked out beside the tree)"
   echo
-  echo "- [ga-benchmark.md](ga-benchmark.md), made by \`scripts/ga-benchmark.sh GABM_DIR PEERS_DIR\` (about 70 minutes on"
+  echo "- [ga-benchmark.md](ga-benchmark.md), made by \`scripts/ga-benchmark.sh GABM_DIR PEERS_DIR\` (about 35-70 minutes on"
   echo "  2 cores): gaigen in the field's shared suite beside GATL, Versor and Garamon, and checked against GATL."
   echo "- [klein.md](klein.md), made by \`scripts/klein.sh KLEIN_DIR\` (about 13 minutes): our 3D PGA in float against"
   echo "  klein's hand-written SSE, in one process, each result checked against klein's first."
