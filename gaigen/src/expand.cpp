@@ -150,8 +150,9 @@ class Expander {
   // Multiplies the result by 1 / <V ~V>_0: folded when that is a constant,
   // else applied once per result coordinate as a common factor.
   SymMV divide_by_norm2(const SymMV& r, const SymMV& v, ExpandedFunction& f, const FunctionSpec& at) {
-    if (auto one = divided_by_one_square(r, v, f, at)) return *one;
-    Poly inv = inverse_norm2(v, f, at);
+    const Poly n2 = scalar_part(product(alg_, Product::scalar, v, sign_by_grade(v, reverse_sign)));
+    if (auto one = divided_by_one_square(r, n2, f, at)) return *one;
+    Poly inv = reciprocal(n2, "n2_", "<X ~X>", f, at);
     if (is_constant(inv)) return times(r, inv);
     f.result_factor = inv;
     return r;
@@ -160,9 +161,8 @@ class Expander {
   // Where <V ~V>_0 = c x x for one variable x and every coordinate of r is
   // k x (V has one coordinate, r is ~V): r / (c x x) = (k / c) / x, one
   // division and no product, with no overflow or underflow of x x.
-  std::optional<SymMV> divided_by_one_square(const SymMV& r, const SymMV& v, ExpandedFunction& f,
+  std::optional<SymMV> divided_by_one_square(const SymMV& r, const Poly& n2, ExpandedFunction& f,
                                              const FunctionSpec& at) {
-    const Poly n2 = scalar_part(product(alg_, Product::scalar, v, sign_by_grade(v, reverse_sign)));
     if (n2.size() != 1 || n2.begin()->first.size() != 2 || n2.begin()->first[0] != n2.begin()->first[1]) return {};
     const int x = n2.begin()->first[0];
     const Rational c = n2.begin()->second;
@@ -172,12 +172,6 @@ class Expander {
     SymMV out;
     for (const auto& [blade, p] : r) out[blade] = constant_poly(p.begin()->second / c) * inv;
     return out;
-  }
-
-  // 1 / <V ~V>_0 as a polynomial: folded when constant, else an intermediate.
-  Poly inverse_norm2(const SymMV& v, ExpandedFunction& f, const FunctionSpec& at) {
-    auto square = product(alg_, Product::scalar, v, sign_by_grade(v, reverse_sign));
-    return reciprocal(scalar_part(square), "n2_", "<X ~X>", f, at);
   }
 
   static Poly scalar_part(const SymMV& x) {
