@@ -13,7 +13,9 @@
 //  * pixels: the paper-sized teapot (8 subdivisions) at 160x120 .. 1280x960;
 //  * threads: 1 and 2, the rays split by alternate rows, at 640x480.
 // Rays per second by the thread's CPU time (one thread) or the wall clock
-// (two), the median of 3 passes. Writes a markdown report and a log-log plot.
+// (two), the median of 5 passes alternated over the engines (triangles) or of
+// 3 (pixels, threads); beside them each engine's time per ray over 3dla's.
+// Writes a markdown report and a log-log plot.
 //
 //   scaling [--markdown FILE] [--plot FILE] [--min-subdivisions N] [--max-subdivisions N]
 #include <unistd.h>
@@ -146,8 +148,10 @@ struct SizeRow {
   int subdivisions = 0;
   std::size_t triangles = 0;
   double tests_per_ray = 0, crossings_per_ray = 0;
-  std::vector<double> build_s, mrays;       // per engine
-  std::vector<std::size_t> bytes;           // per engine: the trees' (models), the scene's (Embree)
+  std::vector<double> build_s, mrays;  // per engine
+  std::vector<double> ratio, ratio_lo,
+      ratio_hi;                    // per engine: time per ray / the baseline's, median (min, max) of the passes
+  std::vector<std::size_t> bytes;  // per engine: the trees' (models), the scene's (Embree)
   double tree_s[2] = {}, embree_s[2] = {};  // the tree build alone (double) and Embree's, on 1 and 2 threads
 };
 
@@ -201,7 +205,15 @@ void build_alone(const std::vector<MeshVertices>& verts, int threads, double& tr
   tree_s = median(tree), embree_s = median(embree);
 }
 
-// One row of the triangles table: `scene`'s meshes, every engine.
+// Passes per engine in a row of the triangles table.
+constexpr int kRowPasses = 5;
+
+// One row of the triangles table: `scene`'s meshes, every engine. All the
+// engines' worlds are built first; then the passes alternate over them (the
+// order rotated each pass), so that a drift in the shared machine's load
+// falls on every engine alike; each timed pass follows an untimed one of the
+// same engine. An engine's Mrays/s is the median of its passes, and its time
+// against the baseline's the median of the per-pass ratios.
 SizeRow scene_row(const LoadedScene& scene, const std::string& label, const std::vector<Engine>& engines,
                   const EmbreeDevice& device) {
   SizeRow row;
@@ -209,30 +221,56 @@ SizeRow scene_row(const LoadedScene& scene, const std::string& label, const std:
   row.triangles = scene.triangles();
   std::vector<RayRecord> rays;
   std::vector<MeshVertices> verts;  // the first model's triangles, for Embree
-  for (const Engine& e : engines) {
+  std::vector<std::unique_ptr<ModelReplay>> replays(engines.size());
+  std::unique_ptr<EmbreeScene> embree;
+  std::size_t base = 0;
+  for (std::size_t k = 0; k < engines.size(); ++k) {
+    const Engine& e = engines[k];
     double t0 = cpu_now();
     if (e.config) {
-      std::unique_ptr<ModelReplay> replay = e.config->make(scene);
+      replays[k] = e.config->make(scene);
       row.build_s.push_back(cpu_now() - t0);
-      row.bytes.push_back(replay->bsp_bytes());
-      if (rays.empty()) rays = view_rays(replay->vertices(), 320, 240);
-      row.mrays.push_back(mrays(rays, 320, 1, [&](const auto& r, auto& o) { replay->trace(r, o); }));
-      if (verts.empty()) verts = replay->vertices();
+      row.bytes.push_back(replays[k]->bsp_bytes());
+      if (rays.empty()) rays = view_rays(replays[k]->vertices(), 320, 240);
+      if (verts.empty()) verts = replays[k]->vertices();
       if (e.name == baseline_double()) {
+        base = k;
         TraversalStats ts = traversal_stats(scene, rays);
         row.tests_per_ray = double(ts.all.triangles) / double(ts.all.rays);
         row.crossings_per_ray = double(ts.all.crossings) / double(ts.all.rays);
       }
     } else {
-      EmbreeScene es(device, verts);  // a device of one thread: the build runs on this one
+      embree = std::make_unique<EmbreeScene>(device, verts);  // a device of one thread: the build runs on this one
       row.build_s.push_back(cpu_now() - t0);
-      row.bytes.push_back(std::size_t(es.bytes()));
-      row.mrays.push_back(mrays(rays, 320, 1, [&](const auto& r, auto& o) { es.trace(r, o); }));
+      row.bytes.push_back(std::size_t(embree->bytes()));
     }
-    std::fprintf(stderr, "scaling: %7zu triangles  %-26s build %.3f s  %.1f bytes/triangle  %.3f Mrays/s\n",
-                 row.triangles, e.name.c_str(), row.build_s.back(), double(row.bytes.back()) / double(row.triangles),
-                 row.mrays.back());
   }
+  std::vector<std::vector<double>> seconds(engines.size());
+  std::vector<Answer> out;
+  for (int pass = 0; pass < kRowPasses; ++pass)
+    for (std::size_t i = 0; i < engines.size(); ++i) {
+      const std::size_t k = (std::size_t(pass) + i) % engines.size();
+      auto trace = [&] { replays[k] ? replays[k]->trace(rays, out) : embree->trace(rays, out); };
+      trace();  // untimed: the caches warm with this engine's tree, as in a render
+      double a = cpu_now();
+      trace();
+      seconds[k].push_back(cpu_now() - a);
+    }
+  for (std::size_t k = 0; k < engines.size(); ++k) {
+    row.mrays.push_back(double(rays.size()) / median(seconds[k]) / 1e6);
+    std::vector<double> ratio;
+    for (int pass = 0; pass < kRowPasses; ++pass) ratio.push_back(seconds[k][pass] / seconds[base][pass]);
+    row.ratio.push_back(median(ratio));
+    row.ratio_lo.push_back(*std::min_element(ratio.begin(), ratio.end()));
+    row.ratio_hi.push_back(*std::max_element(ratio.begin(), ratio.end()));
+    std::fprintf(stderr,
+                 "scaling: %7zu triangles  %-26s build %.3f s  %.1f bytes/triangle  %.3f Mrays/s  time / %s %.3f "
+                 "(%.3f-%.3f)\n",
+                 row.triangles, engines[k].name.c_str(), row.build_s[k], double(row.bytes[k]) / double(row.triangles),
+                 row.mrays[k], baseline_double().c_str(), row.ratio[k], row.ratio_lo[k], row.ratio_hi[k]);
+  }
+  replays.clear();
+  embree.reset();
   for (int threads : {1, 2}) build_alone(verts, threads, row.tree_s[threads - 1], row.embree_s[threads - 1]);
   std::fprintf(stderr,
                "scaling: %7zu triangles  tree build alone %.3f / %.3f s, embree %.3f / %.3f s (1 / 2 threads)\n",
@@ -305,12 +343,14 @@ void write_method(std::ostream& md) {
         "subdivisions per patch side (2 s² triangles a patch, degenerate ones dropped), one object; the models' "
         "worlds (`World<M>`: triangles moved by the model, bounding sphere, SAH kd-tree) and Embree 3 "
         "(RTC_BUILD_QUALITY_HIGH, device threads=1) on the same triangles; primary rays of a view framing the "
-        "teapot (its bounding sphere fills the view), nearest hit. Mrays/s: median of 3 passes, thread CPU time "
-        "(1 thread; the threads table: wall clock for 1 and 2 threads, on a machine shared with other work). Build: "
+        "teapot (its bounding sphere fills the view), nearest hit. Mrays/s: thread CPU time, the median of "
+     << kRowPasses
+     << " passes alternated over the engines in the triangles table (each after an untimed one) and of 3 in the pixels "
+        "table (1 thread; the "
+        "threads table: wall clock for 1 and 2 threads, median of 3; on a machine shared with other work). Build: "
         "thread CPU time of the world (models: triangles and trees, on one thread) or of "
-        "the scene (Embree, a device of one thread). B/tri: bytes per triangle of the models' trees (nodes, leaf "
-        "indices, the "
-        "leaves' triangle forms; not the model's own triangles) and of Embree's scene as its memory monitor "
+        "the scene (Embree, a device of one thread). B/tri: bytes per triangle of the models' trees (nodes, the "
+        "leaves' triangle forms and faces; not the model's own triangles) and of Embree's scene as its memory monitor "
         "counts it (its BVH and its copies of the vertices and indices). Tree build 1 / 2 thr: the tree alone "
         "(`build_bsp<double>`, the same tree on both) and Embree's scene on a device of 1 and 2 threads, wall "
         "clock, median of 3. Tests and crossings per ray: 3dla double's counted traversal.\n\n";
@@ -338,6 +378,27 @@ void write_triangles(std::ostream& md, const std::vector<Engine>& engines, const
        << " | " << fmt("%.3f", r.embree_s[1]) << " |\n";
   }
   if (!skipped.empty()) md << "\n" << skipped << "\n";
+}
+
+// Per row, each engine's time per ray against the baseline's, from the alternated passes.
+void write_ratios(std::ostream& md, const std::vector<Engine>& engines, const std::vector<SizeRow>& sizes,
+                  const std::optional<SizeRow>& real) {
+  md << "\nTime per ray ÷ " << baseline_double() << "'s, the median of the " << kRowPasses
+     << " passes' ratios (the passes alternated over the engines, each after an untimed one; min-max in "
+        "brackets):\n\n| s | triangles |";
+  for (const auto& e : engines) md << " " << e.name << " |";
+  md << "\n|---:|---:|";
+  for (std::size_t k = 0; k < engines.size(); ++k) md << "---:|";
+  md << "\n";
+  std::vector<SizeRow> rows = sizes;
+  if (real) rows.push_back(*real);
+  for (const auto& r : rows) {
+    md << "| " << r.label << " | " << r.triangles << " |";
+    for (std::size_t k = 0; k < engines.size(); ++k)
+      md << " " << fmt("%.2f", r.ratio[k]) << " (" << fmt("%.2f", r.ratio_lo[k]) << "-" << fmt("%.2f", r.ratio_hi[k])
+         << ") |";
+    md << "\n";
+  }
 }
 
 // How well build / (n log2 n), build / n, rays/s x log2 n and rays/s stay constant over the sizes.
@@ -378,6 +439,7 @@ std::string report(const std::vector<Engine>& engines, const std::vector<SizeRow
   std::ostringstream md;
   write_method(md);
   write_triangles(md, engines, sizes, real, skipped);
+  write_ratios(md, engines, sizes, real);
   write_growth(md, engines, sizes);
   write_pixels(md, engines, p);
   write_threads(md, engines, p);

@@ -61,40 +61,39 @@ class Bsp {
     float_packs_.clear();
     if constexpr (LaneModel<M>) {
       // The leaves' triangles' forms in the leaves' order, four to a pack
-      // (a leaf's triangles from a multiple of four in indices_, the last
-      // pack's unused lanes repeating its first), so that a leaf reads its
-      // forms as they lie, with no index to follow: in float for a double
-      // model's large mesh (docs/raytracer.md, the tree).
+      // with their faces (a leaf's `a` is its first pack; the last pack's
+      // unused lanes repeat its first), so that a leaf reads its forms as
+      // they lie, with no index to follow: in float for a double model's
+      // large mesh (docs/raytracer.md, the tree). Every leaf of more than one
+      // triangle is in the packs, and the index list is left empty.
       const bool in_float = std::is_same_v<F, double> && corners.size() >= params.float_forms_from;
       std::size_t packs = 0;
       for (const Node& nd : nodes_)
         if (nd.leaf() && nd.count() > 1) packs += (nd.count() + 3) / 4;
-      std::vector<uint32_t> padded;
-      padded.reserve(4 * packs);
       in_float ? float_packs_.reserve(packs) : packs_.reserve(packs);
       for (Node& nd : nodes_) {
         if (!nd.leaf() || nd.count() <= 1) continue;
         const uint32_t from = nd.a, n = nd.count();
-        nd.a = uint32_t(padded.size());
+        nd.a = uint32_t(in_float ? float_packs_.size() : packs_.size());
         for (uint32_t i = 0; i < n; i += 4) {
           const int used = int(std::min<uint32_t>(4, n - i));
+          const uint32_t* faces = &indices_[from + i];
           TriangleForm<F> unit[4];
           TriangleForm<float> rounded[4];
           const TriangleForm<F>* four[4];
           const TriangleForm<float>* four_f[4];
           for (int j = 0; j < used; ++j) {
-            unit[j] = unit_form(M::triangle_form(tris[indices_[from + i + uint32_t(j)]]));
+            unit[j] = unit_form(M::triangle_form(tris[faces[j]]));
             if (in_float) rounded[j] = form_cast<float>(unit[j]);
             four[j] = &unit[j], four_f[j] = &rounded[j];
           }
-          for (int j = 0; j < 4; ++j) padded.push_back(indices_[from + i + uint32_t(j < used ? j : 0)]);
           if (in_float)
-            float_packs_.push_back(pack_forms(four_f, used));
+            float_packs_.push_back(pack_forms(four_f, faces, used));
           else
-            packs_.push_back(pack_forms(four, used));
+            packs_.push_back(pack_forms(four, faces, used));
         }
       }
-      indices_ = std::move(padded);
+      indices_.clear();
     }
     nodes_.shrink_to_fit();
     indices_.shrink_to_fit();
@@ -214,14 +213,14 @@ class Bsp {
       if (LaneModel<M> && cnt > 1) {
         // Four triangles at a time through the filter; the model's own test
         // decides on each triangle the filter keeps.
-        const uint32_t* ids = indices_.data() + nd.a;
         for (uint32_t i = 0; i < cnt; i += 4) {
           int n = int(std::min<uint32_t>(4, cnt - i));
-          const uint32_t pack = (nd.a + i) / 4;
+          const uint32_t pack = nd.a + i / 4;
           unsigned keep = in_float ? candidate_lanes<true>(axes_f, float_packs_[pack], n, window_f)
                                    : candidate_lanes(axes, packs_[pack], n, window);
+          const uint32_t* faces = in_float ? float_packs_[pack].face : packs_[pack].face;
           for (; keep; keep &= keep - 1) {
-            uint32_t f = ids[i + std::countr_zero(keep)];
+            uint32_t f = faces[std::countr_zero(keep)];
             if (f == skip || !M::intersect(line, tris[f], tmin, reach(found, best.t, tmin), h)) continue;
             if (!AnyHit && found && !replaces(h.t, f, best.t, face, tmin)) continue;
             best = h;
@@ -262,8 +261,8 @@ class Bsp {
   F box_lo_[3] = {}, box_hi_[3] = {};  // bounds_, widened (build)
   F extent_ = 0;                       // the largest magnitude of a coordinate in bounds_
   std::vector<Node> nodes_;
-  std::vector<uint32_t> indices_;             // a LaneModel's: each leaf's from a multiple of 4, padded to one
-  std::vector<FormPack<F>> packs_;            // LaneModel: pack k holds indices_[4k .. 4k+3]'s unit forms
+  std::vector<uint32_t> indices_;             // the leaves' triangles (empty for a LaneModel: in the packs)
+  std::vector<FormPack<F>> packs_;            // LaneModel: the leaves' unit forms, four to a pack
   std::vector<FormPack<float>> float_packs_;  // or those rounded to float (a double model's large mesh)
 };
 

@@ -52,18 +52,22 @@ TriangleForm<F> unit_form(TriangleForm<F> f) {
 
 // Four triangles' forms, lane j holding forms[j]'s: c[f][k][j] is
 // coefficient k of function f (0 the plane, 1 b1, 2 b2) of lane j, each
-// c[f][k] aligned to be loaded as one simd value of four.
+// c[f][k] aligned to be loaded as one simd value of four; face[j] is lane
+// j's triangle, beside its form so that a kept lane needs no other load to
+// name it.
 template <class F>
 struct alignas(std::experimental::memory_alignment_v<std::experimental::fixed_size_simd<F, 4>>) FormPack {
   F c[3][4][4];
+  uint32_t face[4];
 };
 
-// The pack of forms[0 .. n-1], n in 1..4; the unused lanes repeat the first
-// (the filter masks them off).
+// The pack of forms[0 .. n-1] of triangles faces[0 .. n-1], n in 1..4; the
+// unused lanes repeat the first (the filter masks them off).
 template <class F>
-FormPack<F> pack_forms(const TriangleForm<F>* const* forms, int n) {
+FormPack<F> pack_forms(const TriangleForm<F>* const* forms, const uint32_t* faces, int n) {
   FormPack<F> p;
   for (int j = 0; j < 4; ++j) {
+    p.face[j] = faces[j < n ? j : 0];
     const TriangleForm<F>& t = *forms[j < n ? j : 0];
     const Affine<F>* fn[3] = {&t.plane, &t.b1, &t.b2};
     for (int f = 0; f < 3; ++f)

@@ -192,6 +192,7 @@ void expect_lanes_keep_every_hit(uint64_t seed, double tol) {
       // The triangle in each of 1-4 used lanes: the filter keeps every one.
       const TriangleForm<F> unit = unit_form(fm);
       const TriangleForm<F>* four[4] = {&unit, &unit, &unit, &unit};
+      const uint32_t faces[4] = {0, 1, 2, 3};
       const int used = 1 + i % 4;
       const F tmin = F(1e-4), tmax = i % 3 == 0 ? std::numeric_limits<F>::infinity() : F(20);
       TriangleHit<M> h;
@@ -200,7 +201,7 @@ void expect_lanes_keep_every_hit(uint64_t seed, double tol) {
       double extent = 0;  // of the triangle's box, as a tree holding it has
       for (const auto& v : c)
         for (double coordinate : v) extent = std::max(extent, std::abs(coordinate));
-      ASSERT_EQ(candidate_lanes(xm, pack_forms(four, used), used, lane_window(xm, F(extent), tmin, tmax)),
+      ASSERT_EQ(candidate_lanes(xm, pack_forms(four, faces, used), used, lane_window(xm, F(extent), tmin, tmax)),
                 (1u << used) - 1)
           << M::name << " case " << i << ": the filter drops a hit at t " << h.t << ", weights " << h.b1 << " " << h.b2;
     }
