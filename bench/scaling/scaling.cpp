@@ -149,9 +149,9 @@ struct SizeRow {
   std::size_t triangles = 0;
   double tests_per_ray = 0, crossings_per_ray = 0;
   std::vector<double> build_s, mrays;  // per engine
-  std::vector<double> ratio, ratio_lo,
-      ratio_hi;                    // per engine: time per ray / the baseline's, median (min, max) of the passes
-  std::vector<std::size_t> bytes;  // per engine: the trees' (models), the scene's (Embree)
+  // Per engine: time per ray over the baseline's, the median (min, max) of the passes' ratios.
+  std::vector<double> ratio, ratio_lo, ratio_hi;
+  std::vector<std::size_t> bytes;           // per engine: the trees' (models), the scene's (Embree)
   double tree_s[2] = {}, embree_s[2] = {};  // the tree build alone (double) and Embree's, on 1 and 2 threads
 };
 
