@@ -356,6 +356,13 @@ void write_method(std::ostream& md) {
         "clock, median of 3. Tests and crossings per ray: 3dla double's counted traversal.\n\n";
 }
 
+// The teapot's rows, and the real mesh's after them when it was measured.
+std::vector<SizeRow> with_real(const std::vector<SizeRow>& sizes, const std::optional<SizeRow>& real) {
+  std::vector<SizeRow> rows = sizes;
+  if (real) rows.push_back(*real);
+  return rows;
+}
+
 // Per teapot size: the traversal counts, and per engine build, memory and rays/s.
 void write_triangles(std::ostream& md, const std::vector<Engine>& engines, const std::vector<SizeRow>& sizes,
                      const std::optional<SizeRow>& real, const std::string& skipped) {
@@ -366,9 +373,7 @@ void write_triangles(std::ostream& md, const std::vector<Engine>& engines, const
   md << " tree build 1 thr s | 2 thr s | embree build 1 thr s | 2 thr s |\n|---:|---:|---:|---:|";
   for (std::size_t k = 0; k < engines.size(); ++k) md << "---:|---:|---:|---:|";
   md << "---:|---:|---:|---:|\n";
-  std::vector<SizeRow> rows = sizes;
-  if (real) rows.push_back(*real);
-  for (const auto& r : rows) {
+  for (const auto& r : with_real(sizes, real)) {
     md << "| " << r.label << " | " << r.triangles << " | " << fmt("%.1f", r.tests_per_ray) << " | "
        << fmt("%.1f", r.crossings_per_ray) << " |";
     for (std::size_t k = 0; k < engines.size(); ++k)
@@ -390,9 +395,7 @@ void write_ratios(std::ostream& md, const std::vector<Engine>& engines, const st
   md << "\n|---:|---:|";
   for (std::size_t k = 0; k < engines.size(); ++k) md << "---:|";
   md << "\n";
-  std::vector<SizeRow> rows = sizes;
-  if (real) rows.push_back(*real);
-  for (const auto& r : rows) {
+  for (const auto& r : with_real(sizes, real)) {
     md << "| " << r.label << " | " << r.triangles << " |";
     for (std::size_t k = 0; k < engines.size(); ++k)
       md << " " << fmt("%.2f", r.ratio[k]) << " (" << fmt("%.2f", r.ratio_lo[k]) << "-" << fmt("%.2f", r.ratio_hi[k])
