@@ -6,9 +6,10 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
-#include <regex>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace five_models::cli {
@@ -33,6 +34,38 @@ inline int usage_error(const CLI::App& app, const std::string& message) {
   return usage_status;
 }
 
+// CLI11's words, in the form "OPTION: what is wrong with VALUE":
+// "OPTION: N required TYPE missing" as "OPTION: missing value", and "Could
+// not convert: OPTION = VALUE" as "OPTION: malformed value 'VALUE'"; any
+// other message as it is. By hand: libstdc++'s std::regex recurses once a
+// character and overflows the stack on a value as long as a command line
+// allows.
+inline std::string option_message(const std::string& message) {
+  const std::string_view m = message;
+  auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; };
+  const std::size_t word = std::size_t(std::find_if(m.begin(), m.end(), is_space) - m.begin());
+  constexpr std::string_view convert = "Could not convert: ";
+  if (m.starts_with(convert)) {
+    const std::string_view rest = m.substr(convert.size());
+    const std::size_t end = std::size_t(std::find_if(rest.begin(), rest.end(), is_space) - rest.begin());
+    const std::string_view value = rest.substr(std::min(rest.size(), end + 3));
+    if (end > 0 && rest.substr(end, 3) == " = " && value.find_first_of("\n\r") == std::string_view::npos)
+      return std::string(rest.substr(0, end)) + ": malformed value '" + std::string(value) + "'";
+    return message;
+  }
+  // OPTION: ends the first word; then digits, " required ", and " missing" at the end.
+  if (word < 2 || m[word - 1] != ':' || word >= m.size() || m[word] != ' ') return message;
+  std::string_view rest = m.substr(word + 1);
+  std::size_t digits = 0;
+  while (digits < rest.size() && rest[digits] >= '0' && rest[digits] <= '9') ++digits;
+  rest.remove_prefix(digits);
+  if (digits == 0 || !rest.starts_with(" required ") || !rest.ends_with(" missing") ||
+      rest.size() < std::string_view(" required  missing").size() ||
+      rest.find_first_of("\n\r") != std::string_view::npos)
+    return message;
+  return std::string(m.substr(0, word - 1)) + ": missing value";
+}
+
 // Parses the command line. Returns -1 to go on, else the status to exit with:
 // 0 after --help or --version (printed on stdout), 2 after a usage error.
 inline int parse(CLI::App& app, int argc, const char* const* argv) {
@@ -53,13 +86,7 @@ inline int parse(CLI::App& app, int argc, const char* const* argv) {
       unknown += (a.size() > 1 && a[0] == '-' ? "unknown option '" : "unexpected argument '") + a + "'";
     }
     if (!unknown.empty()) return usage_error(app, unknown);
-    // CLI11's words, in the form "OPTION: what is wrong with VALUE".
-    static const std::regex missing("^(\\S+): [0-9]+ required .* missing$");
-    static const std::regex convert("^Could not convert: (\\S+) = (.*)$");
-    std::string message = e.what();
-    message = std::regex_replace(message, missing, "$1: missing value");
-    message = std::regex_replace(message, convert, "$1: malformed value '$2'");
-    return usage_error(app, message);
+    return usage_error(app, option_message(e.what()));
   }
 }
 

@@ -40,7 +40,7 @@ replay_one() {
 }
 # One harness's fuzzing; its report in build-fuzz/$h.report.
 fuzz_one() {
-  local h=$1 exe=build-fuzz/bin/fuzz_$1 corpus=build-fuzz/corpus/$1 log=build-fuzz/$1.log
+  local h=$1 exe=build-fuzz/bin/fuzz_$1 corpus=build-fuzz/corpus/$1 log=build-fuzz/$1.log crashes=tests/fuzz/crashes/$1
   local status=0
   rm -rf "$corpus" && mkdir -p "$corpus" build-fuzz/findings/$h
   for dir in ${seeds[$h]}; do find "$dir" -maxdepth 1 -name "${patterns[$h]}" -size -1M -exec cp {} "$corpus"/ \; ; done

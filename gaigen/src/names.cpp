@@ -1,6 +1,8 @@
 #include "names.hpp"
 
-#include <regex>
+#include <algorithm>
+#include <cctype>
+#include <string_view>
 #include <unordered_set>
 
 #include "spec.hpp"
@@ -65,17 +67,54 @@ const std::unordered_set<std::string>& standard_header_globals() {
   return names;
 }
 
+// Whether s is one or more characters, each of which `is` accepts.
+template <class Is>
+bool all_of_one_or_more(std::string_view s, Is is) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [&](char c) { return is(static_cast<unsigned char>(c)); });
+}
+bool digits(std::string_view s) {
+  return all_of_one_or_more(s, [](int c) { return std::isdigit(c) != 0; });
+}
+bool hex_digits(std::string_view s) {
+  return all_of_one_or_more(s, [](int c) { return std::isdigit(c) || (c >= 'a' && c <= 'f'); });
+}
+// Drops `prefix` from s; false, s unchanged, when s does not start with it.
+bool drop_prefix(std::string_view& s, std::string_view prefix) {
+  if (s.substr(0, prefix.size()) != prefix) return false;
+  s.remove_prefix(prefix.size());
+  return true;
+}
+
 }  // namespace
+
+// By hand rather than by std::regex, whose libstdc++ matcher recurses once a
+// character and overflows the stack on a long name.
+bool numbered_generated_name(std::string_view name) {
+  std::string_view s = name;
+  if (drop_prefix(s, "grades")) {
+    if (s.empty() || s.size() % 2 != 0) return false;
+    for (std::size_t i = 0; i < s.size(); i += 2)
+      if (s[i] != '_' || !std::isdigit(static_cast<unsigned char>(s[i + 1]))) return false;
+    return true;
+  }
+  if (s = name; drop_prefix(s, "grade")) return digits(s);
+  if (s = name; drop_prefix(s, "call_")) return digits(s);
+  if (s = name; drop_prefix(s, "synthetic_")) return hex_digits(s);
+  for (std::string_view product : {"gp_", "op_", "lc_", "rc_", "sp_", "hip_"}) {
+    if (s = name; !drop_prefix(s, product)) continue;
+    if (s == "table") return true;
+    const std::size_t sep = s.find('_');
+    return sep != std::string_view::npos && digits(s.substr(0, sep)) && digits(s.substr(sep + 1));
+  }
+  return false;
+}
 
 std::string reserved_name_reason(const std::string& name, bool global_scope) {
   if (name.front() == '_' || name.back() == '_' || name.find("__") != std::string::npos)
     return "names that begin or end with '_' or contain '__' are reserved (for C++ and for the generated code's "
            "internals)";
   if (cpp_keywords().count(name)) return "'" + name + "' is a C++ keyword or a standard namespace";
-  static const std::regex numbered(
-      "(grade[0-9]+|call_[0-9]+|(gp|op|lc|rc|sp|hip)_[0-9]+_[0-9]+|(gp|op|lc|rc|sp|hip)_table|synthetic_[0-9a-f]+|"
-      "grades(_[0-9])+)");
-  if (generated_names().count(name) || std::regex_match(name, numbered))
+  if (generated_names().count(name) || numbered_generated_name(name))
     return "'" + name + "' is a name the generated code declares";
   if (standard_header_macros().count(name))
     return "'" + name + "' is a macro of the standard headers the generated code includes";

@@ -1,12 +1,13 @@
 #include "spec_document.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include "expand.hpp"
 #include "output.hpp"
@@ -42,6 +43,52 @@ std::string join_lines(const std::vector<std::string>& lines) {
   return out;
 }
 
+// The hand-written scans below stand where a std::regex would: libstdc++'s
+// recurses once a character and overflows the stack on a long line.
+bool is_space(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
+void skip_spaces(std::string_view& s) {
+  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
+}
+// The identifier ([A-Za-z_][A-Za-z0-9_]*) at the front of s, taken off it.
+std::string_view take_identifier(std::string_view& s) {
+  auto word = [](char c, bool first) {
+    return std::isalpha(static_cast<unsigned char>(c)) || c == '_' ||
+           (!first && std::isdigit(static_cast<unsigned char>(c)));
+  };
+  std::size_t n = 0;
+  while (n < s.size() && word(s[n], n == 0)) ++n;
+  std::string_view id = s.substr(0, n);
+  s.remove_prefix(n);
+  return id;
+}
+// The number of at most 9 digits at the front of s, taken off it, or -1.
+int take_number(std::string_view& s) {
+  std::size_t n = 0;
+  while (n < s.size() && std::isdigit(static_cast<unsigned char>(s[n]))) ++n;
+  if (n == 0 || n > 9) return -1;
+  int v = 0;
+  for (std::size_t i = 0; i < n; ++i) v = v * 10 + (s[i] - '0');
+  s.remove_prefix(n);
+  return v;
+}
+// Whether `line` begins "metric a.b =" (spaces around the words and the
+// dot), with the two names.
+bool metric_line(std::string_view line, std::string_view& a, std::string_view& b) {
+  skip_spaces(line);
+  if (!line.starts_with("metric")) return false;
+  line.remove_prefix(6);
+  if (line.empty() || !is_space(line.front())) return false;
+  skip_spaces(line);
+  a = take_identifier(line);
+  skip_spaces(line);
+  if (a.empty() || !line.starts_with('.')) return false;
+  line.remove_prefix(1);
+  skip_spaces(line);
+  b = take_identifier(line);
+  skip_spaces(line);
+  return !b.empty() && line.starts_with('=');
+}
+
 std::string first_word(const std::string& line) {
   std::istringstream in(line);
   std::string w;
@@ -54,10 +101,12 @@ std::string first_word(const std::string& line) {
 ErrorAt locate(const std::string& message, const std::string& file) {
   ErrorAt e{message, 0, 0};
   if (message.compare(0, file.size() + 1, file + ":") != 0) return e;
-  static const std::regex at("^([0-9]+):([0-9]+):");
-  std::smatch m;
-  std::string rest = message.substr(file.size() + 1);
-  if (std::regex_search(rest, m, at)) e.line = std::stoi(m[1]), e.column = std::stoi(m[2]);
+  std::string_view rest = std::string_view(message).substr(file.size() + 1);
+  const int line = take_number(rest);
+  if (line < 0 || !rest.starts_with(':')) return e;
+  rest.remove_prefix(1);
+  const int column = take_number(rest);
+  if (column >= 0 && rest.starts_with(':')) e.line = line, e.column = column;
   return e;
 }
 
@@ -152,10 +201,9 @@ void SpecDocument::add_function(const std::string& words) {
 void SpecDocument::set_metric(const std::string& a, const std::string& b, const std::string& value) {
   const std::string entry = "metric " + a + "." + b + " = " + value;
   auto lines = split_lines(text_);
-  static const std::regex metric(R"(^\s*metric\s+([A-Za-z_][A-Za-z0-9_]*)\s*\.\s*([A-Za-z_][A-Za-z0-9_]*)\s*=)");
   for (auto& l : lines) {
-    std::smatch m;
-    if (std::regex_search(l, m, metric) && ((m[1] == a && m[2] == b) || (m[1] == b && m[2] == a))) {
+    std::string_view x, y;
+    if (metric_line(l, x, y) && ((x == a && y == b) || (x == b && y == a))) {
       l = entry;
       set_text(join_lines(lines));
       return;

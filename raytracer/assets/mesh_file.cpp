@@ -20,7 +20,6 @@
 #include <filesystem>
 #include <fstream>
 #include <new>
-#include <regex>
 
 #include "assets/detail/vec_ops.hpp"
 #include "assets/error.hpp"
@@ -57,17 +56,6 @@ class CheckedIOSystem : public Assimp::DefaultIOSystem {
   void Close(Assimp::IOStream* stream) override { delete stream; }
   std::string refusal;
 };
-
-// Assimp's message, located: "path:line: ..." when it names a line.
-[[noreturn]] void throw_assimp_error(const std::string& path, std::string message) {
-  while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back()))) message.pop_back();
-  if (const auto newline = message.find('\n'); newline != std::string::npos) message.erase(newline);
-  if (message.empty()) message = "cannot read the file";
-  std::smatch match;
-  if (std::regex_search(message, match, std::regex(R"([Ll]ine:? *(\d+))")))
-    throw InputError(path + ":" + match[1].str() + ": " + message);
-  throw InputError(path + ": " + message);
-}
 
 bool finite(const aiVector3D& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
@@ -136,7 +124,7 @@ Mesh import_assimp_mesh(const std::string& path) {
   if (!io->refusal.empty()) throw InputError(io->refusal);
   if (!scene && std::string(importer.GetErrorString()).find("bad_alloc") != std::string::npos)
     throw std::bad_alloc();  // Assimp's importers turn an exception into their message
-  if (!scene) throw_assimp_error(path, importer.GetErrorString());
+  if (!scene) throw library_error(path, importer.GetErrorString(), "cannot read the file");
   if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) throw InputError(path + ": the file's scene is incomplete");
 
   std::uint64_t triangles = 0;

@@ -3,7 +3,6 @@
 #include <tiny_obj_loader.h>
 
 #include <map>
-#include <regex>
 #include <tuple>
 
 #include "assets/detail/vec_ops.hpp"
@@ -18,17 +17,6 @@ using namespace detail;
 
 namespace {
 
-// tinyobjloader writes "... line 12.)" into its messages; lift the line
-// number into our "file:line: what" form.
-[[noreturn]] void throw_loader_error(const std::string& path, std::string message) {
-  while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
-  if (const auto newline = message.find('\n'); newline != std::string::npos) message.erase(newline);
-  std::smatch match;
-  if (std::regex_search(message, match, std::regex(R"(line (\d+))")))
-    throw InputError(path + ":" + match[1].str() + ": " + message);
-  throw InputError(path + ": " + (message.empty() ? std::string("cannot parse OBJ") : message));
-}
-
 using CornerKey = std::tuple<int, int, int>;  // position, normal, uv index in the file
 
 }  // namespace
@@ -41,7 +29,7 @@ Mesh load_obj(const std::string& path) {
   config.triangulate = true;
   config.vertex_color = false;
   tinyobj::ObjReader reader;  // materials are not used: no .mtl is read
-  if (!reader.ParseFromString(text, "", config)) throw_loader_error(path, reader.Error());
+  if (!reader.ParseFromString(text, "", config)) throw library_error(path, reader.Error(), "cannot parse OBJ");
 
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
   const int position_count = int(attrib.vertices.size() / 3);

@@ -27,6 +27,26 @@ f 3 4 8 7
 f 4 1 5 8
 )";
 
+// A reader's message takes the line it names ("line 12", "Line: 12", as
+// tinyobjloader and Assimp write it) into the located form, whatever its
+// length.
+TEST(LibraryError, TakesTheLineTheMessageNames) {
+  auto what = [](const std::string& message) {
+    return std::string(library_error("m.ply", message, "cannot read").what());
+  };
+  EXPECT_EQ(what("Expected an element at line 12."), "m.ply:12: Expected an element at line 12.");
+  EXPECT_EQ(what("PLY: Line:  7 bad token\nmore"), "m.ply:7: PLY: Line:  7 bad token");
+  EXPECT_EQ(what("an online 5 error"), "m.ply:5: an online 5 error");
+  EXPECT_EQ(what("no number at line x, then line 3"), "m.ply:3: no number at line x, then line 3");
+  EXPECT_EQ(what("unknown format  \n"), "m.ply: unknown format");
+  EXPECT_EQ(what(" \n"), "m.ply: cannot read");
+  // A line of ten or more digits is no line: the message is kept as it is.
+  EXPECT_EQ(what("line 1234567890"), "m.ply: line 1234567890");
+  const std::string digits(200000, '9'), spaces(200000, ' ');
+  EXPECT_EQ(what("line " + digits), "m.ply: line " + digits);
+  EXPECT_EQ(what("line:" + spaces + "4"), "m.ply:4: line:" + spaces + "4");
+}
+
 TEST(Obj, LoadsACubeAndTriangulates) {
   test::ScratchDir dir;
   const Mesh cube = load_obj(dir.write("cube.obj", cube_obj));

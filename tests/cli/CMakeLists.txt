@@ -40,6 +40,10 @@ get_property(cli_models GLOBAL PROPERTY RT_MODELS)
 list(JOIN cli_models "\\|" cli_models_bar)
 list(JOIN cli_models "," cli_models_comma)
 cli_test(rt-3dla-double help_values 0 "--model ${cli_models_bar}=3dla \\(this executable's only model\\)" --help)
+# A malformed value as long as a command line takes is named, not a crash.
+string(REPEAT "x" 100000 cli_long)
+cli_test(raytrace long_malformed_value 2 "^raytrace: error: --min-seconds: malformed value 'x+'\nRun 'raytrace --help'"
+         --scene=${cli_data}/small.scene --min-seconds ${cli_long})
 cli_test(raytrace list_configs 0 "^3dla-double\n3dla-float\n" --list-configs)
 cli_test(raytrace list_configs_json 0 "\"name\": \"3dla-double\"" --list-configs --json)
 cli_test(raytrace list_configs_alone 2 "raytrace: error: --list-configs takes no other option but --json" --list-configs

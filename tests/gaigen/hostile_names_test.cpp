@@ -6,9 +6,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <random>
+#include <regex>
 #include <string>
 #include <vector>
 
+#include "names.hpp"
 #include "run_command.hpp"
 
 namespace fs = std::filesystem;
@@ -181,6 +184,46 @@ function op offset alpha
 function gp y1 cbrt
 function gp pseudoscalar m
 )";
+
+// The numbered names' matcher against the same patterns as a std::regex (on
+// short names, where the regex is safe), on names made of their pieces.
+TEST(HostileNames, NumberedNamesMatchTheirPatterns) {
+  const std::regex numbered(
+      "grade[0-9]+|call_[0-9]+|(gp|op|lc|rc|sp|hip)_[0-9]+_[0-9]+|(gp|op|lc|rc|sp|hip)_table|synthetic_[0-9a-f]+|"
+      "grades(_[0-9])+");
+  const char* heads[] = {"grade", "grades", "call", "gp", "op", "lc", "rc", "sp", "hip", "synthetic"};
+  const char* pieces[] = {"grade", "grades", "call", "gp", "op", "lc", "rc", "sp", "hip", "synthetic", "table",
+                          "_",     "_",      "0",    "7",  "12", "a",  "f",  "g",  "x",   "s"};
+  std::mt19937 rng(32);
+  int matched = 0;
+  for (int i = 0; i < 200000; ++i) {
+    std::string name = heads[rng() % std::size(heads)];
+    for (int n = int(rng() % 5); n > 0; --n) name += pieces[rng() % std::size(pieces)];
+    const bool expected = std::regex_match(name, numbered);
+    matched += expected;
+    ASSERT_EQ(gaigen::numbered_generated_name(name), expected) << name;
+  }
+  EXPECT_GT(matched, 500);
+}
+
+// A name of a hundred thousand characters is judged like a short one, and a
+// spec that declares it gets its located error (a std::regex overflowed the
+// stack on the fuzzer's 19,435-character grade777000...).
+TEST(HostileNames, LongNamesAreJudgedWithoutOverflow) {
+  const std::string digits(100000, '7');
+  EXPECT_TRUE(gaigen::numbered_generated_name("grade" + digits));
+  EXPECT_TRUE(gaigen::numbered_generated_name("gp_" + digits + "_" + digits));
+  EXPECT_FALSE(gaigen::numbered_generated_name("grade" + digits + "x"));
+  std::string grades = "grades";
+  for (int i = 0; i < 50000; ++i) grades += "_3";
+  EXPECT_TRUE(gaigen::numbered_generated_name(grades));
+  fs::path dir = temporary("long_name");
+  std::ofstream(dir / "s.gaspec") << "algebra lengthy\nbasis p\nmetric p.p = 1\ntype grade" << digits << " = p\n";
+  Outcome g = run_command(std::string(GAIGEN_EXE) + " " + (dir / "s.gaspec").string() + " --out " + dir.string());
+  EXPECT_EQ(g.status, 1) << g.output.substr(0, 2000);
+  EXPECT_NE(g.output.find("s.gaspec:4:6: "), std::string::npos) << g.output.substr(0, 2000);
+  EXPECT_NE(g.output.find("is a name the generated code declares"), std::string::npos) << g.output.substr(0, 2000);
+}
 
 TEST(HostileNames, AcceptedNamesCompileWithoutWarnings) {
   for (const char* basis : {"a b c s", "m r x g"}) {

@@ -64,6 +64,14 @@ TEST(SpecDocument, SetMetricReplacesOrAddsTheEntry) {
   ASSERT_TRUE(d.ok()) << d.error()->message;
   EXPECT_EQ(d.spec().metric[0][1].to_string(), "1/2");
   EXPECT_EQ(d.line(7), "metric e2.e1 = 1/2");
+  // Spaces around the words and the dot, and a line of a hundred thousand
+  // spaces before a metric, as the spec reader takes them.
+  d.set_text("algebra a\nbasis e1 e2\n" + std::string(100000, ' ') + "metric  e1 .\te2=1/3\ntype v = e1\n");
+  ASSERT_TRUE(d.ok()) << d.error()->message;
+  d.set_metric("e2", "e1", "1/4");
+  ASSERT_TRUE(d.ok()) << d.error()->message;
+  EXPECT_EQ(d.line(3), "metric e2.e1 = 1/4");
+  EXPECT_EQ(d.spec().metric[0][1].to_string(), "1/4");
 }
 
 TEST(SpecDocument, ErrorsAreLocated) {
@@ -80,6 +88,9 @@ TEST(SpecDocument, ErrorsAreLocated) {
   EXPECT_EQ(d.error()->line, 9);
   EXPECT_THROW(d.spec(), std::logic_error);
   EXPECT_EQ(locate("x.gaspec: too big", "x.gaspec").line, 0);
+  EXPECT_EQ(locate("x.gaspec:12:5: bad", "x.gaspec").column, 5);
+  EXPECT_EQ(locate("x.gaspec:12: bad", "x.gaspec").line, 0);  // a line without its column is not taken
+  EXPECT_EQ(locate("x.gaspec:" + std::string(100000, '9') + ":1: bad", "x.gaspec").line, 0);
 }
 
 TEST(SpecDocument, GeneratesWhatTheCommandWrites) {
