@@ -31,8 +31,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string text(reinterpret_cast<const char*>(data), size);
   for (std::size_t at = text.find("HASH"); at != std::string::npos; at = text.find("HASH", at + 1))
     text.replace(at, 4, e3ga().hash);
-  const std::string path =
-      fuzz_input_file(reinterpret_cast<const std::uint8_t*>(text.data()), text.size(), ".profile");
+  const std::string path = fuzz_input_file(reinterpret_cast<const std::uint8_t*>(text.data()), text.size(), ".profile");
   gaigen::Spec spec = e3ga();
   try {
     gaigen::apply_profiles(spec, {path}, size > 0 && (data[size - 1] & 1));
