@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cctype>
 #include <iostream>
 #include <string>
 #include <string_view>
@@ -42,8 +43,7 @@ inline int usage_error(const CLI::App& app, const std::string& message) {
 // allows.
 inline std::string option_message(const std::string& message) {
   const std::string_view m = message;
-  auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; };
-  const std::size_t word = std::size_t(std::find_if(m.begin(), m.end(), is_space) - m.begin());
+  auto is_space = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
   constexpr std::string_view convert = "Could not convert: ";
   if (m.starts_with(convert)) {
     const std::string_view rest = m.substr(convert.size());
@@ -54,6 +54,7 @@ inline std::string option_message(const std::string& message) {
     return message;
   }
   // OPTION: ends the first word; then digits, " required ", and " missing" at the end.
+  const std::size_t word = std::size_t(std::find_if(m.begin(), m.end(), is_space) - m.begin());
   if (word < 2 || m[word - 1] != ':' || word >= m.size() || m[word] != ' ') return message;
   std::string_view rest = m.substr(word + 1);
   std::size_t digits = 0;

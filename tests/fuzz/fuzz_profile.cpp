@@ -29,8 +29,9 @@ const gaigen::Spec& e3ga() {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::string text(reinterpret_cast<const char*>(data), size);
-  for (std::size_t at = text.find("HASH"); at != std::string::npos; at = text.find("HASH", at + 1))
-    text.replace(at, 4, e3ga().hash);
+  const std::string& hash = e3ga().hash;
+  for (std::size_t at = text.find("HASH"); at != std::string::npos; at = text.find("HASH", at + hash.size()))
+    text.replace(at, 4, hash);
   const std::string path = fuzz_input_file(reinterpret_cast<const std::uint8_t*>(text.data()), text.size(), ".profile");
   gaigen::Spec spec = e3ga();
   try {
